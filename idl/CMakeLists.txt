@@ -1,6 +1,6 @@
 # Each idl/NAME.idl becomes a library Sot::idl_NAME with the C++ stubs and skeletons that
 # omniidl generates into the build tree (#include "NAME.hh").
-pkg_check_modules(OMNIORB REQUIRED IMPORTED_TARGET omniORB4 omnithread3)
+pkg_check_modules(OMNIORB REQUIRED IMPORTED_TARGET omniORB4 omnithread4 omniCOS4)
 find_program(OMNIIDL omniidl REQUIRED)
 
 file(GLOB _sot_idl_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.idl)
