@@ -1,8 +1,11 @@
 # Helpers shared by every folder of the project.
 
-# Each folder owns its CMakeLists.txt; a folder not yet written is skipped.
+# Each folder owns its CMakeLists.txt; a folder not yet written is skipped, and so is one
+# named in SOT_SKIP_DIRS (e.g. -DSOT_SKIP_DIRS="simulator;tests/bench/model").
+set(SOT_SKIP_DIRS "" CACHE STRING "Source folders to leave out of the build")
 macro(sot_add_subdirectory_if_present dir)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  file(RELATIVE_PATH _sot_rel ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT _sot_rel IN_LIST SOT_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()
 endmacro()
