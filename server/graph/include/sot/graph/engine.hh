@@ -1,0 +1,88 @@
+// Engine: one graph (pool, plugins), its clock, and the queue through which other threads
+// change it. Commands are applied between two ticks, never during one.
+#pragma once
+
+#include <sot/graph/plugin_loader.hh>
+#include <sot/graph/pool.hh>
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <future>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace sot {
+
+class Engine {
+ public:
+  using Job = std::function<std::string()>;
+
+  Engine();
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  Pool& pool() { return *pool_; }
+  PluginLoader& plugins() { return plugins_; }
+
+  Time time() const { return time_.load(std::memory_order_acquire); }
+  double dt() const { return dt_; }
+  void setDt(double dt);  // positive and finite
+
+  // One control period: applies queued commands, advances the clock, then lets every ticking
+  // entity act (in tickPriority order). Errors of entities are counted, never thrown.
+  void tick();
+  std::uint64_t tickErrors() const { return tickErrors_; }
+  const std::string& lastTickError() const { return lastTickError_; }
+
+  // Runs `job` on the graph: between two ticks when a loop owns the engine, at once (serialised
+  // with other posters) when none does. The future carries the result or the job's exception.
+  std::future<std::string> post(Job job);
+  // Convenience: post and wait.
+  std::string execute(Job job);
+
+  // Held by the thread that ticks in a loop; while it lives, posted jobs wait for the next tick.
+  class LoopOwnership {
+   public:
+    explicit LoopOwnership(Engine& engine);
+    ~LoopOwnership();
+    LoopOwnership(const LoopOwnership&) = delete;
+    LoopOwnership& operator=(const LoopOwnership&) = delete;
+
+   private:
+    Engine& engine_;
+  };
+  bool loopOwned() const;
+
+  // Runs what is queued now (called by tick; a loop may call it while idle).
+  void runPending();
+
+ private:
+  friend class Pool;
+  struct Pending {
+    Job job;
+    std::promise<std::string> result;
+  };
+  void tickOnGraph();
+  void addTicking(Entity* entity);
+  void removeTicking(Entity* entity);
+
+  PluginLoader plugins_;  // declared first: destroyed after the entities of its classes
+  std::unique_ptr<Pool> pool_;
+  std::atomic<Time> time_{0};
+  double dt_ = 0.005;
+  std::vector<Entity*> ticking_;
+  std::uint64_t tickErrors_ = 0;
+  std::string lastTickError_;
+
+  std::recursive_mutex graphMutex_;  // held while the graph is being changed or ticked
+  mutable std::mutex queueMutex_;
+  std::deque<Pending> queue_;
+  std::deque<Pending> draining_;
+  bool drainingNow_ = false;
+  bool loopOwned_ = false;
+};
+
+}  // namespace sot

@@ -1,0 +1,146 @@
+#include <sot/graph/engine.hh>
+#include <sot/graph/value_text.hh>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sot {
+namespace {
+
+// The `engine` entity: the clock, seen from scripts.
+class EngineEntity final : public Entity {
+ public:
+  explicit EngineEntity(Engine& engine) : Entity("engine") {
+    addCommand("time", {}, "print the current tick", [&engine](const CommandArgs&) {
+      return std::to_string(engine.time()) + "\n";
+    });
+    addCommand("dt", {{"SECONDS", ArgKind::Number, true}}, "print, or set, the control period in seconds",
+               [&engine](const CommandArgs& args) {
+                 if (args.has(0)) engine.setDt(args.number(0));
+                 return formatNumber(engine.dt()) + "\n";
+               });
+    addCommand("tick", {{"N", ArgKind::Integer, true}},
+               "advance the clock N ticks (default 1); refused while a control loop owns the engine",
+               [&engine](const CommandArgs& args) {
+                 const long n = args.has(0) ? args.integer(0) : 1;
+                 if (n < 0 || n > 100000000) throw GraphError("engine.tick: N must be in [0, 1e8], got " + args.text(0));
+                 if (engine.loopOwned()) throw GraphError("engine.tick: a control loop is ticking this engine");
+                 for (long i = 0; i < n; ++i) engine.tick();
+                 return std::string();
+               });
+    addCommand("errors", {}, "print the number of tick errors and the last one", [&engine](const CommandArgs&) {
+      return std::to_string(engine.tickErrors()) + (engine.tickErrors() ? ": " + engine.lastTickError() : "") + "\n";
+    });
+  }
+};
+
+}  // namespace
+
+Engine::Engine() : pool_(std::make_unique<Pool>(*this)) {
+  pool_->add(std::make_unique<EngineEntity>(*this), "Engine");
+}
+
+Engine::~Engine() {
+  {
+    std::lock_guard lock(queueMutex_);
+    for (Pending& p : queue_) p.result.set_exception(std::make_exception_ptr(GraphError("the engine was shut down")));
+    queue_.clear();
+  }
+  pool_.reset();
+}
+
+void Engine::setDt(double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw GraphError("dt must be a positive number of seconds, got " + formatNumber(dt));
+  dt_ = dt;
+}
+
+void Engine::tick() {
+  std::lock_guard graph(graphMutex_);
+  runPending();
+  tickOnGraph();
+}
+
+void Engine::tickOnGraph() {
+  const Time t = time_.load(std::memory_order_relaxed) + 1;
+  time_.store(t, std::memory_order_release);
+  for (Entity* e : ticking_) {
+    try {
+      e->onTick(t);
+    } catch (const std::exception& error) {
+      ++tickErrors_;
+      lastTickError_ = e->name() + " at tick " + std::to_string(t) + ": " + error.what();
+    }
+  }
+}
+
+void Engine::addTicking(Entity* entity) {
+  ticking_.push_back(entity);
+  std::stable_sort(ticking_.begin(), ticking_.end(),
+                   [](const Entity* a, const Entity* b) { return a->tickPriority() < b->tickPriority(); });
+}
+
+void Engine::removeTicking(Entity* entity) {
+  ticking_.erase(std::remove(ticking_.begin(), ticking_.end(), entity), ticking_.end());
+}
+
+std::future<std::string> Engine::post(Job job) {
+  std::unique_lock queue(queueMutex_);
+  if (loopOwned_) {
+    queue_.push_back(Pending{std::move(job), {}});
+    return queue_.back().result.get_future();
+  }
+  queue.unlock();
+  std::promise<std::string> result;
+  std::future<std::string> future = result.get_future();
+  std::lock_guard graph(graphMutex_);
+  try {
+    result.set_value(job());
+  } catch (...) {
+    result.set_exception(std::current_exception());
+  }
+  return future;
+}
+
+std::string Engine::execute(Job job) { return post(std::move(job)).get(); }
+
+void Engine::runPending() {
+  std::lock_guard graph(graphMutex_);
+  // A job that ticks (engine.tick with no loop) must not drain the batch it belongs to.
+  if (drainingNow_) return;
+  {
+    std::lock_guard queue(queueMutex_);
+    if (queue_.empty()) return;
+    draining_.swap(queue_);
+  }
+  drainingNow_ = true;
+  for (Pending& p : draining_) {
+    try {
+      p.result.set_value(p.job());
+    } catch (...) {
+      p.result.set_exception(std::current_exception());
+    }
+  }
+  draining_.clear();
+  drainingNow_ = false;
+}
+
+bool Engine::loopOwned() const {
+  std::lock_guard queue(queueMutex_);
+  return loopOwned_;
+}
+
+Engine::LoopOwnership::LoopOwnership(Engine& engine) : engine_(engine) {
+  std::lock_guard queue(engine_.queueMutex_);
+  if (engine_.loopOwned_) throw GraphError("the engine is already ticked by another loop");
+  engine_.loopOwned_ = true;
+}
+
+Engine::LoopOwnership::~LoopOwnership() {
+  {
+    std::lock_guard queue(engine_.queueMutex_);
+    engine_.loopOwned_ = false;
+  }
+  engine_.runPending();
+}
+
+}  // namespace sot

@@ -1,0 +1,168 @@
+#include <sot/graph/entity.hh>
+#include <sot/graph/signal.hh>
+
+#include <algorithm>
+#include <array>
+#include <unordered_set>
+
+namespace sot {
+namespace {
+
+// The chain of outputs being computed on this thread: names a cycle when one closes, and
+// bounds the depth so that a runaway chain is an error, not a stack overflow.
+constexpr int kMaxEvaluationDepth = 512;
+thread_local std::array<const SignalBase*, kMaxEvaluationDepth> evaluationStack;
+thread_local int evaluationDepth = 0;
+
+}  // namespace
+
+SignalBase::SignalBase(Entity* owner, std::string name, SignalType type, Direction direction, std::string help)
+    : owner_(owner), name_(std::move(name)), type_(type), direction_(direction), help_(std::move(help)) {
+  owner_->registerSignal(this);
+}
+
+SignalBase::~SignalBase() {
+  detachSource();
+  for (SignalBase* up : dependencies_) eraseFrom(up->dependents_, this);
+  const std::string gone = path();
+  for (SignalBase* down : dependents_) {
+    eraseFrom(down->dependencies_, this);
+    if (down->source_ == this) {
+      down->source_ = nullptr;
+      down->lostSource_ = "it was plugged into " + gone + ", which no longer exists";
+      down->sourceChanged();
+      down->invalidate();
+    }
+  }
+  owner_->unregisterSignal(this);
+}
+
+std::string SignalBase::path() const { return owner_->name() + "." + name_; }
+
+void SignalBase::assign(const Value&) {
+  throw GraphError(path() + " is an output signal: it cannot be set (set an input instead)");
+}
+
+void throwTypeMismatch(const SignalBase& target, const Value& value) {
+  throw GraphError("cannot set " + target.path() + ": it holds a " + std::string(typeName(target.type())) +
+                   ", not a " + std::string(typeName(static_cast<SignalType>(value.index()))));
+}
+
+void SignalBase::plug(SignalBase& source) {
+  if (!isInput()) {
+    throw GraphError("cannot plug into " + path() + ": it is an output signal (plug an output into an input)");
+  }
+  if (&source == this) throw GraphError("cannot plug " + path() + " into itself");
+  if (source.type() != type()) {
+    throw GraphError("cannot plug " + source.path() + " (" + std::string(typeName(source.type())) + ") into " +
+                     path() + " (" + std::string(typeName(type())) + "): the types differ");
+  }
+  if (isUpstreamOf(source)) {
+    throw GraphError("cannot plug " + source.path() + " into " + path() + ": " + source.path() +
+                     " is computed from " + path() + ", so the plug would close a cycle");
+  }
+  detachSource();
+  source_ = &source;
+  source.dependents_.push_back(this);
+  lostSource_.clear();
+  sourceChanged();
+  invalidate();
+}
+
+void SignalBase::unplug() {
+  if (!isInput()) throw GraphError("cannot unplug " + path() + ": it is an output signal");
+  detachSource();
+  lostSource_.clear();
+  invalidate();
+}
+
+void SignalBase::detachSource() {
+  if (!source_) return;
+  eraseFrom(source_->dependents_, this);
+  source_ = nullptr;
+  sourceChanged();
+}
+
+bool SignalBase::isUpstreamOf(const SignalBase& other) const {
+  std::vector<const SignalBase*> todo{&other};
+  std::unordered_set<const SignalBase*> seen;
+  while (!todo.empty()) {
+    const SignalBase* s = todo.back();
+    todo.pop_back();
+    if (s == this) return true;
+    if (!seen.insert(s).second) continue;
+    if (s->source_) todo.push_back(s->source_);
+    for (const SignalBase* up : s->dependencies_) todo.push_back(up);
+  }
+  return false;
+}
+
+void SignalBase::invalidate() {
+  dirty_ = true;
+  // Iterative walk so that long chains cannot overflow the stack.
+  std::vector<SignalBase*> todo(dependents_.begin(), dependents_.end());
+  std::unordered_set<SignalBase*> seen{this};
+  while (!todo.empty()) {
+    SignalBase* s = todo.back();
+    todo.pop_back();
+    if (!seen.insert(s).second) continue;
+    s->dirty_ = true;
+    for (SignalBase* d : s->dependents_) todo.push_back(d);
+  }
+}
+
+void SignalBase::addDependency(SignalBase& upstream) {
+  if (std::find(dependencies_.begin(), dependencies_.end(), &upstream) != dependencies_.end()) return;
+  dependencies_.push_back(&upstream);
+  upstream.dependents_.push_back(this);
+  invalidate();
+}
+
+void SignalBase::removeDependency(SignalBase& upstream) {
+  eraseFrom(dependencies_, &upstream);
+  eraseFrom(upstream.dependents_, this);
+  invalidate();
+}
+
+void SignalBase::eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s) {
+  list.erase(std::remove(list.begin(), list.end(), s), list.end());
+}
+
+void SignalBase::beginEvaluation() {
+  if (evaluating_) {
+    std::string cycle;
+    int from = evaluationDepth - 1;
+    while (from > 0 && evaluationStack[from] != this) --from;
+    for (int i = from; i < evaluationDepth; ++i) cycle += evaluationStack[i]->path() + " -> ";
+    cycle += path();
+    throw GraphError("dependency cycle: " + cycle);
+  }
+  if (evaluationDepth == kMaxEvaluationDepth) {
+    throw GraphError("evaluating " + path() + ": more than " + std::to_string(kMaxEvaluationDepth) +
+                     " signals deep; the chain starts at " + evaluationStack[0]->path());
+  }
+  evaluating_ = true;
+  evaluationStack[evaluationDepth++] = this;
+}
+
+void SignalBase::endEvaluation() {
+  evaluating_ = false;
+  --evaluationDepth;
+}
+
+void SignalBase::markComputed(Time t) {
+  lastTime_ = t;
+  dirty_ = false;
+}
+
+void SignalBase::throwNoValue() const {
+  std::string message = path() + " has no value: ";
+  if (isInput()) {
+    message += lostSource_.empty() ? "it is not plugged and was never set" : lostSource_;
+  } else {
+    message += "it is computed by nobody and nothing was published to it yet";
+  }
+  throw GraphError(message);
+}
+
+}  // namespace sot

@@ -1,0 +1,64 @@
+// The script language of the Stack of Tasks (DESIGN.md §5): line oriented, `#` comments.
+//
+//   loadPlugin NAME | unloadPlugin NAME | new CLASS NAME | destroy NAME
+//   plug A.out B.in | unplug B.in | set E.sig VALUE | get E.sig | compute E.sig [T]
+//   run FILE | help [CMD] | E.cmd ARGS...
+//
+// An Interpreter works on one engine's graph and must be used from the thread that owns the
+// graph at that moment: inside a job given to Engine::post, or directly when no loop ticks.
+#pragma once
+
+#include <sot/graph/engine.hh>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sot::script {
+
+struct SourceLocation {
+  std::string file;  // "<command>" (or the name given) for text that is not a file
+  int line = 0;
+};
+
+// A failing line. what() is "file:line: message", preceded by the include chain
+// ("in walk.sot:3 (run)\n") when the line was reached through `run`.
+class ScriptError : public GraphError {
+ public:
+  ScriptError(std::string message, std::vector<SourceLocation> chain);
+  const std::string& message() const { return message_; }
+  // Outermost first; the last entry is the failing line.
+  const std::vector<SourceLocation>& chain() const { return chain_; }
+
+ private:
+  std::string message_;
+  std::vector<SourceLocation> chain_;
+};
+
+class Interpreter {
+ public:
+  explicit Interpreter(Engine& engine);
+  ~Interpreter();
+  Interpreter(const Interpreter&) = delete;
+  Interpreter& operator=(const Interpreter&) = delete;
+
+  // Runs the lines of `text` in order and returns what they printed. The first failing line
+  // throws ScriptError; the graph is then exactly as it was before that line.
+  std::string runText(std::string_view text, const std::string& sourceName = "<command>");
+  // Runs a script file (relative `run FILE` inside it resolve against its folder).
+  std::string runFile(const std::string& path);
+
+  // Completions of the last word of `line` (builtins, entity names, ENTITY.signal, ENTITY.command).
+  std::vector<std::string> complete(std::string_view line) const;
+  // Builtin names, for help and completion.
+  static std::vector<std::string> builtins();
+
+  Engine& engine() { return engine_; }
+
+ private:
+  struct Impl;
+  Engine& engine_;
+  Impl* impl_;
+};
+
+}  // namespace sot::script

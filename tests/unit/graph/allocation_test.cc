@@ -1,0 +1,68 @@
+// A steady-state tick of a graph allocates nothing: counted with a replaced operator new.
+#include <sot/graph/engine.hh>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace sot {
+namespace {
+
+class Stage final : public Entity {
+ public:
+  explicit Stage(const std::string& name) : Entity(name) {
+    out.computeWith([this](Vector& y, Time t) { y.noalias() = gain(t) * in(t); }).dependsOn(in, gain);
+  }
+  Input<Vector> in{this, "in", ""};
+  Input<Matrix> gain{this, "gain", ""};
+  Output<Vector> out{this, "out", ""};
+};
+
+class Sink final : public Entity {
+ public:
+  explicit Sink(const std::string& name) : Entity(name) {}
+  int tickPriority() const override { return 0; }
+  void onTick(Time t) override { total += in(t).sum(); }
+  Input<Vector> in{this, "in", ""};
+  double total = 0;
+};
+
+TEST(AllocationTest, SteadyStateTickAllocatesNothing) {
+  Engine engine;
+  Pool& pool = engine.pool();
+  Stage* previous = nullptr;
+  for (int i = 0; i < 40; ++i) {
+    auto& s = static_cast<Stage&>(pool.add(std::make_unique<Stage>("s" + std::to_string(i)), "Stage"));
+    s.gain.set(Matrix::Identity(36, 36) * 0.999);
+    if (previous) {
+      s.in.plug(previous->out);
+    } else {
+      s.in.set(Vector::Ones(36));
+    }
+    previous = &s;
+  }
+  auto& sink = static_cast<Sink&>(pool.add(std::make_unique<Sink>("sink"), "Sink"));
+  sink.in.plug(previous->out);
+  engine.tick();  // first tick sizes every buffer
+  const long before = allocations.load();
+  for (int i = 0; i < 100; ++i) engine.tick();
+  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_NEAR(sink.total, 101 * 36 * std::pow(0.999, 40), 1e-9);
+}
+
+}  // namespace
+}  // namespace sot
