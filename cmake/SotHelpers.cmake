@@ -61,9 +61,11 @@ function(sot_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "SOT_PLUGIN_PATH=${SOT_PLUGIN_OUTPUT_DIR};SOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SOT_BINARY_DIR=${PROJECT_BINARY_DIR}")
-  if(ARG_LABELS)
-    set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
+  # Tests without a label are unit tests (also run in the sanitizer tree).
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
   endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 # A benchmark executable (never run by ctest: figures are printed, not asserted).
