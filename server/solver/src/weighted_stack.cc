@@ -1,0 +1,114 @@
+#include "weighted_stack.hh"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sot/solver/rank_threshold.hh"
+#include "sot/solver/solver_input_error.hh"
+
+namespace sot::solver {
+namespace {
+
+using Reason = SolverInputError::Reason;
+
+std::string sizeText(Eigen::Index rows, Eigen::Index cols) {
+  return std::to_string(rows) + "x" + std::to_string(cols);
+}
+
+// A weight built by a model is symmetric up to rounding; anything more is a caller's bug.
+constexpr double kSymmetryTolerance = 1e-9;
+
+}  // namespace
+
+void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
+  dofCount_ = dofCount;
+  const Eigen::Index rows = Eigen::Index{maxRowsPerLevel} * maxLevels;
+  if (jacobians_.rows() < rows || jacobians_.cols() != dofCount) {
+    jacobians_.resize(std::max(rows, jacobians_.rows()), dofCount);
+    rates_.resize(jacobians_.rows());
+  }
+  if (thresholds_.size() < static_cast<std::size_t>(maxLevels)) {
+    thresholds_.resize(maxLevels);
+    offsets_.resize(maxLevels + 1, 0);
+  }
+  if (cholesky_.rows() != dofCount) cholesky_ = Eigen::LLT<Eigen::MatrixXd>(dofCount);
+}
+
+void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
+  const auto& jacobian = level.jacobian;
+  if (jacobian.cols() != dofCount_)
+    throw SolverInputError(Reason::WrongSize, index,
+                           "Jacobian is " + sizeText(jacobian.rows(), jacobian.cols()) +
+                               " but the solver has " + std::to_string(dofCount_) +
+                               " degrees of freedom (expected " +
+                               sizeText(jacobian.rows(), dofCount_) + ")");
+  if (level.desiredRate.size() != jacobian.rows())
+    throw SolverInputError(Reason::WrongSize, index,
+                           "desired rate has " + std::to_string(level.desiredRate.size()) +
+                               " entries but the Jacobian has " +
+                               std::to_string(jacobian.rows()) + " rows");
+  if (!jacobian.allFinite())
+    throw SolverInputError(Reason::NotFinite, index, "Jacobian has a NaN or infinite entry");
+  if (!level.desiredRate.allFinite())
+    throw SolverInputError(Reason::NotFinite, index,
+                           "desired rate has a NaN or infinite entry");
+}
+
+void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
+  if (weight.rows() != dofCount_ || weight.cols() != dofCount_)
+    throw SolverInputError(Reason::WrongSize, -1,
+                           "weight is " + sizeText(weight.rows(), weight.cols()) +
+                               " but the solver has " + std::to_string(dofCount_) +
+                               " degrees of freedom (expected " +
+                               sizeText(dofCount_, dofCount_) + ")");
+  if (!weight.allFinite())
+    throw SolverInputError(Reason::NotFinite, -1, "weight has a NaN or infinite entry");
+  const double scale = weight.cwiseAbs().maxCoeff();
+  if ((weight - weight.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale)
+    throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not symmetric");
+  cholesky_.compute(weight);
+  if (cholesky_.info() != Eigen::Success)
+    throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not positive definite");
+}
+
+void WeightedStack::grow(std::span<const TaskLevel> levels) {
+  Eigen::Index maxRows = 0;
+  for (const TaskLevel& level : levels) maxRows = std::max(maxRows, level.jacobian.rows());
+  reserve(dofCount_, static_cast<int>(maxRows), static_cast<int>(levels.size()));
+}
+
+void WeightedStack::load(std::span<const TaskLevel> levels, double damping,
+                         const Eigen::MatrixXd* weight) {
+  if (!std::isfinite(damping))
+    throw SolverInputError(Reason::NotFinite, -1, "damping is not finite");
+  if (damping < 0)
+    throw SolverInputError(Reason::NegativeDamping, -1,
+                           "damping must be >= 0, got " + std::to_string(damping));
+  Eigen::Index totalRows = 0;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    checkLevel(static_cast<int>(i), levels[i]);
+    totalRows += levels[i].jacobian.rows();
+  }
+  weighted_ = weight != nullptr;
+  if (weighted_) checkWeight(*weight);
+
+  if (totalRows > jacobians_.rows() || levels.size() > thresholds_.size()) grow(levels);
+  levelCount_ = static_cast<int>(levels.size());
+  for (int i = 0; i < levelCount_; ++i) {
+    const TaskLevel& level = levels[i];
+    const auto rows = static_cast<int>(level.jacobian.rows());
+    offsets_[i + 1] = offsets_[i] + rows;
+    auto jacobian = jacobians_.middleRows(offsets_[i], rows);
+    jacobian = level.jacobian;
+    if (weighted_) cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(jacobian);
+    rates_.segment(offsets_[i], rows) = level.desiredRate;
+    thresholds_[i] = kRelativeRankThreshold * jacobian.norm();
+  }
+}
+
+void WeightedStack::toJointVelocity(Eigen::VectorXd& velocity) const {
+  if (weighted_) cholesky_.matrixU().solveInPlace(velocity);
+}
+
+}  // namespace sot::solver

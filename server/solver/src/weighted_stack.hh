@@ -1,0 +1,51 @@
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "sot/solver/task_level.hh"
+
+namespace sot::solver {
+
+/// The stack after validation and the change of variable u = Lᵀq̇ (W = L Lᵀ): the Jacobians
+/// J̃_i = J_i L⁻ᵀ one under the other, so that minimising ‖u‖ minimises ‖q̇‖_W.
+class WeightedStack {
+ public:
+  void reserve(int dofCount, int maxRowsPerLevel, int maxLevels);
+  int dofCount() const { return dofCount_; }
+
+  /// Checks every size and value (throws SolverInputError), then fills the stack.
+  void load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight);
+
+  int levelCount() const { return levelCount_; }
+  int rowOffset(int level) const { return offsets_[level]; }
+  int rowCount(int level) const { return offsets_[level + 1] - offsets_[level]; }
+  int totalRows() const { return offsets_[levelCount_]; }
+  /// τ_i of rank_threshold.hh.
+  double rankThreshold(int level) const { return thresholds_[level]; }
+
+  /// Rows [rowOffset(i), rowOffset(i) + rowCount(i)) hold J̃_i; the solvers may work in place.
+  Eigen::MatrixXd& jacobians() { return jacobians_; }
+  Eigen::VectorXd& rates() { return rates_; }
+
+  /// q̇ = L⁻ᵀ u, in place.
+  void toJointVelocity(Eigen::VectorXd& velocity) const;
+
+ private:
+  void checkLevel(int index, const TaskLevel& level) const;
+  void checkWeight(const Eigen::MatrixXd& weight);
+  void grow(std::span<const TaskLevel> levels);
+
+  int dofCount_ = 0;
+  int levelCount_ = 0;
+  bool weighted_ = false;
+  Eigen::LLT<Eigen::MatrixXd> cholesky_;
+  Eigen::MatrixXd jacobians_;
+  Eigen::VectorXd rates_;
+  std::vector<int> offsets_{0};
+  std::vector<double> thresholds_;
+};
+
+}  // namespace sot::solver

@@ -1,0 +1,166 @@
+#include "sot/solver/hierarchical_solver.hh"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <random>
+
+#include "sample_stacks.hh"
+#include "sot/solver/reference_solver.hh"
+
+namespace sot::solver {
+namespace {
+
+using test::SampleStack;
+
+struct Variant {
+  double damping;
+  bool weighted;
+};
+
+constexpr Variant kVariants[] = {{0.0, false}, {0.0, true}, {0.05, false}, {0.05, true}};
+
+double agreementTolerance(const Eigen::VectorXd& velocity) {
+  return 1e-8 * std::max(1.0, velocity.norm());
+}
+
+void expectSameAsReference(const SampleStack& stack, const Variant& variant,
+                           const Eigen::MatrixXd* weight) {
+  const auto levels = stack.levels();
+  HierarchicalSolver fast;
+  ReferenceSolver reference;
+  fast.reserve(stack.dofCount, 8, 2);
+  reference.reserve(stack.dofCount, 8, 2);
+  const Eigen::VectorXd& expected = reference.solve(levels, variant.damping, weight);
+  const Eigen::VectorXd& actual = fast.solve(levels, variant.damping, weight);
+  ASSERT_EQ(actual.size(), stack.dofCount);
+  EXPECT_LE((actual - expected).norm(), agreementTolerance(expected))
+      << "fast " << actual.transpose() << "\nreference " << expected.transpose();
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const int level = static_cast<int>(i);
+    EXPECT_EQ(fast.report().rank(level), reference.report().rank(level)) << "level " << level;
+  }
+}
+
+TEST(HierarchicalSolver, AgreesWithReferenceOnRandomStacks) {
+  int rankDeficientLevels = 0;
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    std::mt19937 rng(seed);
+    const int dofCount = std::uniform_int_distribution<int>(2, 20)(rng);
+    const int levelCount = std::uniform_int_distribution<int>(1, 6)(rng);
+    const SampleStack stack = test::randomStack(dofCount, levelCount, rng);
+    const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(dofCount, rng);
+    for (const Variant& variant : kVariants) {
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " damping " << variant.damping
+                                        << " weighted " << variant.weighted);
+      expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+    }
+    ReferenceSolver reference;
+    reference.reserve(dofCount, dofCount, levelCount);
+    reference.solve(stack.levels(), 0.0);
+    for (int i = 0; i < levelCount; ++i)
+      if (reference.report().rank(i) < stack.jacobians[i].rows()) ++rankDeficientLevels;
+  }
+  EXPECT_GT(rankDeficientLevels, 100) << "the sample must exercise rank-deficient levels";
+}
+
+TEST(HierarchicalSolver, AgreesWithReferenceOnHrp2Stacks) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(seed);
+    const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(36, rng);
+    for (const SampleStack& stack : {test::hrp2InteractionStack(rng), test::hrp2WalkingStack(rng)})
+      for (const Variant& variant : kVariants) {
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " levels "
+                                          << stack.jacobians.size() << " damping "
+                                          << variant.damping << " weighted " << variant.weighted);
+        expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+      }
+  }
+}
+
+TEST(HierarchicalSolver, Hrp2StacksHaveTheExpectedRanks) {
+  std::mt19937 rng(7);
+  HierarchicalSolver solver;
+  solver.reserve(36, 36, 5);
+  solver.solve(test::hrp2InteractionStack(rng).levels(), 0.0);
+  const int expected[] = {6, 6, 3, 6, 15};
+  for (int level = 0; level < 5; ++level) EXPECT_EQ(solver.report().rank(level), expected[level]);
+}
+
+TEST(HierarchicalSolver, EmptyStackGivesZero) {
+  HierarchicalSolver solver;
+  solver.reserve(7, 3, 2);
+  const Eigen::VectorXd& velocity = solver.solve({}, 0.1);
+  ASSERT_EQ(velocity.size(), 7);
+  EXPECT_TRUE(velocity.isZero(0.0));
+  EXPECT_EQ(solver.report().levelCount(), 0);
+}
+
+TEST(HierarchicalSolver, StackLargerThanReservedStillSolves) {
+  std::mt19937 rng(3);
+  const SampleStack stack = test::hrp2InteractionStack(rng);
+  HierarchicalSolver fast;
+  fast.reserve(36, 2, 1);
+  ReferenceSolver reference;
+  reference.reserve(36, 2, 1);
+  const Eigen::VectorXd& expected = reference.solve(stack.levels(), 0.01);
+  EXPECT_LE((fast.solve(stack.levels(), 0.01) - expected).norm(), agreementTolerance(expected));
+}
+
+TEST(HierarchicalSolver, ReportGivesAchievedRatesAndResiduals) {
+  std::mt19937 rng(11);
+  const SampleStack stack = test::hrp2InteractionStack(rng);
+  HierarchicalSolver solver;
+  solver.reserve(36, 36, 5);
+  const Eigen::VectorXd& velocity = solver.solve(stack.levels(), 0.0);
+  const SolveReport& report = solver.report();
+  ASSERT_EQ(report.levelCount(), 5);
+  for (int level = 0; level < 5; ++level) {
+    const Eigen::VectorXd achieved = stack.jacobians[level] * velocity;
+    EXPECT_TRUE(report.achievedRate(level).isApprox(achieved, 1e-12)) << "level " << level;
+    EXPECT_NEAR(report.residualNorm(level), (stack.rates[level] - achieved).norm(), 1e-12);
+  }
+  // The four constraints above the posture are independent and fit in 36 DoF: all met.
+  for (int level = 0; level < 4; ++level) EXPECT_LT(report.residualNorm(level), 1e-9);
+  EXPECT_GT(report.residualNorm(4), 1e-3);
+}
+
+// Adding a lower level must leave every feasible higher level exactly as it was.
+template <typename Solver>
+void expectLowerLevelsDoNotDisturbHigherOnes(double damping, bool weighted) {
+  for (unsigned seed = 0; seed < 30; ++seed) {
+    std::mt19937 rng(seed + 100);
+    const int dofCount = 12;
+    SampleStack stack;
+    stack.add(test::matrixOfRank(3, dofCount, 3, rng), test::gaussianVector(3, rng));
+    stack.add(test::matrixOfRank(4, dofCount, 2, rng), test::gaussianVector(4, rng));
+    stack.add(test::matrixOfRank(8, dofCount, 8, rng), test::gaussianVector(8, rng));
+    stack.add(test::matrixOfRank(12, dofCount, 12, rng), test::gaussianVector(12, rng));
+    const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(dofCount, rng);
+    Solver solver;
+    solver.reserve(dofCount, 12, 4);
+    Eigen::VectorXd previous = Eigen::VectorXd::Zero(dofCount);
+    for (std::size_t count = 1; count <= stack.jacobians.size(); ++count) {
+      const Eigen::VectorXd velocity =
+          solver.solve(stack.levels(count), damping, weighted ? &weight : nullptr);
+      for (std::size_t higher = 0; higher + 1 < count; ++higher)
+        EXPECT_LE((stack.jacobians[higher] * (velocity - previous)).norm(), 1e-9)
+            << "seed " << seed << ": level " << count - 1 << " moved level " << higher;
+      previous = velocity;
+    }
+  }
+}
+
+TEST(HierarchicalSolver, LowerLevelsDoNotDisturbHigherOnes) {
+  for (const Variant& variant : kVariants)
+    expectLowerLevelsDoNotDisturbHigherOnes<HierarchicalSolver>(variant.damping,
+                                                                variant.weighted);
+}
+
+TEST(ReferenceSolver, LowerLevelsDoNotDisturbHigherOnes) {
+  for (const Variant& variant : kVariants)
+    expectLowerLevelsDoNotDisturbHigherOnes<ReferenceSolver>(variant.damping, variant.weighted);
+}
+
+}  // namespace
+}  // namespace sot::solver

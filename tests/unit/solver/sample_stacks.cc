@@ -1,0 +1,99 @@
+#include "sample_stacks.hh"
+
+namespace sot::solver::test {
+
+void SampleStack::add(Eigen::MatrixXd jacobian, Eigen::VectorXd rate) {
+  dofCount = static_cast<int>(jacobian.cols());
+  jacobians.push_back(std::move(jacobian));
+  rates.push_back(std::move(rate));
+}
+
+std::vector<TaskLevel> SampleStack::levels() const { return levels(jacobians.size()); }
+
+std::vector<TaskLevel> SampleStack::levels(std::size_t count) const {
+  std::vector<TaskLevel> result;
+  for (std::size_t i = 0; i < count; ++i) result.push_back(TaskLevel{jacobians[i], rates[i]});
+  return result;
+}
+
+Eigen::MatrixXd gaussianMatrix(Eigen::Index rows, Eigen::Index cols, std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
+}
+
+Eigen::VectorXd gaussianVector(Eigen::Index size, std::mt19937& rng) {
+  return gaussianMatrix(size, 1, rng);
+}
+
+Eigen::MatrixXd matrixOfRank(int rows, int cols, int rank, std::mt19937& rng) {
+  if (rank == 0) return Eigen::MatrixXd::Zero(rows, cols);
+  return gaussianMatrix(rows, rank, rng) * gaussianMatrix(rank, cols, rng);
+}
+
+Eigen::MatrixXd symmetricPositiveDefinite(int size, std::mt19937& rng) {
+  const Eigen::MatrixXd factor = gaussianMatrix(size, size, rng);
+  return factor * factor.transpose() / size + Eigen::MatrixXd::Identity(size, size);
+}
+
+SampleStack randomStack(int dofCount, int levelCount, std::mt19937& rng) {
+  SampleStack stack;
+  stack.dofCount = dofCount;
+  std::uniform_int_distribution<int> rowsOf(1, dofCount);
+  for (int i = 0; i < levelCount; ++i) {
+    const int rows = rowsOf(rng);
+    const int rank = std::uniform_int_distribution<int>(0, rows)(rng);
+    stack.add(matrixOfRank(rows, dofCount, rank, rng),
+              gaussianVector(rows, rng));
+  }
+  return stack;
+}
+
+namespace {
+
+constexpr int kHrp2Dofs = 36;
+constexpr int kWaist = 0;
+constexpr int kRightLeg = 6;
+constexpr int kLeftLeg = 12;
+constexpr int kChest = 18;
+constexpr int kRightArm = 22;
+constexpr int kLeftArm = 29;
+
+}  // namespace
+
+Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng) {
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(6, kHrp2Dofs);
+  jacobian.middleCols(kWaist, 6) = gaussianMatrix(6, 6, rng);
+  jacobian.middleCols(right ? kRightLeg : kLeftLeg, 6) = gaussianMatrix(6, 6, rng);
+  return jacobian;
+}
+
+Eigen::MatrixXd hrp2WristJacobian(bool right, std::mt19937& rng) {
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(6, kHrp2Dofs);
+  jacobian.middleCols(kWaist, 6) = gaussianMatrix(6, 6, rng);
+  jacobian.middleCols(kChest, 2) = gaussianMatrix(6, 2, rng);
+  jacobian.middleCols(right ? kRightArm : kLeftArm, 7) = gaussianMatrix(6, 7, rng);
+  return jacobian;
+}
+
+Eigen::MatrixXd hrp2ComJacobian(std::mt19937& rng) { return gaussianMatrix(3, kHrp2Dofs, rng); }
+
+SampleStack hrp2WalkingStack(std::mt19937& rng) {
+  SampleStack stack;
+  stack.add(hrp2FootJacobian(true, rng), gaussianVector(6, rng));
+  stack.add(hrp2FootJacobian(false, rng), gaussianVector(6, rng));
+  stack.add(hrp2ComJacobian(rng), gaussianVector(3, rng));
+  stack.add(Eigen::MatrixXd::Identity(kHrp2Dofs, kHrp2Dofs), gaussianVector(kHrp2Dofs, rng));
+  return stack;
+}
+
+SampleStack hrp2InteractionStack(std::mt19937& rng) {
+  SampleStack stack;
+  stack.add(hrp2FootJacobian(true, rng), gaussianVector(6, rng));
+  stack.add(hrp2FootJacobian(false, rng), gaussianVector(6, rng));
+  stack.add(hrp2ComJacobian(rng), gaussianVector(3, rng));
+  stack.add(hrp2WristJacobian(true, rng), gaussianVector(6, rng));
+  stack.add(Eigen::MatrixXd::Identity(kHrp2Dofs, kHrp2Dofs), gaussianVector(kHrp2Dofs, rng));
+  return stack;
+}
+
+}  // namespace sot::solver::test

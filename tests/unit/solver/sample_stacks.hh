@@ -1,0 +1,44 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <random>
+#include <vector>
+
+#include "sot/solver/task_level.hh"
+
+namespace sot::solver::test {
+
+/// A stack of tasks owning its matrices, for the solver tests and benchmarks.
+struct SampleStack {
+  int dofCount = 0;
+  std::vector<Eigen::MatrixXd> jacobians;
+  std::vector<Eigen::VectorXd> rates;
+
+  void add(Eigen::MatrixXd jacobian, Eigen::VectorXd rate);
+  std::vector<TaskLevel> levels() const;
+  /// The first `count` levels only.
+  std::vector<TaskLevel> levels(std::size_t count) const;
+};
+
+Eigen::MatrixXd gaussianMatrix(Eigen::Index rows, Eigen::Index cols, std::mt19937& rng);
+Eigen::VectorXd gaussianVector(Eigen::Index size, std::mt19937& rng);
+/// A rows × cols matrix of exactly the given rank (product of two Gaussian factors).
+Eigen::MatrixXd matrixOfRank(int rows, int cols, int rank, std::mt19937& rng);
+/// A well-conditioned symmetric positive definite matrix.
+Eigen::MatrixXd symmetricPositiveDefinite(int size, std::mt19937& rng);
+
+/// Random levels of random sizes and ranks (rank-deficient ones included).
+SampleStack randomStack(int dofCount, int levelCount, std::mt19937& rng);
+
+/// HRP-2-shaped Jacobians on 36 columns ([waist 6 | RLEG 6 | LLEG 6 | CHEST 2 | HEAD 2 |
+/// RARM 7 | LARM 7]), with random values where a real Jacobian is not zero.
+Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng);
+Eigen::MatrixXd hrp2WristJacobian(bool right, std::mt19937& rng);
+Eigen::MatrixXd hrp2ComJacobian(std::mt19937& rng);
+
+/// Case study: both feet (6 rows each), CoM (3), right wrist (6), posture (36).
+SampleStack hrp2InteractionStack(std::mt19937& rng);
+/// Walking: both feet, CoM, joint posture (36).
+SampleStack hrp2WalkingStack(std::mt19937& rng);
+
+}  // namespace sot::solver::test
