@@ -11,8 +11,9 @@ namespace {
 // The chain of outputs being computed on this thread: names a cycle when one closes, and
 // bounds the depth so that a runaway chain is an error, not a stack overflow.
 constexpr int kMaxEvaluationDepth = 512;
-thread_local std::array<const SignalBase*, kMaxEvaluationDepth> evaluationStack;
-thread_local int evaluationDepth = 0;
+// initial-exec: the library is linked at start-up, and the general TLS model costs a call per access.
+[[gnu::tls_model("initial-exec")]] thread_local std::array<const SignalBase*, kMaxEvaluationDepth> evaluationStack;
+[[gnu::tls_model("initial-exec")]] thread_local int evaluationDepth = 0;
 
 }  // namespace
 

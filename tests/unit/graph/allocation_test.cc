@@ -3,21 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "allocation_counter.hh"
 
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace sot {
 namespace {
@@ -58,9 +45,9 @@ TEST(AllocationTest, SteadyStateTickAllocatesNothing) {
   auto& sink = static_cast<Sink&>(pool.add(std::make_unique<Sink>("sink"), "Sink"));
   sink.in.plug(previous->out);
   engine.tick();  // first tick sizes every buffer
-  const long before = allocations.load();
+  const test::AllocationScope scope;
   for (int i = 0; i < 100; ++i) engine.tick();
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(scope.allocations(), 0);
   EXPECT_NEAR(sink.total, 101 * 36 * std::pow(0.999, 40), 1e-9);
 }
 
