@@ -1,0 +1,78 @@
+#pragma once
+// A scene: the robot, where it starts, the solver settings and what else is in the world.
+// The file format is documented in simulator/scenes/README.md.
+
+#include <Eigen/Core>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sot::simulator {
+
+// A scene-file error; what() reads "FILE:LINE: message".
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(const std::string& file, int line, const std::string& message)
+      : std::runtime_error(file + ":" + std::to_string(line) + ": " + message) {}
+};
+
+struct SceneBox {
+  std::string name;
+  Eigen::Vector3d size = Eigen::Vector3d::Ones();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+};
+
+// A box collider on a link that touches the ground (a foot sole), in the link's frame.
+struct SceneFoot {
+  std::string link;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+};
+
+struct SceneWaypoint {
+  double time = 0.0;  // after the person's start time, s
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // from the grip point, world axes
+};
+
+// A person holding a robot frame through a spring-damper whose anchor follows waypoints.
+struct ScenePerson {
+  std::string frame;
+  double stiffness = 0.0;  // N/m
+  double damping = 0.0;    // N s/m
+  double start = 0.0;      // s; the anchor starts at the frame's position then
+  std::vector<SceneWaypoint> waypoints;
+};
+
+// A wrench applied at a link's or frame's origin for a while (world axes).
+struct SceneWrench {
+  std::string frame;
+  double start = 0.0;
+  double duration = 0.0;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+};
+
+struct Scene {
+  std::string path;
+  std::string robot;  // absolute URDF path
+  Eigen::Vector3d basePosition{0.0, 0.0, 0.6487};
+  Eigen::Vector3d baseRpy = Eigen::Vector3d::Zero();
+  std::map<std::string, double> posture;  // joint name -> rad; unnamed joints start at 0
+  int solverIterations = 50;
+  double friction = 1.0;
+  double servoPositionGain = 1.0;  // Bullet motor kp (dead-beat at 1)
+  double servoVelocityGain = 1.0;  // Bullet motor kd
+  bool ground = true;
+  std::vector<SceneFoot> feet;
+  std::vector<SceneBox> boxes;
+  std::vector<ScenePerson> persons;
+  std::vector<SceneWrench> wrenches;
+};
+
+// Throws SceneError (file and line) on any malformed or unknown line.
+Scene parseScene(const std::string& text, const std::string& path);
+Scene loadScene(const std::string& path);
+
+}  // namespace sot::simulator

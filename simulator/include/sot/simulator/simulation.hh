@@ -1,0 +1,70 @@
+#pragma once
+// HRP-2 (or any URDF humanoid) as a floating-base Bullet multibody on flat ground, with
+// high-gain position servos, force/torque sensors, a waist IMU, external wrenches and
+// scripted persons. One control period = kStepsPerControlPeriod physics steps of
+// kPhysicsStep; the joint references of a period are interpolated over its steps.
+// Not thread-safe: callers from several threads share one lock around it.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sot/simulator/controller.hh"
+#include "sot/simulator/reference_guard.hh"
+#include "sot/simulator/robot_description.hh"
+#include "sot/simulator/scene.hh"
+
+namespace sot::simulator {
+
+class Simulation {
+ public:
+  static constexpr double kPhysicsStep = 0.001;
+  static constexpr int kStepsPerControlPeriod = 5;
+  static constexpr double kControlPeriod = kPhysicsStep * kStepsPerControlPeriod;
+  static constexpr double kGravity = 9.81;
+
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const RobotDescription& robot() const;
+  const std::vector<std::string>& jointNames() const;
+  double time() const;
+
+  // References to reach at the end of the next control period (jointNames() order).
+  // Refused values never reach Bullet: see ReferenceGuard.
+  void setJointReferences(const std::vector<double>& positions);
+  // The references the servos are driven to, after the guard.
+  const std::vector<double>& jointReferences() const;
+  const ReferenceGuard& referenceGuard() const;
+
+  // Runs one control period of physics, then samples the sensors.
+  void stepControlPeriod();
+  const SensorState& sensors() const;
+
+  // World pose of a link's or fixed frame's URDF frame; throws on an unknown name.
+  Eigen::Isometry3d framePose(const std::string& name) const;
+  Eigen::Vector3d centerOfMass() const;
+  // The lowest corner of each foot box above the ground (in scene order).
+  std::vector<double> footLowestCornerHeights() const;
+
+  // A wrench (world axes) at the origin of a link or frame, from now for `duration` s.
+  void applyExternalWrench(const std::string& frame, const Eigen::Vector3d& force,
+                           const Eigen::Vector3d& torque, double duration);
+  // Persons of the scene, by held frame. Setting a target for a frame nobody holds yet
+  // makes a person with kDefaultPersonStiffness / kDefaultPersonDamping take it.
+  static constexpr double kDefaultPersonStiffness = 1000.0;
+  static constexpr double kDefaultPersonDamping = 100.0;
+  void setPersonEnabled(const std::string& frame, bool enabled);
+  void setPersonTarget(const std::string& frame, const Eigen::Vector3d& anchor);
+  // Force the person applied to the frame in the last physics step (zero if none).
+  Eigen::Vector3d personForce(const std::string& frame) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sot::simulator

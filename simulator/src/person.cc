@@ -1,0 +1,31 @@
+#include "sot/simulator/person.hh"
+
+namespace sot::simulator {
+
+PersonSpring::PersonSpring(ScenePerson config) : config_(std::move(config)) {}
+
+Eigen::Vector3d PersonSpring::displacementAt(double elapsed) const {
+  const std::vector<SceneWaypoint>& points = config_.waypoints;
+  if (points.empty() || elapsed <= 0.0) return Eigen::Vector3d::Zero();
+  if (elapsed <= points.front().time) {
+    return points.front().displacement * (elapsed / points.front().time);
+  }
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    if (elapsed <= points[i].time) {
+      const double s = (elapsed - points[i - 1].time) / (points[i].time - points[i - 1].time);
+      return points[i - 1].displacement + s * (points[i].displacement - points[i - 1].displacement);
+    }
+  }
+  return points.back().displacement;
+}
+
+Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position,
+                                    const Eigen::Vector3d& velocity) {
+  anchor_.reset();
+  if (!enabled_ || (!target_ && time < config_.start)) return Eigen::Vector3d::Zero();
+  if (!grip_) grip_ = position;
+  anchor_ = target_ ? *target_ : Eigen::Vector3d(*grip_ + displacementAt(time - config_.start));
+  return config_.stiffness * (*anchor_ - position) - config_.damping * velocity;
+}
+
+}  // namespace sot::simulator

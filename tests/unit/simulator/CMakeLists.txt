@@ -1,0 +1,5 @@
+sot_test(test_simulator_scene SOURCES scene_test.cc LIBS Sot::sot_simulator LABELS simulator)
+sot_test(test_simulator_reference_guard SOURCES reference_guard_test.cc LIBS Sot::sot_simulator LABELS simulator)
+sot_test(test_simulator_robot_description SOURCES robot_description_test.cc LIBS Sot::sot_simulator LABELS simulator)
+sot_test(test_simulator_person SOURCES person_test.cc LIBS Sot::sot_simulator LABELS simulator)
+sot_test(test_simulator_physics SOURCES simulation_test.cc LIBS Sot::sot_simulator LABELS simulator TIMEOUT 200)

@@ -1,0 +1,54 @@
+#include "sot/simulator/person.hh"
+
+#include <gtest/gtest.h>
+
+namespace sot::simulator {
+namespace {
+
+ScenePerson config() {
+  ScenePerson person;
+  person.frame = "HAND";
+  person.stiffness = 100.0;
+  person.damping = 10.0;
+  person.start = 1.0;
+  person.waypoints = {{2.0, {0.2, 0.0, 0.0}}, {4.0, {0.2, 0.4, 0.0}}};
+  return person;
+}
+
+TEST(PersonSpringTest, WaitsThenGripsWithoutAJerk) {
+  PersonSpring person(config());
+  const Eigen::Vector3d grip(1.0, 2.0, 3.0);
+  EXPECT_EQ(person.force(0.5, grip, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero());
+  EXPECT_FALSE(person.anchor().has_value());
+  EXPECT_EQ(person.force(1.0, grip, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero());
+  ASSERT_TRUE(person.anchor().has_value());
+  EXPECT_EQ(*person.anchor(), grip);
+}
+
+TEST(PersonSpringTest, FollowsTheWaypointsAsASpringDamper) {
+  PersonSpring person(config());
+  const Eigen::Vector3d grip(1.0, 2.0, 3.0);
+  person.force(1.0, grip, Eigen::Vector3d::Zero());
+  // Halfway to the first waypoint: anchor 0.1 m along x; F = k (anchor - p) - c v.
+  const Eigen::Vector3d velocity(0.0, 0.0, 0.5);
+  const Eigen::Vector3d force = person.force(2.0, grip, velocity);
+  EXPECT_TRUE(force.isApprox(Eigen::Vector3d(100.0 * 0.1, 0.0, -10.0 * 0.5)));
+  person.force(4.0, grip, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(person.anchor()->isApprox(grip + Eigen::Vector3d(0.2, 0.2, 0.0)));
+  person.force(10.0, grip, Eigen::Vector3d::Zero());
+  EXPECT_TRUE(person.anchor()->isApprox(grip + Eigen::Vector3d(0.2, 0.4, 0.0)));
+}
+
+TEST(PersonSpringTest, CanBeSwitchedOffAndRetargeted) {
+  PersonSpring person(config());
+  const Eigen::Vector3d grip = Eigen::Vector3d::Zero();
+  person.force(1.5, grip, Eigen::Vector3d::Zero());
+  person.setEnabled(false);
+  EXPECT_EQ(person.force(2.0, grip, Eigen::Vector3d::Zero()), Eigen::Vector3d::Zero());
+  person.setEnabled(true);
+  person.setTarget(Eigen::Vector3d(0.0, 0.0, 0.05));
+  EXPECT_TRUE(person.force(2.0, grip, Eigen::Vector3d::Zero()).isApprox(Eigen::Vector3d(0.0, 0.0, 5.0)));
+}
+
+}  // namespace
+}  // namespace sot::simulator

@@ -1,0 +1,106 @@
+#include "sot/simulator/scene.hh"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace sot::simulator {
+namespace {
+
+std::string errorOf(const std::string& text, const std::string& path = "/scenes/test.scene") {
+  try {
+    parseScene(text, path);
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(SceneTest, ReadsEverySetting) {
+  const Scene scene = parseScene(
+      "# a comment\n"
+      "robot ../models/robot.urdf\n"
+      "base_position 0.1 0.2 0.7   # trailing comment\n"
+      "base_rpy 0 0 1.5\n"
+      "posture A 0.5 B -0.25\n"
+      "posture C 1\n"
+      "solver_iterations 20\n"
+      "friction 0.8\n"
+      "servo_gains 0.5 1\n"
+      "ground off\n"
+      "foot FOOT 0.2 0.1 0.02 0.01 0 -0.1\n"
+      "box tile 1 2 0.05 3 0 0.025\n"
+      "person HAND stiffness 500 damping 20 start 2\n"
+      "waypoint HAND 1 0.1 0 0\n"
+      "waypoint HAND 3 0.1 0.2 0\n"
+      "wrench HAND start 1 duration 0.5 force 0 0 -20 torque 0 1 0\n",
+      "/scenes/test.scene");
+  EXPECT_EQ(scene.robot, "/models/robot.urdf");
+  EXPECT_EQ(scene.basePosition, Eigen::Vector3d(0.1, 0.2, 0.7));
+  EXPECT_EQ(scene.baseRpy, Eigen::Vector3d(0, 0, 1.5));
+  EXPECT_EQ(scene.posture.size(), 3u);
+  EXPECT_EQ(scene.posture.at("B"), -0.25);
+  EXPECT_EQ(scene.solverIterations, 20);
+  EXPECT_EQ(scene.friction, 0.8);
+  EXPECT_EQ(scene.servoPositionGain, 0.5);
+  EXPECT_FALSE(scene.ground);
+  ASSERT_EQ(scene.feet.size(), 1u);
+  EXPECT_EQ(scene.feet[0].center, Eigen::Vector3d(0.01, 0, -0.1));
+  ASSERT_EQ(scene.boxes.size(), 1u);
+  EXPECT_EQ(scene.boxes[0].size, Eigen::Vector3d(1, 2, 0.05));
+  EXPECT_EQ(scene.boxes[0].rpy, Eigen::Vector3d::Zero());
+  ASSERT_EQ(scene.persons.size(), 1u);
+  EXPECT_EQ(scene.persons[0].stiffness, 500);
+  EXPECT_EQ(scene.persons[0].start, 2);
+  ASSERT_EQ(scene.persons[0].waypoints.size(), 2u);
+  EXPECT_EQ(scene.persons[0].waypoints[1].displacement, Eigen::Vector3d(0.1, 0.2, 0));
+  ASSERT_EQ(scene.wrenches.size(), 1u);
+  EXPECT_EQ(scene.wrenches[0].torque, Eigen::Vector3d(0, 1, 0));
+}
+
+TEST(SceneTest, ErrorsNameTheFileAndTheLine) {
+  EXPECT_EQ(errorOf("robot r.urdf\n\nsolver_iteration 20\n"),
+            "/scenes/test.scene:3: unknown setting 'solver_iteration'");
+  EXPECT_EQ(errorOf("robot r.urdf\nbase_position 0 0\n"),
+            "/scenes/test.scene:2: base_position: missing coordinate");
+  EXPECT_EQ(errorOf("robot r.urdf\nfriction abc\n"),
+            "/scenes/test.scene:2: friction: friction coefficient must be a finite number, got 'abc'");
+  EXPECT_EQ(errorOf("robot r.urdf\nposture A nan\n"),
+            "/scenes/test.scene:2: posture: joint angle must be a finite number, got 'nan'");
+  EXPECT_EQ(errorOf("robot r.urdf\nsolver_iterations 2.5\n"),
+            "/scenes/test.scene:2: solver_iterations: an integer between 1 and 10000 expected");
+  EXPECT_EQ(errorOf("robot r.urdf\nground maybe\n"),
+            "/scenes/test.scene:2: ground: 'on' or 'off' expected, got 'maybe'");
+  EXPECT_EQ(errorOf("robot r.urdf\nwaypoint HAND 1 0 0 0\n"),
+            "/scenes/test.scene:2: waypoint: no person holds 'HAND' (declare it with 'person' first)");
+  EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness 1 damping 0 start 0\nwaypoint H 2 0 0 0\nwaypoint H 1 0 0 0\n"),
+            "/scenes/test.scene:4: waypoint: times must increase");
+  EXPECT_EQ(errorOf("robot r.urdf\nfriction 1 2\n"), "/scenes/test.scene:2: friction: unexpected '2'");
+  EXPECT_EQ(errorOf("friction 1\n"), "/scenes/test.scene:1: no 'robot' line");
+  EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness -1 damping 0 start 0\n"),
+            "/scenes/test.scene:2: person: stiffness must be positive");
+}
+
+TEST(SceneTest, LoadsTheDefaultSceneFromDisk) {
+  const std::string path = std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/scenes/default.scene";
+  const Scene scene = loadScene(path);
+  EXPECT_TRUE(std::filesystem::exists(scene.robot)) << scene.robot;
+  EXPECT_NEAR(scene.basePosition.z(), 0.6487, 1e-12);
+  EXPECT_EQ(scene.posture.size(), 30u);
+  EXPECT_NEAR(scene.posture.at("RLEG_JOINT3"), 0.872665, 1e-12);
+  EXPECT_EQ(scene.feet.size(), 2u);
+}
+
+TEST(SceneTest, AMissingFileIsAnErrorNamingIt) {
+  try {
+    loadScene("/nonexistent/none.scene");
+    FAIL();
+  } catch (const SceneError& error) {
+    EXPECT_EQ(std::string(error.what()), "/nonexistent/none.scene:0: cannot open the scene file");
+  }
+}
+
+}  // namespace
+}  // namespace sot::simulator
