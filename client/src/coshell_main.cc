@@ -1,0 +1,204 @@
+// coshell: the command-line client of a Stack of Tasks server (SOT_Server_Command).
+#include <sot/client/completer.hh>
+#include <sot/client/coshell_client.hh>
+#include <sot/coshell/naming.hh>
+#include <sot/coshell/orb_arguments.hh>
+
+#include <boost/program_options.hpp>
+#include <readline/history.h>
+#include <readline/readline.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace po = boost::program_options;
+using sot::client::CommandError;
+using sot::client::ConnectionError;
+using sot::client::CoshellClient;
+
+namespace {
+
+enum ExitStatus { kOk = 0, kCommandFailed = 1, kUsage = 2, kUnreachable = 3 };
+
+constexpr const char* kUsageText = R"(Usage: coshell [OPTIONS] [SCRIPT...]
+
+Sends Stack of Tasks commands to a server (sot-server, the robot controller) and prints what they
+print. The -c lines run first, then the scripts in order ('-' is standard input), one command per
+line, stopping at the first that fails. With neither, commands come from standard input: an
+interactive prompt with history and completion of entity and signal names when it is a terminal.
+
+Exit status: 0 when every command succeeded, 1 when one failed, 2 on a bad command line,
+3 when the server cannot be reached.
+
+Options:
+)";
+
+bool isBlankOrComment(const std::string& line) {
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  return first == std::string::npos || line[first] == '#';
+}
+
+void print(const std::string& output) {
+  std::cout << output;
+  if (!output.empty() && output.back() != '\n') std::cout << '\n';
+  std::cout.flush();
+}
+
+// Runs one command per line of `in`, stopping at the first failure.
+int runLines(CoshellClient& client, std::istream& in, const std::string& source) {
+  int lineNumber = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNumber;
+    if (isBlankOrComment(line)) continue;
+    try {
+      print(client.runAndRead(line));
+    } catch (const CommandError& error) {
+      std::cerr << source << ":" << lineNumber << ": " << error.what() << std::endl;
+      return kCommandFailed;
+    }
+  }
+  return kOk;
+}
+
+sot::client::Completer* activeCompleter = nullptr;
+std::vector<std::string> matches;
+
+char* nextMatch(const char*, int state) {
+  static std::size_t index = 0;
+  if (state == 0) index = 0;
+  return index < matches.size() ? strdup(matches[index++].c_str()) : nullptr;
+}
+
+char** completeWord(const char* text, int start, int) {
+  rl_attempted_completion_over = 1;
+  const bool firstWord = std::string_view(rl_line_buffer, static_cast<std::size_t>(start)).find_first_not_of(" \t") == std::string_view::npos;
+  matches = activeCompleter->complete(text, firstWord);
+  return rl_completion_matches(text, nextMatch);
+}
+
+std::string historyPath() {
+  if (const char* path = std::getenv("COSHELL_HISTORY")) return path;
+  if (const char* home = std::getenv("HOME")) return std::string(home) + "/.coshell_history";
+  return {};
+}
+
+int interactive(CoshellClient& client) {
+  sot::client::Completer completer(client);
+  activeCompleter = &completer;
+  static char wordBreaks[] = " \t";
+  rl_completer_word_break_characters = wordBreaks;
+  rl_attempted_completion_function = completeWord;
+  const std::string history = historyPath();
+  if (!history.empty()) read_history(history.c_str());
+  while (char* raw = readline("sot> ")) {
+    const std::string line(raw);
+    std::free(raw);
+    if (isBlankOrComment(line)) continue;
+    add_history(line.c_str());
+    try {
+      print(client.runAndRead(line));
+    } catch (const CommandError& error) {
+      std::cerr << "error: " << error.what() << std::endl;
+    } catch (const ConnectionError& error) {
+      std::cerr << "coshell: " << error.what() << std::endl;
+    }
+  }
+  std::cout << std::endl;
+  if (!history.empty()) {
+    write_history(history.c_str());
+    history_truncate_file(history.c_str(), 1000);
+  }
+  return kOk;
+}
+
+int runAll(CoshellClient& client, const std::vector<std::string>& commands, const std::vector<std::string>& scripts) {
+  for (const std::string& command : commands) {
+    try {
+      print(client.runAndRead(command));
+    } catch (const CommandError& error) {
+      std::cerr << "coshell: " << error.what() << std::endl;
+      return kCommandFailed;
+    }
+  }
+  for (const std::string& script : scripts) {
+    if (script == "-") {
+      if (const int status = runLines(client, std::cin, "<stdin>")) return status;
+      continue;
+    }
+    std::ifstream file(script);
+    if (!file) {
+      std::cerr << "coshell: cannot read '" << script << "'" << std::endl;
+      return kCommandFailed;
+    }
+    if (const int status = runLines(client, file, script)) return status;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sot::coshell::OrbArguments args;
+  po::options_description options;
+  std::string name;
+  std::string ior;
+  double wait = 2;
+  std::vector<std::string> commands;
+  std::vector<std::string> scripts;
+  options.add_options()
+      ("help,h", "print this help")
+      ("command,c", po::value(&commands)->composing(), "run LINE (repeatable)")
+      ("name", po::value(&name)->default_value("sot/coshell"), "the server's name in the naming service (CONTEXT/.../OBJECT)")
+      ("ior", po::value(&ior), "reach the server by this IOR instead of the naming service")
+      ("wait", po::value(&wait)->default_value(2), "seconds to keep trying a server that is away (restarting)")
+      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)");
+  po::options_description hidden;
+  hidden.add_options()("script", po::value(&scripts));
+  po::positional_options_description positional;
+  positional.add("script", -1);
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::variables_map vm;
+  try {
+    args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Client);
+    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
+                  .options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& error) {
+    std::cerr << "coshell: " << error.what() << "\n(coshell --help for usage)" << std::endl;
+    return kUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << kUsageText << options << "  -ORBxxx VALUE         any omniORB option\n";
+    return kOk;
+  }
+  if (!(wait >= 0)) {
+    std::cerr << "coshell: --wait must be a number of seconds >= 0" << std::endl;
+    return kUsage;
+  }
+  try {
+    CoshellClient client({.orbArguments = args.orb,
+                          .namingService = args.namingService,
+                          .namePath = sot::coshell::parseNamePath(name),
+                          .ior = ior,
+                          .reconnectTimeout = std::chrono::milliseconds(static_cast<long>(wait * 1000))});
+    client.connect();
+    if (commands.empty() && scripts.empty()) {
+      if (isatty(STDIN_FILENO)) return interactive(client);
+      scripts.push_back("-");
+    }
+    return runAll(client, commands, scripts);
+  } catch (const ConnectionError& error) {
+    std::cerr << "coshell: " << error.what() << std::endl;
+    return kUnreachable;
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "coshell: " << error.what() << std::endl;
+    return kUsage;
+  } catch (const std::exception& error) {
+    std::cerr << "coshell: " << error.what() << std::endl;
+    return kUnreachable;
+  }
+}

@@ -1,0 +1,131 @@
+#include "command_servant.hh"
+
+#include <sot/coshell/coshell_entity.hh>
+
+#include <cstring>
+#include <iostream>
+
+namespace sot::coshell {
+namespace {
+
+std::string textOf(const CommandServant::CharSeq& chars) {
+  return std::string(reinterpret_cast<const char*>(chars.get_buffer()), chars.length());
+}
+
+bool isOneLine(const std::string& text) {
+  const std::size_t newline = text.find('\n');
+  return newline == std::string::npos || newline + 1 == text.size();
+}
+
+// A one-line command needs no "<coshell>:1: " in front of its error; a script sent whole does.
+std::string errorText(const std::exception& error, const std::string& text) {
+  if (const auto* scriptError = dynamic_cast<const script::ScriptError*>(&error)) {
+    if (scriptError->chain().size() == 1 && isOneLine(text)) return scriptError->message();
+  }
+  return error.what();
+}
+
+CoshellEntity& coshellEntity(Engine& engine, const std::string& name) {
+  auto* entity = dynamic_cast<CoshellEntity*>(engine.pool().find(name));
+  if (!entity) throw GraphError("there is no coshell entity '" + name + "' in the pool (was it destroyed?)");
+  return *entity;
+}
+
+void copyInto(const Vector& v, CommandServant::DoubleSeq& out) {
+  out.length(static_cast<CORBA::ULong>(v.size()));
+  if (v.size() > 0) std::memcpy(out.get_buffer(), v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
+}
+
+}  // namespace
+
+CommandServant::CommandServant(Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
+                               std::string entityName)
+    : engine_(engine), interpreter_(interpreter), wake_(std::move(wake)), entityName_(std::move(entityName)) {}
+
+std::future<std::string> CommandServant::post(Engine::Job job) {
+  std::future<std::string> result = engine_.post(std::move(job));
+  if (wake_) wake_();
+  return result;
+}
+
+std::string CommandServant::onGraph(Engine::Job job, const std::string& commandText) {
+  try {
+    return post(std::move(job)).get();
+  } catch (const std::exception& error) {
+    throw CorbaServer::CommandFailed(errorText(error, commandText).c_str());
+  }
+}
+
+void CommandServant::run(const CharSeq& cmd) {
+  // Nobody waits for this future: the job reports its own failure.
+  post([this, text = textOf(cmd)] {
+    try {
+      interpreter_.runText(text, "<coshell>");
+    } catch (const std::exception& error) {
+      std::cerr << "coshell run: " << errorText(error, text) << std::endl;
+    }
+    return std::string();
+  });
+}
+
+void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) {
+  const std::string text = textOf(cmd);
+  const std::string output = onGraph([&] { return interpreter_.runText(text, "<coshell>"); }, text);
+  auto* stream = new CorbaServer::SOT_Server_Command::StringStreamer(static_cast<CORBA::ULong>(output.size()));
+  stream->length(static_cast<CORBA::ULong>(output.size()));
+  if (!output.empty()) std::memcpy(stream->get_buffer(), output.data(), output.size());
+  os = stream;
+}
+
+void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
+  const std::string name = textOf(signalName);
+  DoubleSeq_var result = new DoubleSeq;
+  onGraph([&] {
+    SignalBase& signal = engine_.pool().signal(name);
+    if (signal.type() != SignalType::Vector) {
+      throw GraphError("readVector: " + name + " is a " + std::string(typeName(signal.type())) + ", not a vector");
+    }
+    copyInto(std::get<Vector>(signal.read(engine_.time())), result.inout());
+    return std::string();
+  });
+  value = result._retn();
+}
+
+CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCorba) {
+  const std::string name = textOf(signalNameCorba);
+  int rank = -1;
+  onGraph([&] {
+    rank = coshellEntity(engine_, entityName_).createOutputVectorSignal(name);
+    return std::string();
+  });
+  return rank;
+}
+
+CORBA::Long CommandServant::createInputVectorSignal(const CharSeq& signalNameCorba) {
+  const std::string name = textOf(signalNameCorba);
+  int rank = -1;
+  onGraph([&] {
+    rank = coshellEntity(engine_, entityName_).createInputVectorSignal(name);
+    return std::string();
+  });
+  return rank;
+}
+
+void CommandServant::readInputVectorSignal(CORBA::Long signalRank, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
+  DoubleSeq_var result = new DoubleSeq;
+  onGraph([&] {
+    copyInto(coshellEntity(engine_, entityName_).readInputVectorSignal(signalRank, engine_.time()), result.inout());
+    return std::string();
+  });
+  value = result._retn();
+}
+
+void CommandServant::writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) {
+  const Vector v = Eigen::Map<const Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
+  onGraph([&] {
+    coshellEntity(engine_, entityName_).writeOutputVectorSignal(signalRank, v);
+    return std::string();
+  });
+}
+
+}  // namespace sot::coshell

@@ -1,0 +1,41 @@
+// The SOT_Server_Command servant: each operation becomes a job on the engine's queue.
+#pragma once
+
+#include <sot/script/interpreter.hh>
+
+#include "SOT_Server_Command.hh"
+
+#include <functional>
+#include <future>
+#include <string>
+
+namespace sot::coshell {
+
+class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
+ public:
+  using CharSeq = CorbaServer::SOT_Server_Command::CharSeq;
+  using DoubleSeq = CorbaServer::SOT_Server_Command::DoubleSeq;
+  using DoubleSeq_var = CorbaServer::SOT_Server_Command::DoubleSeq_var;
+
+  CommandServant(Engine& engine, script::Interpreter& interpreter, std::function<void()> wake, std::string entityName);
+
+  void run(const CharSeq& cmd) override;
+  void runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) override;
+  void readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override;
+  CORBA::Long createOutputVectorSignal(const CharSeq& signalNameCorba) override;
+  CORBA::Long createInputVectorSignal(const CharSeq& signalNameCorba) override;
+  void readInputVectorSignal(CORBA::Long signalRank, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override;
+  void writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) override;
+
+ private:
+  std::future<std::string> post(Engine::Job job);
+  // Posts, waits, and turns a failure into CommandFailed (located in `commandText` if any).
+  std::string onGraph(Engine::Job job, const std::string& commandText = {});
+
+  Engine& engine_;
+  script::Interpreter& interpreter_;
+  std::function<void()> wake_;
+  std::string entityName_;
+};
+
+}  // namespace sot::coshell

@@ -1,0 +1,137 @@
+#include <sot/coshell/tick_loop.hh>
+#include <sot/graph/value_text.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace sot::coshell {
+namespace {
+
+class LoopEntity final : public Entity {
+ public:
+  explicit LoopEntity(TickLoop& loop) : Entity("loop") {
+    addCommand("stats", {}, "print the tick periods measured since the last reset (microseconds)",
+               [&loop](const CommandArgs&) { return formatStatistics(loop.statistics()); });
+    addCommand("resetStats", {}, "start a new measurement of the tick periods", [&loop](const CommandArgs&) {
+      loop.resetStatistics();
+      return std::string();
+    });
+  }
+};
+
+}  // namespace
+
+std::string formatStatistics(const TickStatistics& s) {
+  auto us = [](double seconds) { return formatNumber(std::round(seconds * 1e7) / 10); };
+  return "periods " + std::to_string(s.ticks) + "\nmean " + us(s.meanPeriod) + "\np50 " + us(s.p50Period) + "\np99 " +
+         us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) + "\n";
+}
+
+TickLoop::TickLoop(Engine& engine) : engine_(engine), periods_(kPeriods, 0) {
+  engine_.execute([this] {
+    engine_.pool().add(std::make_unique<LoopEntity>(*this), "TickLoop");
+    return std::string();
+  });
+}
+
+TickLoop::~TickLoop() {
+  stop();
+  engine_.execute([this] {
+    if (engine_.pool().find("loop")) engine_.pool().destroy("loop");
+    return std::string();
+  });
+}
+
+void TickLoop::start() {
+  if (thread_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = false;
+  }
+  // Taken here so that jobs posted right after start() already wait for the loop.
+  auto ownership = std::make_unique<Engine::LoopOwnership>(engine_);
+  thread_ = std::thread([this, ownership = std::move(ownership)]() mutable {
+    run();
+    ownership.reset();
+  });
+}
+
+void TickLoop::stop() {
+  if (!thread_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wakeup_.notify_one();
+  thread_.join();
+}
+
+void TickLoop::wake() {
+  {
+    std::lock_guard lock(mutex_);
+    jobPosted_ = true;
+  }
+  wakeup_.notify_one();
+}
+
+void TickLoop::run() {
+  Clock::time_point next = Clock::now();
+  while (true) {
+    bool jobPosted = false;
+    {
+      std::unique_lock lock(mutex_);
+      wakeup_.wait_until(lock, next, [this] { return stopping_ || jobPosted_; });
+      if (stopping_) return;
+      jobPosted = jobPosted_;
+      jobPosted_ = false;
+    }
+    const Clock::time_point now = Clock::now();
+    if (now < next) {
+      if (jobPosted) {
+        ++jobWakeups_;
+        engine_.runPending();
+      }
+      continue;
+    }
+    if (hasLastTick_) recordPeriod(now - lastTick_);
+    lastTick_ = now;
+    hasLastTick_ = true;
+    engine_.tick();
+    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(engine_.dt()));
+    next += period;
+    // After a stall longer than a period, keep the rhythm from now instead of catching up.
+    if (next <= Clock::now()) next = Clock::now() + period;
+  }
+}
+
+void TickLoop::recordPeriod(Clock::duration period) {
+  periods_[periodCount_ % kPeriods] = std::chrono::duration_cast<std::chrono::nanoseconds>(period).count();
+  ++periodCount_;
+}
+
+TickStatistics TickLoop::statistics() const {
+  TickStatistics s;
+  s.ticks = periodCount_;
+  s.jobWakeups = jobWakeups_;
+  const std::size_t n = std::min<std::uint64_t>(periodCount_, kPeriods);
+  if (n == 0) return s;
+  std::vector<std::int64_t> sorted(periods_.begin(), periods_.begin() + static_cast<std::ptrdiff_t>(n));
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0;
+  for (std::int64_t p : sorted) sum += static_cast<double>(p);
+  auto at = [&](double q) { return static_cast<double>(sorted[std::min(n - 1, static_cast<std::size_t>(q * static_cast<double>(n)))]) * 1e-9; };
+  s.meanPeriod = sum / static_cast<double>(n) * 1e-9;
+  s.p50Period = at(0.5);
+  s.p99Period = at(0.99);
+  s.maxPeriod = static_cast<double>(sorted.back()) * 1e-9;
+  return s;
+}
+
+void TickLoop::resetStatistics() {
+  periodCount_ = 0;
+  jobWakeups_ = 0;
+  hasLastTick_ = false;
+}
+
+}  // namespace sot::coshell
