@@ -1,3 +1,4 @@
+#include <sot/graph/engine.hh>
 #include <sot/graph/entity.hh>
 #include <sot/graph/signal.hh>
 
@@ -37,6 +38,8 @@ SignalBase::~SignalBase() {
   }
   owner_->unregisterSignal(this);
 }
+
+Time SignalBase::currentTime() const { return owner_->inPool() ? owner_->engine().time() : lastTime_; }
 
 std::string SignalBase::path() const { return owner_->name() + "." + name_; }
 

@@ -2,11 +2,37 @@
 #include <sot/graph/pool.hh>
 #include <sot/graph/value_text.hh>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
 namespace sot {
 namespace {
+
+// Literals echoed in errors are cut around the interesting character and made printable, so a
+// megabyte of junk gives a readable message.
+std::string excerpt(std::string_view text, std::size_t around = 0) {
+  constexpr std::size_t kWidth = 32;
+  std::size_t begin = 0;
+  std::size_t end = text.size();
+  if (text.size() > 2 * kWidth) {
+    begin = around > kWidth ? around - kWidth : 0;
+    end = std::min(text.size(), begin + 2 * kWidth);
+  }
+  std::string out = begin > 0 ? "..." : "";
+  for (std::size_t i = begin; i < end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return end < text.size() ? out + "..." : out;
+}
 
 // A cursor over a literal; errors say which character was unexpected.
 class Reader {
@@ -46,7 +72,7 @@ class Reader {
       return parseNumber(word, "");
     } catch (const GraphError&) {
       pos_ = start;
-      fail("'" + std::string(word) + "' is not a finite number");
+      fail("'" + excerpt(word) + "' is not a finite number");
     }
   }
   long count() {
@@ -59,7 +85,7 @@ class Reader {
     return static_cast<long>(n);
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw GraphError("bad " + std::string(typeName(type_)) + " literal '" + std::string(text_) + "': " + what +
+    throw GraphError("bad " + std::string(typeName(type_)) + " literal '" + excerpt(text_, pos_) + "': " + what +
                      " at character " + std::to_string(pos_ + 1));
   }
 
@@ -134,7 +160,56 @@ void appendMatrix(std::string& out, const Eigen::Ref<const Matrix>& m) {
   out += ')';
 }
 
+// Text that would not read back as itself without quotes: empty, padded, quoted, or holding
+// what the script reads as a comment or a line end.
+bool needsQuotes(std::string_view text) {
+  if (text.empty() || text.front() == ' ' || text.front() == '\t' || text.back() == ' ' || text.back() == '\t') {
+    return true;
+  }
+  return text.find_first_of("\"#\n\r") != std::string_view::npos;
+}
+
 }  // namespace
+
+std::string quoteText(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default: out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::size_t readQuoted(std::string_view text, std::string& out) {
+  out.clear();
+  if (text.empty() || text.front() != '"') throw GraphError("expected a quoted string");
+  for (std::size_t i = 1; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') return i + 1;
+    if (c != '\\') {
+      out += c;
+      continue;
+    }
+    if (++i == text.size()) break;
+    switch (text[i]) {
+      case '"': out += '"'; break;
+      case '\\': out += '\\'; break;
+      case 'n': out += '\n'; break;
+      case 't': out += '\t'; break;
+      case 'r': out += '\r'; break;
+      default:
+        throw GraphError("bad escape '\\" + excerpt(text.substr(i, 1)) + "' in the string " + excerpt(text, i) +
+                         " (known: \\\" \\\\ \\n \\t \\r)");
+    }
+  }
+  throw GraphError("missing closing quote in the string " + excerpt(text));
+}
 
 std::string formatNumber(double x) {
   char buffer[32];
@@ -173,7 +248,10 @@ std::string formatValue(const Value& value) {
       for (int i = 0; i < f.count(); ++i) out += f[i] ? '1' : '0';
       return out.empty() ? "0" : out;
     }
-    case SignalType::String: return std::get<std::string>(value);
+    case SignalType::String: {
+      const std::string& text = std::get<std::string>(value);
+      return needsQuotes(text) ? quoteText(text) : text;
+    }
     case SignalType::EntityRef: {
       const Entity* e = std::get<EntityRef>(value).entity;
       return e ? e->name() : "none";
@@ -192,7 +270,12 @@ Value parseValue(SignalType type, std::string_view text, const Pool* pool) {
     }
     case SignalType::Int: {
       const std::string word = trimmed(text);
-      const long n = parseInteger(word, "bad int literal");
+      long n = 0;
+      try {
+        n = parseInteger(word, "");
+      } catch (const GraphError&) {
+        throw GraphError("bad int literal '" + excerpt(word) + "': expected a whole number");
+      }
       if (n < std::numeric_limits<int>::min() || n > std::numeric_limits<int>::max()) {
         throw GraphError("bad int literal '" + word + "': out of the range of an int");
       }
@@ -202,7 +285,7 @@ Value parseValue(SignalType type, std::string_view text, const Pool* pool) {
       const std::string word = trimmed(text);
       if (word == "true" || word == "1") return true;
       if (word == "false" || word == "0") return false;
-      throw GraphError("bad bool literal '" + word + "': expected true, false, 1 or 0");
+      throw GraphError("bad bool literal '" + excerpt(word) + "': expected true, false, 1 or 0");
     }
     case SignalType::Vector: {
       Vector v = readVector(r);
@@ -229,16 +312,29 @@ Value parseValue(SignalType type, std::string_view text, const Pool* pool) {
     case SignalType::Flags: {
       const std::string word = trimmed(text);
       if (word == "*") return Flags::all();
-      return Flags::fromBits(word);
+      if (word.empty()) throw GraphError("bad flags literal '': expected bits such as 111000, or *");
+      try {
+        return Flags::fromBits(word);
+      } catch (const GraphError& e) {
+        throw GraphError("bad flags literal '" + excerpt(word) + "': " + e.what());
+      }
     }
     case SignalType::String: {
-      std::string word = trimmed(text);
-      if (word.size() >= 2 && word.front() == '"' && word.back() == '"') word = word.substr(1, word.size() - 2);
-      return word;
+      const std::string word = trimmed(text);
+      if (word.empty() || word.front() != '"') return word;
+      std::string unquoted;
+      const std::size_t used = readQuoted(word, unquoted);
+      if (used != word.size()) {
+        throw GraphError("bad string literal '" + excerpt(word, used) + "': unexpected text after the closing quote");
+      }
+      return unquoted;
     }
     case SignalType::EntityRef: {
       const std::string word = trimmed(text);
       if (word == "none") return EntityRef{};
+      if (!isValidEntityName(word)) {
+        throw GraphError("bad entity reference '" + excerpt(word) + "': expected the name of an entity, or none");
+      }
       if (!pool) throw GraphError("entity reference '" + word + "' cannot be resolved here");
       return EntityRef{&pool->get(word)};
     }

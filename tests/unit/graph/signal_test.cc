@@ -168,6 +168,23 @@ TEST_F(SignalTest, PublishedOutputServesDependentsAndRepublishingInvalidates) {
   EXPECT_DOUBLE_EQ(m.out(1)[0], 6.0);
 }
 
+TEST_F(SignalTest, UnplugKeepsTheValueOfTheCurrentTick) {
+  Node& a = node("a", 2.0);
+  Node& b = node("b");
+  a.in.set(Vector::Ones(2));
+  b.in.plug(a.out);
+  b.in.unplug();
+  EXPECT_EQ(b.in.source(), nullptr);
+  a.in.set(Vector::Constant(2, 5.0));
+  EXPECT_DOUBLE_EQ(b.out(1)[0], 2.0);  // frozen: a's later change does not reach it
+
+  Node& c = node("c");
+  Node& d = node("d");
+  d.in.plug(c.out);  // c has no value: neither has d after unplug
+  d.in.unplug();
+  EXPECT_FALSE(d.in.hasValue());
+}
+
 TEST_F(SignalTest, AssignChecksTheType) {
   Node& n = node("n");
   EXPECT_THROW(n.in.assign(Value(1.0)), GraphError);

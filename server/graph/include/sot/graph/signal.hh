@@ -55,7 +55,10 @@ class SignalBase {
 
   // Plugs this input into `source` (same type, not closing a cycle), or throws and changes nothing.
   void plug(SignalBase& source);
-  void unplug();
+  // Disconnects an input. It keeps, as its constant, the value its source has at the current
+  // tick (so `plug dyn.com x.in` then `unplug x.in` freezes the current CoM into x.in); it has
+  // no value if the source had none.
+  virtual void unplug();
 
   // The tick of the last computation or publication; min() before any.
   Time lastComputed() const { return lastTime_; }
@@ -71,6 +74,8 @@ class SignalBase {
   void markComputed(Time t);
   bool stale(Time t) const { return dirty_ || t > lastTime_; }
   [[noreturn]] void throwNoValue() const;
+  // The owner's engine time, or the last computation's when the owner is not in a pool.
+  Time currentTime() const;
   // Called by plug/unplug so typed inputs can keep their typed source pointer.
   virtual void sourceChanged() {}
   void detachSource();
@@ -194,6 +199,19 @@ class Input final : public TypedSignal<T> {
   }
   void assign(const Value& value) override;
   bool isPlugged() const { return typedSource_ != nullptr; }
+  void unplug() override {
+    if (typedSource_ && typedSource_->hasValue()) {
+      try {
+        value_ = typedSource_->get(this->currentTime());
+        hasConstant_ = true;
+      } catch (const GraphError&) {
+        hasConstant_ = false;
+      }
+    } else if (typedSource_) {
+      hasConstant_ = false;
+    }
+    SignalBase::unplug();
+  }
   void recompute(Time t) override {
     if (typedSource_) typedSource_->recompute(t);
   }
