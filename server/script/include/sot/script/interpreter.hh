@@ -26,13 +26,18 @@ struct SourceLocation {
 class ScriptError : public GraphError {
  public:
   ScriptError(std::string message, std::vector<SourceLocation> chain);
+  // With what the lines before the failing one printed.
+  ScriptError(std::string message, std::vector<SourceLocation> chain, std::string printed);
   const std::string& message() const { return message_; }
   // Outermost first; the last entry is the failing line.
   const std::vector<SourceLocation>& chain() const { return chain_; }
+  // The output of the lines that succeeded before the failing one.
+  const std::string& printed() const { return printed_; }
 
  private:
   std::string message_;
   std::vector<SourceLocation> chain_;
+  std::string printed_;
 };
 
 class Interpreter {
@@ -45,6 +50,8 @@ class Interpreter {
   // Runs the lines of `text` in order and returns what they printed. The first failing line
   // throws ScriptError; the graph is then exactly as it was before that line.
   std::string runText(std::string_view text, const std::string& sourceName = "<command>");
+  // The same, numbering the lines from `firstLine` (an interactive session, line after line).
+  std::string runText(std::string_view text, const std::string& sourceName, int firstLine);
   // Runs a script file (relative `run FILE` inside it resolve against its folder).
   std::string runFile(const std::string& path);
 

@@ -1,0 +1,145 @@
+#include "builtins.hh"
+#include "line_lexer.hh"
+#include "shown_text.hh"
+
+#include <sot/script/interpreter.hh>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace sot::script {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kMaxIncludeDepth = 64;
+constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
+constexpr std::size_t kMaxMessage = 2000;
+
+std::string boundedMessage(const char* what) {
+  const std::string_view message(what);
+  if (message.size() <= kMaxMessage) return std::string(message);
+  return std::string(message.substr(0, kMaxMessage)) + "... (" + std::to_string(message.size()) + " characters)";
+}
+
+// Pops what a scope pushed, however the scope is left.
+template <class T>
+class PushedFor {
+ public:
+  PushedFor(std::vector<T>& stack, T value) : stack_(stack) { stack_.push_back(std::move(value)); }
+  ~PushedFor() { stack_.pop_back(); }
+  PushedFor(const PushedFor&) = delete;
+  PushedFor& operator=(const PushedFor&) = delete;
+
+ private:
+  std::vector<T>& stack_;
+};
+
+std::string readScript(const fs::path& path, const std::string& shown) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  const std::string cannot = "cannot run '" + shownText(shown) + "': ";
+  if (ec || !fs::exists(status)) throw GraphError(cannot + "no such file");
+  if (!fs::is_regular_file(status)) throw GraphError(cannot + "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxScriptBytes) {
+    throw GraphError(cannot + "larger than " + std::to_string(kMaxScriptBytes >> 20) + " MB");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw GraphError(cannot + "it cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+struct Interpreter::Impl {
+  explicit Impl(Engine& engine)
+      : executor(engine, [this](const fs::path& path, const std::string& shown, std::string& out) {
+          runFile(path, shown, out);
+        }) {}
+
+  void runLines(std::string_view text, const std::string& name, int firstLine, const fs::path& folder,
+                std::string& out) {
+    int number = firstLine;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+      const std::size_t end = std::min(text.find('\n', pos), text.size());
+      PushedFor<SourceLocation> at(chain, SourceLocation{name, number});
+      try {
+        executor.execute(lexLine(text.substr(pos, end - pos)), folder, out);
+      } catch (const ScriptError&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw ScriptError(boundedMessage(e.what()), chain);
+      } catch (...) {
+        throw ScriptError("unexpected error", chain);
+      }
+      pos = end + 1;
+      ++number;
+    }
+  }
+
+  void runFile(const fs::path& path, const std::string& shown, std::string& out) {
+    std::error_code ec;
+    const fs::path identity = fs::weakly_canonical(path, ec);
+    const auto again = std::find(files.begin(), files.end(), identity);
+    if (again != files.end()) {
+      // chain holds one line per script being run, plus the text that started them all, if any.
+      std::string cycle;
+      const std::size_t first = chain.size() - files.size() + static_cast<std::size_t>(again - files.begin());
+      for (std::size_t i = first; i < chain.size(); ++i) cycle += chain[i].file + " -> ";
+      throw GraphError("run: recursive inclusion of '" + shown + "' (" + cycle + shown + ")");
+    }
+    if (files.size() >= kMaxIncludeDepth) {
+      throw GraphError("run: scripts nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
+    }
+    const std::string text = readScript(path, shown);
+    PushedFor<fs::path> running(files, identity);
+    runLines(text, shown, 1, path.parent_path(), out);
+  }
+
+  LineExecutor executor;
+  std::vector<SourceLocation> chain;  // the lines being run, outermost first
+  std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
+};
+
+Interpreter::Interpreter(Engine& engine) : engine_(engine), impl_(new Impl(engine)) {}
+
+Interpreter::~Interpreter() { delete impl_; }
+
+std::string Interpreter::runText(std::string_view text, const std::string& sourceName) {
+  return runText(text, sourceName, 1);
+}
+
+std::string Interpreter::runText(std::string_view text, const std::string& sourceName, int firstLine) {
+  std::string out;
+  try {
+    impl_->runLines(text, sourceName, firstLine, fs::path(), out);
+  } catch (const ScriptError& e) {
+    throw ScriptError(e.message(), e.chain(), out);
+  }
+  return out;
+}
+
+std::string Interpreter::runFile(const std::string& path) {
+  std::string out;
+  try {
+    impl_->runFile(path, path, out);
+  } catch (const ScriptError& e) {
+    throw ScriptError(e.message(), e.chain(), out);
+  } catch (const std::exception& e) {
+    throw ScriptError(boundedMessage(e.what()), {SourceLocation{path, 0}}, out);
+  }
+  return out;
+}
+
+std::vector<std::string> Interpreter::builtins() {
+  std::vector<std::string> names;
+  for (const BuiltinInfo& b : builtinTable()) names.emplace_back(b.name);
+  return names;
+}
+
+}  // namespace sot::script
