@@ -5,3 +5,5 @@ sot_target_warnings(sot_solver_samples)
 
 sot_test(solver_hierarchical_test SOURCES hierarchical_solver_test.cc
   LIBS sot_solver_samples)
+sot_test(solver_reference_test SOURCES reference_solver_test.cc
+  LIBS sot_solver_samples)
