@@ -1,0 +1,13 @@
+// Joint-space inertia matrix A(q) (composite rigid bodies), in the state coordinates of
+// model.hh: the kinetic energy is ½·q̇ᵀ·A·q̇. Runs forwardKinematics itself.
+#pragma once
+
+#include "sot/model/data.hh"
+
+namespace sot::model {
+
+// Fills and returns data.inertia (nv × nv, both triangles). Throws ModelError on a wrong size.
+// The reference is to that buffer: the next call overwrites it (copy to keep a result).
+const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const ConstVectorRef& q);
+
+}  // namespace sot::model

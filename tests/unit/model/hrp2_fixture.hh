@@ -1,0 +1,49 @@
+// The committed HRP-2 model and states to test the algorithms on.
+#pragma once
+
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "sot/model/load_urdf.hh"
+
+namespace sot::model::test {
+
+inline std::string hrp2UrdfPath() {
+  const char* source = std::getenv("SOT_SOURCE_DIR");
+  return std::string(source ? source : ".") + "/simulator/models/hrp2/hrp2.urdf";
+}
+
+inline const Model& hrp2() {
+  static const Model model = loadUrdf(hrp2UrdfPath());
+  return model;
+}
+
+// DESIGN.md §7: waist at z = 0.6487, upright.
+inline Eigen::VectorXd halfSitting() {
+  Eigen::VectorXd q(36);
+  q << 0, 0, 0.6487, 0, 0, 0,                              //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,             //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,             //
+      0, 0, 0, 0,                                          //
+      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,         //
+      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
+  return q;
+}
+
+// A reproducible state away from every singular or symmetric posture.
+inline Eigen::VectorXd randomVector(int size, unsigned seed, double scale = 1.0) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(-scale, scale);
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) v[i] = uniform(generator);
+  return v;
+}
+
+inline Eigen::VectorXd randomConfiguration(unsigned seed) {
+  Eigen::VectorXd q = halfSitting() + randomVector(36, seed, 0.4);
+  q[4] = 0.3 * q[4];  // keep the pitch away from ±π/2
+  return q;
+}
+
+}  // namespace sot::model::test
