@@ -21,3 +21,41 @@ sot_library(sot_simulator
     src/simulation.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::BULLET PkgConfig::URDFDOM)
+target_sources(sot_simulator PRIVATE
+  src/simulated_robot_io.cc
+  src/control_loop.cc
+  src/controller_library.cc
+  src/csv_log.cc)
+target_link_libraries(sot_simulator PRIVATE ${CMAKE_DL_LIBS})
+
+# CORBA: the DynamicsSimulator servant, remote controllers, and the adaptor that serves
+# an in-process Controller as an OpenHRP::Controller (for sot-controller).
+sot_library(sot_simulator_corba
+  SOURCES
+    src/corba/corba_context.cc
+    src/corba/dynamics_simulator_servant.cc
+    src/corba/remote_controller.cc
+    src/corba/simulator_server.cc
+    src/corba/remote_robot_io.cc
+    src/corba/controller_servant.cc
+    src/corba/controller_server.cc
+  PUBLIC_LIBS Sot::sot_simulator
+  PRIVATE_LIBS Sot::idl_OpenHRP)
+target_include_directories(sot_simulator_corba PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+add_executable(sot-simulator app/sot_simulator.cc)
+target_link_libraries(sot-simulator PRIVATE Sot::sot_simulator Sot::sot_simulator_corba Boost::program_options)
+target_compile_definitions(sot-simulator PRIVATE
+  SOT_SIMULATOR_DEFAULT_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/scenes/default.scene")
+sot_target_warnings(sot-simulator)
+
+add_executable(sot-remote-controller app/sot_remote_controller.cc)
+target_link_libraries(sot-remote-controller PRIVATE Sot::sot_simulator Sot::sot_simulator_corba Boost::program_options)
+sot_target_warnings(sot-remote-controller)
+install(TARGETS sot-simulator sot-remote-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# A controller plugin that holds half-sitting: the smallest proof of the controller API.
+add_library(hold_posture_controller MODULE plugins/hold_posture_controller.cc)
+target_link_libraries(hold_posture_controller PRIVATE Sot::sot_controller_api)
+set_target_properties(hold_posture_controller PROPERTIES PREFIX "")
+sot_target_warnings(hold_posture_controller)
