@@ -1,0 +1,90 @@
+// A Dynamic entity on HRP-2, made through the engine as a script would, and the model library
+// loaded separately as the reference.
+#pragma once
+
+#include <sot/graph/engine.hh>
+#include <sot/model/load_urdf.hh>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace sot::dynamic::test {
+
+inline std::string sourceDir() {
+  const char* source = std::getenv("SOT_SOURCE_DIR");
+  return source ? source : ".";
+}
+
+inline std::string hrp2Urdf() { return sourceDir() + "/simulator/models/hrp2/hrp2.urdf"; }
+
+// DESIGN.md §7: half-sitting, waist at z = 0.6487.
+inline Vector halfSitting() {
+  Vector q(36);
+  q << 0, 0, 0.6487, 0, 0, 0,                       //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
+      0, 0, 0, 0,                                   //
+      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,  //
+      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
+  return q;
+}
+
+inline Vector randomVector(int size, unsigned seed, double scale) {
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> uniform(-scale, scale);
+  Vector v(size);
+  for (int i = 0; i < size; ++i) v[i] = uniform(generator);
+  return v;
+}
+
+// Away from half-sitting's symmetries, pitch kept far from ±π/2.
+inline Vector randomState(unsigned seed) {
+  Vector q = halfSitting() + randomVector(36, seed, 0.4);
+  q[4] *= 0.3;
+  return q;
+}
+
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+class DynamicTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    engine.plugins().load("sot-dynamic");
+    dyn = &engine.pool().create("Dynamic", "dyn");
+    command("load", {"hrp2"});
+  }
+
+  std::string command(const std::string& name, const std::vector<std::string>& args = {}) {
+    return dyn->runCommand(name, args);
+  }
+  template <class T>
+  Output<T>& output(const std::string& name) {
+    return dynamic_cast<Output<T>&>(dyn->signal(name));
+  }
+  Input<Vector>& input(const std::string& name) { return dynamic_cast<Input<Vector>&>(dyn->signal(name)); }
+  // How many times `what` was computed, from the entity's `computations` command.
+  long computations(const std::string& what) {
+    const std::string text = "\n" + command("computations");
+    const std::size_t at = text.find("\n" + what + " ");
+    if (at == std::string::npos) return -1;
+    return std::stol(text.substr(at + what.size() + 2));
+  }
+
+  Engine engine;
+  Entity* dyn = nullptr;
+  const model::Model reference = model::loadUrdf(hrp2Urdf());
+};
+
+}  // namespace sot::dynamic::test

@@ -1,0 +1,176 @@
+// The outputs of Dynamic against the model library called directly, against finite differences
+// of the entity's own outputs, and against the equations (g = ∂V/∂q, static ZMP = CoM projection).
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/inverse_dynamics.hh>
+#include <sot/model/joint_space_inertia.hh>
+#include <sot/model/zmp.hh>
+
+#include <Eigen/Cholesky>
+
+#include "dynamic_fixture.hh"
+
+namespace sot::dynamic::test {
+namespace {
+
+class DynamicOutputsTest : public DynamicTest {
+ protected:
+  // Central differences of `f` over each state coordinate at q, read through the entity.
+  template <class F>
+  Matrix differentiate(const Vector& q, int rows, F f) {
+    const double h = 1e-6;
+    Matrix J(rows, 36);
+    for (int k = 0; k < 36; ++k) {
+      Vector plus = q, minus = q;
+      plus[k] += h;
+      minus[k] -= h;
+      input("position").set(plus);
+      const Vector fPlus = f();
+      input("position").set(minus);
+      const Vector fMinus = f();
+      J.col(k) = (fPlus - fMinus) / (2 * h);
+    }
+    input("position").set(q);
+    return J;
+  }
+
+  // Local-frame velocity of an op point from finite differences of its placement signal:
+  // v = Rᵀ·dp/dq, [ω]× = Rᵀ·dR/dq.
+  Matrix localJacobianByDifferences(const std::string& point, const Vector& q) {
+    input("position").set(q);
+    const Homogeneous T = output<Homogeneous>(point)(0);
+    const Eigen::Matrix3d Rt = T.topLeftCorner<3, 3>().transpose();
+    Matrix J(6, 36);
+    const Matrix placements = differentiate(q, 12, [&] {
+      const Homogeneous M = output<Homogeneous>(point)(0);
+      Vector flat(12);
+      flat << M.topRightCorner<3, 1>(), Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
+                                            Eigen::Matrix3d(M.topLeftCorner<3, 3>()).data());
+      return flat;
+    });
+    for (int k = 0; k < 36; ++k) {
+      J.col(k).head<3>() = Rt * placements.col(k).head<3>();
+      const Eigen::Matrix3d W = Rt * Eigen::Map<const Eigen::Matrix3d>(placements.col(k).tail<9>().data());
+      J.col(k).tail<3>() << W(2, 1), W(0, 2), W(1, 0);
+    }
+    return J;
+  }
+};
+
+TEST_F(DynamicOutputsTest, KinematicOutputsEqualTheModelLibrary) {
+  command("createOpPoint", {"rleg", "6"});
+  command("createOpPoint", {"gaze", "GAZE"});
+  model::Data data(reference);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Vector q = randomState(seed);
+    input("position").set(q);
+    model::forwardKinematics(reference, data, q);
+    const Eigen::Vector3d c = model::centerOfMass(reference, data);
+    EXPECT_LT((output<Vector>("com")(seed) - c).norm(), 1e-12);
+    EXPECT_LT((output<Matrix>("Jcom")(seed) - model::centerOfMassJacobian(reference, data)).norm(), 1e-12);
+    for (const auto& [point, frame] : {std::pair{"rleg", "RLEG_LINK5"}, std::pair{"gaze", "GAZE"}}) {
+      const int f = reference.frameIndex(frame);
+      model::Matrix6X J;
+      model::frameJacobian(reference, data, f, model::ReferenceFrame::Local, J);
+      EXPECT_LT((output<Homogeneous>(point)(seed) - data.framePlacements[static_cast<std::size_t>(f)].matrix()).norm(), 1e-12)
+          << point;
+      EXPECT_LT((output<Matrix>(std::string("J") + point)(seed) - J).norm(), 1e-12) << point;
+    }
+  }
+}
+
+TEST_F(DynamicOutputsTest, DynamicOutputsEqualTheModelLibrary) {
+  model::Data data(reference);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Vector q = randomState(seed);
+    const Vector v = randomVector(36, seed + 100, 0.5);
+    const Vector a = randomVector(36, seed + 200, 0.5);
+    input("position").set(q);
+    input("velocity").set(v);
+    input("acceleration").set(a);
+    EXPECT_LT((output<Matrix>("inertia")(seed) - model::jointSpaceInertia(reference, data, q)).norm(), 1e-9);
+    EXPECT_LT((output<Vector>("gravity")(seed) - model::gravityTorques(reference, data, q)).norm(), 1e-9);
+    EXPECT_LT((output<Vector>("zmp")(seed) - model::zmp(reference, data, q, v, a)).norm(), 1e-12);
+  }
+}
+
+TEST_F(DynamicOutputsTest, OpPointJacobiansAreLocalFrameDerivativesOfTheirPlacements) {
+  command("createOpPoint", {"rleg", "6"});
+  command("createOpPoint", {"lleg", "LLEG_JOINT5"});
+  command("createOpPoint", {"rwrist", "RARM_FORCE_SENSOR"});
+  command("createOpPoint", {"waist", "0"});
+  for (const char* point : {"rleg", "lleg", "rwrist", "waist"}) {
+    for (unsigned seed = 7; seed <= 8; ++seed) {
+      const Vector q = randomState(seed);
+      const Matrix byDifferences = localJacobianByDifferences(point, q);
+      input("position").set(q);
+      const Matrix& J = output<Matrix>(std::string("J") + point)(0);
+      ASSERT_EQ(J.rows(), 6);
+      ASSERT_EQ(J.cols(), 36);
+      EXPECT_LT((J - byDifferences).cwiseAbs().maxCoeff(), 1e-6) << point << " seed " << seed;
+    }
+  }
+}
+
+TEST_F(DynamicOutputsTest, JcomIsTheDerivativeOfCom) {
+  const Vector q = randomState(3);
+  const Matrix byDifferences = differentiate(q, 3, [&] { return output<Vector>("com")(0); });
+  EXPECT_LT((output<Matrix>("Jcom")(0) - byDifferences).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST_F(DynamicOutputsTest, GravityTorquesAreTheGradientOfThePotentialEnergy) {
+  // V = M·9.81·com_z, so g(q) = ∂V/∂q = M·9.81·(row z of Jcom)ᵀ.
+  const Vector q = randomState(4);
+  input("position").set(q);
+  const Vector expected = reference.totalMass * 9.81 * output<Matrix>("Jcom")(0).row(2).transpose();
+  EXPECT_LT((output<Vector>("gravity")(0) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+}
+
+TEST_F(DynamicOutputsTest, InertiaIsSymmetricPositiveDefinite) {
+  input("position").set(randomState(5));
+  const Matrix& A = output<Matrix>("inertia")(0);
+  ASSERT_EQ(A.rows(), 36);
+  EXPECT_LT((A - A.transpose()).norm(), 1e-12);
+  EXPECT_EQ(Eigen::LLT<Matrix>(A).info(), Eigen::Success);
+}
+
+TEST_F(DynamicOutputsTest, StaticZmpIsTheGroundProjectionOfTheCom) {
+  // Velocity and acceleration default to zeros after load.
+  input("position").set(randomState(6));
+  const Vector& c = output<Vector>("com")(0);
+  const Vector& p = output<Vector>("zmp")(0);
+  ASSERT_EQ(p.size(), 3);
+  EXPECT_NEAR(p[0], c[0], 1e-9);
+  EXPECT_NEAR(p[1], c[1], 1e-9);
+  EXPECT_EQ(p[2], 0.0);
+}
+
+TEST_F(DynamicOutputsTest, PaperRanksAreTheAnklesAtHalfSittingHeight) {
+  command("createOpPoint", {"rleg", "6"});
+  command("createOpPoint", {"lleg", "12"});
+  command("createOpPoint", {"rsole", "RLEG_SOLE"});
+  command("createOpPoint", {"lsole", "LLEG_SOLE"});
+  command("createOpPoint", {"rankle", "RLEG_JOINT5"});
+  input("position").set(halfSitting());
+  const Homogeneous rleg = output<Homogeneous>("rleg")(0);
+  const Homogeneous lleg = output<Homogeneous>("lleg")(0);
+  EXPECT_EQ(rleg, output<Homogeneous>("rankle")(0));
+  EXPECT_NEAR(rleg(2, 3), 0.105, 1e-3);
+  EXPECT_NEAR(lleg(2, 3), 0.105, 1e-3);
+  EXPECT_NEAR(output<Homogeneous>("rsole")(0)(2, 3), 0.0, 1e-3);
+  EXPECT_NEAR(output<Homogeneous>("lsole")(0)(2, 3), 0.0, 1e-3);
+  const Eigen::Vector3d ankleAboveSole(0, 0, 0.105);
+  EXPECT_LT((rleg.topRightCorner<3, 1>() - output<Homogeneous>("rsole")(0).topRightCorner<3, 1>() - ankleAboveSole).norm(), 1e-9);
+  EXPECT_LT((lleg.topRightCorner<3, 1>() - output<Homogeneous>("lsole")(0).topRightCorner<3, 1>() - ankleAboveSole).norm(), 1e-9);
+  EXPECT_LT(rleg(1, 3), -0.05);  // right foot on the right (y < 0), left on the left
+  EXPECT_GT(lleg(1, 3), 0.05);
+  EXPECT_NEAR(rleg(1, 3), -lleg(1, 3), 1e-9);
+  // Flat feet: the leg pitch angles of half-sitting sum to zero.
+  EXPECT_LT((rleg.topLeftCorner<3, 3>() - Eigen::Matrix3d::Identity()).norm(), 1e-5);
+  EXPECT_NE(command("opPoints").find("rleg (6): frame RLEG_LINK5"), std::string::npos);
+  EXPECT_NE(command("opPoints").find("lleg (12): frame LLEG_LINK5"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sot::dynamic::test
