@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <pthread.h>
+#include <sched.h>
 
 namespace sot::coshell {
 namespace {
@@ -25,10 +27,12 @@ class LoopEntity final : public Entity {
 std::string formatStatistics(const TickStatistics& s) {
   auto us = [](double seconds) { return formatNumber(std::round(seconds * 1e7) / 10); };
   return "periods " + std::to_string(s.ticks) + "\nmean " + us(s.meanPeriod) + "\np50 " + us(s.p50Period) + "\np99 " +
-         us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) + "\n";
+         us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) +
+         "\nrealtime " + (s.realtime ? "yes" : "no") + "\n";
 }
 
-TickLoop::TickLoop(Engine& engine) : engine_(engine), periods_(kPeriods, 0) {
+TickLoop::TickLoop(Engine& engine, int realtimePriority)
+    : engine_(engine), realtimePriority_(realtimePriority), periods_(kPeriods, 0) {
   engine_.execute([this] {
     engine_.pool().add(std::make_unique<LoopEntity>(*this), "TickLoop");
     return std::string();
@@ -76,6 +80,11 @@ void TickLoop::wake() {
 }
 
 void TickLoop::run() {
+  if (realtimePriority_ > 0) {
+    sched_param param{};
+    param.sched_priority = std::min(realtimePriority_, sched_get_priority_max(SCHED_FIFO));
+    realtime_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) == 0;
+  }
   Clock::time_point next = Clock::now();
   while (true) {
     bool jobPosted = false;
@@ -114,6 +123,7 @@ TickStatistics TickLoop::statistics() const {
   TickStatistics s;
   s.ticks = periodCount_;
   s.jobWakeups = jobWakeups_;
+  s.realtime = realtime_;
   const std::size_t n = std::min<std::uint64_t>(periodCount_, kPeriods);
   if (n == 0) return s;
   std::vector<std::int64_t> sorted(periods_.begin(), periods_.begin() + static_cast<std::ptrdiff_t>(n));

@@ -24,11 +24,14 @@ struct TickStatistics {
   double p99Period = 0;
   double maxPeriod = 0;
   std::uint64_t jobWakeups = 0;  // times the loop woke between ticks to run posted jobs
+  bool realtime = false;         // the loop thread runs under SCHED_FIFO
 };
 
 class TickLoop {
  public:
-  explicit TickLoop(Engine& engine);
+  // realtimePriority > 0: the loop thread asks for SCHED_FIFO at that priority (1-99), as a
+  // robot's control loop does, and runs with ordinary scheduling when the system refuses.
+  explicit TickLoop(Engine& engine, int realtimePriority = 0);
   ~TickLoop();
   TickLoop(const TickLoop&) = delete;
   TickLoop& operator=(const TickLoop&) = delete;
@@ -48,6 +51,8 @@ class TickLoop {
   void recordPeriod(Clock::duration period);
 
   Engine& engine_;
+  int realtimePriority_;
+  bool realtime_ = false;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable wakeup_;

@@ -1,0 +1,96 @@
+// sot-server: a Stack of Tasks engine with no robot, ticking every dt and served over CORBA.
+#include <sot/coshell/coshell_server.hh>
+#include <sot/coshell/naming.hh>
+#include <sot/coshell/orb.hh>
+#include <sot/coshell/orb_arguments.hh>
+#include <sot/coshell/shutdown_signals.hh>
+#include <sot/coshell/tick_loop.hh>
+
+#include <boost/program_options.hpp>
+
+#include <csignal>
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr const char* kUsageText = R"(Usage: sot-server [OPTIONS]
+
+Runs a Stack of Tasks engine without a robot: loads the plugins, runs the script, then ticks
+every dt seconds and serves the coshell (SOT_Server_Command) registered in the naming service.
+Clients: coshell -c "pool.list". SIGINT or SIGTERM unregisters the name and exits with 0.
+
+Options:
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sot::coshell::ShutdownSignals shutdownSignals;
+  sot::coshell::OrbArguments args;
+  std::string name;
+  std::vector<std::string> plugins;
+  std::vector<std::string> scripts;
+  double dt = 0.005;
+  int realtimePriority = 20;
+  po::options_description options;
+  options.add_options()
+      ("help,h", "print this help")
+      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
+      ("name", po::value(&name)->default_value("sot/coshell"), "where to register in the naming service (CONTEXT/.../OBJECT)")
+      ("plugin", po::value(&plugins)->composing(), "load the plugin NAME at start (repeatable)")
+      ("script", po::value(&scripts)->composing(), "run the script FILE at start, after the plugins (repeatable)")
+      ("dt", po::value(&dt)->default_value(0.005), "control period in seconds")
+      ("realtime-priority", po::value(&realtimePriority)->default_value(20),
+       "SCHED_FIFO priority of the tick loop (0: ordinary scheduling; ignored when not permitted)");
+  po::variables_map vm;
+  try {
+    args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
+    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end())).options(options).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& error) {
+    std::cerr << "sot-server: " << error.what() << "\n(sot-server --help for usage)" << std::endl;
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << kUsageText << options << "  -ORBxxx VALUE         any omniORB option (endpoint: giop:tcp:127.0.0.1: by default)\n";
+    return 0;
+  }
+
+  sot::Engine engine;
+  sot::script::Interpreter interpreter(engine);
+  std::vector<std::string> namePath;
+  try {
+    namePath = sot::coshell::parseNamePath(name);
+    engine.setDt(dt);
+    for (const std::string& plugin : plugins) interpreter.runText("loadPlugin " + plugin, "--plugin");
+    for (const std::string& script : scripts) std::cout << interpreter.runFile(script) << std::flush;
+  } catch (const std::exception& error) {
+    std::cerr << "sot-server: " << error.what() << std::endl;
+    return 1;
+  }
+
+  sot::coshell::TickLoop loop(engine, realtimePriority);
+  loop.start();
+  sot::coshell::CoshellServer coshell(engine, interpreter,
+                                      {.orbArguments = args.orb,
+                                       .namingService = args.namingService,
+                                       .namePath = namePath,
+                                       .wake = [&loop] { loop.wake(); }});
+  try {
+    coshell.start();
+  } catch (const std::exception& error) {
+    std::cerr << "sot-server: " << error.what() << std::endl;
+    return 1;
+  }
+  std::cout << "sot-server: serving " << name << " in the naming service at " << args.namingService << ", dt "
+            << engine.dt() << " s" << std::endl;
+
+  const int received = shutdownSignals.wait();
+  std::cout << "sot-server: " << (received == SIGINT ? "SIGINT" : "SIGTERM") << ", shutting down" << std::endl;
+  coshell.stop();
+  loop.stop();
+  sot::coshell::initOrb(args.orb)->destroy();
+  return 0;
+}

@@ -1,0 +1,204 @@
+// Real processes for integration tests: an omniNames on a free loopback port, and child
+// processes (servers, clients) whose output is captured. Each object kills only the process it
+// started, when it goes out of scope.
+//
+//   sot::testing::NamingService naming;                  // omniNames, answering
+//   sot::testing::ChildProcess server({sot::testing::binary("bin/sot-server"), "--naming", naming.hostPort()});
+//   ASSERT_TRUE(server.waitForOutput("serving", std::chrono::seconds(10))) << server.output();
+#pragma once
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace sot::testing {
+
+// A path in the build tree ("bin/sot-server"), from SOT_BINARY_DIR that ctest sets.
+inline std::string binary(const std::string& relative) {
+  const char* dir = std::getenv("SOT_BINARY_DIR");
+  if (!dir) throw std::runtime_error("SOT_BINARY_DIR is not set (run the test through ctest)");
+  return std::string(dir) + "/" + relative;
+}
+
+// A temporary directory removed with everything in it.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "sot-test-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A loopback port nobody listens on at the time of the call.
+inline int freeLoopbackPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  socklen_t length = sizeof address;
+  if (bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    close(fd);
+    throw std::runtime_error("cannot find a free loopback port");
+  }
+  close(fd);
+  return ntohs(address.sin_port);
+}
+
+inline bool acceptsConnections(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  const bool ok = connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  close(fd);
+  return ok;
+}
+
+// A child process with its standard output and error captured in a file.
+class ChildProcess {
+ public:
+  explicit ChildProcess(std::vector<std::string> argv, std::vector<std::string> extraEnvironment = {})
+      : argv_(std::move(argv)) {
+    logPath_ = (log_.path() / "output.log").string();
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    std::vector<char*> args;
+    for (std::string& a : argv_) args.push_back(a.data());
+    args.push_back(nullptr);
+    std::vector<std::string> environment;
+    for (char** e = environ; *e; ++e) environment.emplace_back(*e);
+    for (const std::string& e : extraEnvironment) environment.push_back(e);
+    std::vector<char*> env;
+    for (std::string& e : environment) env.push_back(e.data());
+    env.push_back(nullptr);
+    // A test process may block signals in its threads; the child must start with none blocked.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attributes, &none);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+    const int error = posix_spawn(&pid_, args[0], &actions, &attributes, args.data(), env.data());
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    if (error != 0) throw std::runtime_error("cannot start " + argv_[0] + ": " + std::to_string(error));
+  }
+  ~ChildProcess() {
+    if (running()) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  pid_t pid() const { return pid_; }
+  bool running() {
+    if (exited_) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      exited_ = true;
+      status_ = status;
+    }
+    return !exited_;
+  }
+  void sendSignal(int signal) {
+    if (running()) kill(pid_, signal);
+  }
+  // The exit code (or 128 + the signal that ended it), or -1 if it still runs after `timeout`.
+  int wait(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (running()) {
+      if (std::chrono::steady_clock::now() >= deadline) return -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+  }
+  std::string output() const {
+    std::ifstream in(logPath_);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  bool waitForOutput(const std::string& text, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (output().find(text) == std::string::npos) {
+      if (std::chrono::steady_clock::now() >= deadline || !running()) return output().find(text) != std::string::npos;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
+  }
+
+ private:
+  std::vector<std::string> argv_;
+  TemporaryDirectory log_;
+  std::string logPath_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+};
+
+// omniNames on a free loopback port, with its data in a temporary directory; answering once
+// constructed.
+class NamingService {
+ public:
+  NamingService() : port_(freeLoopbackPort()) {
+    const std::string port = std::to_string(port_);
+    process_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        "/usr/bin/omniNames", "-start", port, "-always", "-datadir", data_.path().string(), "-errlog",
+        (data_.path() / "errors.log").string(), "-ORBendPoint", "giop:tcp:127.0.0.1:" + port});
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!acceptsConnections(port_)) {
+      if (!process_->running() || std::chrono::steady_clock::now() >= deadline) {
+        throw std::runtime_error("omniNames did not start on port " + port + ": " + process_->output());
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+  int port() const { return port_; }
+  std::string hostPort() const { return "127.0.0.1:" + std::to_string(port_); }
+  std::string corbaname() const { return "corbaname::" + hostPort(); }
+  ChildProcess& process() { return *process_; }
+
+ private:
+  TemporaryDirectory data_;
+  int port_;
+  std::unique_ptr<ChildProcess> process_;
+};
+
+}  // namespace sot::testing

@@ -1,0 +1,10 @@
+# Integration tests of the coshell: real omniNames, real sot-server and coshell processes.
+if(NOT TARGET sot-server)
+  return()
+endif()
+foreach(_test coshell_server_test coshell_lifecycle_test coshell_cli_test)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_test}.cc)
+    sot_test(integration_${_test} SOURCES ${_test}.cc LIBS Sot::sot_client Sot::sot_orb TIMEOUT 240 LABELS integration)
+    add_dependencies(integration_${_test} sot-server coshell sot-test-entities)
+  endif()
+endforeach()

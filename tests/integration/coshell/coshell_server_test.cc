@@ -1,0 +1,273 @@
+// The coshell operations against a real sot-server and a real omniNames.
+#include "sot_server_process.hh"
+
+#include <sot/client/coshell_client.hh>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+namespace sot::testing {
+namespace {
+
+using client::CommandError;
+using client::CoshellClient;
+
+class CoshellServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    name_ = std::string("test/") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    server_ = std::make_unique<SotServerProcess>(name_);
+    client_ = std::make_unique<CoshellClient>(clientOptions(name_));
+  }
+  void TearDown() override {
+    server_->process().sendSignal(SIGTERM);
+    EXPECT_EQ(server_->process().wait(std::chrono::seconds(10)), 0) << server_->process().output();
+  }
+  std::string name_;
+  std::unique_ptr<SotServerProcess> server_;
+  std::unique_ptr<CoshellClient> client_;
+};
+
+TEST_F(CoshellServerTest, RunAndReadReturnsTheOutputAndRaisesOnFailure) {
+  EXPECT_EQ(client_->runAndRead("new VectorSource src"), "");
+  EXPECT_EQ(client_->runAndRead("set src.value [3](1,-2,0.5)"), "");
+  EXPECT_EQ(client_->runAndRead("get src.out"), "[3](1,-2,0.5)\n");
+  const std::string list = client_->runAndRead("pool.list");
+  EXPECT_NE(list.find("src (VectorSource)\n"), std::string::npos) << list;
+  EXPECT_NE(list.find("coshell (Coshell)\n"), std::string::npos) << list;
+  try {
+    client_->runAndRead("get src.oot");
+    FAIL() << "a failing command must raise";
+  } catch (const CommandError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("'oot'"), std::string::npos) << message;
+    EXPECT_NE(message.find("did you mean 'out'"), std::string::npos) << message;
+    EXPECT_EQ(message.find("<coshell>"), std::string::npos) << "a one-line command needs no location: " << message;
+  }
+}
+
+TEST_F(CoshellServerTest, ReadVectorReadsTheValueAtTheCurrentTick) {
+  client_->runAndRead("new VectorSource src\nset src.value [4](0.25,2,-3,1e-3)");
+  EXPECT_EQ(client_->readVector("src.out"), (std::vector<double>{0.25, 2, -3, 1e-3}));
+  std::vector<double> big(36);
+  std::string literal = "[36](";
+  for (int i = 0; i < 36; ++i) {
+    big[static_cast<std::size_t>(i)] = std::ldexp(i - 17, -3);
+    literal += (i ? "," : "") + std::to_string(big[static_cast<std::size_t>(i)]);
+  }
+  client_->runAndRead("set src.value " + literal + ")");
+  EXPECT_EQ(client_->readVector("src.out"), big);
+  EXPECT_THROW(client_->readVector("src.nothing"), CommandError);
+  EXPECT_THROW(client_->readVector("nobody.out"), CommandError);
+  client_->runAndRead("new AllTypes all");
+  try {
+    client_->readVector("all.doubleOut");
+    FAIL() << "a double signal is not a vector";
+  } catch (const CommandError& error) {
+    EXPECT_NE(std::string(error.what()).find("not a vector"), std::string::npos) << error.what();
+  }
+  // An input that was never set has no value: an error, not an empty vector.
+  EXPECT_THROW(client_->readVector("all.vectorIn"), CommandError);
+}
+
+TEST_F(CoshellServerTest, OutputSignalsFeedTheGraph) {
+  EXPECT_EQ(client_->createOutputVectorSignal("reference"), 0);
+  EXPECT_EQ(client_->createOutputVectorSignal("offset"), 1);
+  EXPECT_EQ(client_->createOutputVectorSignal("reference"), 0) << "creating it again gives its rank";
+  client_->runAndRead("new VectorSum sum\nplug coshell.reference sum.a\nplug coshell.offset sum.b");
+  // Not written yet: reading downstream is an error that says so.
+  try {
+    client_->readVector("sum.sum");
+    FAIL() << "an output nobody wrote has no value";
+  } catch (const CommandError& error) {
+    EXPECT_NE(std::string(error.what()).find("coshell.reference"), std::string::npos) << error.what();
+  }
+  const std::vector<double> a{1.5, -2, 4}, b{0.25, 0.5, -8};
+  client_->writeOutputVectorSignal(0, a);
+  client_->writeOutputVectorSignal(1, b);
+  EXPECT_EQ(client_->readVector("sum.sum"), (std::vector<double>{a[0] + b[0], a[1] + b[1], a[2] + b[2]}));
+  // A new value reaches the graph at once, within the same tick too.
+  client_->writeOutputVectorSignal(1, std::vector<double>{0, 0, 1});
+  EXPECT_EQ(client_->readVector("sum.sum"), (std::vector<double>{1.5, -2, 5}));
+  EXPECT_EQ(client_->readVector("coshell.reference"), a);
+  EXPECT_THROW(client_->writeOutputVectorSignal(2, a), CommandError);
+  EXPECT_THROW(client_->writeOutputVectorSignal(-1, a), CommandError);
+  EXPECT_THROW(client_->createOutputVectorSignal("not a name"), CommandError);
+  EXPECT_THROW(client_->createOutputVectorSignal(""), CommandError);
+}
+
+TEST_F(CoshellServerTest, InputSignalsAreReadFromTheGraph) {
+  EXPECT_EQ(client_->createInputVectorSignal("measure"), 0);
+  EXPECT_EQ(client_->createInputVectorSignal("other"), 1);
+  EXPECT_THROW(client_->readInputVectorSignal(0), CommandError) << "not plugged, never set";
+  client_->runAndRead("new VectorSource src\nset src.value [2](3,4)\nplug src.out coshell.measure");
+  EXPECT_EQ(client_->readInputVectorSignal(0), (std::vector<double>{3, 4}));
+  client_->runAndRead("set src.value [3](-1,0,1)");
+  EXPECT_EQ(client_->readInputVectorSignal(0), (std::vector<double>{-1, 0, 1}));
+  client_->runAndRead("set coshell.other [1](9)");
+  EXPECT_EQ(client_->readInputVectorSignal(1), (std::vector<double>{9}));
+  EXPECT_THROW(client_->readInputVectorSignal(2), CommandError);
+  EXPECT_THROW(client_->createOutputVectorSignal("measure"), CommandError) << "already an input";
+  EXPECT_THROW(client_->createInputVectorSignal("nothing here"), CommandError);
+}
+
+TEST_F(CoshellServerTest, RunAppliesTheCommandWithoutReturningItsResult) {
+  client_->runAndRead("new VectorSource src");
+  client_->run("set src.value [2](7,8)");
+  // Commands of one client are applied in order: this one sees the effect of run.
+  EXPECT_EQ(client_->runAndRead("get src.out"), "[2](7,8)\n");
+  EXPECT_NO_THROW(client_->run("get src.nowhere"));
+  EXPECT_NO_THROW(client_->run("this is not a command"));
+  EXPECT_EQ(client_->runAndRead("get src.out"), "[2](7,8)\n");
+  EXPECT_TRUE(server_->process().waitForOutput("coshell run: ", std::chrono::seconds(5))) << server_->process().output();
+  EXPECT_NE(server_->process().output().find("nowhere"), std::string::npos) << server_->process().output();
+}
+
+// A script in the style of the paper's, sent whole: each line runs in order, and the first
+// failing line stops it, leaving the lines before it applied.
+TEST_F(CoshellServerTest, ScriptsSentThroughRunAndRead) {
+  const std::string script =
+      "# two sources and their sum, as in a graph built from a script\n"
+      "new VectorSource left\n"
+      "new VectorSource right\n"
+      "new VectorSum total\n"
+      "set left.value [3](1,2,3)\n"
+      "set right.value [3](0.5,0.25,0.125)\n"
+      "plug left.out total.a\n"
+      "plug right.out total.b\n"
+      "get total.sum\n"
+      "compute total.sum\n"
+      "total.computations\n";
+  const std::string output = client_->runAndRead(script);
+  EXPECT_NE(output.find("[3](1.5,2.25,3.125)\n"), std::string::npos) << output;
+  EXPECT_EQ(client_->readVector("total.sum"), (std::vector<double>{1.5, 2.25, 3.125}));
+
+  const std::string failing =
+      "set left.value [3](10,20,30)\n"
+      "get total.sum\n"
+      "plug left.out total.nothing\n"
+      "set right.value [3](0,0,0)\n";
+  try {
+    client_->runAndRead(failing);
+    FAIL() << "line 3 fails";
+  } catch (const CommandError& error) {
+    EXPECT_NE(std::string(error.what()).find("<coshell>:3:"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(client_->readVector("left.out"), (std::vector<double>{10, 20, 30})) << "line 1 was applied";
+  EXPECT_EQ(client_->readVector("right.out"), (std::vector<double>{0.5, 0.25, 0.125})) << "line 4 was not";
+}
+
+TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
+  const std::vector<std::string> malformed{
+      "plug",
+      "plug a",
+      "set",
+      "set coshell",
+      "new",
+      "new VectorSource",
+      "new VectorSource 1bad",
+      "set x.y [3](1,2",
+      "loadPlugin /no/such/plugin.so",
+      "destroy pool",
+      "compute",
+      "get .",
+      "...",
+      "engine.tick 5",
+      "engine.dt -1",
+      "help no-such-command",
+      std::string("get \0\x01\x02 stuff", 15),
+      std::string(100000, '['),
+      std::string(2000, 'x') + ".y",
+  };
+  for (const std::string& command : malformed) {
+    try {
+      client_->runAndRead(command);
+    } catch (const CommandError&) {
+    }
+    EXPECT_TRUE(server_->process().running()) << "after '" << command.substr(0, 40) << "'";
+  }
+  EXPECT_THROW(client_->runAndRead("plug a"), CommandError);
+  EXPECT_THROW(client_->runAndRead("new VectorSource 1bad"), CommandError);
+  EXPECT_THROW(client_->runAndRead("engine.tick 5"), CommandError) << "the loop owns the clock";
+  EXPECT_THROW(client_->runAndRead("engine.dt -1"), CommandError);
+  const std::string list = client_->runAndRead("pool.list");
+  EXPECT_NE(list.find("pool (Pool)"), std::string::npos) << list;
+  EXPECT_EQ(client_->runAndRead("engine.dt"), "0.005\n");
+}
+
+// 8 clients × 500 commands while the loop ticks: every command applied, answers not mixed up,
+// and the loop keeps its period.
+TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
+  constexpr int kClients = 8;
+  constexpr int kCommands = 500;
+  for (int c = 0; c < kClients; ++c) client_->runAndRead("new AllTypes a" + std::to_string(c) + "\nset a" + std::to_string(c) + ".doubleIn 1");
+  client_->runAndRead("loop.resetStats");
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<int> wrongAnswers{0};
+  std::atomic<int> failures{0};
+  std::vector<std::thread> clients;
+  for (int c = 0; c < kClients; ++c) {
+    clients.emplace_back([&, c] {
+      try {
+        CoshellClient shell(clientOptions(name_));
+        const std::string entity = "a" + std::to_string(c);
+        for (int i = 0; i < kCommands; ++i) {
+          if (i % 2 == 0) {
+            shell.run(entity + ".scale 2");
+          } else {
+            const std::string words = entity + " " + std::to_string(i);
+            if (shell.runAndRead(entity + ".echo " + words) != words + "\n") ++wrongAnswers;
+          }
+        }
+      } catch (const std::exception&) {
+        ++failures;
+      }
+    });
+  }
+  for (std::thread& t : clients) t.join();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(wrongAnswers, 0);
+  // 250 doublings each, from 1: exactly 2^250 when none was lost (powers of two are exact).
+  for (int c = 0; c < kClients; ++c) {
+    EXPECT_EQ(client_->runAndRead("get a" + std::to_string(c) + ".doubleIn"), "1.8092513943330656e+75\n") << "client " << c;
+  }
+  EXPECT_EQ(std::ldexp(1.0, 250), 1.8092513943330656e+75);
+  const std::string stats = client_->runAndRead("loop.stats");
+  const double dtMicroseconds = 5000;
+  EXPECT_GT(statistic(stats, "periods"), 0.8 * elapsed / 0.005) << stats;
+  EXPECT_LT(statistic(stats, "p99"), 1.1 * dtMicroseconds) << stats;
+  EXPECT_GT(statistic(stats, "p99"), 0.9 * dtMicroseconds) << stats;
+  EXPECT_NEAR(statistic(stats, "mean"), dtMicroseconds, 0.02 * dtMicroseconds) << stats;
+  std::cout << "8 x 500 commands in " << elapsed << " s; tick periods (us):\n" << stats;
+}
+
+// Clients killed while their calls are in flight leave the server serving and ticking.
+TEST_F(CoshellServerTest, AClientKilledMidCallDoesNotDisturbTheServer) {
+  client_->runAndRead("new AllTypes all");
+  TemporaryDirectory folder;
+  const std::string script = (folder.path() / "many.sot").string();
+  {
+    std::ofstream out(script);
+    for (int i = 0; i < 20000; ++i) out << "all.echo " << i << " " << std::string(200, 'w') << "\n";
+  }
+  client_->runAndRead("loop.resetStats");
+  for (int round = 0; round < 6; ++round) {
+    ChildProcess shell({binary("bin/coshell"), "--naming", sharedNamingService().hostPort(), "--name", name_, script});
+    std::this_thread::sleep_for(std::chrono::milliseconds(150 + 37 * round));
+    ASSERT_TRUE(shell.running()) << "the client should still be sending: " << shell.output().substr(0, 500);
+    shell.sendSignal(SIGKILL);
+    EXPECT_EQ(shell.wait(std::chrono::seconds(5)), 128 + SIGKILL);
+  }
+  EXPECT_TRUE(server_->process().running());
+  EXPECT_EQ(client_->runAndRead("all.echo still here"), "still here\n");
+  const std::string stats = client_->runAndRead("loop.stats");
+  EXPECT_LT(statistic(stats, "p99"), 1.1 * 5000) << stats;
+}
+
+}  // namespace
+}  // namespace sot::testing
