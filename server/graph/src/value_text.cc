@@ -62,10 +62,7 @@ class Reader {
   double number() {
     skipSpace();
     const std::size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != ',' && text_[pos_] != ')' && text_[pos_] != ']' &&
-           text_[pos_] != ' ' && text_[pos_] != '\t') {
-      ++pos_;
-    }
+    while (pos_ < text_.size() && std::string_view(",()[] \t").find(text_[pos_]) == std::string_view::npos) ++pos_;
     if (start == pos_) fail("expected a number");
     const std::string_view word = text_.substr(start, pos_ - start);
     try {
