@@ -23,11 +23,15 @@ std::vector<double> vectorOf(const Command::DoubleSeq& seq) {
   return std::vector<double>(seq.get_buffer(), seq.get_buffer() + seq.length());
 }
 
-// Failures after which the request surely did not reach the servant, so sending it again is safe.
-bool notDelivered(const CORBA::SystemException& error) {
-  if (error.completed() != CORBA::COMPLETED_NO) return false;
-  return CORBA::TRANSIENT::_downcast(&error) || CORBA::OBJECT_NOT_EXIST::_downcast(&error) ||
-         CORBA::COMM_FAILURE::_downcast(&error);
+// Reading and writing signals (and creating them again) gives the same result when repeated;
+// a command might not.
+enum class Repeat { Safe, OnlyIfNotDelivered };
+
+// Failures that mean the server went away; the request is sent again if `repeat` allows.
+bool worthRetrying(const CORBA::SystemException& error, Repeat repeat) {
+  const bool serverAway = CORBA::TRANSIENT::_downcast(&error) || CORBA::OBJECT_NOT_EXIST::_downcast(&error) ||
+                          CORBA::COMM_FAILURE::_downcast(&error);
+  return serverAway && (repeat == Repeat::Safe || error.completed() == CORBA::COMPLETED_NO);
 }
 
 }  // namespace
@@ -66,7 +70,7 @@ struct CoshellClient::Impl {
 
   // Runs `call` on the server, resolving it first when needed and again when it went away.
   template <class Call>
-  auto invoke(Call&& call) {
+  auto invoke(Repeat repeat, Call&& call) {
     const auto deadline = std::chrono::steady_clock::now() + options.reconnectTimeout;
     std::string lastFailure;
     while (true) {
@@ -80,7 +84,7 @@ struct CoshellClient::Impl {
       } catch (const CORBA::SystemException& error) {
         server = Command::_nil();
         lastFailure = "the call failed: " + coshell::describe(error);
-        if (!notDelivered(error)) throw ConnectionError("cannot reach " + target() + ": " + lastFailure);
+        if (!worthRetrying(error, repeat)) throw ConnectionError("cannot reach " + target() + ": " + lastFailure);
       } catch (const CORBA::Exception& error) {
         server = Command::_nil();
         throw ConnectionError("cannot reach " + target() + ": " + coshell::describe(error));
@@ -98,12 +102,12 @@ CoshellClient::CoshellClient(ClientOptions options) : impl_(new Impl{std::move(o
 CoshellClient::~CoshellClient() = default;
 
 void CoshellClient::connect() {
-  impl_->invoke([](Command::_ptr_type) { return 0; });
+  impl_->invoke(Repeat::Safe, [](Command::_ptr_type) { return 0; });
 }
 
 void CoshellClient::run(std::string_view command) {
   const Command::CharSeq cmd = charSeqOf(command);
-  impl_->invoke([&](Command::_ptr_type server) {
+  impl_->invoke(Repeat::OnlyIfNotDelivered, [&](Command::_ptr_type server) {
     server->run(cmd);
     return 0;
   });
@@ -111,7 +115,7 @@ void CoshellClient::run(std::string_view command) {
 
 std::string CoshellClient::runAndRead(std::string_view command) {
   const Command::CharSeq cmd = charSeqOf(command);
-  return impl_->invoke([&](Command::_ptr_type server) {
+  return impl_->invoke(Repeat::OnlyIfNotDelivered, [&](Command::_ptr_type server) {
     Command::StringStreamer_var output;
     server->runAndRead(cmd, output.out());
     return std::string(reinterpret_cast<const char*>(output->get_buffer()), output->length());
@@ -120,7 +124,7 @@ std::string CoshellClient::runAndRead(std::string_view command) {
 
 std::vector<double> CoshellClient::readVector(std::string_view signalName) {
   const Command::CharSeq name = charSeqOf(signalName);
-  return impl_->invoke([&](Command::_ptr_type server) {
+  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) {
     Command::DoubleSeq_var value;
     server->readVector(name, value.out());
     return vectorOf(value.in());
@@ -129,16 +133,16 @@ std::vector<double> CoshellClient::readVector(std::string_view signalName) {
 
 int CoshellClient::createOutputVectorSignal(std::string_view signalName) {
   const Command::CharSeq name = charSeqOf(signalName);
-  return impl_->invoke([&](Command::_ptr_type server) { return static_cast<int>(server->createOutputVectorSignal(name)); });
+  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) { return static_cast<int>(server->createOutputVectorSignal(name)); });
 }
 
 int CoshellClient::createInputVectorSignal(std::string_view signalName) {
   const Command::CharSeq name = charSeqOf(signalName);
-  return impl_->invoke([&](Command::_ptr_type server) { return static_cast<int>(server->createInputVectorSignal(name)); });
+  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) { return static_cast<int>(server->createInputVectorSignal(name)); });
 }
 
 std::vector<double> CoshellClient::readInputVectorSignal(int rank) {
-  return impl_->invoke([&](Command::_ptr_type server) {
+  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) {
     Command::DoubleSeq_var value;
     server->readInputVectorSignal(rank, value.out());
     return vectorOf(value.in());
@@ -149,7 +153,7 @@ void CoshellClient::writeOutputVectorSignal(int rank, std::span<const double> va
   Command::DoubleSeq seq(static_cast<CORBA::ULong>(value.size()));
   seq.length(static_cast<CORBA::ULong>(value.size()));
   if (!value.empty()) std::memcpy(seq.get_buffer(), value.data(), value.size_bytes());
-  impl_->invoke([&](Command::_ptr_type server) {
+  impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) {
     server->writeOutputVectorSignal(rank, seq);
     return 0;
   });

@@ -5,7 +5,9 @@
 //   std::cout << shell.runAndRead("pool.list");
 //
 // A call that finds the server gone (restarted, or not yet up) resolves the name again and
-// retries until reconnectTimeout; a call the server may have received is never sent twice.
+// retries until reconnectTimeout. A command (run, runAndRead) that the server may have received
+// before it died is not sent twice: that call throws ConnectionError and the next one reconnects.
+// Signal reads, writes and creations are repeated, since repeating them changes nothing.
 // One instance serves one thread at a time.
 #pragma once
 
