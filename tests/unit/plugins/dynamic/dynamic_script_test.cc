@@ -1,4 +1,5 @@
 // Dynamic driven from the script language, as the paper's scripts do.
+#include <sot/graph/value_text.hh>
 #include <sot/script/interpreter.hh>
 
 #include "dynamic_fixture.hh"
@@ -27,10 +28,10 @@ TEST(DynamicScriptTest, PaperScriptGivesTheAnklesAndReadsBackThroughGet) {
   EXPECT_NEAR(rleg(1, 3), -lleg(1, 3), 1e-9);
   EXPECT_LT(rleg(1, 3), 0.0);
   // `get` prints the literal syntax that `set` reads back.
-  const std::string printed = interpreter.runText("get dyn2.com\n");
-  EXPECT_EQ(printed.rfind("[3](", 0), 0u) << printed;
+  std::string printed = interpreter.runText("get dyn2.com\n");
+  while (!printed.empty() && printed.back() == '\n') printed.pop_back();
   const auto com = std::get<Vector>(dyn.signal("com").read(engine.time()));
-  EXPECT_NEAR(com[2], 0.6487, 0.15);
+  EXPECT_EQ(std::get<Vector>(parseValue(SignalType::Vector, printed, &engine.pool())), com) << printed;
 }
 
 TEST(DynamicScriptTest, ErrorsCarryTheLineAndLeaveTheGraphUsable) {
