@@ -1,0 +1,222 @@
+#include <sot/core/tracer.hh>
+
+#include <sot/graph/engine.hh>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <memory>
+
+namespace sot::core {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool isNumeric(SignalType type) {
+  switch (type) {
+    case SignalType::Double:
+    case SignalType::Int:
+    case SignalType::Bool:
+    case SignalType::Vector:
+    case SignalType::Matrix:
+    case SignalType::Homogeneous:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+Tracer::Tracer(const std::string& name) : Entity(name) {
+  addCommand("add", {{"E.sig", ArgKind::Text}, {"NAME", ArgKind::Text, true}},
+             "record signal E.sig under NAME (default: E.sig)", [this](const CommandArgs& args) {
+               SignalBase& signal = engine().pool().signal(args.text(0));
+               add(signal, args.has(1) ? args.text(1) : args.text(0));
+               return std::string();
+             });
+  addCommand("clear", {}, "forget every signal and every recorded row", [this](const CommandArgs&) {
+    clear();
+    return std::string();
+  });
+  addCommand("start", {}, "record every tick from now on", [this](const CommandArgs&) {
+    start();
+    return std::string();
+  });
+  addCommand("stop", {}, "stop recording (the rows are kept)", [this](const CommandArgs&) {
+    stop();
+    return std::string();
+  });
+  addCommand("bufferSize", {{"ROWS", ArgKind::Integer, true}}, "print, or set, the number of ticks kept",
+             [this](const CommandArgs& args) {
+               if (args.has(0)) setBufferSize(args.integer(0));
+               return std::to_string(capacity_) + "\n";
+             });
+  addCommand("dump", {{"FILE", ArgKind::Text}}, "write the recorded rows as CSV", [this](const CommandArgs& args) {
+    const long rows = dump(args.text(0));
+    std::string text = std::to_string(rows) + " rows written to " + args.text(0) + "\n";
+    if (readErrors_ > 0) text += std::to_string(readErrors_) + " values recorded as NaN; last: " + lastReadError_ + "\n";
+    return text;
+  });
+}
+
+void Tracer::add(SignalBase& signal, const std::string& column) {
+  if (recording_) throw GraphError(this->name() + ".add: stop recording first");
+  if (!isNumeric(signal.type())) {
+    throw GraphError(this->name() + ".add: " + signal.path() + " holds a " + std::string(typeName(signal.type())) +
+                     ", which has no numeric value to record");
+  }
+  if (column.empty() || column.find_first_of(",\"\n") != std::string::npos) {
+    throw GraphError(this->name() + ".add: '" + column + "' cannot be a CSV column name");
+  }
+  for (const Trace& trace : traces_) {
+    if (trace.name == column) throw GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
+  }
+  traces_.push_back(Trace{&signal, column});
+}
+
+void Tracer::clear() {
+  traces_.clear();
+  recording_ = false;
+  rowCount_ = 0;
+  next_ = 0;
+  width_ = 0;
+  buffer_.resize(0, 0);
+}
+
+void Tracer::setBufferSize(long rows) {
+  if (recording_) throw GraphError(this->name() + ".bufferSize: stop recording first");
+  if (rows < 1 || rows > 100000000) throw GraphError(this->name() + ".bufferSize: expected 1 to 1e8 rows, got " + std::to_string(rows));
+  capacity_ = rows;
+}
+
+void Tracer::start() {
+  if (recording_) return;
+  const Time now = inPool() ? engine().time() : 0;
+  Eigen::Index width = 0;
+  for (Trace& trace : traces_) {
+    if (!trace.signal) throw GraphError(this->name() + ".start: the entity of '" + trace.name + "' was destroyed");
+    trace.offset = width;
+    trace.matrix = false;
+    trace.scalar = false;
+    trace.cols = 1;
+    switch (trace.signal->type()) {
+      case SignalType::Vector:
+        trace.rows = static_cast<TypedSignal<Vector>*>(trace.signal)->get(now).size();
+        break;
+      case SignalType::Matrix: {
+        const Matrix& m = static_cast<TypedSignal<Matrix>*>(trace.signal)->get(now);
+        trace.rows = m.rows();
+        trace.cols = m.cols();
+        trace.matrix = true;
+        break;
+      }
+      case SignalType::Homogeneous:
+        trace.rows = 4;
+        trace.cols = 4;
+        trace.matrix = true;
+        break;
+      default:
+        trace.signal->read(now);  // fails, as it should, if it has no value
+        trace.rows = 1;
+        trace.scalar = true;
+    }
+    width += trace.rows * trace.cols;
+  }
+  width_ = width;
+  buffer_.resize(width_, capacity_);
+  times_.resize(capacity_);
+  rowCount_ = 0;
+  next_ = 0;
+  readErrors_ = 0;
+  recording_ = true;
+}
+
+void Tracer::stop() { recording_ = false; }
+
+void Tracer::recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd> out) {
+  switch (trace.signal->type()) {
+    case SignalType::Double: out[0] = static_cast<TypedSignal<double>*>(trace.signal)->get(t); return;
+    case SignalType::Int: out[0] = static_cast<TypedSignal<int>*>(trace.signal)->get(t); return;
+    case SignalType::Bool: out[0] = static_cast<TypedSignal<bool>*>(trace.signal)->get(t) ? 1 : 0; return;
+    case SignalType::Vector: {
+      const Vector& v = static_cast<TypedSignal<Vector>*>(trace.signal)->get(t);
+      if (v.size() != trace.rows) throw GraphError(trace.signal->path() + " changed size");
+      out = v;
+      return;
+    }
+    case SignalType::Matrix: {
+      const Matrix& m = static_cast<TypedSignal<Matrix>*>(trace.signal)->get(t);
+      if (m.rows() != trace.rows || m.cols() != trace.cols) throw GraphError(trace.signal->path() + " changed size");
+      for (Eigen::Index r = 0; r < m.rows(); ++r) out.segment(r * m.cols(), m.cols()) = m.row(r).transpose();
+      return;
+    }
+    case SignalType::Homogeneous: {
+      const Homogeneous& m = static_cast<TypedSignal<Homogeneous>*>(trace.signal)->get(t);
+      for (int r = 0; r < 4; ++r) out.segment<4>(4 * r) = m.row(r).transpose();
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+void Tracer::onTick(Time t) {
+  if (!recording_) return;
+  times_[next_] = static_cast<double>(t) * (inPool() ? engine().dt() : 1.0);
+  auto row = buffer_.col(next_);
+  for (const Trace& trace : traces_) {
+    auto out = row.segment(trace.offset, trace.rows * trace.cols);
+    if (!trace.signal) {
+      out.setConstant(kNaN);
+      continue;
+    }
+    try {
+      recordTrace(trace, t, out);
+    } catch (const std::exception& e) {
+      out.setConstant(kNaN);
+      ++readErrors_;
+      lastReadError_ = e.what();
+    }
+  }
+  next_ = (next_ + 1) % capacity_;
+  rowCount_ = std::min(rowCount_ + 1, capacity_);
+}
+
+long Tracer::dump(const std::string& path) const {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!file) throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
+  std::string header = "time";
+  for (const Trace& trace : traces_) {
+    if (trace.scalar) {
+      header += "," + trace.name;
+    } else if (!trace.matrix) {
+      for (Eigen::Index i = 0; i < trace.rows; ++i) header += "," + trace.name + "_" + std::to_string(i);
+    } else {
+      for (Eigen::Index r = 0; r < trace.rows; ++r) {
+        for (Eigen::Index c = 0; c < trace.cols; ++c) {
+          header += "," + trace.name + "_" + std::to_string(r) + "_" + std::to_string(c);
+        }
+      }
+    }
+  }
+  std::fprintf(file.get(), "%s\n", header.c_str());
+  const long first = rowCount_ < capacity_ ? 0 : next_;
+  for (long k = 0; k < rowCount_; ++k) {
+    const long col = (first + k) % capacity_;
+    std::fprintf(file.get(), "%.17g", times_[col]);
+    for (Eigen::Index i = 0; i < width_; ++i) std::fprintf(file.get(), ",%.17g", buffer_(i, col));
+    std::fputc('\n', file.get());
+  }
+  if (std::fflush(file.get()) != 0) throw GraphError(this->name() + ".dump: writing '" + path + "' failed");
+  return rowCount_;
+}
+
+void Tracer::onEntityDestroyed(Entity& dying) {
+  for (Trace& trace : traces_) {
+    if (trace.signal && &trace.signal->owner() == &dying) trace.signal = nullptr;
+  }
+  Entity::onEntityDestroyed(dying);
+}
+
+}  // namespace sot::core
