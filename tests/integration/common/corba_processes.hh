@@ -89,14 +89,16 @@ inline bool acceptsConnections(int port) {
 // A child process with its standard output and error captured in a file.
 class ChildProcess {
  public:
-  explicit ChildProcess(std::vector<std::string> argv, std::vector<std::string> extraEnvironment = {})
+  // `standardInput`: a file the child reads as its standard input.
+  explicit ChildProcess(std::vector<std::string> argv, std::vector<std::string> extraEnvironment = {},
+                        const std::string& standardInput = "/dev/null")
       : argv_(std::move(argv)) {
     logPath_ = (log_.path() / "output.log").string();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, standardInput.c_str(), O_RDONLY, 0);
     std::vector<char*> args;
     for (std::string& a : argv_) args.push_back(a.data());
     args.push_back(nullptr);

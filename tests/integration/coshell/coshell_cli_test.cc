@@ -1,0 +1,136 @@
+// The coshell command-line client and its completion, against a real sot-server.
+#include "sot_server_process.hh"
+
+#include <sot/client/completer.hh>
+#include <sot/client/coshell_client.hh>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+namespace sot::testing {
+namespace {
+
+using client::CoshellClient;
+using ::testing::ElementsAre;
+
+class CoshellCliTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new SotServerProcess(kName); }
+  static void TearDownTestSuite() {
+    server_->process().sendSignal(SIGTERM);
+    server_->process().wait(std::chrono::seconds(10));
+    delete server_;
+  }
+  // Runs coshell with `args` and returns its exit status; its output is in `output`.
+  int coshell(std::vector<std::string> args, const std::string& standardInput = "/dev/null") {
+    std::vector<std::string> argv{binary("bin/coshell"), "--naming", sharedNamingService().hostPort(), "--name", kName};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildProcess process(argv, {}, standardInput);
+    const int status = process.wait(std::chrono::seconds(30));
+    output = process.output();
+    return status;
+  }
+  std::string writeFile(const std::string& name, const std::string& text) {
+    const std::string path = (folder_.path() / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  bool exists(const std::string& entity) {
+    CoshellClient client(clientOptions(kName));
+    return client.runAndRead("pool.list").find(entity + " (") != std::string::npos;
+  }
+
+  static constexpr const char* kName = "cli/coshell";
+  static SotServerProcess* server_;
+  TemporaryDirectory folder_;
+  std::string output;
+};
+
+SotServerProcess* CoshellCliTest::server_ = nullptr;
+
+TEST_F(CoshellCliTest, CommandLinesRunInOrderAndPrintTheirOutput) {
+  EXPECT_EQ(coshell({"-c", "new VectorSource cliSource", "-c", "set cliSource.value [2](1,2)", "-c", "get cliSource.out",
+                     "-c", "engine.dt"}),
+            0)
+      << output;
+  EXPECT_EQ(output, "[2](1,2)\n0.005\n");
+}
+
+TEST_F(CoshellCliTest, AFailingCommandStopsWithStatusOne) {
+  EXPECT_EQ(coshell({"-c", "get nobody.out", "-c", "new VectorSource neverMade"}), 1) << output;
+  EXPECT_NE(output.find("unknown entity 'nobody'"), std::string::npos) << output;
+  EXPECT_FALSE(exists("neverMade"));
+}
+
+TEST_F(CoshellCliTest, ScriptFilesRunLineByLineAndErrorsNameTheLine) {
+  const std::string good = writeFile("good.sot", "# a comment\n\nnew VectorSource fromFile\nset fromFile.value [1](4)\nget fromFile.out\n");
+  EXPECT_EQ(coshell({good}), 0) << output;
+  EXPECT_EQ(output, "[1](4)\n");
+  const std::string bad = writeFile("bad.sot", "new VectorSource beforeError\n\nplug beforeError.out nobody.in\nnew VectorSource afterError\n");
+  EXPECT_EQ(coshell({bad}), 1) << output;
+  EXPECT_NE(output.find(bad + ":3: "), std::string::npos) << output;
+  EXPECT_TRUE(exists("beforeError"));
+  EXPECT_FALSE(exists("afterError"));
+}
+
+TEST_F(CoshellCliTest, StandardInputIsAScript) {
+  const std::string input = writeFile("input.sot", "new AllTypes fromStdin\nfromStdin.echo through standard input\n");
+  EXPECT_EQ(coshell({}, input), 0) << output;
+  EXPECT_EQ(output, "through standard input\n");
+  const std::string more = writeFile("more.sot", "fromStdin.echo dash\n");
+  EXPECT_EQ(coshell({"-"}, more), 0) << output;
+  EXPECT_EQ(output, "dash\n");
+  const std::string failing = writeFile("failing.sot", "fromStdin.echo one\nfromStdin.nothing\n");
+  EXPECT_EQ(coshell({}, failing), 1) << output;
+  EXPECT_NE(output.find("<stdin>:2: "), std::string::npos) << output;
+}
+
+TEST_F(CoshellCliTest, AnUnreachableServerSaysWhereItLooked) {
+  const std::string nowhere = "127.0.0.1:" + std::to_string(freeLoopbackPort());
+  ChildProcess noNaming({binary("bin/coshell"), "--naming", nowhere, "--wait", "0.2", "-c", "pool.list"});
+  EXPECT_EQ(noNaming.wait(std::chrono::seconds(20)), 3) << noNaming.output();
+  EXPECT_NE(noNaming.output().find("corbaname::" + nowhere), std::string::npos) << noNaming.output();
+  ChildProcess noName({binary("bin/coshell"), "--naming", sharedNamingService().hostPort(), "--name", "cli/nobody",
+                       "--wait", "0.2", "-c", "pool.list"});
+  EXPECT_EQ(noName.wait(std::chrono::seconds(20)), 3) << noName.output();
+  EXPECT_NE(noName.output().find("cli/nobody"), std::string::npos) << noName.output();
+  EXPECT_NE(noName.output().find(sharedNamingService().corbaname()), std::string::npos) << noName.output();
+}
+
+TEST_F(CoshellCliTest, HelpAndBadOptions) {
+  EXPECT_EQ(coshell({"--help"}), 0);
+  EXPECT_NE(output.find("Exit status"), std::string::npos) << output;
+  EXPECT_NE(output.find("--naming"), std::string::npos) << output;
+  EXPECT_EQ(coshell({"--no-such-option"}), 2) << output;
+  EXPECT_EQ(coshell({"--naming", "no-port"}), 2) << output;
+}
+
+TEST_F(CoshellCliTest, CompletionAsksTheServerForNames) {
+  CoshellClient client(clientOptions(kName));
+  client.runAndRead("new VectorSource completeMe\nnew VectorSum completeSum");
+  client::Completer completer(client);
+  EXPECT_THAT(completer.complete("complete", false), ElementsAre("completeMe", "completeSum"));
+  EXPECT_THAT(completer.complete("completeMe.o", false), ElementsAre("completeMe.out"));
+  EXPECT_THAT(completer.complete("completeMe.comp", false), ElementsAre("completeMe.computations"));
+  EXPECT_THAT(completer.complete("completeSum.", false),
+              ElementsAre("completeSum.a", "completeSum.b", "completeSum.computations", "completeSum.help",
+                          "completeSum.print", "completeSum.signals", "completeSum.sum"));
+  const std::vector<std::string> first = completer.complete("lo", true);
+  EXPECT_NE(std::find(first.begin(), first.end(), "loadPlugin"), first.end());
+  EXPECT_NE(std::find(first.begin(), first.end(), "loop"), first.end());
+  const std::vector<std::string> argument = completer.complete("lo", false);
+  EXPECT_EQ(std::find(argument.begin(), argument.end(), "loadPlugin"), argument.end()) << "builtins only come first";
+  EXPECT_TRUE(completer.complete("nobody.x", false).empty());
+}
+
+TEST(CompletionParsers, ReadTheServersListings) {
+  EXPECT_THAT(client::entityNamesOf("a (A)\nengine (Engine)\n"), ElementsAre("a", "engine"));
+  EXPECT_THAT(client::signalNamesOf("in  value (vector): the vector\nout out (vector) <- x.y: value\n"), ElementsAre("value", "out"));
+  EXPECT_THAT(client::commandNamesOf("VectorSource 'src':\n- help: list\n- scale FACTOR [TIMES]: multiply\n"), ElementsAre("help", "scale"));
+}
+
+}  // namespace
+}  // namespace sot::testing

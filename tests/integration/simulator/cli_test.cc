@@ -1,0 +1,113 @@
+// sot-simulator as a user runs it: options, scene errors, log, summary, signals, refusals.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "child_process.hh"
+#include "csv_table.hh"
+
+namespace sot::simulator {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+using testing::CsvTable;
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("sot_simulator_cli_" + std::to_string(::getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+
+  std::string path(const std::string& name) const { return (directory_ / name).string(); }
+  static std::string binary(const std::string& relative) { return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative; }
+  static std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+
+  int run(std::vector<std::string> arguments, std::string& output, std::string& error) {
+    arguments.insert(arguments.begin(), binary("bin/sot-simulator"));
+    ChildProcess child(arguments, path("out.txt"), path("err.txt"));
+    const int status = child.wait(120s);
+    output = child.outputText();
+    error = child.errorText();
+    return status;
+  }
+
+  std::filesystem::path directory_;
+};
+
+TEST_F(CliTest, HelpListsTheOptions) {
+  std::string output, error;
+  EXPECT_EQ(run({"--help"}, output, error), 0);
+  for (const char* option : {"--scene", "--controller", "--controller-option", "--duration", "--realtime", "--log",
+                             "--naming", "--remote-controller"}) {
+    EXPECT_NE(output.find(option), std::string::npos) << option;
+  }
+}
+
+TEST_F(CliTest, ASceneErrorNamesTheFileAndTheLine) {
+  const std::string scene = path("broken.scene");
+  std::ofstream(scene) << "robot " << source("simulator/models/hrp2/hrp2.urdf") << "\n# fine so far\nfrictoin 1\n";
+  std::string output, error;
+  EXPECT_EQ(run({"--scene", scene, "--duration", "1"}, output, error), 1);
+  EXPECT_NE(error.find(scene + ":3: unknown setting 'frictoin'"), std::string::npos) << error;
+}
+
+TEST_F(CliTest, AWrongOptionIsAUsageError) {
+  std::string output, error;
+  EXPECT_EQ(run({"--controller-option", "novalue", "--duration", "0.1"}, output, error), 2);
+  EXPECT_NE(error.find("KEY=VALUE"), std::string::npos) << error;
+  EXPECT_EQ(run({"--remote-controller", "sot/x"}, output, error), 2);
+  EXPECT_NE(error.find("needs --naming"), std::string::npos) << error;
+}
+
+TEST_F(CliTest, LogsEveryControlPeriodAndPrintsASummary) {
+  std::string output, error;
+  ASSERT_EQ(run({"--duration", "0.5", "--log", path("run.csv")}, output, error), 0) << error;
+  const CsvTable log(path("run.csv"));
+  ASSERT_EQ(log.header.size(), 1u + 6u + 30u + 24u);
+  EXPECT_EQ(log.header[7], "RLEG_JOINT0");
+  EXPECT_EQ(log.header[36], "LARM_JOINT6");
+  ASSERT_EQ(log.rows.size(), 101u);  // t = 0 and 100 periods of 5 ms
+  EXPECT_NEAR(log.last("time"), 0.5, 1e-9);
+  EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
+  EXPECT_NEAR(log.last("RLEG_JOINT3"), 0.872665, 1e-3);
+  EXPECT_NEAR(log.last("RLEG_FORCE_SENSOR_fz") + log.last("LLEG_FORCE_SENSOR_fz"), 56.037 * 9.81, 0.02 * 56.037 * 9.81);
+  EXPECT_NE(output.find("sot-simulator: simulated 0.500 s in "), std::string::npos) << output;
+  EXPECT_NE(output.find("x real time"), std::string::npos) << output;
+}
+
+TEST_F(CliTest, StopsCleanlyOnSigint) {
+  ChildProcess child({binary("bin/sot-simulator"), "--realtime"}, path("out.txt"), path("err.txt"));
+  std::this_thread::sleep_for(1500ms);
+  child.signal(SIGINT);
+  EXPECT_EQ(child.wait(20s), 0);
+  EXPECT_NE(child.outputText().find("stopped by signal"), std::string::npos) << child.outputText();
+  EXPECT_NE(child.outputText().find("overruns"), std::string::npos) << child.outputText();
+}
+
+TEST_F(CliTest, RefusesAndReportsBadReferencesFromAController) {
+  std::string output, error;
+  ASSERT_EQ(run({"--duration", "0.5", "--controller", binary("lib/sot_test_faulty_controller.so"), "--log",
+                 path("run.csv")},
+                output, error),
+            0)
+      << error;
+  EXPECT_NE(error.find("t=0.1 s: reference nan for CHEST_JOINT1 refused"), std::string::npos) << error;
+  EXPECT_NE(error.find("t=0.2 s: reference 10 for HEAD_JOINT0 outside"), std::string::npos) << error;
+  // 80 periods from 0.1 s (t = 0.1 ... 0.495) and 60 from 0.2 s.
+  EXPECT_NE(output.find("refused references: 80 non-finite (held), 60 out of limits (clamped)"), std::string::npos)
+      << output;
+  const CsvTable log(path("run.csv"));
+  EXPECT_NEAR(log.last("CHEST_JOINT1"), 0.0, 1e-3);
+  EXPECT_NEAR(log.last("HEAD_JOINT0"), 0.785398, 0.01);  // HRP-2's HEAD_JOINT0 upper limit (45 degrees)
+  EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
+}
+
+}  // namespace
+}  // namespace sot::simulator

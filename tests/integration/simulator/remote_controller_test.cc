@@ -1,0 +1,227 @@
+// The OpenHRP way over a real omniNames: a controller in another process holds the robot
+// through CORBA, and the DynamicsSimulator answers a client directly.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <omniORB4/CORBA.h>
+#include <omniORB4/Naming.hh>
+#include <sys/socket.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "OpenHRP.hh"
+#include "child_process.hh"
+#include "csv_table.hh"
+
+namespace sot::simulator {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+using testing::CsvTable;
+
+int freeLoopbackPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
+  socklen_t length = sizeof(address);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  close(fd);
+  return ntohs(address.sin_port);
+}
+
+bool accepting(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  const bool connected = connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  close(fd);
+  return connected;
+}
+
+class RemoteControllerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("sot_simulator_remote_" + std::to_string(::getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(directory_ / "names");
+    port_ = freeLoopbackPort();
+    naming_ = "127.0.0.1:" + std::to_string(port_);
+    names_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"/usr/bin/omniNames", "-start", std::to_string(port_), "-datadir",
+                                 (directory_ / "names").string(), "-ORBendPoint",
+                                 "giop:tcp:127.0.0.1:" + std::to_string(port_)},
+        path("names.out"), path("names.err"));
+    for (int attempt = 0; attempt < 100 && !accepting(port_); ++attempt) std::this_thread::sleep_for(50ms);
+    ASSERT_TRUE(accepting(port_)) << names_->errorText();
+  }
+
+  void TearDown() override {
+    names_->signal(SIGTERM);
+    names_->wait(5s);
+    names_.reset();
+    std::filesystem::remove_all(directory_);
+  }
+
+  std::string path(const std::string& name) const { return (directory_ / name).string(); }
+  static std::string binary(const std::string& relative) { return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative; }
+  static std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+
+  // The default scene with the right shoulder at 0 instead of half-sitting.
+  std::string sceneWithArmDown() const {
+    std::ifstream defaults(source("simulator/scenes/default.scene"));
+    std::ofstream scene(path("arm_down.scene"));
+    scene << "robot " << source("simulator/models/hrp2/hrp2.urdf") << "\n";
+    for (std::string line; std::getline(defaults, line);) {
+      if (line.rfind("robot ", 0) != 0) scene << line << "\n";
+    }
+    scene << "posture RARM_JOINT0 0\n";
+    return path("arm_down.scene");
+  }
+
+  std::filesystem::path directory_;
+  int port_ = 0;
+  std::string naming_;
+  std::unique_ptr<ChildProcess> names_;
+};
+
+TEST_F(RemoteControllerTest, AControllerInAnotherProcessHoldsTheRobot) {
+  ChildProcess controller({binary("bin/sot-remote-controller"), "--controller", binary("lib/hold_posture_controller.so"),
+                           "--naming", naming_, "--name", "sot/test-holder"},
+                          path("controller.out"), path("controller.err"));
+  ASSERT_TRUE(controller.waitForError("controller registered as sot/test-holder", 20s)) << controller.errorText();
+
+  ChildProcess simulator({binary("bin/sot-simulator"), "--scene", sceneWithArmDown(), "--naming", naming_,
+                          "--remote-controller", "sot/test-holder", "--duration", "1", "--log", path("run.csv")},
+                         path("sim.out"), path("sim.err"));
+  ASSERT_EQ(simulator.wait(120s), 0) << simulator.errorText();
+  const CsvTable log(path("run.csv"));
+  ASSERT_EQ(log.rows.size(), 201u);
+  EXPECT_NEAR(log.rows.front()[log.column("RARM_JOINT0")], 0.0, 1e-6);
+  EXPECT_NEAR(log.last("RARM_JOINT0"), 0.261799, 1e-3);  // the remote controller's half-sitting
+  EXPECT_NEAR(log.last("RLEG_JOINT3"), 0.872665, 1e-3);
+  EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
+
+  controller.signal(SIGTERM);
+  EXPECT_EQ(controller.wait(10s), 0) << controller.errorText();
+  // Unregistered on shutdown: a new simulator cannot find it any more.
+  ChildProcess orphan({binary("bin/sot-simulator"), "--naming", naming_, "--remote-controller", "sot/test-holder",
+                       "--duration", "0.1"},
+                      path("orphan.out"), path("orphan.err"));
+  EXPECT_EQ(orphan.wait(60s), 1);
+  EXPECT_NE(orphan.errorText().find("no sot/test-holder in the naming service"), std::string::npos) << orphan.errorText();
+}
+
+class OrbClient {
+ public:
+  explicit OrbClient(const std::string& naming) {
+    std::vector<std::string> args{"test", "-ORBInitRef", "NameService=corbaname::" + naming};
+    std::vector<char*> argv;
+    for (std::string& arg : args) argv.push_back(arg.data());
+    int argc = static_cast<int>(argv.size());
+    orb_ = CORBA::ORB_init(argc, argv.data());
+    naming_ = CosNaming::NamingContextExt::_narrow(CORBA::Object_var(orb_->resolve_initial_references("NameService")));
+  }
+  ~OrbClient() { orb_->destroy(); }
+
+  OpenHRP::DynamicsSimulator_ptr simulator(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      try {
+        return OpenHRP::DynamicsSimulator::_narrow(CORBA::Object_var(naming_->resolve_str("sot/DynamicsSimulator")));
+      } catch (const CosNaming::NamingContext::NotFound&) {
+        std::this_thread::sleep_for(50ms);
+      }
+    }
+    return OpenHRP::DynamicsSimulator::_nil();
+  }
+
+  bool registered(const char* name) {
+    try {
+      CORBA::Object_var object = naming_->resolve_str(name);
+      return true;
+    } catch (const CosNaming::NamingContext::NotFound&) {
+      return false;
+    }
+  }
+
+ private:
+  CORBA::ORB_var orb_;
+  CosNaming::NamingContextExt_var naming_;
+};
+
+double distance(const OpenHRP::DblSequence& a, const OpenHRP::DblSequence& b) {
+  return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+}
+
+TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
+  ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming_, "--realtime"}, path("sim.out"),
+                         path("sim.err"));
+  OrbClient client(naming_);
+  OpenHRP::DynamicsSimulator_var dynamics = client.simulator(30s);
+  ASSERT_FALSE(CORBA::is_nil(dynamics)) << simulator.errorText();
+
+  OpenHRP::StringSequence_var joints = dynamics->getCharacterJointNames("hrp2");
+  ASSERT_EQ(joints->length(), 30u);
+  EXPECT_STREQ(joints[0].in(), "RLEG_JOINT0");
+  EXPECT_STREQ(joints[29].in(), "LARM_JOINT6");
+  OpenHRP::StringSequence_var sensors = dynamics->getCharacterSensorNames("hrp2");
+  ASSERT_EQ(sensors->length(), 4u);
+  EXPECT_STREQ(sensors[2].in(), "RARM_FORCE_SENSOR");
+  CORBA::String_var model = dynamics->getCharacterModelPath("hrp2");
+  EXPECT_EQ(std::string(model.in()), source("simulator/models/hrp2/hrp2.urdf"));
+
+  while (dynamics->currentTime() < 0.5) std::this_thread::sleep_for(50ms);
+  OpenHRP::SensorState_var state;
+  dynamics->getCharacterSensorState("hrp2", state.out());
+  ASSERT_EQ(state->q.length(), 30u);
+  ASSERT_EQ(state->force.length(), 4u);
+  EXPECT_NEAR(state->q[3], 0.872665, 1e-3);
+  EXPECT_NEAR(state->force[0][2] + state->force[1][2], 56.037 * 9.81, 0.02 * 56.037 * 9.81);
+  EXPECT_NEAR(state->accel[0][2], 9.81, 0.1);
+
+  OpenHRP::DblSequence_var waist;
+  dynamics->getCharacterLinkData("hrp2", "BODY", OpenHRP::ABS_TRANSFORM, waist.out());
+  ASSERT_EQ(waist->length(), 12u);
+  EXPECT_NEAR(waist[2], 0.6487, 0.005);
+  EXPECT_NEAR(waist[3 + 8], 1.0, 1e-4);  // R(2,2): upright
+
+  EXPECT_THROW(dynamics->getCharacterJointNames("hrp3"), OpenHRP::UnknownName);
+  OpenHRP::DblSequence tooShort;
+  tooShort.length(3);
+  EXPECT_THROW(dynamics->setCharacterAllLinkData("hrp2", OpenHRP::JOINT_VALUE, tooShort), OpenHRP::InvalidRequest);
+  OpenHRP::DblSequence wrench;
+  wrench.length(6);
+  for (CORBA::ULong k = 0; k < 6; ++k) wrench[k] = 0.0;
+  EXPECT_THROW(dynamics->setExternalWrench("hrp2", "NO_LINK", wrench, 1.0), OpenHRP::UnknownName);
+  const OpenHRP::DblArray3 nowhere{std::nan(""), 0.0, 0.0};
+  EXPECT_THROW(dynamics->setPersonTarget("RARM_FORCE_SENSOR", nowhere), OpenHRP::InvalidRequest);
+
+  // A 20 N push on the right hand shows on the right wrist sensor.
+  OpenHRP::DblSequence_var before;
+  dynamics->getCharacterSensorValues("hrp2", "RARM_FORCE_SENSOR", before.out());
+  wrench[1] = -20.0;
+  dynamics->setExternalWrench("hrp2", "RARM_LINK6", wrench, 5.0);
+  const double pushed = dynamics->currentTime();
+  while (dynamics->currentTime() < pushed + 0.5) std::this_thread::sleep_for(50ms);
+  OpenHRP::DblSequence_var during;
+  dynamics->getCharacterSensorValues("hrp2", "RARM_FORCE_SENSOR", during.out());
+  EXPECT_NEAR(distance(before.in(), during.in()), 20.0, 1.0);
+
+  simulator.signal(SIGTERM);
+  EXPECT_EQ(simulator.wait(20s), 0) << simulator.errorText();
+  EXPECT_NE(simulator.outputText().find("stopped by signal"), std::string::npos);
+  EXPECT_FALSE(client.registered("sot/DynamicsSimulator"));
+}
+
+}  // namespace
+}  // namespace sot::simulator
