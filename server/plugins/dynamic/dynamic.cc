@@ -175,8 +175,9 @@ std::string Dynamic::load(const std::string& fileOrModel) {
     try {
       frames.push_back(resolveOperationalPoint(loaded->model, point->target));
     } catch (const GraphError& e) {
-      throw GraphError(where + "op point '" + point->name + "' (" + point->target + ") has no place in the new model: " +
-                       e.what() + (robot_ ? "; the previous model is kept" : ""));
+      throw GraphError(where + "op point '" + point->name + "' (" + point->target +
+                       ") has no place in the new model: " + e.what() +
+                       (robot_ ? "; the previous model is kept" : ""));
     }
   }
   robot_ = std::move(loaded);
@@ -198,11 +199,12 @@ void Dynamic::createOpPoint(const std::string& pointName, const std::string& tar
   const std::string where = name() + ".createOpPoint: ";
   const std::string jacobianName = "J" + pointName;
   if (!isValidEntityName(pointName)) {
-    throw GraphError(where + "invalid op point name '" + pointName + "' (a letter or '_', then letters, digits, '_' or '-')");
+    throw GraphError(where + "invalid op point name '" + pointName +
+                     "' (a letter or '_', then letters, digits, '_' or '-')");
   }
-  const auto existing = std::find_if(opPoints_.begin(), opPoints_.end(), [&](const auto& p) { return p->name == pointName; });
-  if (existing != opPoints_.end()) {
-    throw GraphError(where + "op point '" + pointName + "' already exists (" + (*existing)->target + "); destroyOpPoint it first");
+  if (const auto existing = findOpPoint(pointName); existing != opPoints_.end()) {
+    throw GraphError(where + "op point '" + pointName + "' already exists (" + (*existing)->target +
+                     "); destroyOpPoint it first");
   }
   for (const std::string& signalName : {pointName, jacobianName}) {
     if (findSignal(signalName)) throw GraphError(where + "'" + name() + "' already has a signal '" + signalName + "'");
@@ -224,9 +226,10 @@ void Dynamic::createOpPoint(const std::string& pointName, const std::string& tar
       this, pointName, "world placement (4x4) of op point " + pointName + " (" + target + ")"));
   p.jacobian = &addDynamicSignal(std::make_unique<Output<Matrix>>(
       this, jacobianName,
-      "6 x nv Jacobian of " + pointName + " in its OWN frame: [v of its origin; angular velocity], both in " + pointName +
-          "'s axes, = " + jacobianName + ".dq"));
-  p.placement->computeWith([this, &p](Homogeneous& T, Time t) { computeOpPointPlacement(p, T, t); }).dependsOn(kinematics);
+      "6 x nv Jacobian of " + pointName + " in its OWN frame: [v of its origin; angular velocity], both in " +
+          pointName + "'s axes, = " + jacobianName + ".dq"));
+  p.placement->computeWith([this, &p](Homogeneous& T, Time t) { computeOpPointPlacement(p, T, t); })
+      .dependsOn(kinematics);
   p.jacobian->computeWith([this, &p](Matrix& J, Time t) { computeOpPointJacobian(p, J, t); }).dependsOn(kinematics);
   opPoints_.push_back(std::move(point));
 }
@@ -239,13 +242,18 @@ void Dynamic::computeOpPointPlacement(OperationalPoint& point, Homogeneous& plac
 
 void Dynamic::computeOpPointJacobian(OperationalPoint& point, Matrix& jacobian, Time t) {
   kinematics(t);
-  model::frameJacobian(robot_->model, robot_->kinematics, point.frame, model::ReferenceFrame::Local, point.jacobianBuffer);
+  model::frameJacobian(robot_->model, robot_->kinematics, point.frame, model::ReferenceFrame::Local,
+                       point.jacobianBuffer);
   jacobian = point.jacobianBuffer;
   ++point.jacobianComputations;
 }
 
+std::vector<std::unique_ptr<OperationalPoint>>::iterator Dynamic::findOpPoint(const std::string& pointName) {
+  return std::find_if(opPoints_.begin(), opPoints_.end(), [&](const auto& p) { return p->name == pointName; });
+}
+
 void Dynamic::destroyOpPoint(const std::string& pointName) {
-  const auto it = std::find_if(opPoints_.begin(), opPoints_.end(), [&](const auto& p) { return p->name == pointName; });
+  const auto it = findOpPoint(pointName);
   if (it == opPoints_.end()) {
     std::vector<std::string> names;
     for (const auto& p : opPoints_) names.push_back(p->name);

@@ -7,6 +7,10 @@
 // kinematic output (com, Jcom, op points) depends on; the dynamic outputs (zmp, inertia,
 // gravity) run the model library's own passes on a second workspace. Nothing is computed that no
 // signal reads.
+//
+// Loading another model keeps the op points: each is resolved again, by the rank or name it was
+// made with, in the new model; if one cannot be, the load fails as a whole and the previous model
+// stays, as it does for any failing load.
 #pragma once
 
 #include <sot/graph/entity.hh>
@@ -35,6 +39,7 @@ class Dynamic final : public Entity {
   std::string load(const std::string& fileOrModel);
   void createOpPoint(const std::string& name, const std::string& target);
   void destroyOpPoint(const std::string& name);
+  std::vector<std::unique_ptr<OperationalPoint>>::iterator findOpPoint(const std::string& name);
   std::string describeModel() const;
   std::string listOpPoints() const;
   std::string computationCounts() const;
@@ -53,7 +58,8 @@ class Dynamic final : public Entity {
                          "(value: passes so far)"};
   Output<Vector> com{this, "com", "centre of mass (3, world)"};
   Output<Matrix> Jcom{this, "Jcom", "3 x nv Jacobian of com, d(com)/dt = Jcom.dq"};
-  Output<Vector> zmp{this, "zmp", "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
+  Output<Vector> zmp{this, "zmp",
+                     "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
   Output<Matrix> inertia{this, "inertia", "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
   Output<Vector> gravity{this, "gravity", "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 

@@ -73,8 +73,8 @@ TEST_F(DynamicOutputsTest, KinematicOutputsEqualTheModelLibrary) {
       const int f = reference.frameIndex(frame);
       model::Matrix6X J;
       model::frameJacobian(reference, data, f, model::ReferenceFrame::Local, J);
-      EXPECT_LT((output<Homogeneous>(point)(seed) - data.framePlacements[static_cast<std::size_t>(f)].matrix()).norm(), 1e-12)
-          << point;
+      const Homogeneous expected = data.framePlacements[static_cast<std::size_t>(f)].matrix();
+      EXPECT_LT((output<Homogeneous>(point)(seed) - expected).norm(), 1e-12) << point;
       EXPECT_LT((output<Matrix>(std::string("J") + point)(seed) - J).norm(), 1e-12) << point;
     }
   }
@@ -161,8 +161,11 @@ TEST_F(DynamicOutputsTest, PaperRanksAreTheAnklesAtHalfSittingHeight) {
   EXPECT_NEAR(output<Homogeneous>("rsole")(0)(2, 3), 0.0, 1e-3);
   EXPECT_NEAR(output<Homogeneous>("lsole")(0)(2, 3), 0.0, 1e-3);
   const Eigen::Vector3d ankleAboveSole(0, 0, 0.105);
-  EXPECT_LT((rleg.topRightCorner<3, 1>() - output<Homogeneous>("rsole")(0).topRightCorner<3, 1>() - ankleAboveSole).norm(), 1e-9);
-  EXPECT_LT((lleg.topRightCorner<3, 1>() - output<Homogeneous>("lsole")(0).topRightCorner<3, 1>() - ankleAboveSole).norm(), 1e-9);
+  const auto origin = [&](const char* point) -> Eigen::Vector3d {
+    return output<Homogeneous>(point)(0).topRightCorner<3, 1>();
+  };
+  EXPECT_LT((origin("rleg") - origin("rsole") - ankleAboveSole).norm(), 1e-9);
+  EXPECT_LT((origin("lleg") - origin("lsole") - ankleAboveSole).norm(), 1e-9);
   EXPECT_LT(rleg(1, 3), -0.05);  // right foot on the right (y < 0), left on the left
   EXPECT_GT(lleg(1, 3), 0.05);
   EXPECT_NEAR(rleg(1, 3), -lleg(1, 3), 1e-9);
