@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
     if (arguments.count("remote-controller") && !arguments.count("naming")) {
       throw po::error("--remote-controller needs --naming HOST:PORT");
     }
+    parseControllerOptions(arguments["controller-option"].as<std::vector<std::string>>());
     if (arguments.count("solver-iterations") && arguments["solver-iterations"].as<int>() < 1) {
       throw po::error("--solver-iterations must be at least 1");
     }

@@ -11,7 +11,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sot/simulator/person.hh"
@@ -121,6 +123,7 @@ struct Simulation::Impl {
 
   double time = 0.0;
   std::vector<double> previousReferences, references;
+  std::vector<double> servoTargets;  // what the motors were last told, rate-limited
   ReferenceGuard guard;
   std::vector<LinkState> links, previousLinks;
   std::vector<Eigen::Vector3d> appliedForce, appliedTorque;  // per link, last step, world, at COM
@@ -289,6 +292,7 @@ void Simulation::Impl::build() {
     }
   }
   previousReferences = references;
+  servoTargets = references;
   for (const RobotJoint& joint : robot.joints) {
     auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), bulletIndex(joint.link), 0.0,
                                                          joint.effort * kPhysicsStep);
@@ -403,11 +407,18 @@ void Simulation::Impl::applyExternalForces() {
   }
 }
 
+// The servo target follows the interpolated reference no faster than the joint's velocity
+// limit, like a real motor: a step in the references never makes a torque-limited
+// dead-beat servo overshoot.
 void Simulation::Impl::physicsStep(double fraction) {
   for (std::size_t j = 0; j < motors.size(); ++j) {
-    const double delta = references[j] - previousReferences[j];
-    motors[j]->setPositionTarget(previousReferences[j] + fraction * delta, scene.servoPositionGain);
-    motors[j]->setVelocityTarget(delta / kControlPeriod, scene.servoVelocityGain);
+    const double interpolated = previousReferences[j] + fraction * (references[j] - previousReferences[j]);
+    const double limit = robot.joints[j].velocity > 0.0 ? robot.joints[j].velocity * kPhysicsStep
+                                                        : std::numeric_limits<double>::infinity();
+    const double move = std::clamp(interpolated - servoTargets[j], -limit, limit);
+    servoTargets[j] += move;
+    motors[j]->setPositionTarget(servoTargets[j], scene.servoPositionGain);
+    motors[j]->setVelocityTarget(move / kPhysicsStep, scene.servoVelocityGain);
   }
   applyExternalForces();
   world.stepSimulation(kPhysicsStep, 0, kPhysicsStep);

@@ -2,7 +2,8 @@
 // HRP-2 (or any URDF humanoid) as a floating-base Bullet multibody on flat ground, with
 // high-gain position servos, force/torque sensors, a waist IMU, external wrenches and
 // scripted persons. One control period = kStepsPerControlPeriod physics steps of
-// kPhysicsStep; the joint references of a period are interpolated over its steps.
+// kPhysicsStep; the joint references of a period are interpolated over its steps, and
+// each servo target moves no faster than its joint's velocity limit.
 // Not thread-safe: callers from several threads share one lock around it.
 
 #include <Eigen/Geometry>

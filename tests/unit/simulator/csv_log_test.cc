@@ -1,0 +1,58 @@
+#include "sot/simulator/csv_log.hh"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace sot::simulator {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+  return fields;
+}
+
+TEST(CsvLogTest, WritesAHeaderThenOneRowPerState) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("sot_csv_log_" + std::to_string(::getpid()) + ".csv")).string();
+  SensorState state;
+  state.time = 0.25;
+  state.basePose = {1, 2, 3, 4, 5, 6};
+  state.jointPositions = {0.5, -0.5};
+  for (int s = 0; s < 4; ++s) {
+    for (int k = 0; k < 6; ++k) state.forceSensors[s][k] = 10 * s + k;
+  }
+  {
+    CsvLog log(path, {"A", "B"});
+    log.write(state);
+  }
+  std::ifstream file(path);
+  std::string header, row, extra;
+  std::getline(file, header);
+  std::getline(file, row);
+  EXPECT_FALSE(std::getline(file, extra));
+  std::filesystem::remove(path);
+  const std::vector<std::string> names = split(header);
+  ASSERT_EQ(names.size(), 1u + 6u + 2u + 24u);
+  EXPECT_EQ(names[0], "time");
+  EXPECT_EQ(names[6], "base_yaw");
+  EXPECT_EQ(names[8], "B");
+  EXPECT_EQ(names[9], "RLEG_FORCE_SENSOR_fx");
+  EXPECT_EQ(names[32], "LARM_FORCE_SENSOR_tz");
+  const std::vector<std::string> values = split(row);
+  ASSERT_EQ(values.size(), names.size());
+  EXPECT_EQ(std::stod(values[0]), 0.25);
+  EXPECT_EQ(std::stod(values[3]), 3.0);
+  EXPECT_EQ(std::stod(values[7]), 0.5);
+  EXPECT_EQ(std::stod(values[9 + 6 * 3 + 5]), 35.0);
+}
+
+TEST(CsvLogTest, AnUnwritablePathIsAnError) {
+  EXPECT_THROW(CsvLog("/nonexistent/dir/log.csv", {}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sot::simulator
