@@ -1,12 +1,11 @@
 #include "sot/model/joint_space_inertia.hh"
 
 #include "newton_euler.hh"
-#include "sot/model/forward_kinematics.hh"
 
 namespace sot::model {
 
 const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const ConstVectorRef& q) {
-  forwardKinematics(model, data, q);
+  detail::bodyKinematics(model, data, q);
   detail::updateBodyInertiasAndMotions(model, data);
   const std::size_t bodyCount = model.bodies.size();
   // World-frame composite inertias add up without any change of frame.

@@ -1,6 +1,5 @@
 #include "newton_euler.hh"
 
-#include "sot/model/forward_kinematics.hh"
 #include "sot/model/free_flyer.hh"
 
 namespace sot::model::detail {
@@ -10,7 +9,13 @@ void updateBodyInertiasAndMotions(const Model& model, Data& data) {
     const Body& body = model.bodies[i];
     const Eigen::Isometry3d& placement = data.bodyPlacements[i];
     const Eigen::Matrix3d& R = placement.linear();
-    data.bodyInertias[i] = SpatialInertia::fromCom(body.mass, placement * body.com, R * body.inertia * R.transpose());
+    // R·I·Rᵀ is symmetric: one triangle of the second product is enough.
+    const Eigen::Matrix3d RI = R * body.inertia;
+    Eigen::Matrix3d rotated;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = r; c < 3; ++c) rotated(r, c) = rotated(c, r) = RI.row(r).dot(R.row(c));
+    }
+    data.bodyInertias[i] = SpatialInertia::fromCom(body.mass, placement * body.com, rotated);
     data.jointMotions[i].head<3>() = placement.translation().cross(data.worldAxes[i]);
     data.jointMotions[i].tail<3>() = data.worldAxes[i];
   }
@@ -20,7 +25,7 @@ void newtonEulerPasses(const Model& model, Data& data, const ConstVectorRef& q, 
                        const ConstVectorRef& acceleration) {
   model.checkStateSize(velocity.size(), "velocity");
   model.checkStateSize(acceleration.size(), "acceleration");
-  forwardKinematics(model, data, q);
+  bodyKinematics(model, data, q);
   updateBodyInertiasAndMotions(model, data);
 
   const Eigen::Vector3d p = q.head<3>(), rpy = q.segment<3>(3);

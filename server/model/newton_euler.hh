@@ -8,10 +8,13 @@
 
 namespace sot::model::detail {
 
+// forwardKinematics without the frames: body placements, world axes and E(rpy).
+void bodyKinematics(const Model& model, Data& data, const ConstVectorRef& q);
+
 // data.bodyInertias and data.jointMotions from the placements of forwardKinematics.
 void updateBodyInertiasAndMotions(const Model& model, Data& data);
 
-// Runs forwardKinematics, then fills data.velocities, accelerations (gravity included as a
+// Runs bodyKinematics, then fills data.velocities, accelerations (gravity included as a
 // base acceleration) and data.forces, each body's force summed over its subtree.
 void newtonEulerPasses(const Model& model, Data& data, const ConstVectorRef& q, const ConstVectorRef& velocity,
                        const ConstVectorRef& acceleration);

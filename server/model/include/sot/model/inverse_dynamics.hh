@@ -1,7 +1,8 @@
 // Inverse dynamics (recursive Newton–Euler) in the state coordinates of model.hh:
 // τ = A(q)·q̈ + b(q, q̇) + g(q). The first six entries are the generalised forces on the
 // free-flyer coordinates (force on x y z, moments on the roll pitch yaw angles), i.e. what
-// the environment must exert for the base to move as asked. Runs forwardKinematics itself.
+// the environment must exert for the base to move as asked. Updates the body placements itself
+// (data.bodyPlacements, not the frames).
 #pragma once
 
 #include "sot/model/data.hh"

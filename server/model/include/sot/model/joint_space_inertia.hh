@@ -1,5 +1,6 @@
 // Joint-space inertia matrix A(q) (composite rigid bodies), in the state coordinates of
-// model.hh: the kinetic energy is ½·q̇ᵀ·A·q̇. Runs forwardKinematics itself.
+// model.hh: the kinetic energy is ½·q̇ᵀ·A·q̇. Updates the body placements itself
+// (data.bodyPlacements, not the frames).
 #pragma once
 
 #include "sot/model/data.hh"

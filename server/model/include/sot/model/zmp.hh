@@ -1,6 +1,7 @@
 // Multibody zero-moment point on flat ground (z = 0): the point of the ground where the
 // moment of gravity and inertial forces has no horizontal component, from the total rate of
-// change of momentum. Runs forwardKinematics itself.
+// change of momentum. Updates the body placements itself
+// (data.bodyPlacements, not the frames).
 #pragma once
 
 #include "sot/model/data.hh"
