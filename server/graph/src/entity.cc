@@ -207,11 +207,12 @@ double parseNumber(std::string_view word, std::string_view what) {
   const char* begin = word.data();
   const char* end = word.data() + word.size();
   if (begin != end && *begin == '+') ++begin;
+  const bool twoSigns = begin != word.data() && begin != end && *begin == '-';  // "+-5"
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) {
+  if (ec == std::errc::result_out_of_range && !twoSigns) {
     throw GraphError(std::string(what) + ": '" + std::string(word) + "' is out of the range of a double");
   }
-  if (ec != std::errc() || ptr != end || word.empty()) {
+  if (ec != std::errc() || ptr != end || word.empty() || twoSigns) {
     throw GraphError(std::string(what) + ": expected a number, got '" + std::string(word) + "'");
   }
   if (!std::isfinite(value)) {
@@ -225,11 +226,12 @@ long parseInteger(std::string_view word, std::string_view what) {
   const char* begin = word.data();
   const char* end = word.data() + word.size();
   if (begin != end && *begin == '+') ++begin;
+  const bool twoSigns = begin != word.data() && begin != end && *begin == '-';  // "+-5"
   const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) {
+  if (ec == std::errc::result_out_of_range && !twoSigns) {
     throw GraphError(std::string(what) + ": '" + std::string(word) + "' is out of range");
   }
-  if (ec != std::errc() || ptr != end || word.empty()) {
+  if (ec != std::errc() || ptr != end || word.empty() || twoSigns) {
     throw GraphError(std::string(what) + ": expected a whole number, got '" + std::string(word) + "'");
   }
   return value;
