@@ -102,6 +102,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       while (!reader.done()) {
         const std::string joint = reader.word("joint name");
         scene.posture[joint] = reader.number("joint angle");
+        scene.postureLines[joint] = lineNumber;
       }
     } else if (key == "solver_iterations") {
       const double iterations = reader.positive("iteration count");
@@ -120,6 +121,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       scene.ground = value == "on";
     } else if (key == "foot") {
       SceneFoot foot;
+      foot.line = lineNumber;
       foot.link = reader.word("link name");
       for (int i = 0; i < 3; ++i) foot.size[i] = reader.positive("box size");
       foot.center = reader.vector("box centre");
@@ -133,6 +135,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       scene.boxes.push_back(box);
     } else if (key == "person") {
       ScenePerson person;
+      person.line = lineNumber;
       person.frame = reader.word("frame name");
       reader.keyword("stiffness");
       person.stiffness = reader.positive("stiffness");
@@ -155,6 +158,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
       person.waypoints.push_back(waypoint);
     } else if (key == "wrench") {
       SceneWrench wrench;
+      wrench.line = lineNumber;
       wrench.frame = reader.word("frame name");
       reader.keyword("start");
       wrench.start = reader.number("start time");

@@ -139,6 +139,11 @@ struct Simulation::Impl {
   int bulletIndex(int link) const { return link - 1; }
   Eigen::Isometry3d linkPose(int link) const { return links[link].bulletPose * principal[link].fromLink.inverse(); }
   std::pair<int, Eigen::Isometry3d> locate(const std::string& name) const;
+  std::pair<int, Eigen::Isometry3d> locateInScene(const std::string& name, int line, const char* setting) const;
+  int lineOf(const std::string& joint) const {
+    const auto found = scene.postureLines.find(joint);
+    return found == scene.postureLines.end() ? 0 : found->second;
+  }
   void build();
   void addStaticBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
   void placeRobot();
@@ -171,7 +176,9 @@ Simulation::Impl::Impl(const Scene& sceneIn)
             }()) {
   for (const RobotJoint& joint : robot.joints) jointNames.push_back(joint.name);
   for (const auto& [name, angle] : scene.posture) {
-    if (robot.jointIndex(name) < 0) throw SceneError(scene.path, 0, "posture: no joint '" + name + "' in " + robot.path);
+    if (robot.jointIndex(name) < 0) {
+      throw SceneError(scene.path, lineOf(name), "posture: no joint '" + name + "' in " + robot.path);
+    }
   }
   build();
 }
@@ -187,6 +194,14 @@ std::pair<int, Eigen::Isometry3d> Simulation::Impl::locate(const std::string& na
   if (const int link = robot.linkIndex(name); link >= 0) return {link, Eigen::Isometry3d::Identity()};
   if (const RobotFrame* frame = robot.frame(name)) return {frame->link, frame->offset};
   throw std::invalid_argument("no link or frame '" + name + "' in " + robot.path);
+}
+
+std::pair<int, Eigen::Isometry3d> Simulation::Impl::locateInScene(const std::string& name, int line,
+                                                                  const char* setting) const {
+  if (robot.linkIndex(name) < 0 && !robot.frame(name)) {
+    throw SceneError(scene.path, line, std::string(setting) + ": no link or frame '" + name + "' in " + robot.path);
+  }
+  return locate(name);
 }
 
 void Simulation::Impl::addStaticBox(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
@@ -236,7 +251,7 @@ void Simulation::Impl::build() {
 
   for (const SceneFoot& foot : scene.feet) {
     const int link = robot.linkIndex(foot.link);
-    if (link < 0) throw SceneError(scene.path, 0, "foot: no link '" + foot.link + "' in " + robot.path);
+    if (link < 0) throw SceneError(scene.path, foot.line, "foot: no link '" + foot.link + "' in " + robot.path);
     footLinks.push_back(link);
     feet.push_back(foot);
   }
@@ -287,8 +302,9 @@ void Simulation::Impl::build() {
   for (const auto& [name, angle] : scene.posture) references[robot.jointIndex(name)] = angle;
   for (std::size_t j = 0; j < references.size(); ++j) {
     if (references[j] < robot.joints[j].lower || references[j] > robot.joints[j].upper) {
-      throw SceneError(scene.path, 0, "posture: " + robot.joints[j].name + " = " + std::to_string(references[j]) +
-                                          " is outside the joint's limits");
+      throw SceneError(scene.path, lineOf(robot.joints[j].name),
+                       "posture: " + robot.joints[j].name + " = " + std::to_string(references[j]) +
+                           " is outside the joint's limits");
     }
   }
   previousReferences = references;
@@ -321,11 +337,11 @@ void Simulation::Impl::build() {
     forceSensors.push_back(sensor);
   }
   for (const ScenePerson& config : scene.persons) {
-    const auto [link, offset] = locate(config.frame);
+    const auto [link, offset] = locateInScene(config.frame, config.line, "person");
     persons.push_back({PersonSpring(config), link, offset.translation()});
   }
   for (const SceneWrench& wrench : scene.wrenches) {
-    const auto [link, offset] = locate(wrench.frame);
+    const auto [link, offset] = locateInScene(wrench.frame, wrench.line, "wrench");
     wrenches.push_back({link, offset.translation(), wrench.force, wrench.torque, wrench.start,
                         wrench.start + wrench.duration});
   }

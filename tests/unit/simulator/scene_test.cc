@@ -93,6 +93,18 @@ TEST(SceneTest, LoadsTheDefaultSceneFromDisk) {
   EXPECT_EQ(scene.feet.size(), 2u);
 }
 
+TEST(SceneTest, EveryShippedSceneLoads) {
+  const std::filesystem::path folder = std::filesystem::path(std::getenv("SOT_SOURCE_DIR")) / "simulator/scenes";
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    if (entry.path().extension() != ".scene") continue;
+    EXPECT_NO_THROW(loadScene(entry.path().string())) << entry.path();
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 2);
+  EXPECT_EQ(loadScene((folder / "person.scene").string()).persons.size(), 2u);
+}
+
 TEST(SceneTest, AMissingFileIsAnErrorNamingIt) {
   try {
     loadScene("/nonexistent/none.scene");

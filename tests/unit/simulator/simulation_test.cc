@@ -120,6 +120,38 @@ TEST(SimulationTest, WristSensorReadsTheHandsWeightAndAPush) {
   EXPECT_LT((worldForce(sim, 2) - resting).norm(), 0.05);
 }
 
+TEST(SimulationTest, APersonPullsTheWristThroughASpringDamper) {
+  Scene scene = loadScene(defaultScenePath());
+  ScenePerson person;
+  person.frame = "RARM_FORCE_SENSOR";
+  person.stiffness = 200.0;
+  person.damping = 20.0;
+  person.start = 0.5;
+  person.waypoints = {{0.5, Eigen::Vector3d(0.05, 0.0, 0.0)}};
+  scene.persons.push_back(person);
+  Simulation sim(scene);
+  while (sim.time() < 0.5 - 1e-9) sim.stepControlPeriod();
+  const Eigen::Vector3d resting = worldForce(sim, 2);
+  const Eigen::Vector3d grip = sim.framePose("RARM_FORCE_SENSOR").translation();
+  while (sim.time() < 2.0 - 1e-9) sim.stepControlPeriod();
+  // The stiff arm servos keep the wrist still, so the pull is k times the anchor's travel.
+  const Eigen::Vector3d wrist = sim.framePose("RARM_FORCE_SENSOR").translation();
+  EXPECT_LT((wrist - grip).norm(), 0.002);
+  const Eigen::Vector3d expected = 200.0 * (grip + Eigen::Vector3d(0.05, 0.0, 0.0) - wrist);
+  EXPECT_LT((sim.personForce("RARM_FORCE_SENSOR") - expected).norm(), 0.1);
+  EXPECT_LT((worldForce(sim, 2) - resting - expected).norm(), 0.5);
+
+  sim.setPersonTarget("RARM_FORCE_SENSOR", grip + Eigen::Vector3d(0.0, 0.0, 0.02));
+  while (sim.time() < 2.5 - 1e-9) sim.stepControlPeriod();
+  EXPECT_NEAR((worldForce(sim, 2) - resting).z(), 4.0, 0.5);
+  EXPECT_NEAR((worldForce(sim, 2) - resting).x(), 0.0, 0.5);
+
+  sim.setPersonEnabled("RARM_FORCE_SENSOR", false);
+  while (sim.time() < 3.0 - 1e-9) sim.stepControlPeriod();
+  EXPECT_EQ(sim.personForce("RARM_FORCE_SENSOR"), Eigen::Vector3d::Zero());
+  EXPECT_LT((worldForce(sim, 2) - resting).norm(), 0.05);
+}
+
 TEST(SimulationTest, FallsFreelyWithoutGround) {
   Scene scene = loadScene(defaultScenePath());
   scene.ground = false;
@@ -129,6 +161,24 @@ TEST(SimulationTest, FallsFreelyWithoutGround) {
   const double t = sim.time();
   EXPECT_NEAR(sim.framePose("BODY").translation().z(), start - 0.5 * Simulation::kGravity * t * t, 0.01);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(sim.sensors().accelerometer[k], 0.0, 0.05);
+}
+
+std::string robotErrorOf(const std::string& extraLines) {
+  const std::string urdf = std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/models/hrp2/hrp2.urdf";
+  try {
+    Simulation sim(parseScene("robot " + urdf + "\n" + extraLines, "/scenes/test.scene"));
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(SimulationTest, SceneErrorsFoundWithTheRobotNameTheLine) {
+  EXPECT_EQ(robotErrorOf("posture RLEG_JOINT0 0\nposture RLEG_JOINT9 0.1\n").rfind("/scenes/test.scene:3: posture: no joint 'RLEG_JOINT9' in ", 0), 0u);
+  EXPECT_EQ(robotErrorOf("\nposture HEAD_JOINT0 2\n").rfind("/scenes/test.scene:3: posture: HEAD_JOINT0 = 2.000000 is outside the joint's limits", 0), 0u);
+  EXPECT_EQ(robotErrorOf("foot RLEG_LINK9 0.2 0.1 0.02 0 0 0\n").rfind("/scenes/test.scene:2: foot: no link 'RLEG_LINK9' in ", 0), 0u);
+  EXPECT_EQ(robotErrorOf("person HAND stiffness 1 damping 1 start 0\n").rfind("/scenes/test.scene:2: person: no link or frame 'HAND' in ", 0), 0u);
+  EXPECT_EQ(robotErrorOf("\n\nwrench NOSE start 0 duration 1 force 0 0 1\n").rfind("/scenes/test.scene:4: wrench: no link or frame 'NOSE'", 0), 0u);
 }
 
 TEST(SimulationTest, RefusesNonFiniteAndOutOfLimitReferences) {

@@ -26,6 +26,7 @@ struct SceneBox {
 
 // A box collider on a link that touches the ground (a foot sole), in the link's frame.
 struct SceneFoot {
+  int line = 0;  // in the scene file, for errors found once the robot is known
   std::string link;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
@@ -38,6 +39,7 @@ struct SceneWaypoint {
 
 // A person holding a robot frame through a spring-damper whose anchor follows waypoints.
 struct ScenePerson {
+  int line = 0;
   std::string frame;
   double stiffness = 0.0;  // N/m
   double damping = 0.0;    // N s/m
@@ -47,6 +49,7 @@ struct ScenePerson {
 
 // A wrench applied at a link's or frame's origin for a while (world axes).
 struct SceneWrench {
+  int line = 0;
   std::string frame;
   double start = 0.0;
   double duration = 0.0;
@@ -60,6 +63,7 @@ struct Scene {
   Eigen::Vector3d basePosition{0.0, 0.0, 0.6487};
   Eigen::Vector3d baseRpy = Eigen::Vector3d::Zero();
   std::map<std::string, double> posture;  // joint name -> rad; unnamed joints start at 0
+  std::map<std::string, int> postureLines;  // joint name -> line of its last posture entry
   int solverIterations = 50;
   double friction = 1.0;
   double servoPositionGain = 1.0;  // Bullet motor kp (dead-beat at 1)
