@@ -7,3 +7,5 @@ sot_library(sot_solver
     src/weighted_stack.cc
     src/damped_least_squares.cc
   PUBLIC_LIBS Eigen3::Eigen)
+# Small dense kernels called every control period: -O3 is measurably faster than -O2 here.
+target_compile_options(sot_solver PRIVATE -O3)

@@ -8,6 +8,13 @@
 #include "weighted_stack.hh"
 
 namespace sot::solver {
+namespace {
+
+// A downdated squared norm is recomputed once it has fallen under this share of its
+// reference: from there on, rounding in the subtraction could matter.
+constexpr double kNormRecomputeRatio = 1e-4;
+
+}  // namespace
 
 struct HierarchicalSolver::Workspace {
   WeightedStack stack;
@@ -16,9 +23,18 @@ struct HierarchicalSolver::Workspace {
   // the reflectors is the orthonormal basis whose trailing columns span Z_i.
   Eigen::MatrixXd reflectors;
   Eigen::VectorXd reflectorCoefficients;
+  Eigen::VectorXi reflectorLengths;  // the c-th reflector acts on entries [c, c + length)
   Eigen::VectorXd coordinates;  // u in the basis of the reflectors
   Eigen::VectorXd residual;
+  Eigen::VectorXd rowNorms;           // squared, over the free columns, of the level's rows
+  Eigen::VectorXd referenceRowNorms;  // the last exactly computed value of each
   Eigen::VectorXd householderWorkspace;
+  // One level's reflectors in compact WY form, H_0 ⋯ H_{k-1} = I − V T Vᵀ, so that the rows
+  // below take them in two matrix products rather than k rank-one updates.
+  Eigen::MatrixXd blockReflectors;   // V
+  Eigen::MatrixXd triangularFactor;  // T
+  Eigen::MatrixXd rowsTimesReflectors;
+  Eigen::MatrixXd rowsTimesFactor;
   Eigen::VectorXd velocity;
   SolveReport report;
   int maxRowsPerLevel = 0;
@@ -27,6 +43,7 @@ struct HierarchicalSolver::Workspace {
   void reserve(int dofCount, int rowsPerLevel, int levels);
   void ensureCapacity(std::span<const TaskLevel> levels);
   int reduceLevel(int level, int firstFreeColumn);
+  void applyToRowsBelow(int level, int firstFreeColumn, int rank);
 };
 
 void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int levels) {
@@ -36,9 +53,16 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   leastSquares.reserve(maxRowsPerLevel, dofCount);
   reflectors.resize(dofCount, dofCount);
   reflectorCoefficients.resize(dofCount);
+  reflectorLengths.resize(dofCount);
   coordinates.resize(dofCount);
   residual.resize(maxRowsPerLevel);
+  rowNorms.resize(maxRowsPerLevel);
+  referenceRowNorms.resize(maxRowsPerLevel);
   householderWorkspace.resize(std::max(dofCount, maxRowsPerLevel * maxLevels));
+  blockReflectors.resize(dofCount, dofCount);
+  triangularFactor.resize(dofCount, dofCount);
+  rowsTimesReflectors.resize(maxRowsPerLevel * maxLevels, dofCount);
+  rowsTimesFactor.resize(maxRowsPerLevel * maxLevels, dofCount);
   velocity = Eigen::VectorXd::Zero(dofCount);
   report.reserve(maxRowsPerLevel, maxLevels);
 }
@@ -51,45 +75,93 @@ void HierarchicalSolver::Workspace::ensureCapacity(std::span<const TaskLevel> le
 }
 
 // Row-pivoted Householder reduction of J̃_i Z_{i-1} (the columns from `firstFreeColumn` on):
-// each pivot row is rotated onto one new column, the reflector is applied to every row
-// below, and the reduction stops at the first pivot whose norm is at or under τ_i.
+// each pivot row is rotated onto one new column, the reflector is applied to the level's
+// remaining rows, and the reduction stops at the first pivot whose norm is at or under τ_i.
 // Returns the rank; the level's rows then hold L (m × rank) in those new columns.
+// A reflector only spans its row up to the last nonzero entry, which keeps the sparsity of
+// real Jacobians (a foot does not move the arms) out of the arithmetic.
 int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
   Eigen::MatrixXd& jacobians = stack.jacobians();
   Eigen::VectorXd& rates = stack.rates();
   const int n = stack.dofCount();
   const int first = stack.rowOffset(level);
   const int rows = stack.rowCount(level);
-  const int end = stack.totalRows();
   const double threshold = stack.rankThreshold(level);
+  for (int r = 0; r < rows; ++r) {
+    rowNorms[r] = jacobians.row(first + r).tail(n - firstFreeColumn).squaredNorm();
+    referenceRowNorms[r] = rowNorms[r];
+  }
   int rank = 0;
   while (rank < rows && firstFreeColumn + rank < n) {
     const int column = firstFreeColumn + rank;
     const int width = n - column;
     Eigen::Index pivot = 0;
-    const double pivotNorm = std::sqrt(jacobians.block(first + rank, column, rows - rank, width)
-                                           .rowwise()
-                                           .squaredNorm()
-                                           .maxCoeff(&pivot));
-    if (pivotNorm <= threshold) break;
+    if (std::sqrt(rowNorms.segment(rank, rows - rank).maxCoeff(&pivot)) <= threshold) break;
     const int pivotRow = first + rank;
     if (pivot != 0) {
       jacobians.row(pivotRow).swap(jacobians.row(pivotRow + pivot));
       std::swap(rates[pivotRow], rates[pivotRow + pivot]);
+      std::swap(rowNorms[rank], rowNorms[rank + pivot]);
+      std::swap(referenceRowNorms[rank], referenceRowNorms[rank + pivot]);
     }
-    auto reflector = reflectors.col(column).tail(width);
-    reflector = jacobians.row(pivotRow).tail(width).transpose();
+    auto pivotTail = jacobians.row(pivotRow).tail(width);
+    int length = width;
+    while (length > 1 && pivotTail(length - 1) == 0) --length;
+    reflectorLengths[column] = length;
+    auto reflector = reflectors.col(column).segment(column, length);
+    reflector = pivotTail.head(length).transpose();
     double beta = 0;
     reflector.makeHouseholderInPlace(reflectorCoefficients[column], beta);
-    jacobians.row(pivotRow).tail(width).setZero();
-    jacobians(pivotRow, column) = beta;
-    if (pivotRow + 1 < end)
-      jacobians.block(pivotRow + 1, column, end - pivotRow - 1, width)
-          .applyHouseholderOnTheRight(reflector.tail(width - 1), reflectorCoefficients[column],
+    pivotTail.head(length).setZero();
+    pivotTail(0) = beta;
+    const int remaining = rows - rank - 1;
+    if (remaining > 0)
+      jacobians.block(pivotRow + 1, column, remaining, length)
+          .applyHouseholderOnTheRight(reflector.tail(length - 1), reflectorCoefficients[column],
                                       householderWorkspace.data());
+    // The reflector keeps each row's norm over [column, n); dropping `column` downdates it.
+    // Once most of a norm has cancelled, the downdate is no longer accurate: recompute.
+    for (int r = rank + 1; r < rows; ++r) {
+      const double leaving = jacobians(first + r, column);
+      rowNorms[r] -= leaving * leaving;
+      if (rowNorms[r] < kNormRecomputeRatio * referenceRowNorms[r]) {
+        rowNorms[r] = jacobians.row(first + r).tail(width - 1).squaredNorm();
+        referenceRowNorms[r] = rowNorms[r];
+      }
+    }
     ++rank;
   }
   return rank;
+}
+
+void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
+  const int below = stack.rowOffset(level) + stack.rowCount(level);
+  const int belowCount = stack.totalRows() - below;
+  if (rank == 0 || belowCount == 0) return;
+  int span = 0;
+  for (int j = 0; j < rank; ++j) span = std::max(span, j + reflectorLengths[firstFreeColumn + j]);
+  auto v = blockReflectors.topLeftCorner(span, rank);
+  auto t = triangularFactor.topLeftCorner(rank, rank);
+  for (int j = 0; j < rank; ++j) {
+    const int column = firstFreeColumn + j;
+    const int length = reflectorLengths[column];
+    const double tau = reflectorCoefficients[column];
+    v.col(j).setZero();
+    v(j, j) = 1;
+    v.col(j).segment(j + 1, length - 1) = reflectors.col(column).segment(column + 1, length - 1);
+    auto overlaps = householderWorkspace.head(j);
+    overlaps.noalias() = v.block(j, 0, span - j, j).transpose() * v.col(j).tail(span - j);
+    t.col(j).head(j).noalias() = t.topLeftCorner(j, j).triangularView<Eigen::Upper>() * overlaps;
+    t.col(j).head(j) *= -tau;
+    t.col(j).tail(rank - j).setZero();
+    t(j, j) = tau;
+  }
+  auto rowsBelow = stack.jacobians().block(below, firstFreeColumn, belowCount, span);
+  auto times = rowsTimesReflectors.topLeftCorner(belowCount, rank);
+  auto timesFactor = rowsTimesFactor.topLeftCorner(belowCount, rank);
+  times.noalias() = rowsBelow * v;
+  timesFactor.noalias() = times * t.triangularView<Eigen::Upper>();
+  rowsBelow.noalias() -= timesFactor * v.transpose();
 }
 
 HierarchicalSolver::HierarchicalSolver() : workspace_(std::make_unique<Workspace>()) {}
@@ -115,7 +187,6 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
 
   const Eigen::MatrixXd& jacobians = ws.stack.jacobians();
   const Eigen::VectorXd& rates = ws.stack.rates();
-  const int n = ws.stack.dofCount();
   auto& coordinates = ws.coordinates;
   coordinates.setZero();
   int usedColumns = 0;
@@ -123,6 +194,7 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
     const int first = ws.stack.rowOffset(level);
     const int rows = ws.stack.rowCount(level);
     const int rank = ws.reduceLevel(level, usedColumns);
+    ws.applyToRowsBelow(level, usedColumns, rank);
     ws.report.setRank(level, rank);
     if (rank == 0) continue;
     auto residual = ws.residual.head(rows);
@@ -133,11 +205,13 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
                           coordinates.segment(usedColumns, rank));
     usedColumns += rank;
   }
-  for (int column = usedColumns - 1; column >= 0; --column)
-    coordinates.tail(n - column)
-        .applyHouseholderOnTheLeft(ws.reflectors.col(column).tail(n - column - 1),
+  for (int column = usedColumns - 1; column >= 0; --column) {
+    const int length = ws.reflectorLengths[column];
+    coordinates.segment(column, length)
+        .applyHouseholderOnTheLeft(ws.reflectors.col(column).segment(column + 1, length - 1),
                                    ws.reflectorCoefficients[column],
                                    ws.householderWorkspace.data());
+  }
   ws.stack.toJointVelocity(coordinates);
   ws.velocity = coordinates;
   ws.report.finish(levels, ws.velocity);
