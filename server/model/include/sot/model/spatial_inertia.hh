@@ -22,7 +22,7 @@ struct SpatialInertia {
   }
 
   // Momentum [m·v − h×ω; h×v + I_O·ω] of the body moving with `motion`.
-  Vector6d operator*(const Vector6d& motion) const {
+  [[gnu::always_inline]] Vector6d operator*(const Vector6d& motion) const {
     const auto v = motion.head<3>();
     const auto w = motion.tail<3>();
     Vector6d momentum;
@@ -53,7 +53,7 @@ struct SpatialInertia {
 };
 
 // Motion cross product v ×ₘ m (the rate of change of m carried by a body moving with v).
-inline Vector6d crossMotion(const Vector6d& v, const Vector6d& m) {
+[[gnu::always_inline]] inline Vector6d crossMotion(const Vector6d& v, const Vector6d& m) {
   Vector6d out;
   out.head<3>() = v.tail<3>().cross(m.head<3>()) + v.head<3>().cross(m.tail<3>());
   out.tail<3>() = v.tail<3>().cross(m.tail<3>());
@@ -61,7 +61,7 @@ inline Vector6d crossMotion(const Vector6d& v, const Vector6d& m) {
 }
 
 // Force cross product v ×* f.
-inline Vector6d crossForce(const Vector6d& v, const Vector6d& f) {
+[[gnu::always_inline]] inline Vector6d crossForce(const Vector6d& v, const Vector6d& f) {
   Vector6d out;
   out.head<3>() = v.tail<3>().cross(f.head<3>());
   out.tail<3>() = v.tail<3>().cross(f.tail<3>()) + v.head<3>().cross(f.head<3>());
