@@ -23,6 +23,17 @@ bool isPlainWord(std::string_view word) {
 
 std::string quotedWord(std::string_view word) { return "'" + shownText(word) + "'"; }
 
+std::string arityError(const BuiltinInfo& builtin, std::size_t count) {
+  std::string expected = std::to_string(builtin.minArgs);
+  if (builtin.maxArgs == kAny) {
+    expected = "at least " + expected;
+  } else if (builtin.maxArgs != builtin.minArgs) {
+    expected += " or " + std::to_string(builtin.maxArgs);
+  }
+  return std::string(builtin.name) + ": expected " + expected + " argument" + (builtin.maxArgs == 1 ? "" : "s") +
+         ", got " + std::to_string(count) + " (usage: " + std::string(builtin.usage) + ")";
+}
+
 std::vector<std::string> builtinNames() {
   std::vector<std::string> names;
   for (const BuiltinInfo& b : builtinTable()) names.emplace_back(b.name);
@@ -99,15 +110,7 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
                               std::string& out) {
   const std::vector<Word>& w = line.words;
   const std::size_t count = w.size() - 1;
-  if (count < builtin.minArgs || count > builtin.maxArgs) {
-    std::string expected = builtin.maxArgs == kAny          ? "at least " + std::to_string(builtin.minArgs)
-                           : builtin.minArgs == builtin.maxArgs ? std::to_string(builtin.minArgs)
-                                                                : std::to_string(builtin.minArgs) + " or " +
-                                                                      std::to_string(builtin.maxArgs);
-    const bool plural = builtin.maxArgs != 1;
-    throw GraphError(std::string(builtin.name) + ": expected " + expected + " argument" + (plural ? "s" : "") +
-                     ", got " + std::to_string(count) + " (usage: " + std::string(builtin.usage) + ")");
-  }
+  if (count < builtin.minArgs || count > builtin.maxArgs) throw GraphError(arityError(builtin, count));
   const std::string_view name = builtin.name;
   Pool& pool = engine_.pool();
   if (name == "loadPlugin" || name == "unloadPlugin") {
