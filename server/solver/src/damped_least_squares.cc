@@ -1,5 +1,7 @@
 #include "damped_least_squares.hh"
 
+#include "reflector_kernels.hh"
+
 #include <Eigen/Householder>
 #include <algorithm>
 
@@ -38,10 +40,9 @@ void DampedLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix,
     double beta = 0;
     column.makeHouseholderInPlace(tau, beta);
     const auto essential = column.tail(stackedRows - j - 1);
-    system.bottomRightCorner(stackedRows - j, cols - j - 1)
-        .applyHouseholderOnTheLeft(essential, tau, householderWorkspace_.data());
-    rhs.tail(stackedRows - j).applyHouseholderOnTheLeft(essential, tau,
-                                                        householderWorkspace_.data());
+    kernels::reflectRows(system.bottomRightCorner(stackedRows - j, cols - j - 1),
+                         essential.data(), tau);
+    kernels::reflectRows(rhs.tail(stackedRows - j), essential.data(), tau);
     column(0) = beta;
   }
   solution = rhs.head(cols);

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "damped_least_squares.hh"
+#include "full_column_rank_least_squares.hh"
+#include "reflector_kernels.hh"
 #include "weighted_stack.hh"
 
 namespace sot::solver {
@@ -19,6 +21,7 @@ constexpr double kNormRecomputeRatio = 1e-4;
 struct HierarchicalSolver::Workspace {
   WeightedStack stack;
   DampedLeastSquares leastSquares;
+  FullColumnRankLeastSquares tallLeastSquares;
   // Column c holds the essential part of the c-th reflector (rows c+1..n-1); the product of
   // the reflectors is the orthonormal basis whose trailing columns span Z_i.
   Eigen::MatrixXd reflectors;
@@ -29,12 +32,6 @@ struct HierarchicalSolver::Workspace {
   Eigen::VectorXd rowNorms;           // squared, over the free columns, of the level's rows
   Eigen::VectorXd referenceRowNorms;  // the last exactly computed value of each
   Eigen::VectorXd householderWorkspace;
-  // One level's reflectors in compact WY form, H_0 ⋯ H_{k-1} = I − V T Vᵀ, so that the rows
-  // below take them in two matrix products rather than k rank-one updates.
-  Eigen::MatrixXd blockReflectors;   // V
-  Eigen::MatrixXd triangularFactor;  // T
-  Eigen::MatrixXd rowsTimesReflectors;
-  Eigen::MatrixXd rowsTimesFactor;
   Eigen::VectorXd velocity;
   SolveReport report;
   int maxRowsPerLevel = 0;
@@ -51,6 +48,7 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   maxLevels = std::max(maxLevels, levels);
   stack.reserve(dofCount, maxRowsPerLevel, maxLevels);
   leastSquares.reserve(maxRowsPerLevel, dofCount);
+  tallLeastSquares.reserve(maxRowsPerLevel, dofCount);
   reflectors.resize(dofCount, dofCount);
   reflectorCoefficients.resize(dofCount);
   reflectorLengths.resize(dofCount);
@@ -59,10 +57,6 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   rowNorms.resize(maxRowsPerLevel);
   referenceRowNorms.resize(maxRowsPerLevel);
   householderWorkspace.resize(std::max(dofCount, maxRowsPerLevel * maxLevels));
-  blockReflectors.resize(dofCount, dofCount);
-  triangularFactor.resize(dofCount, dofCount);
-  rowsTimesReflectors.resize(maxRowsPerLevel * maxLevels, dofCount);
-  rowsTimesFactor.resize(maxRowsPerLevel * maxLevels, dofCount);
   velocity = Eigen::VectorXd::Zero(dofCount);
   report.reserve(maxRowsPerLevel, maxLevels);
 }
@@ -116,9 +110,9 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
     pivotTail(0) = beta;
     const int remaining = rows - rank - 1;
     if (remaining > 0)
-      jacobians.block(pivotRow + 1, column, remaining, length)
-          .applyHouseholderOnTheRight(reflector.tail(length - 1), reflectorCoefficients[column],
-                                      householderWorkspace.data());
+      kernels::reflectColumns(jacobians.block(pivotRow + 1, column, remaining, length),
+                              reflector.data() + 1, reflectorCoefficients[column],
+                              householderWorkspace.data());
     // The reflector keeps each row's norm over [column, n); dropping `column` downdates it.
     // Once most of a norm has cancelled, the downdate is no longer accurate: recompute.
     for (int r = rank + 1; r < rows; ++r) {
@@ -137,31 +131,11 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
 void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
   const int below = stack.rowOffset(level) + stack.rowCount(level);
   const int belowCount = stack.totalRows() - below;
-  if (rank == 0 || belowCount == 0) return;
-  int span = 0;
-  for (int j = 0; j < rank; ++j) span = std::max(span, j + reflectorLengths[firstFreeColumn + j]);
-  auto v = blockReflectors.topLeftCorner(span, rank);
-  auto t = triangularFactor.topLeftCorner(rank, rank);
-  for (int j = 0; j < rank; ++j) {
-    const int column = firstFreeColumn + j;
-    const int length = reflectorLengths[column];
-    const double tau = reflectorCoefficients[column];
-    v.col(j).setZero();
-    v(j, j) = 1;
-    v.col(j).segment(j + 1, length - 1) = reflectors.col(column).segment(column + 1, length - 1);
-    auto overlaps = householderWorkspace.head(j);
-    overlaps.noalias() = v.block(j, 0, span - j, j).transpose() * v.col(j).tail(span - j);
-    t.col(j).head(j).noalias() = t.topLeftCorner(j, j).triangularView<Eigen::Upper>() * overlaps;
-    t.col(j).head(j) *= -tau;
-    t.col(j).tail(rank - j).setZero();
-    t(j, j) = tau;
-  }
-  auto rowsBelow = stack.jacobians().block(below, firstFreeColumn, belowCount, span);
-  auto times = rowsTimesReflectors.topLeftCorner(belowCount, rank);
-  auto timesFactor = rowsTimesFactor.topLeftCorner(belowCount, rank);
-  times.noalias() = rowsBelow * v;
-  timesFactor.noalias() = times * t.triangularView<Eigen::Upper>();
-  rowsBelow.noalias() -= timesFactor * v.transpose();
+  for (int column = firstFreeColumn; column < firstFreeColumn + rank && belowCount > 0; ++column)
+    kernels::reflectColumns(
+        stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
+        reflectors.col(column).data() + column + 1, reflectorCoefficients[column],
+        householderWorkspace.data());
 }
 
 HierarchicalSolver::HierarchicalSolver() : workspace_(std::make_unique<Workspace>()) {}
@@ -189,23 +163,39 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
   const Eigen::VectorXd& rates = ws.stack.rates();
   auto& coordinates = ws.coordinates;
   coordinates.setZero();
+  const int n = ws.stack.dofCount();
   int usedColumns = 0;
+  int reflectorCount = 0;
   for (int level = 0; level < ws.stack.levelCount(); ++level) {
     const int first = ws.stack.rowOffset(level);
     const int rows = ws.stack.rowCount(level);
+    auto residual = ws.residual.head(rows);
+    const auto computeResidual = [&] {
+      residual = rates.segment(first, rows);
+      residual.noalias() -=
+          jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
+    };
+    if (usedColumns < n && rows >= n - usedColumns) {
+      computeResidual();
+      if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns),
+                                    residual, ws.stack.rankThreshold(level), damping,
+                                    coordinates.tail(n - usedColumns))) {
+        ws.report.setRank(level, n - usedColumns);
+        usedColumns = n;
+        continue;
+      }
+    }
     const int rank = ws.reduceLevel(level, usedColumns);
     ws.applyToRowsBelow(level, usedColumns, rank);
     ws.report.setRank(level, rank);
     if (rank == 0) continue;
-    auto residual = ws.residual.head(rows);
-    residual = rates.segment(first, rows);
-    residual.noalias() -=
-        jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
+    computeResidual();
     ws.leastSquares.solve(jacobians.block(first, usedColumns, rows, rank), residual, damping,
                           coordinates.segment(usedColumns, rank));
     usedColumns += rank;
+    reflectorCount = usedColumns;
   }
-  for (int column = usedColumns - 1; column >= 0; --column) {
+  for (int column = reflectorCount - 1; column >= 0; --column) {
     const int length = ws.reflectorLengths[column];
     coordinates.segment(column, length)
         .applyHouseholderOnTheLeft(ws.reflectors.col(column).segment(column + 1, length - 1),
