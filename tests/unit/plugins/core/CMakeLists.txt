@@ -1,0 +1,5 @@
+sot_test(core_feature_test SOURCES feature_test.cc LIBS Sot::sot_core Sot::sot_model)
+sot_test(core_stack_of_tasks_test SOURCES stack_of_tasks_test.cc LIBS Sot::sot_core)
+add_dependencies(core_stack_of_tasks_test sot-core)
+sot_test(core_operators_test SOURCES operators_test.cc LIBS Sot::sot_core)
+add_dependencies(core_operators_test sot-core)

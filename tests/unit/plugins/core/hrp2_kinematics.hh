@@ -1,0 +1,58 @@
+// HRP-2 from the committed URDF, and the signals the Dynamic entity would give a feature:
+// the pose of a frame and its Jacobian, or the CoM and its Jacobian, at a state q.
+#pragma once
+
+#include <sot/graph/types.hh>
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/load_urdf.hh>
+
+#include <cstdlib>
+#include <string>
+
+namespace sot::core::test {
+
+inline const model::Model& hrp2() {
+  static const model::Model robot = [] {
+    const char* source = std::getenv("SOT_SOURCE_DIR");
+    return model::loadUrdf(std::string(source ? source : ".") + "/simulator/models/hrp2/hrp2.urdf");
+  }();
+  return robot;
+}
+
+// DESIGN.md §7.
+inline Vector halfSitting() {
+  Vector q(36);
+  q << 0, 0, 0.6487, 0, 0, 0,                       //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
+      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
+      0, 0, 0, 0,                                   //
+      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,  //
+      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
+  return q;
+}
+
+class Hrp2Kinematics {
+ public:
+  Hrp2Kinematics() : data_(hrp2()) {}
+  void update(const Vector& q) { model::forwardKinematics(hrp2(), data_, q); }
+  Homogeneous pose(const std::string& frame) const {
+    return data_.framePlacements[static_cast<std::size_t>(hrp2().frameIndex(frame))].matrix();
+  }
+  Matrix jacobian(const std::string& frame, model::ReferenceFrame reference) const {
+    model::Matrix6X J(6, hrp2().nv);
+    model::frameJacobian(hrp2(), data_, hrp2().frameIndex(frame), reference, J);
+    return J;
+  }
+  Vector com() {
+    model::centerOfMass(hrp2(), data_);
+    return data_.com;
+  }
+  Matrix comJacobian() { return model::centerOfMassJacobian(hrp2(), data_); }
+
+ private:
+  model::Data data_;
+};
+
+}  // namespace sot::core::test
