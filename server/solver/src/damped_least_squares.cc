@@ -12,7 +12,6 @@ void DampedLeastSquares::reserve(int maxRows, int maxCols) {
     stacked_.resize(std::max<Eigen::Index>(stacked_.rows(), maxRows + maxCols),
                     std::max<Eigen::Index>(stacked_.cols(), maxCols));
     stackedTarget_.resize(stacked_.rows());
-    householderWorkspace_.resize(stacked_.cols());
   }
 }
 

@@ -16,7 +16,6 @@ class DampedLeastSquares {
  private:
   Eigen::MatrixXd stacked_;
   Eigen::VectorXd stackedTarget_;
-  Eigen::VectorXd householderWorkspace_;
 };
 
 }  // namespace sot::solver

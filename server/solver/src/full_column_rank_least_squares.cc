@@ -17,7 +17,6 @@ void FullColumnRankLeastSquares::reserve(int maxRows, int maxCols) {
     columnNorms_.resize(factor_.cols());
     permutation_.resize(factor_.cols());
     permuted_.resize(factor_.cols());
-    householderWorkspace_.resize(std::max(factor_.rows(), factor_.cols()));
     dampedTriangle_.reserve(static_cast<int>(factor_.cols()), static_cast<int>(factor_.cols()));
   }
 }

@@ -25,7 +25,6 @@ class FullColumnRankLeastSquares {
   Eigen::VectorXd columnNorms_;
   Eigen::VectorXi permutation_;
   Eigen::VectorXd permuted_;
-  Eigen::VectorXd householderWorkspace_;
   DampedLeastSquares dampedTriangle_;
 };
 

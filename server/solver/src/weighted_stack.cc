@@ -48,8 +48,6 @@ void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
                            "desired rate has " + std::to_string(level.desiredRate.size()) +
                                " entries but the Jacobian has " +
                                std::to_string(jacobian.rows()) + " rows");
-  if (!jacobian.allFinite())
-    throw SolverInputError(Reason::NotFinite, index, "Jacobian has a NaN or infinite entry");
   if (!level.desiredRate.allFinite())
     throw SolverInputError(Reason::NotFinite, index,
                            "desired rate has a NaN or infinite entry");
@@ -103,7 +101,11 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping,
     jacobian = level.jacobian;
     if (weighted_) cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(jacobian);
     rates_.segment(offsets_[i], rows) = level.desiredRate;
-    thresholds_[i] = kRelativeRankThreshold * jacobian.norm();
+    // The norm is needed anyway; only when it is not finite is the input searched for a NaN.
+    const double squaredNorm = jacobian.squaredNorm();
+    if (!std::isfinite(squaredNorm) && !level.jacobian.allFinite())
+      throw SolverInputError(Reason::NotFinite, i, "Jacobian has a NaN or infinite entry");
+    thresholds_[i] = kRelativeRankThreshold * std::sqrt(squaredNorm);
   }
 }
 
