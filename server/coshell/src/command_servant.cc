@@ -57,8 +57,10 @@ std::string CommandServant::onGraph(Engine::Job job, const std::string& commandT
 }
 
 void CommandServant::run(const CharSeq& cmd) {
-  // Nobody waits for this future: the job reports its own failure.
-  post([this, text = textOf(cmd)] {
+  // Nobody waits for this future: the job reports its own failure. The loop is not woken: the
+  // command runs before the next tick at the latest, or sooner with a later call of any client,
+  // in order; waking a real-time loop would make this caller wait for it to be preempted.
+  engine_.post([this, text = textOf(cmd)] {
     try {
       interpreter_.runText(text, "<coshell>");
     } catch (const std::exception& error) {

@@ -116,6 +116,9 @@ TEST_F(CoshellServerTest, InputSignalsAreReadFromTheGraph) {
 }
 
 TEST_F(CoshellServerTest, RunAppliesTheCommandWithoutReturningItsResult) {
+  // Alone, with no later call to carry it, a command still runs (before the next tick).
+  client_->run("get lonely.signal");
+  EXPECT_TRUE(server_->process().waitForOutput("'lonely'", std::chrono::seconds(2))) << server_->process().output();
   client_->runAndRead("new VectorSource src");
   client_->run("set src.value [2](7,8)");
   // Commands of one client are applied in order: this one sees the effect of run.

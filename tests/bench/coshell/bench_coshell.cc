@@ -1,0 +1,201 @@
+// Round trips to the coshell beside the same round trips to a bare omniORB echo servant.
+//
+// Both servants live in a child process: within one process the ORB would shortcut the call.
+// The two are called in turns (see BM_Pair), so that both figures come from the same moments.
+// The coshell side is what sot-server runs: an engine ticking every 5 ms in a TickLoop, each call
+// a job applied between ticks.
+#include "echo_servant.hh"
+
+#include <sot/coshell/coshell_server.hh>
+#include <sot/coshell/orb.hh>
+#include <sot/coshell/orb_arguments.hh>
+#include <sot/coshell/shutdown_signals.hh>
+#include <sot/coshell/tick_loop.hh>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+using Command = CorbaServer::SOT_Server_Command;
+
+const char* const kShortCommand = "engine.dt";
+
+Command::_var_type coshell;
+Command::_var_type echo;
+
+Command::CharSeq charSeqOf(const std::string& text) {
+  Command::CharSeq seq(static_cast<CORBA::ULong>(text.size()));
+  seq.length(static_cast<CORBA::ULong>(text.size()));
+  std::copy(text.begin(), text.end(), seq.get_buffer());
+  return seq;
+}
+
+// The child: both servants, until SIGTERM. Writes their IORs, one a line, to `out`.
+int serve(int out) {
+  sot::coshell::ShutdownSignals shutdown;
+  const auto args = sot::coshell::splitOrbArguments({"bench-server"}, sot::coshell::OrbRole::Server);
+  sot::Engine engine;
+  sot::script::Interpreter interpreter(engine);
+  std::string vector = "[36](";
+  for (int i = 0; i < 36; ++i) vector += (i ? "," : "") + std::to_string(0.5 * i);
+  interpreter.runText("loadPlugin sot-test-entities\nnew VectorSource state\nset state.value " + vector + ")");
+  sot::coshell::TickLoop loop(engine, 20);
+  loop.start();
+  sot::coshell::CoshellServer server(engine, interpreter,
+                                     {.orbArguments = args.orb, .namePath = {}, .wake = [&loop] { loop.wake(); }});
+  server.start();
+  CORBA::ORB_var orb = sot::coshell::initOrb(args.orb);
+  CORBA::Object_var rootObject = orb->resolve_initial_references("RootPOA");
+  PortableServer::POA_var root = PortableServer::POA::_narrow(rootObject);
+  auto* servant = new sot::bench::EchoServant;
+  PortableServer::ObjectId_var id = root->activate_object(servant);
+  servant->_remove_ref();
+  root->the_POAManager()->activate();
+  CORBA::Object_var echoObject = root->id_to_reference(id);
+  CORBA::String_var echoIor = orb->object_to_string(echoObject);
+  const std::string lines = server.ior() + "\n" + echoIor.in() + "\n";
+  if (write(out, lines.data(), lines.size()) != static_cast<ssize_t>(lines.size())) return 1;
+  close(out);
+  shutdown.wait();
+  server.stop();
+  loop.stop();
+  orb->destroy();
+  return 0;
+}
+
+// One call of the operation measured; `call` makes it on a given servant.
+using Call = void (*)(Command::_ptr_type target);
+
+void callRun(Command::_ptr_type target) {
+  static const Command::CharSeq cmd = charSeqOf(kShortCommand);
+  target->run(cmd);
+}
+
+void callRunAndRead(Command::_ptr_type target) {
+  static const Command::CharSeq cmd = charSeqOf(kShortCommand);
+  Command::StringStreamer_var output;
+  target->runAndRead(cmd, output.out());
+  benchmark::DoNotOptimize(output->length());
+}
+
+void callReadVector(Command::_ptr_type target) {
+  static const Command::CharSeq name = charSeqOf("state.out");
+  Command::DoubleSeq_var value;
+  target->readVector(name, value.out());
+  if (value->length() != 36) throw std::runtime_error("readVector did not return 36 doubles");
+}
+
+double median(std::vector<double>& samples) {
+  std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2), samples.end());
+  return samples[samples.size() / 2];
+}
+
+// Each iteration makes the call once on each servant, in alternating order, so that both see the
+// same machine (it is shared, its load changes from second to second). The medians of the two
+// are reported with their ratio; the iteration time is the sum of both calls.
+void BM_Pair(benchmark::State& state, Call call) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> coshellTimes, echoTimes;
+  bool echoFirst = true;
+  for (auto _ : state) {
+    Command::_ptr_type first = echoFirst ? echo.in() : coshell.in();
+    Command::_ptr_type second = echoFirst ? coshell.in() : echo.in();
+    const auto t0 = Clock::now();
+    call(first);
+    const auto t1 = Clock::now();
+    call(second);
+    const auto t2 = Clock::now();
+    const double a = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    const double b = std::chrono::duration<double, std::micro>(t2 - t1).count();
+    (echoFirst ? echoTimes : coshellTimes).push_back(a);
+    (echoFirst ? coshellTimes : echoTimes).push_back(b);
+    echoFirst = !echoFirst;
+  }
+  const double c = median(coshellTimes);
+  const double e = median(echoTimes);
+  state.counters["coshell_us"] = c;
+  state.counters["echo_us"] = e;
+  state.counters["ratio"] = c / e;
+}
+
+// Prints, after the usual table, the medians of both servants side by side.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.aggregate_name != "median") continue;
+      Row& row = rows_[run.run_name.function_name];
+      row.coshell = run.counters.at("coshell_us");
+      row.echo = run.counters.at("echo_us");
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("\nmedian round trip, us   coshell      echo    ratio   (goal: ratio <= 1.2)\n");
+    for (const auto& [name, row] : rows_) {
+      std::printf("%-22s %8.1f  %8.1f  %7.2f\n", name.c_str(), row.coshell, row.echo, row.coshell / row.echo);
+    }
+  }
+
+ private:
+  struct Row {
+    double coshell = 0;
+    double echo = 0;
+  };
+  std::map<std::string, Row> rows_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int pipeFds[2];
+  if (pipe(pipeFds) != 0) return 1;
+  const pid_t child = fork();
+  if (child == 0) {
+    close(pipeFds[0]);
+    _exit(serve(pipeFds[1]));
+  }
+  close(pipeFds[1]);
+  std::string iors;
+  char buffer[4096];
+  for (ssize_t n; (n = read(pipeFds[0], buffer, sizeof buffer)) > 0;) iors.append(buffer, static_cast<std::size_t>(n));
+  const std::size_t newline = iors.find('\n');
+  if (newline == std::string::npos) {
+    std::cerr << "bench_coshell: the server process did not start" << std::endl;
+    return 1;
+  }
+  CORBA::ORB_var orb = sot::coshell::initOrb({"bench_coshell"});
+  coshell = Command::_narrow(CORBA::Object_var(orb->string_to_object(iors.substr(0, newline).c_str())));
+  echo = Command::_narrow(CORBA::Object_var(orb->string_to_object(iors.substr(newline + 1, iors.find('\n', newline + 1) - newline - 1).c_str())));
+
+  for (const auto& [op, call] : std::vector<std::pair<const char*, Call>>{
+           {"run", callRun}, {"runAndRead", callRunAndRead}, {"readVector_36", callReadVector}}) {
+    benchmark::RegisterBenchmark(op, BM_Pair, call)
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime()
+        ->MinTime(1.0)
+        ->Repetitions(3)
+        ->ReportAggregatesOnly(true);
+  }
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  coshell = Command::_nil();
+  echo = Command::_nil();
+  orb->destroy();
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+}
