@@ -33,6 +33,7 @@ std::string formatStatistics(const TickStatistics& s) {
 
 TickLoop::TickLoop(Engine& engine, int realtimePriority)
     : engine_(engine), realtimePriority_(realtimePriority), periods_(kPeriods, 0) {
+  sem_init(&wakeups_, 0, 0);
   engine_.execute([this] {
     engine_.pool().add(std::make_unique<LoopEntity>(*this), "TickLoop");
     return std::string();
@@ -45,14 +46,12 @@ TickLoop::~TickLoop() {
     if (engine_.pool().find("loop")) engine_.pool().destroy("loop");
     return std::string();
   });
+  sem_destroy(&wakeups_);
 }
 
 void TickLoop::start() {
   if (thread_.joinable()) return;
-  {
-    std::lock_guard lock(mutex_);
-    stopping_ = false;
-  }
+  stopping_ = false;
   // Taken here so that jobs posted right after start() already wait for the loop.
   auto ownership = std::make_unique<Engine::LoopOwnership>(engine_);
   thread_ = std::thread([this, ownership = std::move(ownership)]() mutable {
@@ -63,21 +62,12 @@ void TickLoop::start() {
 
 void TickLoop::stop() {
   if (!thread_.joinable()) return;
-  {
-    std::lock_guard lock(mutex_);
-    stopping_ = true;
-  }
-  wakeup_.notify_one();
+  stopping_ = true;
+  sem_post(&wakeups_);
   thread_.join();
 }
 
-void TickLoop::wake() {
-  {
-    std::lock_guard lock(mutex_);
-    jobPosted_ = true;
-  }
-  wakeup_.notify_one();
-}
+void TickLoop::wake() { sem_post(&wakeups_); }
 
 void TickLoop::run() {
   if (realtimePriority_ > 0) {
@@ -87,17 +77,17 @@ void TickLoop::run() {
   }
   Clock::time_point next = Clock::now();
   while (true) {
-    bool jobPosted = false;
-    {
-      std::unique_lock lock(mutex_);
-      wakeup_.wait_until(lock, next, [this] { return stopping_ || jobPosted_; });
-      if (stopping_) return;
-      jobPosted = jobPosted_;
-      jobPosted_ = false;
-    }
+    const auto sinceEpoch = std::chrono::duration_cast<std::chrono::nanoseconds>(next.time_since_epoch());
+    const timespec deadline{static_cast<time_t>(sinceEpoch.count() / 1000000000),
+                            static_cast<long>(sinceEpoch.count() % 1000000000)};
+    const bool woken = sem_clockwait(&wakeups_, CLOCK_MONOTONIC, &deadline) == 0;
+    if (stopping_) return;
     const Clock::time_point now = Clock::now();
     if (now < next) {
-      if (jobPosted) {
+      if (woken) {
+        // One pass runs every job queued so far, whatever the number of wake-ups they sent.
+        while (sem_trywait(&wakeups_) == 0) {
+        }
         ++jobWakeups_;
         engine_.runPending();
       }

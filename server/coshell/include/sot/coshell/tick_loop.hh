@@ -7,10 +7,11 @@
 
 #include <sot/graph/engine.hh>
 
+#include <semaphore.h>
+
+#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
-#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,7 +39,8 @@ class TickLoop {
 
   void start();
   void stop();
-  // A job was posted to the engine: run it now.
+  // A job was posted to the engine: run it now. Takes no lock, so that a client thread
+  // preempted here cannot hold the loop back.
   void wake();
 
   // Read them on the graph's thread (inside a job): the loop thread writes them.
@@ -54,10 +56,8 @@ class TickLoop {
   int realtimePriority_;
   bool realtime_ = false;
   std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable wakeup_;
-  bool stopping_ = false;
-  bool jobPosted_ = false;
+  sem_t wakeups_;
+  std::atomic<bool> stopping_{false};
 
   // The last kPeriods periods, in nanoseconds, as a ring.
   static constexpr std::size_t kPeriods = 1 << 16;
