@@ -25,7 +25,7 @@ struct GaitTiming {
   double doubleSupport = 0.02;
   double initialHold = 1.0;  // ZMP kept still first, for the preview controller's anticipation
   double initialDoubleSupport = 1.0;  // then it moves onto the support foot
-  double finalTransition = 1.0;  // ZMP to the middle of the feet after the last step
+  double finalTransition = 0.1;  // ZMP to the middle of the feet after the last landing
   double finalHold = 2.5;        // from the last landing to the end of the walk
   double stepHeight = 0.05;
 };

@@ -1,0 +1,8 @@
+sot_test(pattern_generator_preview_test SOURCES preview_controller_test.cc LIBS sot_walking)
+sot_test(pattern_generator_footstep_test SOURCES footstep_plan_test.cc LIBS sot_walking)
+sot_test(pattern_generator_leg_ik_test SOURCES leg_inverse_kinematics_test.cc LIBS sot_walking)
+sot_test(pattern_generator_walk_test SOURCES walk_generator_test.cc LIBS sot_walking)
+sot_test(pattern_generator_stabilizer_test SOURCES stabilizer_test.cc LIBS sot_walking Sot::sot_graph)
+add_dependencies(pattern_generator_stabilizer_test sot-pattern-generator)
+sot_test(pattern_generator_entity_test SOURCES pattern_generator_test.cc LIBS sot_walking Sot::sot_graph)
+add_dependencies(pattern_generator_entity_test sot-pattern-generator)
