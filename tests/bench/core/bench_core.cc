@@ -4,9 +4,15 @@
 //
 //   ControlLaw/fast, ControlLaw/reference   sot.control recomputed, the tasks cached
 //   Tick/fast                               new tick: features, tasks and control recomputed
+//   Solver/fast, Solver/reference           the solvers alone on the same levels (no entity)
 #include "hrp2_stack.hh"
 
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/reference_solver.hh>
+
 #include <benchmark/benchmark.h>
+
+#include <vector>
 
 namespace sot::core::test {
 namespace {
@@ -44,9 +50,24 @@ void BM_TickFast(benchmark::State& state) {
   }
 }
 
+template <class Solver>
+void BM_Solver(benchmark::State& state) {
+  Engine engine;
+  Hrp2Stack stack(engine, benchState());
+  std::vector<solver::TaskLevel> levels;
+  for (Task* task : {&stack.taskFeet, &stack.taskCom, &stack.taskWrist, &stack.taskPosture}) {
+    levels.push_back(solver::TaskLevel{task->jacobian(1), task->task(1)});
+  }
+  Solver solver;
+  solver.reserve(36, 30, 4);
+  for (auto _ : state) benchmark::DoNotOptimize(solver.solve(levels, 0.0).data());
+}
+
 BENCHMARK(BM_ControlLawFast)->Name("ControlLaw/fast")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlLawReference)->Name("ControlLaw/reference")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickFast)->Name("Tick/fast")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Solver<solver::HierarchicalSolver>)->Name("Solver/fast")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Solver<solver::ReferenceSolver>)->Name("Solver/reference")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sot::core::test
