@@ -11,7 +11,10 @@ add_dependencies(model_urdf_test sot-rob2urdf)
 sot_test(model_load_urdf_test SOURCES load_urdf_test.cc LIBS Sot::sot_model)
 sot_test(model_kinematics_test SOURCES kinematics_test.cc LIBS Sot::sot_model PkgConfig::URDFDOM)
 sot_test(model_dynamics_test SOURCES dynamics_test.cc LIBS Sot::sot_model)
-sot_test(model_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_model)
+# It replaces malloc itself, which AddressSanitizer's own malloc does not allow.
+if(NOT SOT_SANITIZE)
+  sot_test(model_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_model)
+endif()
 
 # KDL is a reference for tests and benchmarks only, never a dependency of sot_model.
 add_library(sot_model_kdl_reference STATIC kdl_tree_from_model.cc)

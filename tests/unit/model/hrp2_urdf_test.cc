@@ -129,7 +129,7 @@ TEST_F(Hrp2Urdf, SolesAreOnTheGroundInHalfSitting) {
     EXPECT_NEAR(placed.translation().z(), 0.0, 1e-3) << sole;
     EXPECT_NEAR(placed.rotation()(2, 2), 1.0, 1e-5) << sole << " is flat";
   }
-  const auto right = placement("RLEG_SOLE", waist, halfSitting()).translation();
+  const Eigen::Vector3d right = placement("RLEG_SOLE", waist, halfSitting()).translation();
   EXPECT_NEAR(right.y(), -0.095, 1e-9) << "hip offset 0.060 plus ankle offset 0.035";
 }
 
