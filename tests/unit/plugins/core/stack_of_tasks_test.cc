@@ -138,6 +138,34 @@ TEST_F(StackOfTasksTest, TaskStacksItsFeaturesAndAppliesTheGain) {
   EXPECT_EQ(task.error(t).size(), 0);
 }
 
+TEST_F(StackOfTasksTest, DestroyingAFeatureDropsItFromItsTaskAndFromTheFeaturesAimingAtIt) {
+  auto& com = make<FeatureGeneric>("FeatureGeneric", "featureCom");
+  auto& comDes = make<FeatureGeneric>("FeatureGeneric", "featureComDes");
+  auto& other = make<FeatureGeneric>("FeatureGeneric", "other");
+  com.errorIN.set((Vector(2) << 1, 2).finished());
+  com.jacobianIN.set(Matrix::Identity(2, 3));
+  comDes.errorIN.set((Vector(2) << 1, 1).finished());
+  other.errorIN.set((Vector(1) << 5).finished());
+  other.jacobianIN.set(Matrix::Ones(1, 3));
+  com.sdes.set(EntityRef{&comDes});
+  auto& task = make<Task>("Task", "task");
+  run(task, "add", {"featureCom"});
+  run(task, "add", {"other"});
+  EXPECT_EQ(task.error(1), (Vector(3) << 0, 1, 5).finished());
+  engine.pool().destroy("featureComDes");
+  EXPECT_EQ(task.error(1), (Vector(3) << 1, 2, 5).finished());  // s* = 0 now, seen at the same tick
+  engine.pool().destroy("other");
+  EXPECT_EQ(task.features().size(), 1u);
+  EXPECT_EQ(task.error(1), (Vector(2) << 1, 2).finished());
+  EXPECT_EQ(task.jacobian(1).rows(), 2);
+}
+
+TEST_F(StackOfTasksTest, GainAdaptiveRefusesNegativeParameters) {
+  auto& gain = make<GainAdaptive>("GainAdaptive", "gain");
+  EXPECT_THROW(run(gain, "set", {"-1", "1", "1"}), GraphError);
+  EXPECT_EQ(run(gain, "params"), "1 1 0\n");
+}
+
 TEST_F(StackOfTasksTest, PushPopRmUpDownClearAndDisplay) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
   const Matrix J = Matrix::Identity(2, 5);
