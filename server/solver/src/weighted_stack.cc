@@ -32,7 +32,10 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
     thresholds_.resize(maxLevels);
     offsets_.resize(maxLevels + 1, 0);
   }
-  if (cholesky_.rows() != dofCount) cholesky_ = Eigen::LLT<Eigen::MatrixXd>(dofCount);
+  if (cholesky_.rows() != dofCount) {
+    cholesky_ = Eigen::LLT<Eigen::MatrixXd>(dofCount);
+    reversedWeight_.resize(dofCount, dofCount);
+  }
 }
 
 void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
@@ -65,7 +68,8 @@ void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
   const double scale = weight.cwiseAbs().maxCoeff();
   if ((weight - weight.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale)
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not symmetric");
-  cholesky_.compute(weight);
+  reversedWeight_ = weight.reverse();
+  cholesky_.compute(reversedWeight_);
   if (cholesky_.info() != Eigen::Success)
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not positive definite");
 }
@@ -97,20 +101,29 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping,
     const TaskLevel& level = levels[i];
     const auto rows = static_cast<int>(level.jacobian.rows());
     offsets_[i + 1] = offsets_[i] + rows;
-    auto jacobian = jacobians_.middleRows(offsets_[i], rows);
-    jacobian = level.jacobian;
-    if (weighted_) cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(jacobian);
+    jacobians_.middleRows(offsets_[i], rows) = level.jacobian;
     rates_.segment(offsets_[i], rows) = level.desiredRate;
+  }
+  if (weighted_) {
+    auto stacked = jacobians_.topRows(totalRows);
+    stacked.rowwise().reverseInPlace();
+    cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(stacked);
+    stacked.rowwise().reverseInPlace();
+  }
+  for (int i = 0; i < levelCount_; ++i) {
     // The norm is needed anyway; only when it is not finite is the input searched for a NaN.
-    const double squaredNorm = jacobian.squaredNorm();
-    if (!std::isfinite(squaredNorm) && !level.jacobian.allFinite())
+    const double squaredNorm = jacobians_.middleRows(offsets_[i], rowCount(i)).squaredNorm();
+    if (!std::isfinite(squaredNorm) && !levels[i].jacobian.allFinite())
       throw SolverInputError(Reason::NotFinite, i, "Jacobian has a NaN or infinite entry");
     thresholds_[i] = kRelativeRankThreshold * std::sqrt(squaredNorm);
   }
 }
 
 void WeightedStack::toJointVelocity(Eigen::VectorXd& velocity) const {
-  if (weighted_) cholesky_.matrixU().solveInPlace(velocity);
+  if (!weighted_) return;
+  velocity.reverseInPlace();
+  cholesky_.matrixU().solveInPlace(velocity);
+  velocity.reverseInPlace();
 }
 
 }  // namespace sot::solver

@@ -9,8 +9,11 @@
 
 namespace sot::solver {
 
-/// The stack after validation and the change of variable u = Lᵀq̇ (W = L Lᵀ): the Jacobians
-/// J̃_i = J_i L⁻ᵀ one under the other, so that minimising ‖u‖ minimises ‖q̇‖_W.
+/// The stack after validation and the change of variable u = Mᵀq̇, W = M Mᵀ: the Jacobians
+/// J̃_i = J_i M⁻ᵀ one under the other, so that minimising ‖u‖ minimises ‖q̇‖_W.
+/// M is the upper triangular Cholesky factor (the usual one of W with its order reversed):
+/// M⁻ᵀ is then lower triangular and J̃_i keeps the trailing zeros of J_i, which the
+/// hierarchical solver's reflectors skip.
 class WeightedStack {
  public:
   void reserve(int dofCount, int maxRowsPerLevel, int maxLevels);
@@ -30,7 +33,7 @@ class WeightedStack {
   Eigen::MatrixXd& jacobians() { return jacobians_; }
   Eigen::VectorXd& rates() { return rates_; }
 
-  /// q̇ = L⁻ᵀ u, in place.
+  /// q̇ = M⁻ᵀ u, in place.
   void toJointVelocity(Eigen::VectorXd& velocity) const;
 
  private:
@@ -41,7 +44,8 @@ class WeightedStack {
   int dofCount_ = 0;
   int levelCount_ = 0;
   bool weighted_ = false;
-  Eigen::LLT<Eigen::MatrixXd> cholesky_;
+  Eigen::MatrixXd reversedWeight_;         // P W P, P the order-reversing permutation
+  Eigen::LLT<Eigen::MatrixXd> cholesky_;  // of P W P = L Lᵀ, so that M = P L P
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;
   std::vector<int> offsets_{0};

@@ -18,8 +18,9 @@ namespace sot::solver {
 /// With A = J_i P_{i-1} = Σ σ_k u_k v_kᵀ, only the σ_k above τ_i (rank_threshold.hh) count:
 ///     A^+λ = Σ v_k σ_k / (σ_k² + λ²) u_kᵀ   (= Aᵀ(AAᵀ + λ²I)⁻¹ on those directions)
 ///     A^+  = Σ v_k / σ_k u_kᵀ               (exact, so that P_i stays a projector)
-/// With a weight W = L Lᵀ, all of it runs on J̃_i = J_i L⁻ᵀ and q̇ = L⁻ᵀ u, which gives
-/// J^#W = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ (eq. 12) and the least ‖q̇‖_W at each level.
+/// With a weight W = M Mᵀ (M a triangular Cholesky factor), all of it runs on J̃_i = J_i M⁻ᵀ
+/// and q̇ = M⁻ᵀ u, which gives J^#W = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ (eq. 12) and the least ‖q̇‖_W at each
+/// level; damping then applies to u: ‖J̃ u − ė‖² + λ²‖u‖² = ‖J q̇ − ė‖² + λ²‖q̇‖²_W.
 ///
 /// It is the yardstick of HierarchicalSolver, not meant for the control loop: it allocates.
 class ReferenceSolver {
