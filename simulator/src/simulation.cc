@@ -99,6 +99,17 @@ struct Person {
   Eigen::Vector3d lastForce = Eigen::Vector3d::Zero();
 };
 
+ReferenceGuard guardFor(const RobotDescription& robot) {
+  std::vector<std::string> names;
+  std::vector<double> lower, upper;
+  for (const RobotJoint& joint : robot.joints) {
+    names.push_back(joint.name);
+    lower.push_back(joint.lower);
+    upper.push_back(joint.upper);
+  }
+  return ReferenceGuard(names, lower, upper);
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -159,21 +170,7 @@ struct Simulation::Impl {
 Simulation::Impl::Impl(const Scene& sceneIn)
     : robot(loadRobotDescription(sceneIn.robot)),
       scene(sceneIn),
-      guard([&] {
-        std::vector<std::string> names;
-        for (const RobotJoint& joint : robot.joints) names.push_back(joint.name);
-        return names;
-      }(),
-            [&] {
-              std::vector<double> lower;
-              for (const RobotJoint& joint : robot.joints) lower.push_back(joint.lower);
-              return lower;
-            }(),
-            [&] {
-              std::vector<double> upper;
-              for (const RobotJoint& joint : robot.joints) upper.push_back(joint.upper);
-              return upper;
-            }()) {
+      guard(guardFor(robot)) {
   for (const RobotJoint& joint : robot.joints) jointNames.push_back(joint.name);
   for (const auto& [name, angle] : scene.posture) {
     if (robot.jointIndex(name) < 0) {

@@ -19,10 +19,14 @@ CorbaContext::CorbaContext(const std::string& naming, const std::string& endpoin
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   int argc = static_cast<int>(argv.size());
-  orb_ = CORBA::ORB_init(argc, argv.data());
-  poa_ = PortableServer::POA::_narrow(CORBA::Object_var(orb_->resolve_initial_references("RootPOA")));
-  PortableServer::POAManager_var manager = poa_->the_POAManager();
-  manager->activate();
+  try {
+    orb_ = CORBA::ORB_init(argc, argv.data());
+    poa_ = PortableServer::POA::_narrow(CORBA::Object_var(orb_->resolve_initial_references("RootPOA")));
+    PortableServer::POAManager_var manager = poa_->the_POAManager();
+    manager->activate();
+  } catch (const CORBA::Exception& error) {
+    throw std::runtime_error("cannot start the ORB on " + endpoint + ": " + describe(error));
+  }
   try {
     naming_ = CosNaming::NamingContextExt::_narrow(CORBA::Object_var(orb_->resolve_initial_references("NameService")));
   } catch (const CORBA::Exception& error) {

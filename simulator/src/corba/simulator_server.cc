@@ -22,8 +22,12 @@ struct SimulatorServer::Impl {
 SimulatorServer::SimulatorServer(Simulation& simulation, std::mutex& simulationMutex, const std::string& naming,
                                  const std::string& endpoint, const std::string& registeredName)
     : impl_(std::make_unique<Impl>(simulation, simulationMutex, naming, endpoint)) {
-  impl_->id = impl_->context.poa()->activate_object(&impl_->servant);
-  impl_->reference = impl_->servant._this();
+  try {
+    impl_->id = impl_->context.poa()->activate_object(&impl_->servant);
+    impl_->reference = impl_->servant._this();
+  } catch (const CORBA::Exception& error) {
+    throw std::runtime_error("cannot serve the DynamicsSimulator: " + describe(error));
+  }
   impl_->context.bind(registeredName, impl_->reference.in());
 }
 

@@ -127,8 +127,9 @@ int main(int argc, char** argv) {
   if (counts.empty()) counts = {50, 20, 15, 10};
   std::printf("HRP-2, 1 ms physics, 5 ms control, %.1f simulated s per run; ratios = simulated s per wall s (per CPU s)\n",
               seconds);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("%5s | %17s | %17s | %-44s | %s\n", "iters", "physics alone", "with controller",
-              "standing 10 s: waist dz, tilt, slide, sum Fz", "squat: max joint error, tilt, slide");
+              "standing (whole run): waist dz, tilt, slide, sum Fz error", "squat 2 s: max joint error, tilt, slide");
   for (const int iterations : counts) {
     const Speed alone = physicsAlone(iterations, seconds);
     Standing standing{};

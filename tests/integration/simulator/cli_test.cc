@@ -66,6 +66,12 @@ TEST_F(CliTest, AWrongOptionIsAUsageError) {
   EXPECT_NE(error.find("needs --naming"), std::string::npos) << error;
 }
 
+TEST_F(CliTest, AnUnreachableNamingServiceIsAClearError) {
+  std::string output, error;
+  EXPECT_EQ(run({"--naming", "127.0.0.1:1", "--duration", "0.1"}, output, error), 1);
+  EXPECT_NE(error.find("naming service at 127.0.0.1:1 unreachable"), std::string::npos) << error;
+}
+
 TEST_F(CliTest, LogsEveryControlPeriodAndPrintsASummary) {
   std::string output, error;
   ASSERT_EQ(run({"--duration", "0.5", "--log", path("run.csv")}, output, error), 0) << error;
