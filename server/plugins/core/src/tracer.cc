@@ -72,10 +72,28 @@ void Tracer::add(SignalBase& signal, const std::string& column) {
   for (const Trace& trace : traces_) {
     if (trace.name == column) throw GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
   }
-  traces_.push_back(Trace{&signal, column});
+  const std::string inputName = "trace" + std::to_string(inputsMade_++);
+  const std::string help = "recorded as " + column + " (" + signal.path() + ")";
+  SignalBase* input = nullptr;
+  switch (signal.type()) {
+    case SignalType::Double: input = &addDynamicSignal(std::make_unique<Input<double>>(this, inputName, help)); break;
+    case SignalType::Int: input = &addDynamicSignal(std::make_unique<Input<int>>(this, inputName, help)); break;
+    case SignalType::Bool: input = &addDynamicSignal(std::make_unique<Input<bool>>(this, inputName, help)); break;
+    case SignalType::Vector: input = &addDynamicSignal(std::make_unique<Input<Vector>>(this, inputName, help)); break;
+    case SignalType::Matrix: input = &addDynamicSignal(std::make_unique<Input<Matrix>>(this, inputName, help)); break;
+    default: input = &addDynamicSignal(std::make_unique<Input<Homogeneous>>(this, inputName, help)); break;
+  }
+  try {
+    input->plug(signal);
+  } catch (...) {
+    removeDynamicSignal(inputName);
+    throw;
+  }
+  traces_.push_back(Trace{input, column, signal.path()});
 }
 
 void Tracer::clear() {
+  for (const Trace& trace : traces_) removeDynamicSignal(trace.signal->name());
   traces_.clear();
   recording_ = false;
   rowCount_ = 0;
@@ -95,7 +113,6 @@ void Tracer::start() {
   const Time now = inPool() ? engine().time() : 0;
   Eigen::Index width = 0;
   for (Trace& trace : traces_) {
-    if (!trace.signal) throw GraphError(this->name() + ".start: the entity of '" + trace.name + "' was destroyed");
     trace.offset = width;
     trace.matrix = false;
     trace.scalar = false;
@@ -141,13 +158,13 @@ void Tracer::recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd>
     case SignalType::Bool: out[0] = static_cast<TypedSignal<bool>*>(trace.signal)->get(t) ? 1 : 0; return;
     case SignalType::Vector: {
       const Vector& v = static_cast<TypedSignal<Vector>*>(trace.signal)->get(t);
-      if (v.size() != trace.rows) throw GraphError(trace.signal->path() + " changed size");
+      if (v.size() != trace.rows) throw GraphError(trace.source + " changed size");
       out = v;
       return;
     }
     case SignalType::Matrix: {
       const Matrix& m = static_cast<TypedSignal<Matrix>*>(trace.signal)->get(t);
-      if (m.rows() != trace.rows || m.cols() != trace.cols) throw GraphError(trace.signal->path() + " changed size");
+      if (m.rows() != trace.rows || m.cols() != trace.cols) throw GraphError(trace.source + " changed size");
       for (Eigen::Index r = 0; r < m.rows(); ++r) out.segment(r * m.cols(), m.cols()) = m.row(r).transpose();
       return;
     }
@@ -167,10 +184,6 @@ void Tracer::onTick(Time t) {
   auto row = buffer_.col(next_);
   for (const Trace& trace : traces_) {
     auto out = row.segment(trace.offset, trace.rows * trace.cols);
-    if (!trace.signal) {
-      out.setConstant(kNaN);
-      continue;
-    }
     try {
       recordTrace(trace, t, out);
     } catch (const std::exception& e) {
@@ -210,13 +223,6 @@ long Tracer::dump(const std::string& path) const {
   }
   if (std::fflush(file.get()) != 0) throw GraphError(this->name() + ".dump: writing '" + path + "' failed");
   return rowCount_;
-}
-
-void Tracer::onEntityDestroyed(Entity& dying) {
-  for (Trace& trace : traces_) {
-    if (trace.signal && &trace.signal->owner() == &dying) trace.signal = nullptr;
-  }
-  Entity::onEntityDestroyed(dying);
 }
 
 }  // namespace sot::core

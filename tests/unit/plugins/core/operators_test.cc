@@ -171,6 +171,15 @@ TEST_F(OperatorsTest, TracerRecordsEveryTickWhileStartedAndDumpsCsv) {
   ASSERT_EQ(ring.size(), 4u);
   EXPECT_EQ(std::stod(ring[1][1]), 30);
   EXPECT_EQ(std::stod(ring[3][1]), 50);
+
+  // A recorded signal that disappears turns into NaN; recording goes on.
+  engine.pool().destroy("gain");
+  for (int k = 0; k < 2; ++k) engine.tick();
+  tracer.runCommand("dump", std::vector<std::string>{path});
+  const auto afterDestroy = readCsv(path);
+  ASSERT_EQ(afterDestroy.size(), 4u);
+  EXPECT_EQ(afterDestroy[3][3], "nan");
+  EXPECT_EQ(std::stod(afterDestroy[3][1]), 50);
   std::remove(path.c_str());
 }
 

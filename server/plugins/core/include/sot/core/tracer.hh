@@ -7,7 +7,9 @@
 //
 // Doubles, ints and bools take one column, vectors one per entry, matrices one per entry in
 // row-major order (NAME_r_c). The buffer keeps the last `bufferSize` ticks (default 20000).
-// A value that cannot be read at a tick, or whose size changed, is recorded as NaN.
+// A value that cannot be read at a tick, or whose size changed, is recorded as NaN. Each
+// recorded signal is read through an input of the tracer plugged into it, so a signal that
+// disappears (its entity destroyed, an op point removed) only turns its columns into NaN.
 #pragma once
 
 #include <sot/graph/entity.hh>
@@ -25,7 +27,6 @@ class Tracer : public Entity {
   explicit Tracer(const std::string& name);
   int tickPriority() const override { return kTickPriority; }
   void onTick(Time t) override;
-  void onEntityDestroyed(Entity& dying) override;
 
   // Throws for a signal type that has no numeric value, a name used twice, or while recording.
   void add(SignalBase& signal, const std::string& column);
@@ -41,8 +42,9 @@ class Tracer : public Entity {
 
  private:
   struct Trace {
-    SignalBase* signal;  // nullptr once its entity is destroyed
+    SignalBase* signal;  // the tracer's own input, plugged into the recorded signal
     std::string name;
+    std::string source;  // path of the recorded signal, for messages
     Eigen::Index rows = 0;
     Eigen::Index cols = 0;  // 1 for scalars and vectors
     Eigen::Index offset = 0;
@@ -52,6 +54,7 @@ class Tracer : public Entity {
   void recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd> out);
 
   std::vector<Trace> traces_;
+  long inputsMade_ = 0;  // names the inputs: trace0, trace1, ...
   bool recording_ = false;
   long capacity_ = 20000;
   Eigen::Index width_ = 0;
