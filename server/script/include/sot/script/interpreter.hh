@@ -4,6 +4,10 @@
 //   plug A.out B.in | unplug B.in | set E.sig VALUE | get E.sig | compute E.sig [T]
 //   run FILE | help [CMD] | E.cmd ARGS...
 //
+// Words are separated by blanks; "double quotes" keep blanks (and '#') in a word, with the
+// escapes \" \\ \n \t \r. The VALUE of `set` is the rest of the line, in the literal syntax of
+// sot/graph/value_text.hh, which is also what `get` prints.
+//
 // An Interpreter works on one engine's graph and must be used from the thread that owns the
 // graph at that moment: inside a job given to Engine::post, or directly when no loop ticks.
 #pragma once
