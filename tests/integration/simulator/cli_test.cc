@@ -1,6 +1,7 @@
 // sot-simulator as a user runs it: options, scene errors, log, summary, signals, refusals.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -95,6 +96,12 @@ TEST_F(CliTest, StopsCleanlyOnSigint) {
   EXPECT_EQ(child.wait(20s), 0);
   EXPECT_NE(child.outputText().find("stopped by signal"), std::string::npos) << child.outputText();
   EXPECT_NE(child.outputText().find("overruns"), std::string::npos) << child.outputText();
+  // Paced at wall time: never faster than real time.
+  double simulated = 0.0, wall = 0.0;
+  ASSERT_EQ(std::sscanf(child.outputText().c_str(), "sot-simulator: simulated %lf s in %lf s wall", &simulated, &wall), 2)
+      << child.outputText();
+  EXPECT_GT(simulated, 0.0);
+  EXPECT_LE(simulated, wall * 1.02 + 0.01);
 }
 
 TEST_F(CliTest, RefusesAndReportsBadReferencesFromAController) {

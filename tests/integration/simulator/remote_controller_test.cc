@@ -217,6 +217,29 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   dynamics->getCharacterSensorValues("hrp2", "RARM_FORCE_SENSOR", during.out());
   EXPECT_NEAR(distance(before.in(), during.in()), 20.0, 1.0);
 
+  // A person taking the left wrist from outside: 1000 N/m (the default) over 2 cm upwards.
+  OpenHRP::DblSequence_var wrist, leftBefore, leftDuring;
+  dynamics->getCharacterLinkData("hrp2", "LARM_FORCE_SENSOR", OpenHRP::ABS_TRANSFORM, wrist.out());
+  dynamics->getCharacterSensorValues("hrp2", "LARM_FORCE_SENSOR", leftBefore.out());
+  const OpenHRP::DblArray3 above{wrist[0], wrist[1], wrist[2] + 0.02};
+  dynamics->setPersonTarget("LARM_FORCE_SENSOR", above);
+  const double held = dynamics->currentTime();
+  while (dynamics->currentTime() < held + 0.5) std::this_thread::sleep_for(50ms);
+  dynamics->getCharacterSensorValues("hrp2", "LARM_FORCE_SENSOR", leftDuring.out());
+  EXPECT_NEAR(distance(leftBefore.in(), leftDuring.in()), 20.0, 1.5);
+  dynamics->setPersonEnabled("LARM_FORCE_SENSOR", false);
+
+  OpenHRP::WorldState_var world;
+  dynamics->getWorldState(world.out());
+  ASSERT_EQ(world->characterPositions.length(), 1u);
+  EXPECT_STREQ(world->characterPositions[0].characterName.in(), "hrp2");
+  ASSERT_EQ(world->characterPositions[0].linkNames.length(), 31u);
+  EXPECT_STREQ(world->characterPositions[0].linkNames[0].in(), "BODY");
+  EXPECT_NEAR(world->characterPositions[0].linkPositions[0].p[2], 0.6487, 0.005);
+  const double beforeStep = dynamics->currentTime();
+  dynamics->stepSimulation();
+  EXPECT_GE(dynamics->currentTime(), beforeStep + 0.005 - 1e-9);
+
   simulator.signal(SIGTERM);
   EXPECT_EQ(simulator.wait(20s), 0) << simulator.errorText();
   EXPECT_NE(simulator.outputText().find("stopped by signal"), std::string::npos);
