@@ -7,8 +7,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <poll.h>
+#include <pty.h>
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <fstream>
+#include <thread>
 
 namespace sot::testing {
 namespace {
@@ -124,6 +129,70 @@ TEST_F(CoshellCliTest, CompletionAsksTheServerForNames) {
   const std::vector<std::string> argument = completer.complete("lo", false);
   EXPECT_EQ(std::find(argument.begin(), argument.end(), "loadPlugin"), argument.end()) << "builtins only come first";
   EXPECT_TRUE(completer.complete("nobody.x", false).empty());
+}
+
+// The interactive prompt on a terminal: readline, completion from the server, history.
+TEST_F(CoshellCliTest, InteractivePromptCompletesNamesAndKeepsHistory) {
+  const std::string history = (folder_.path() / "history").string();
+  int terminal = -1;
+  const pid_t pid = forkpty(&terminal, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setenv("COSHELL_HISTORY", history.c_str(), 1);
+    setenv("TERM", "dumb", 1);
+    const std::string program = binary("bin/coshell");
+    const std::string naming = sharedNamingService().hostPort();
+    execl(program.c_str(), program.c_str(), "--naming", naming.c_str(), "--name", kName, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::string screen;
+  // Reads what the terminal shows until `text` appears after `from`, or 10 s pass.
+  auto waitFor = [&](const std::string& text, std::size_t from) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (screen.find(text, from) == std::string::npos && std::chrono::steady_clock::now() < deadline) {
+      pollfd readable{terminal, POLLIN, 0};
+      if (poll(&readable, 1, 100) > 0) {
+        char buffer[1024];
+        const ssize_t n = read(terminal, buffer, sizeof buffer);
+        if (n <= 0) break;
+        screen.append(buffer, static_cast<std::size_t>(n));
+      }
+    }
+    return screen.find(text, from) != std::string::npos;
+  };
+  auto type = [&](const std::string& keys) { ASSERT_EQ(write(terminal, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); };
+  // Each line is typed at a prompt, as a person would: between lines the terminal is not raw.
+  std::size_t mark = 0;
+  auto atPrompt = [&](const std::string& keys) {
+    ASSERT_TRUE(waitFor("sot> ", mark)) << screen;
+    mark = screen.size();
+    type(keys);
+  };
+  atPrompt("new VectorSource ptySource\n");
+  atPrompt("set ptySource.value [1](3)\n");
+  atPrompt("get ptySource.o\t\n");
+  EXPECT_TRUE(waitFor("[1](3)", mark)) << "completion should have made 'get ptySource.out': " << screen;
+  EXPECT_NE(screen.find("ptySource.out", mark), std::string::npos) << screen;
+  atPrompt("get nobody.thing\n");
+  EXPECT_TRUE(waitFor("error: unknown entity 'nobody'", mark)) << screen;
+  atPrompt("\x04");
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      ADD_FAILURE() << "coshell did not leave at end of input: " << screen;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  close(terminal);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  std::ifstream saved(history);
+  std::stringstream lines;
+  lines << saved.rdbuf();
+  EXPECT_NE(lines.str().find("new VectorSource ptySource"), std::string::npos) << lines.str();
+  EXPECT_NE(lines.str().find("get ptySource.out"), std::string::npos) << lines.str();
 }
 
 TEST(CompletionParsers, ReadTheServersListings) {

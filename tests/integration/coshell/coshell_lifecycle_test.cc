@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <thread>
 
 namespace sot::testing {
@@ -111,6 +112,20 @@ TEST(CoshellLifecycle, AServerWithoutNamingServiceSaysWhichItTried) {
   ChildProcess server({binary("bin/sot-server"), "--naming", nowhere});
   EXPECT_EQ(server.wait(std::chrono::seconds(20)), 1) << server.output();
   EXPECT_NE(server.output().find("corbaname::" + nowhere), std::string::npos) << server.output();
+}
+
+TEST(CoshellLifecycle, TheStartScriptBuildsTheGraphBeforeClientsCome) {
+  TemporaryDirectory folder;
+  const std::string script = (folder.path() / "start.sot").string();
+  std::ofstream(script) << "new VectorSource fromScript\nset fromScript.value [2](5,6)\nengine.dt\n";
+  const std::string name = "life/script";
+  SotServerProcess server(name, {"--script", script, "--dt", "0.01"});
+  EXPECT_NE(server.process().output().find("0.01\n"), std::string::npos) << "what the script printed: " << server.process().output();
+  CoshellClient client(clientOptions(name));
+  EXPECT_EQ(client.readVector("fromScript.out"), (std::vector<double>{5, 6}));
+  EXPECT_EQ(client.runAndRead("engine.dt"), "0.01\n");
+  server.process().sendSignal(SIGTERM);
+  EXPECT_EQ(server.process().wait(std::chrono::seconds(10)), 0);
 }
 
 TEST(CoshellLifecycle, ABadCommandLineIsRefused) {
