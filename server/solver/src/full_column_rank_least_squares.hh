@@ -2,8 +2,6 @@
 
 #include <Eigen/Core>
 
-#include "damped_least_squares.hh"
-
 namespace sot::solver {
 
 /// The shortcut for a level that can take every remaining degree of freedom (a posture at the
@@ -19,13 +17,18 @@ class FullColumnRankLeastSquares {
              Eigen::Ref<Eigen::VectorXd> solution);
 
  private:
+  /// min ‖R z − d‖² + λ²‖z‖² for the upper triangular R of triangle_, by Givens rotations
+  /// that fold each row of λI into R (R and d are overwritten).
+  void solveDampedTriangle(Eigen::Index size, double damping, Eigen::Ref<Eigen::VectorXd> rhs,
+                           Eigen::Ref<Eigen::VectorXd> solution);
+
   Eigen::MatrixXd factor_;
-  Eigen::MatrixXd triangle_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> triangle_;
+  Eigen::VectorXd dampingRow_;
   Eigen::VectorXd target_;
   Eigen::VectorXd columnNorms_;
   Eigen::VectorXi permutation_;
   Eigen::VectorXd permuted_;
-  DampedLeastSquares dampedTriangle_;
 };
 
 }  // namespace sot::solver

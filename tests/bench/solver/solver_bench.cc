@@ -53,16 +53,21 @@ void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& w
   }
 }
 
-// Prints as usual and keeps each benchmark's time for the summary.
+struct Timing {
+  double real = 0;
+  double cpu = 0;
+};
+
+// Prints as usual and keeps each benchmark's times (µs) for the summary.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
       if (run.run_type == Run::RT_Iteration && !run.error_occurred)
-        microseconds[run.benchmark_name()] = run.GetAdjustedRealTime();
+        timings[run.benchmark_name()] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
   }
-  std::map<std::string, double> microseconds;
+  std::map<std::string, Timing> timings;
 };
 
 }  // namespace
@@ -83,13 +88,15 @@ int main(int argc, char** argv) {
   RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\ncontrol law on 36 DoF           fast (us)  reference (us)   ratio\n");
+  // On a shared machine the CPU time is the figure to read: wall time includes waiting.
+  std::printf("\ncontrol law on 36 DoF        fast cpu (wall)     reference cpu (wall)   ratio\n");
   for (const Case& sample : samples) {
-    const auto fast = reporter.microseconds.find(sample.name + "/fast");
-    const auto reference = reporter.microseconds.find(sample.name + "/reference");
-    if (fast == reporter.microseconds.end() || reference == reporter.microseconds.end()) continue;
-    std::printf("%-30s %10.2f %15.1f %7.1fx\n", sample.name.c_str(), fast->second,
-                reference->second, reference->second / fast->second);
+    const auto fast = reporter.timings.find(sample.name + "/fast");
+    const auto reference = reporter.timings.find(sample.name + "/reference");
+    if (fast == reporter.timings.end() || reference == reporter.timings.end()) continue;
+    std::printf("%-24s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(),
+                fast->second.cpu, fast->second.real, reference->second.cpu,
+                reference->second.real, reference->second.cpu / fast->second.cpu);
   }
   std::printf("goal: fast <= 20 us and >= 20x the reference; paper: about 3000 us on HRP-2\n");
   benchmark::Shutdown();
