@@ -1,5 +1,6 @@
 #include "interactive_session.hh"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include <readline/history.h>
 #include <readline/readline.h>
+#include <unistd.h>
 
 namespace sot::shell {
 namespace {
@@ -39,6 +41,26 @@ std::string historyFile() {
   return home && *home ? std::string(home) + "/.sot_shell_history" : std::string();
 }
 
+// Ctrl-C at the prompt drops the line being typed, as other shells do; while a line runs it keeps
+// its default effect, so that a long `engine.tick` can still be stopped.
+void dropTypedLine(int) {
+  if (write(STDOUT_FILENO, "\n", 1) < 0) return;
+  rl_on_new_line();
+  rl_replace_line("", 0);
+  rl_redisplay();
+}
+
+char* readLineDroppingOnInterrupt(const char* prompt) {
+  struct sigaction drop {};
+  drop.sa_handler = dropTypedLine;
+  sigemptyset(&drop.sa_mask);
+  struct sigaction previous {};
+  sigaction(SIGINT, &drop, &previous);
+  char* line = readline(prompt);
+  sigaction(SIGINT, &previous, nullptr);
+  return line;
+}
+
 bool isBlankLine(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
 
 }  // namespace
@@ -46,6 +68,7 @@ bool isBlankLine(const std::string& line) { return line.find_first_not_of(" \t\r
 bool runInteractiveSession(script::Interpreter& interpreter, ScriptRunner& runner) {
   completingInterpreter = &interpreter;
   rl_readline_name = "sot-shell";
+  rl_catch_signals = 0;
   rl_completer_word_break_characters = const_cast<char*>(" \t");
   rl_attempted_completion_function = completeWord;
   const std::string history = historyFile();
@@ -56,7 +79,7 @@ bool runInteractiveSession(script::Interpreter& interpreter, ScriptRunner& runne
 
   bool allSucceeded = true;
   for (int number = 1;; ++number) {
-    char* raw = readline("sot> ");
+    char* raw = readLineDroppingOnInterrupt("sot> ");
     if (!raw) break;
     const std::string line(raw);
     std::free(raw);

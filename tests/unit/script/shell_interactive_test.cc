@@ -89,6 +89,8 @@ TEST(ShellInteractiveTest, TabCompletesAndHistoryIsKept) {
   {
     TerminalSession session(home.path().string());
     EXPECT_NE(session.type("", "sot> ").find("sot> "), std::string::npos);
+    // Ctrl-C drops the typed line (it reaches neither the interpreter nor the history).
+    EXPECT_NE(session.type("destroy pool\x03", "sot> ").find("sot> "), std::string::npos);
     session.type("loadPl\tsot-test-ent\t\n", "sot> ");
     session.type("new VectorSo\tv\n", "sot> ");
     session.type("set v.va\t[1](4)\n", "sot> ");
