@@ -95,6 +95,9 @@ Dynamic::Dynamic(const std::string& name) : Entity(name) {
       })
       .dependsOn(position);
 
+  lowerJl.computeWith([this](Vector& limits, Time) { limits = robot().model.lowerPositionLimits; });
+  upperJl.computeWith([this](Vector& limits, Time) { limits = robot().model.upperPositionLimits; });
+
   addCommand("load", {{"FILE|MODEL"}},
              "load a URDF file, or a model by name (hrp2: MODEL/MODEL.urdf in $SOT_MODEL_PATH, the source "
              "tree, then the install prefix); op points are kept, a failing load keeps the previous model",
@@ -192,6 +195,8 @@ std::string Dynamic::load(const std::string& fileOrModel) {
     }
   }
   position.invalidate();
+  lowerJl.invalidate();
+  upperJl.invalidate();
   return std::string();
 }
 

@@ -61,6 +61,8 @@ class Dynamic final : public Entity {
   Output<Vector> zmp{this, "zmp",
                      "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
   Output<Matrix> inertia{this, "inertia", "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
+  Output<Vector> lowerJl{this, "lowerJl", "lower position limit of each state entry (-inf for the free-flyer)"};
+  Output<Vector> upperJl{this, "upperJl", "upper position limit of each state entry (+inf for the free-flyer)"};
   Output<Vector> gravity{this, "gravity", "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;

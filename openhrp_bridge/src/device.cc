@@ -1,0 +1,113 @@
+#include <sot/graph/engine.hh>
+#include <sot/graph/value_text.hh>
+#include <sot/openhrp/device.hh>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+
+namespace sot::openhrp {
+
+Device::Device(const std::string& name) : Entity(name) {
+  addCommand("status", {}, "ticks held, saturated and clamped, and why the last hold happened",
+             [this](const CommandArgs&) { return statusText(); });
+}
+
+void Device::configure(int joints, const Vector& lowerLimits, const Vector& upperLimits, const Vector& velocityLimits) {
+  const int n = 6 + joints;
+  if (lowerLimits.size() != n || upperLimits.size() != n || velocityLimits.size() != n) {
+    throw GraphError(name() + ": limits must have " + std::to_string(n) + " entries");
+  }
+  joints_ = joints;
+  q_ = Vector::Zero(n);
+  qdot_ = Vector::Zero(n);
+  lower_ = lowerLimits;
+  upper_ = upperLimits;
+  velocityLimits_ = velocityLimits;
+  rotation_ = Matrix::Identity(3, 3);
+  sensors_.encoders = Vector::Zero(joints);
+  sensors_.jointVelocities = Vector::Zero(joints);
+  for (Vector& f : sensors_.forces) f = Vector::Zero(6);
+}
+
+void Device::resetState(const Vector& q) {
+  if (q.size() != q_.size()) {
+    throw GraphError(name() + ": the initial state has " + std::to_string(q.size()) + " entries, expected " +
+                     std::to_string(q_.size()));
+  }
+  q_ = q;
+  publishAll(inPool() ? engine().time() : 0);
+}
+
+void Device::publishAll(Time t) {
+  state.publish(q_, t);
+  encoders.publish(sensors_.encoders, t);
+  velocities.publish(sensors_.jointVelocities, t);
+  forceRLEG.publish(sensors_.forces[0], t);
+  forceLLEG.publish(sensors_.forces[1], t);
+  forceRARM.publish(sensors_.forces[2], t);
+  forceLARM.publish(sensors_.forces[3], t);
+  const Eigen::Vector3d& a = sensors_.attitude;
+  rotation_ = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+               Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+                  .toRotationMatrix();
+  attitude.publish(rotation_, t);
+  gyrometer.publish(sensors_.gyrometer, t);
+  accelerometer.publish(sensors_.accelerometer, t);
+  time.publish(sensors_.time, t);
+}
+
+void Device::hold(const char* reason) {
+  ++heldTicks_;
+  if (!holding_ || holdReason_ != reason) {
+    holdReason_ = reason;
+    std::fprintf(stderr, "%s: holding position at t=%.3f s: %s\n", name().c_str(), sensors_.time, reason);
+  }
+  holding_ = true;
+}
+
+void Device::hold(const std::string& reason) { hold(reason.c_str()); }
+
+void Device::onTick(Time t) {
+  publishAll(t);
+  const Vector* command = nullptr;
+  try {
+    command = &control(t);
+  } catch (const std::exception& error) {
+    hold(error.what());
+    return;
+  }
+  if (command->size() != q_.size()) {
+    hold(name() + ".control has " + std::to_string(command->size()) + " entries, expected " +
+         std::to_string(q_.size()));
+    return;
+  }
+  if (!command->allFinite()) {
+    hold(name() + ".control is not finite");
+    return;
+  }
+  holding_ = false;
+  const double excess = (command->cwiseAbs().array() / velocityLimits_.array()).maxCoeff();
+  qdot_ = *command;
+  if (excess > 1.0) {
+    qdot_ /= excess;
+    ++saturatedTicks_;
+  }
+  const double dt = engine().dt();
+  q_.noalias() += dt * qdot_;
+  const bool outside = (q_.array() < lower_.array()).any() || (q_.array() > upper_.array()).any();
+  if (outside) {
+    q_ = q_.cwiseMax(lower_).cwiseMin(upper_);
+    ++clampedTicks_;
+  }
+}
+
+std::string Device::statusText() const {
+  std::string text = "held " + std::to_string(heldTicks_) + " ticks, velocity-saturated " +
+                     std::to_string(saturatedTicks_) + ", position-clamped " + std::to_string(clampedTicks_) + "\n";
+  if (!holdReason_.empty()) text += "last hold: " + holdReason_ + "\n";
+  return text;
+}
+
+}  // namespace sot::openhrp

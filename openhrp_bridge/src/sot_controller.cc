@@ -1,0 +1,156 @@
+#include <sot/coshell/coshell_server.hh>
+#include <sot/coshell/orb_arguments.hh>
+#include <sot/model/load_urdf.hh>
+#include <sot/openhrp/sot_controller.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace sot::openhrp {
+
+namespace {
+
+std::string option(const simulator::RobotIo& io, const std::string& key, const std::string& fallback = "") {
+  const auto& options = io.options();
+  auto it = options.find(key);
+  return it == options.end() ? fallback : it->second;
+}
+
+std::vector<std::string> splitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t slash = path.find('/', start);
+    parts.push_back(path.substr(start, slash - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return parts;
+}
+
+// About 3 hours of 5 ms periods: recording never reallocates in a run of any sensible length.
+constexpr std::size_t kRecordedPeriods = 2'000'000;
+
+}  // namespace
+
+double PeriodTimes::percentile(double p) const {
+  if (microseconds.empty()) return 0;
+  std::vector<float> sorted = microseconds;
+  const std::size_t k = std::min(sorted.size() - 1, static_cast<std::size_t>(p / 100.0 * double(sorted.size())));
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+  return sorted[k];
+}
+
+std::size_t PeriodTimes::over(double limitMicroseconds) const {
+  return static_cast<std::size_t>(
+      std::count_if(microseconds.begin(), microseconds.end(), [&](float us) { return us > limitMicroseconds; }));
+}
+
+SotController::SotController(simulator::RobotIo& io) : io_(io) { times_.microseconds.reserve(kRecordedPeriods); }
+
+SotController::~SotController() {
+  if (loop_ || coshell_) stop();
+}
+
+void SotController::setModelName(const std::string& name) { modelName_ = name; }
+
+void SotController::setTimeStep(double seconds) { engine_.setDt(seconds); }
+
+void SotController::initialize() {
+  const model::Model robot = model::loadUrdf(io_.modelPath());
+  const std::vector<std::string>& joints = io_.jointNames();
+  if (robot.jointNames != joints) {
+    throw GraphError("the simulated robot's joints differ from those of " + io_.modelPath());
+  }
+  const int n = static_cast<int>(joints.size());
+  auto device = std::make_unique<Device>("OpenHRP");
+  device->configure(n, robot.lowerPositionLimits, robot.upperPositionLimits, robot.velocityLimits);
+  device_ = &static_cast<Device&>(engine_.pool().add(std::move(device), "OpenHRP"));
+  references_.assign(joints.size(), 0.0);
+
+  readSensors();
+  const simulator::SensorState& s = io_.sensors();
+  Vector q(6 + n);
+  for (int i = 0; i < 6; ++i) q[i] = s.basePose[i];
+  for (int i = 0; i < n; ++i) q[6 + i] = s.jointPositions[i];
+  device_->resetState(q);
+
+  const std::string naming = option(io_, "naming");
+  if (!naming.empty()) {
+    const coshell::OrbArguments orb =
+        coshell::splitOrbArguments({"sot-controller", "--naming", naming}, coshell::OrbRole::Server);
+    coshell::CoshellServerOptions options;
+    options.orbArguments = orb.orb;
+    options.namingService = orb.namingService;
+    options.namePath = splitPath(option(io_, "coshell", "sot/coshell"));
+    coshell_ = std::make_unique<coshell::CoshellServer>(engine_, interpreter_, options);
+    coshell_->start();
+  }
+  const std::string script = option(io_, "script");
+  if (!script.empty()) {
+    const std::string printed = interpreter_.runFile(script);
+    if (!printed.empty()) std::fputs(printed.c_str(), stdout);
+  }
+}
+
+void SotController::start() { loop_.emplace(engine_); }
+
+void SotController::readSensors() {
+  const simulator::SensorState& s = io_.sensors();
+  SensorReadings& r = device_->sensors();
+  r.time = s.time;
+  for (std::size_t i = 0; i < s.jointPositions.size(); ++i) {
+    r.encoders[static_cast<Eigen::Index>(i)] = s.jointPositions[i];
+    r.jointVelocities[static_cast<Eigen::Index>(i)] = s.jointVelocities[i];
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    for (int j = 0; j < 6; ++j) r.forces[k][j] = s.forceSensors[k][static_cast<std::size_t>(j)];
+  }
+  for (int j = 0; j < 3; ++j) {
+    r.attitude[j] = s.attitude[static_cast<std::size_t>(j)];
+    r.gyrometer[j] = s.rateGyro[static_cast<std::size_t>(j)];
+    r.accelerometer[j] = s.accelerometer[static_cast<std::size_t>(j)];
+  }
+}
+
+void SotController::input() {
+  periodStart_ = std::chrono::steady_clock::now();
+  readSensors();
+}
+
+void SotController::control() { engine_.tick(); }
+
+void SotController::output() {
+  const Vector& q = device_->integratedState();
+  for (std::size_t i = 0; i < references_.size(); ++i) references_[i] = q[6 + static_cast<Eigen::Index>(i)];
+  io_.setJointReferences(references_);
+  const auto elapsed = std::chrono::steady_clock::now() - periodStart_;
+  if (times_.microseconds.size() < times_.microseconds.capacity()) {
+    times_.microseconds.push_back(std::chrono::duration<float, std::micro>(elapsed).count());
+  }
+}
+
+void SotController::stop() {
+  if (coshell_) {
+    coshell_->stop();  // while the loop still owns the engine: calls in progress get answered
+    coshell_.reset();
+  }
+  loop_.reset();
+  if (!times_.microseconds.empty()) {
+    const double periodUs = engine_.dt() * 1e6;
+    std::fprintf(stderr,
+                 "sot-controller: %zu periods, input+control+output p50 %.1f us, p99 %.1f us, max %.1f us, "
+                 "%zu over the %.0f us period; %s",
+                 times_.microseconds.size(), times_.percentile(50), times_.percentile(99), times_.percentile(100),
+                 times_.over(periodUs), periodUs, device_ ? device_->statusText().c_str() : "\n");
+    const std::string timing = option(io_, "timing");
+    if (!timing.empty()) {
+      std::ofstream out(timing);
+      for (float us : times_.microseconds) out << us << "\n";
+    }
+  }
+}
+
+}  // namespace sot::openhrp

@@ -1,0 +1,47 @@
+// sot-controller: the SoT controller served as a remote OpenHRP::Controller. sot-simulator
+// drives it with --remote-controller NAME; it reads sensors and writes references through
+// the simulator's OpenHRP::DynamicsSimulator, and serves the coshell like the in-process one.
+#include <sot/openhrp/sot_controller.hh>
+#include <sot/simulator/corba/controller_server.hh>
+
+#include <boost/program_options.hpp>
+
+#include <iostream>
+
+namespace po = boost::program_options;
+
+int main(int argc, char** argv) {
+  po::options_description description(
+      "sot-controller: the Stack of Tasks as a remote OpenHRP controller\n"
+      "usage: sot-controller [--naming HOST:PORT] [--name CTX/NAME] [--script FILE] [--no-coshell]\n");
+  sot::simulator::corba::ControllerServerOptions server;
+  std::string script;
+  std::string coshellName;
+  description.add_options()("help,h", "this help")(
+      "naming", po::value(&server.naming)->default_value(server.naming), "naming service HOST:PORT")(
+      "name", po::value(&server.name)->default_value(server.name), "where the controller is registered")(
+      "endpoint", po::value(&server.endpoint)->default_value(server.endpoint), "where this process listens")(
+      "script", po::value(&script), "init script run at initialize (e.g. scripts/hrp2-init.sot)")(
+      "coshell", po::value(&coshellName)->default_value("sot/coshell"), "where the coshell is registered")(
+      "no-coshell", "do not serve the coshell");
+  po::variables_map options;
+  try {
+    po::store(po::parse_command_line(argc, argv, description), options);
+    po::notify(options);
+  } catch (const po::error& error) {
+    std::cerr << "sot-controller: " << error.what() << "\n" << description;
+    return 2;
+  }
+  if (options.count("help")) {
+    std::cout << description;
+    return 0;
+  }
+  if (!script.empty()) server.options["script"] = script;
+  if (!options.count("no-coshell")) {
+    server.options["naming"] = server.naming;
+    server.options["coshell"] = coshellName;
+  }
+  return sot::simulator::corba::serveController(server, [](sot::simulator::RobotIo& io) {
+    return std::make_unique<sot::openhrp::SotController>(io);
+  });
+}
