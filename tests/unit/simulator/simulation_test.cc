@@ -26,6 +26,20 @@ Eigen::Vector3d worldForce(const Simulation& sim, int sensor) {
 
 double verticalAnkleForce(const Simulation& sim) { return worldForce(sim, 0).z() + worldForce(sim, 1).z(); }
 
+// The centre of pressure of both feet from the ankle sensors' wrenches (world frame).
+Eigen::Vector2d centreOfPressure(const Simulation& sim) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const Eigen::Isometry3d pose = sim.framePose(kForceSensorNames[sensor]);
+    const auto& reading = sim.sensors().forceSensors[sensor];
+    const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(reading[0], reading[1], reading[2]);
+    const Eigen::Vector3d tau = pose.linear() * Eigen::Vector3d(reading[3], reading[4], reading[5]);
+    force += f;
+    moment += pose.translation().cross(f) + tau;
+  }
+  return {-moment.y() / force.z(), moment.x() / force.z()};
+}
+
 TEST(SimulationTest, StartsInHalfSittingWithTheSolesOnTheGround) {
   Simulation sim(loadScene(defaultScenePath()));
   EXPECT_NEAR(sim.robot().totalMass(), 56.037, 0.01);
@@ -43,12 +57,14 @@ TEST(SimulationTest, HoldsHalfSittingForTenSeconds) {
   const double weight = sim.robot().totalMass() * Simulation::kGravity;
   double forceSum = 0.0;
   int forceSamples = 0;
+  Eigen::Vector2d pressureSum = Eigen::Vector2d::Zero();
   double worstTilt = 0.0;
   while (sim.time() < 10.0 - 1e-9) {
     sim.stepControlPeriod();
     worstTilt = std::max(worstTilt, tiltOf(sim.framePose("BODY")));
     if (sim.time() > 9.0) {
       forceSum += verticalAnkleForce(sim);
+      pressureSum += centreOfPressure(sim);
       ++forceSamples;
     }
   }
@@ -58,6 +74,8 @@ TEST(SimulationTest, HoldsHalfSittingForTenSeconds) {
   EXPECT_LT((sim.framePose("LLEG_SOLE").translation() - leftSole).head<2>().norm(), 0.001);
   EXPECT_NEAR(verticalAnkleForce(sim), weight, 0.02 * weight);
   EXPECT_NEAR(forceSum / forceSamples, weight, 0.02 * weight);
+  // Standing still, the centre of pressure the sensors measure is under the centre of mass.
+  EXPECT_LT((pressureSum / forceSamples - sim.centerOfMass().head<2>()).norm(), 0.002);
   // Standing still, the IMU reads gravity as an upward specific force and no rotation.
   EXPECT_NEAR(sim.sensors().accelerometer[2], Simulation::kGravity, 0.05);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(sim.sensors().rateGyro[k], 0.0, 1e-3);
