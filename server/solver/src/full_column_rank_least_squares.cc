@@ -12,8 +12,7 @@ void FullColumnRankLeastSquares::reserve(int maxRows, int maxCols) {
   if (factor_.rows() < maxRows || factor_.cols() < maxCols) {
     factor_.resize(std::max<Eigen::Index>(factor_.rows(), maxRows),
                    std::max<Eigen::Index>(factor_.cols(), maxCols));
-    triangle_.resize(factor_.cols(), factor_.cols());
-    dampingRow_.resize(factor_.cols());
+    triangle_.reserve(static_cast<int>(factor_.cols()));
     target_.resize(factor_.rows());
     columnNorms_.resize(factor_.cols());
     permutation_.resize(factor_.cols());
@@ -52,46 +51,9 @@ bool FullColumnRankLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& 
     column(0) = beta;
   }
   auto permuted = permuted_.head(cols);
-  if (damping > 0) {
-    triangle_.topLeftCorner(cols, cols) = factor.topRows(cols).triangularView<Eigen::Upper>();
-    solveDampedTriangle(cols, damping, rhs.head(cols), permuted);
-  } else {
-    permuted = rhs.head(cols);
-    factor.topRows(cols).triangularView<Eigen::Upper>().solveInPlace(permuted);
-  }
+  triangle_.solveUpper(factor.topRows(cols), rhs.head(cols), damping, permuted);
   for (Eigen::Index j = 0; j < cols; ++j) solution[permutation_[j]] = permuted[j];
   return true;
-}
-
-void FullColumnRankLeastSquares::solveDampedTriangle(Eigen::Index size, double damping,
-                                                     Eigen::Ref<Eigen::VectorXd> rhs,
-                                                     Eigen::Ref<Eigen::VectorXd> solution) {
-  auto triangle = triangle_.topLeftCorner(size, size);
-  for (Eigen::Index i = 0; i < size; ++i) {
-    auto row = dampingRow_.segment(i, size - i);
-    row.setZero();
-    row[0] = damping;
-    double rowTarget = 0;
-    for (Eigen::Index j = i; j < size; ++j) {
-      const double entry = dampingRow_[j];
-      if (entry == 0) continue;
-      const double radius = std::hypot(triangle(j, j), entry);
-      const double c = triangle(j, j) / radius;
-      const double s = entry / radius;
-      auto pivotRow = triangle.row(j).tail(size - j);
-      auto other = dampingRow_.segment(j, size - j).transpose();
-      for (Eigen::Index k = 0; k < size - j; ++k) {
-        const double top = pivotRow[k];
-        pivotRow[k] = c * top + s * other[k];
-        other[k] = c * other[k] - s * top;
-      }
-      const double top = rhs[j];
-      rhs[j] = c * top + s * rowTarget;
-      rowTarget = c * rowTarget - s * top;
-    }
-  }
-  solution = rhs;
-  triangle.triangularView<Eigen::Upper>().solveInPlace(solution);
 }
 
 }  // namespace sot::solver

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "damped_triangle.hh"
+
 namespace sot::solver {
 
 /// The shortcut for a level that can take every remaining degree of freedom (a posture at the
@@ -17,14 +19,8 @@ class FullColumnRankLeastSquares {
              Eigen::Ref<Eigen::VectorXd> solution);
 
  private:
-  /// min ‖R z − d‖² + λ²‖z‖² for the upper triangular R of triangle_, by Givens rotations
-  /// that fold each row of λI into R (R and d are overwritten).
-  void solveDampedTriangle(Eigen::Index size, double damping, Eigen::Ref<Eigen::VectorXd> rhs,
-                           Eigen::Ref<Eigen::VectorXd> solution);
-
   Eigen::MatrixXd factor_;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> triangle_;
-  Eigen::VectorXd dampingRow_;
+  DampedTriangle triangle_;
   Eigen::VectorXd target_;
   Eigen::VectorXd columnNorms_;
   Eigen::VectorXi permutation_;

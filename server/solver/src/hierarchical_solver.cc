@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "damped_least_squares.hh"
+#include "damped_triangle.hh"
 #include "full_column_rank_least_squares.hh"
 #include "reflector_kernels.hh"
 #include "weighted_stack.hh"
@@ -22,6 +23,7 @@ struct HierarchicalSolver::Workspace {
   WeightedStack stack;
   DampedLeastSquares leastSquares;
   FullColumnRankLeastSquares tallLeastSquares;
+  DampedTriangle triangle;
   // Column c holds the essential part of the c-th reflector (rows c+1..n-1); the product of
   // the reflectors is the orthonormal basis whose trailing columns span Z_i.
   Eigen::MatrixXd reflectors;
@@ -49,6 +51,7 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   stack.reserve(dofCount, maxRowsPerLevel, maxLevels);
   leastSquares.reserve(maxRowsPerLevel, dofCount);
   tallLeastSquares.reserve(maxRowsPerLevel, dofCount);
+  triangle.reserve(std::min(maxRowsPerLevel, dofCount));
   reflectors.resize(dofCount, dofCount);
   reflectorCoefficients.resize(dofCount);
   reflectorLengths.resize(dofCount);
@@ -190,8 +193,13 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
     ws.report.setRank(level, rank);
     if (rank == 0) continue;
     computeResidual();
-    ws.leastSquares.solve(jacobians.block(first, usedColumns, rows, rank), residual, damping,
-                          coordinates.segment(usedColumns, rank));
+    // In pivot order a full-row-rank level's L is square lower triangular.
+    if (rank == rows)
+      ws.triangle.solveLower(jacobians.block(first, usedColumns, rows, rank), residual, damping,
+                             coordinates.segment(usedColumns, rank));
+    else
+      ws.leastSquares.solve(jacobians.block(first, usedColumns, rows, rank), residual, damping,
+                            coordinates.segment(usedColumns, rank));
     usedColumns += rank;
     reflectorCount = usedColumns;
   }
