@@ -13,8 +13,8 @@ namespace {
 constexpr std::size_t kAny = std::numeric_limits<std::size_t>::max();
 
 // Words that can be echoed and looked up as they are; anything else is reported shortened.
-bool isPlainWord(std::string_view word) {
-  if (word.empty() || word.size() > 128) return false;
+bool isPlainWord(std::string_view word, std::size_t longest = 128) {
+  if (word.empty() || word.size() > longest) return false;
   for (char c : word) {
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) return false;
   }
@@ -114,7 +114,10 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
   const std::string_view name = builtin.name;
   Pool& pool = engine_.pool();
   if (name == "loadPlugin" || name == "unloadPlugin") {
-    if (!isPlainWord(w[1].text)) throw GraphError(std::string(name) + ": no plugin " + quotedWord(w[1].text));
+    constexpr std::size_t kLongestPath = 4096;
+    if (!isPlainWord(w[1].text, kLongestPath)) {
+      throw GraphError(std::string(name) + ": no plugin " + quotedWord(w[1].text));
+    }
     if (name == "loadPlugin") {
       engine_.plugins().load(w[1].text);
     } else {

@@ -3,6 +3,7 @@
 
 #include <sot/graph/factory.hh>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +21,19 @@ TEST_F(BuiltinsTest, LoadPluginRegistersItsClasses) {
   EXPECT_TRUE(ClassRegistry::instance().find("VectorSum", info));
   run("loadPlugin sot-test-entities");  // loading again is harmless
   EXPECT_EQ(engine.plugins().loaded().size(), 1u);
+}
+
+TEST(BuiltinsByPathTest, LoadPluginTakesALongPathToASharedLibrary) {
+  const char* pluginPath = std::getenv("SOT_PLUGIN_PATH");
+  ASSERT_NE(pluginPath, nullptr) << "run through ctest";
+  TemporaryFolder folder;
+  const std::filesystem::path deep = folder.path() / std::string(150, 'd');
+  std::filesystem::create_directories(deep);
+  std::filesystem::create_symlink(std::filesystem::path(pluginPath) / "sot-test-entities.so", deep / "tests.so");
+  Engine engine;
+  Interpreter interpreter(engine);
+  interpreter.runText("loadPlugin " + (deep / "tests.so").string() + "\nnew VectorSum s");
+  EXPECT_EQ(engine.pool().get("s").className(), "VectorSum");
 }
 
 TEST_F(BuiltinsTest, UnloadPluginRefusesWhileEntitiesLiveThenUnloads) {
