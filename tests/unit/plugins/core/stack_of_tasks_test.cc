@@ -224,6 +224,30 @@ TEST_F(StackOfTasksTest, BadCommandsFailAndLeaveTheStackUnchanged) {
   expectFailure("push", {"nobody"}, "nobody");
 }
 
+TEST_F(StackOfTasksTest, ResizeFixesTheJointCountAndNegativeDampingIsReported) {
+  auto& sot = make<StackOfTasks>("SOT", "sot");
+  run(sot, "resize", {"4"});
+  makeTask("wide", Vector::Ones(2), Matrix::Identity(2, 7), 1);
+  try {
+    run(sot, "push", {"wide"});
+    ADD_FAILURE() << "push should fail";
+  } catch (const GraphError& e) {
+    EXPECT_NE(std::string(e.what()).find("7 columns"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4 joints"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(sot.tasks().empty());
+  EXPECT_EQ(sot.control(1), Vector::Zero(4));
+  EXPECT_NE(run(sot, "display").find("0 tasks"), std::string::npos);
+
+  run(sot, "push", {makeTask("fits", Vector::Ones(2), Matrix::Identity(2, 4), 1).name()});
+  EXPECT_NE(run(sot, "display").find("1. fits: not computed yet"), std::string::npos) << run(sot, "display");
+  sot.damping.set(-1.0);
+  EXPECT_EQ(sot.control(2), Vector::Zero(4));
+  EXPECT_NE(sot.failure().find("damping"), std::string::npos) << sot.failure();
+  sot.damping.set(0.0);
+  EXPECT_EQ(sot.control(3), (Vector(4) << -1, -1, 0, 0).finished());
+}
+
 TEST_F(StackOfTasksTest, NaNOrAWrongSizeAtTickTimeGivesZeroControlAndNamesTheTask) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
   const int n = 6;
