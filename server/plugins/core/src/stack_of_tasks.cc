@@ -206,8 +206,14 @@ void StackOfTasks::computeControl(Vector& qdot, Time t) {
     taskOfLevel_.push_back(static_cast<int>(i));
     maxRows = std::max(maxRows, static_cast<int>(J->rows()));
   }
-  const double lambda = damping(t);
-  const Matrix& W = weight(t);
+  double lambda = 0;
+  const Matrix* W = nullptr;
+  try {
+    lambda = damping(t);
+    W = &weight(t);
+  } catch (const std::exception& e) {
+    return fail(qdot, t, e.what());
+  }
   const int levelCount = static_cast<int>(levels_.size());
   if (reservedDofs_ != dofCount_ || maxRows > reservedRows_ || levelCount > reservedLevels_) {
     reservedDofs_ = dofCount_;
@@ -217,7 +223,7 @@ void StackOfTasks::computeControl(Vector& qdot, Time t) {
     reference_->reserve(dofCount_, reservedRows_, reservedLevels_);
   }
   try {
-    const Matrix* weightOrNull = W.size() > 0 ? &W : nullptr;
+    const Matrix* weightOrNull = W->size() > 0 ? W : nullptr;
     qdot = solverKind_ == SolverKind::Fast ? fast_->solve(levels_, lambda, weightOrNull)
                                            : reference_->solve(levels_, lambda, weightOrNull);
   } catch (const solver::SolverInputError& e) {
