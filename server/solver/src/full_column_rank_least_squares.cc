@@ -1,10 +1,10 @@
 #include "full_column_rank_least_squares.hh"
 
-#include "reflector_kernels.hh"
-
 #include <Eigen/Householder>
 #include <algorithm>
 #include <cmath>
+
+#include "reflector_kernels.hh"
 
 namespace sot::solver {
 
@@ -34,7 +34,8 @@ bool FullColumnRankLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& 
   for (Eigen::Index j = 0; j < cols; ++j) permutation_[j] = static_cast<int>(j);
   for (Eigen::Index j = 0; j < cols; ++j) {
     auto norms = columnNorms_.head(cols - j);
-    norms.noalias() = factor.bottomRightCorner(rows - j, cols - j).colwise().squaredNorm().transpose();
+    norms.noalias() =
+        factor.bottomRightCorner(rows - j, cols - j).colwise().squaredNorm().transpose();
     Eigen::Index pivot = 0;
     if (std::sqrt(norms.maxCoeff(&pivot)) <= threshold) return false;
     if (pivot != 0) {

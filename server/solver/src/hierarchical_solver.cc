@@ -29,7 +29,7 @@ struct HierarchicalSolver::Workspace {
   Eigen::MatrixXd reflectors;
   Eigen::VectorXd reflectorCoefficients;
   Eigen::VectorXi reflectorLengths;  // the c-th reflector acts on entries [c, c + length)
-  Eigen::VectorXd coordinates;  // u in the basis of the reflectors
+  Eigen::VectorXd coordinates;       // u in the basis of the reflectors
   Eigen::VectorXd residual;
   Eigen::VectorXd rowNorms;           // squared, over the free columns, of the level's rows
   Eigen::VectorXd referenceRowNorms;  // the last exactly computed value of each
@@ -154,8 +154,7 @@ int HierarchicalSolver::dofCount() const { return workspace_->stack.dofCount(); 
 const Eigen::VectorXd& HierarchicalSolver::velocity() const { return workspace_->velocity; }
 const SolveReport& HierarchicalSolver::report() const { return workspace_->report; }
 
-const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> levels,
-                                                 double damping,
+const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> levels, double damping,
                                                  const Eigen::MatrixXd* weight) {
   Workspace& ws = *workspace_;
   ws.ensureCapacity(levels);

@@ -49,11 +49,10 @@ void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
   if (level.desiredRate.size() != jacobian.rows())
     throw SolverInputError(Reason::WrongSize, index,
                            "desired rate has " + std::to_string(level.desiredRate.size()) +
-                               " entries but the Jacobian has " +
-                               std::to_string(jacobian.rows()) + " rows");
+                               " entries but the Jacobian has " + std::to_string(jacobian.rows()) +
+                               " rows");
   if (!level.desiredRate.allFinite())
-    throw SolverInputError(Reason::NotFinite, index,
-                           "desired rate has a NaN or infinite entry");
+    throw SolverInputError(Reason::NotFinite, index, "desired rate has a NaN or infinite entry");
 }
 
 void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
@@ -61,8 +60,8 @@ void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
     throw SolverInputError(Reason::WrongSize, -1,
                            "weight is " + sizeText(weight.rows(), weight.cols()) +
                                " but the solver has " + std::to_string(dofCount_) +
-                               " degrees of freedom (expected " +
-                               sizeText(dofCount_, dofCount_) + ")");
+                               " degrees of freedom (expected " + sizeText(dofCount_, dofCount_) +
+                               ")");
   if (!weight.allFinite())
     throw SolverInputError(Reason::NotFinite, -1, "weight has a NaN or infinite entry");
   const double scale = weight.cwiseAbs().maxCoeff();

@@ -44,7 +44,7 @@ class WeightedStack {
   int dofCount_ = 0;
   int levelCount_ = 0;
   bool weighted_ = false;
-  Eigen::MatrixXd reversedWeight_;         // P W P, P the order-reversing permutation
+  Eigen::MatrixXd reversedWeight_;        // P W P, P the order-reversing permutation
   Eigen::LLT<Eigen::MatrixXd> cholesky_;  // of P W P = L Lᵀ, so that M = P L P
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;

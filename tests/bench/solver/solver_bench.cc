@@ -30,12 +30,12 @@ struct Case {
 std::vector<Case> cases() {
   std::mt19937 rng(2009);
   std::vector<Case> result;
-  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3,
-                    false});
-  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0,
-                    false});
-  result.push_back({"interaction, weighted", sot::solver::test::hrp2InteractionStack(rng), 1e-3,
-                    true});
+  result.push_back(
+      {"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, false});
+  result.push_back(
+      {"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, false});
+  result.push_back(
+      {"interaction, weighted", sot::solver::test::hrp2InteractionStack(rng), 1e-3, true});
   result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3, false});
   return result;
 }
@@ -53,19 +53,26 @@ void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& w
   }
 }
 
+constexpr int kRepetitions = 5;
+
 struct Timing {
   double real = 0;
   double cpu = 0;
 };
 
-// Prints as usual and keeps each benchmark's times (µs) for the summary.
+// Prints as usual and keeps each benchmark's fastest repetition (µs) for the summary: on a
+// shared machine the slower ones measure the neighbours.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration && !run.error_occurred)
-        timings[run.benchmark_name()] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
+      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
+        const std::string name = run.run_name.function_name;
+        const auto known = timings.find(name);
+        const Timing timing{run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
+        if (known == timings.end() || timing.cpu < known->second.cpu) timings[name] = timing;
+      }
   }
   std::map<std::string, Timing> timings;
 };
@@ -78,12 +85,14 @@ int main(int argc, char** argv) {
   std::mt19937 rng(7);
   const Eigen::MatrixXd weight = sot::solver::test::symmetricPositiveDefinite(36, rng);
   for (const Case& sample : samples) {
-    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>,
-                                 sample, weight)
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample,
+                                 weight)
+        ->Unit(benchmark::kMicrosecond)
+        ->Repetitions(kRepetitions);
     benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>,
                                  sample, weight)
-        ->Unit(benchmark::kMicrosecond);
+        ->Unit(benchmark::kMicrosecond)
+        ->Repetitions(kRepetitions);
   }
   RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -95,8 +104,8 @@ int main(int argc, char** argv) {
     const auto reference = reporter.timings.find(sample.name + "/reference");
     if (fast == reporter.timings.end() || reference == reporter.timings.end()) continue;
     std::printf("%-24s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(),
-                fast->second.cpu, fast->second.real, reference->second.cpu,
-                reference->second.real, reference->second.cpu / fast->second.cpu);
+                fast->second.cpu, fast->second.real, reference->second.cpu, reference->second.real,
+                reference->second.cpu / fast->second.cpu);
   }
   std::printf("goal: fast <= 20 us and >= 20x the reference; paper: about 3000 us on HRP-2\n");
   benchmark::Shutdown();

@@ -70,9 +70,9 @@ TEST(HierarchicalSolver, AgreesWithReferenceOnHrp2Stacks) {
     const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(36, rng);
     for (const SampleStack& stack : {test::hrp2InteractionStack(rng), test::hrp2WalkingStack(rng)})
       for (const Variant& variant : kVariants) {
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << " levels "
-                                          << stack.jacobians.size() << " damping "
-                                          << variant.damping << " weighted " << variant.weighted);
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << " levels " << stack.jacobians.size() << " damping "
+                     << variant.damping << " weighted " << variant.weighted);
         expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
       }
   }
@@ -153,8 +153,7 @@ void expectLowerLevelsDoNotDisturbHigherOnes(double damping, bool weighted) {
 
 TEST(HierarchicalSolver, LowerLevelsDoNotDisturbHigherOnes) {
   for (const Variant& variant : kVariants)
-    expectLowerLevelsDoNotDisturbHigherOnes<HierarchicalSolver>(variant.damping,
-                                                                variant.weighted);
+    expectLowerLevelsDoNotDisturbHigherOnes<HierarchicalSolver>(variant.damping, variant.weighted);
 }
 
 TEST(ReferenceSolver, LowerLevelsDoNotDisturbHigherOnes) {

@@ -90,8 +90,8 @@ TYPED_TEST(SolverEquations, MatchEquationsEightAndNine) {
     solver.reserve(dofCount, dofCount, levelCount);
     for (const double damping : {0.0, 0.05}) {
       for (const bool weighted : {false, true}) {
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << " damping " << damping
-                                          << " weighted " << weighted);
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << " damping " << damping << " weighted " << weighted);
         const Eigen::VectorXd expected =
             equationsEightAndNine(stack, damping, weighted ? weight : identity);
         const Eigen::VectorXd& actual =
@@ -145,8 +145,7 @@ TYPED_TEST(SolverEquations, WeightedSolutionIsTheLeastWeightedNormAmongExactOnes
     TypeParam solver;
     solver.reserve(n, 5, 3);
     const Eigen::VectorXd& actual = solver.solve(stack.levels(), 0.0, &weight);
-    EXPECT_LE((actual - expected).norm(), 1e-8 * std::max(1.0, expected.norm()))
-        << "seed " << seed;
+    EXPECT_LE((actual - expected).norm(), 1e-8 * std::max(1.0, expected.norm())) << "seed " << seed;
     EXPECT_LE((stacked * actual - rates).norm(), 1e-9);
     // Unweighted, the minimiser differs: the weight is really used.
     EXPECT_GT((solver.solve(stack.levels(), 0.0) - expected).norm(), 1e-3);

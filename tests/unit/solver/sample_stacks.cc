@@ -42,8 +42,7 @@ SampleStack randomStack(int dofCount, int levelCount, std::mt19937& rng) {
   for (int i = 0; i < levelCount; ++i) {
     const int rows = rowsOf(rng);
     const int rank = std::uniform_int_distribution<int>(0, rows)(rng);
-    stack.add(matrixOfRank(rows, dofCount, rank, rng),
-              gaussianVector(rows, rng));
+    stack.add(matrixOfRank(rows, dofCount, rank, rng), gaussianVector(rows, rng));
   }
   return stack;
 }
