@@ -16,7 +16,7 @@ class AnkleDampingControl {
     double gain = 0.4;          // k, 1/s
     double deadBand = 0.03;     // on the centre of pressure, m
     double leakTime = 0.1;      // T_leak, s
-    double filterTime = 0.01;   // low-pass of the measured wrench, s
+    double filterTime = 0.03;   // low-pass of the measured wrench, s (the simulated CoP rings at ~23 Hz)
     double weight = 549.72;     // m·g, N
     double leverArm = 0.1;      // m
     double maxAngle = 0.2;      // |θ| bound, rad

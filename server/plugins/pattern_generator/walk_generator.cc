@@ -202,6 +202,8 @@ void WalkGenerator::computeCom(int p, int k) {
   schedule_->anklePoses(k, right, left);
   Eigen::VectorXd& q = pass.q[k];
   q = k == 0 ? initialState_ : pass.q[k - 1];
+  // The waist moves with the CoM, nearly: a guess that usually leaves one Newton step to do.
+  if (k > 0) q.head<3>() += pass.com[k] - pass.com[k - 1];
   const WholeBodyIk::Result result =
       ik_.solve(pass.com[k], 0.5 * (right.yaw + left.yaw), ankleTransform(right), ankleTransform(left), q);
   if (!result.reachable) {
