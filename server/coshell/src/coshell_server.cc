@@ -45,11 +45,12 @@ void CoshellServer::start() {
   Impl& d = *impl_;
   if (d.running) return;
   const std::string entityName = d.options.entityName;
-  d.engine.execute([&d, entityName] {
+  std::future<std::string> entityAdded = d.engine.post([&d, entityName] {
     if (!d.engine.pool().find(entityName)) d.engine.pool().add(std::make_unique<CoshellEntity>(entityName), "Coshell");
     return std::string();
   });
   if (d.options.wake) d.options.wake();
+  entityAdded.get();
 
   static std::atomic<int> serverCount{0};
   d.orb = initOrb(d.options.orbArguments);
