@@ -58,8 +58,8 @@ std::string CommandServant::onGraph(Engine::Job job, const std::string& commandT
 
 void CommandServant::run(const CharSeq& cmd) {
   // Nobody waits for this future: the job reports its own failure. The loop is not woken: the
-  // command runs before the next tick at the latest, or sooner with a later call of any client,
-  // in order; waking a real-time loop would make this caller wait for it to be preempted.
+  // command runs, in order, before the next tick or with the next call that wakes the loop.
+  // Waking a real-time loop would preempt this thread and make the caller wait for the job.
   engine_.post([this, text = textOf(cmd)] {
     try {
       interpreter_.runText(text, "<coshell>");
