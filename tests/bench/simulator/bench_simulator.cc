@@ -141,6 +141,13 @@ int main(int argc, char** argv) {
                 100.0 * standing.forceError, squatted.trackingError, squatted.tilt * 180.0 / std::numbers::pi,
                 1e3 * squatted.slide);
   }
+  if (std::FILE* load = std::fopen("/proc/loadavg", "r")) {
+    double oneMinute = 0.0;
+    if (std::fscanf(load, "%lf", &oneMinute) == 1) {
+      std::printf("machine load average (1 min) at the end: %.2f (wall ratios suffer from it; CPU ratios less)\n", oneMinute);
+    }
+    std::fclose(load);
+  }
   std::printf("requirements: >= 4x real time (aim 10x); standing: dz < 5 mm, tilt < 0.5 deg, slide < 1 mm, "
               "sum Fz within 2%%; squat: error < 0.01 rad\n");
   return 0;
