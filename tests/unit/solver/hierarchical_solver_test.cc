@@ -87,6 +87,33 @@ TEST(HierarchicalSolver, Hrp2StacksHaveTheExpectedRanks) {
   for (int level = 0; level < 5; ++level) EXPECT_EQ(solver.report().rank(level), expected[level]);
 }
 
+// A level with at least as many rows as free columns takes a shortcut when it has full rank
+// there; rank-deficient, it must fall back to the general reduction. Levels after one that
+// took every freedom get rank 0.
+TEST(HierarchicalSolver, TallLevelsAgreeWithReferenceWhateverTheirRank) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(seed + 500);
+    const int n = 10;
+    for (const int tallRank : {2, 6, 8}) {
+      SampleStack stack;
+      stack.add(test::matrixOfRank(4, n, 4, rng), test::gaussianVector(4, rng));
+      stack.add(test::matrixOfRank(8, n, tallRank, rng), test::gaussianVector(8, rng));
+      stack.add(test::matrixOfRank(3, n, 3, rng), test::gaussianVector(3, rng));
+      for (const Variant& variant : kVariants) {
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " tall rank " << tallRank
+                                          << " damping " << variant.damping);
+        const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
+        expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+      }
+      HierarchicalSolver solver;
+      solver.reserve(n, 8, 3);
+      solver.solve(stack.levels(), 0.0);
+      EXPECT_EQ(solver.report().rank(1), std::min(tallRank, n - 4));
+      EXPECT_EQ(solver.report().rank(2), tallRank >= n - 4 ? 0 : std::min(3, n - 4 - tallRank));
+    }
+  }
+}
+
 TEST(HierarchicalSolver, EmptyStackGivesZero) {
   HierarchicalSolver solver;
   solver.reserve(7, 3, 2);
