@@ -203,41 +203,49 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
 }
 
 // 8 clients × 500 commands while the loop ticks: every command applied, answers not mixed up,
-// and the loop keeps its period.
+// and the loop keeps its period. The round is repeated until the loop has ticked for 2 s under
+// that load, so that the 99th percentile is measured on some 400 periods.
 TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
   constexpr int kClients = 8;
   constexpr int kCommands = 500;
-  for (int c = 0; c < kClients; ++c) client_->runAndRead("new AllTypes a" + std::to_string(c) + "\nset a" + std::to_string(c) + ".doubleIn 1");
+  for (int c = 0; c < kClients; ++c) client_->runAndRead("new AllTypes a" + std::to_string(c));
   client_->runAndRead("loop.resetStats");
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<int> wrongAnswers{0};
-  std::atomic<int> failures{0};
-  std::vector<std::thread> clients;
-  for (int c = 0; c < kClients; ++c) {
-    clients.emplace_back([&, c] {
-      try {
-        CoshellClient shell(clientOptions(name_));
-        const std::string entity = "a" + std::to_string(c);
-        for (int i = 0; i < kCommands; ++i) {
-          if (i % 2 == 0) {
-            shell.run(entity + ".scale 2");
-          } else {
-            const std::string words = entity + " " + std::to_string(i);
-            if (shell.runAndRead(entity + ".echo " + words) != words + "\n") ++wrongAnswers;
+  double elapsed = 0;
+  int rounds = 0;
+  while (elapsed < 2.0) {
+    for (int c = 0; c < kClients; ++c) client_->runAndRead("set a" + std::to_string(c) + ".doubleIn 1");
+    std::atomic<int> wrongAnswers{0};
+    std::atomic<int> failures{0};
+    std::vector<std::thread> clients;
+    for (int c = 0; c < kClients; ++c) {
+      clients.emplace_back([&, c] {
+        try {
+          CoshellClient shell(clientOptions(name_));
+          const std::string entity = "a" + std::to_string(c);
+          for (int i = 0; i < kCommands; ++i) {
+            if (i % 2 == 0) {
+              shell.run(entity + ".scale 2");
+            } else {
+              const std::string words = entity + " " + std::to_string(i);
+              if (shell.runAndRead(entity + ".echo " + words) != words + "\n") ++wrongAnswers;
+            }
           }
+        } catch (const std::exception&) {
+          ++failures;
         }
-      } catch (const std::exception&) {
-        ++failures;
-      }
-    });
-  }
-  for (std::thread& t : clients) t.join();
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(failures, 0);
-  EXPECT_EQ(wrongAnswers, 0);
-  // 250 doublings each, from 1: exactly 2^250 when none was lost (powers of two are exact).
-  for (int c = 0; c < kClients; ++c) {
-    EXPECT_EQ(client_->runAndRead("get a" + std::to_string(c) + ".doubleIn"), "1.8092513943330656e+75\n") << "client " << c;
+      });
+    }
+    for (std::thread& t : clients) t.join();
+    ++rounds;
+    ASSERT_EQ(failures, 0) << "round " << rounds;
+    ASSERT_EQ(wrongAnswers, 0) << "round " << rounds;
+    // 250 doublings each, from 1: exactly 2^250 when none was lost (powers of two are exact).
+    for (int c = 0; c < kClients; ++c) {
+      ASSERT_EQ(client_->runAndRead("get a" + std::to_string(c) + ".doubleIn"), "1.8092513943330656e+75\n")
+          << "client " << c << ", round " << rounds;
+    }
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   EXPECT_EQ(std::ldexp(1.0, 250), 1.8092513943330656e+75);
   const std::string stats = client_->runAndRead("loop.stats");
@@ -246,7 +254,7 @@ TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
   EXPECT_LT(statistic(stats, "p99"), 1.1 * dtMicroseconds) << stats;
   EXPECT_GT(statistic(stats, "p99"), 0.9 * dtMicroseconds) << stats;
   EXPECT_NEAR(statistic(stats, "mean"), dtMicroseconds, 0.02 * dtMicroseconds) << stats;
-  std::cout << "8 x 500 commands in " << elapsed << " s; tick periods (us):\n" << stats;
+  std::cout << rounds << " rounds of 8 x 500 commands in " << elapsed << " s; tick periods (us):\n" << stats;
 }
 
 // Clients killed while their calls are in flight leave the server serving and ticking.
