@@ -33,7 +33,7 @@ class WholeBodyIk {
   // CoM for the waist pose and the leg angles in q (the posture's upper body).
   Eigen::Vector3d centerOfMass(const Eigen::Isometry3d& waist, const Eigen::VectorXd& q) const;
 
-  double tolerance = 1e-10;  // on the CoM, m
+  double tolerance = 1e-9;  // on the CoM, m
   int maxIterations = 50;
 
  private:

@@ -6,3 +6,12 @@ sot_test(pattern_generator_stabilizer_test SOURCES stabilizer_test.cc LIBS sot_w
 add_dependencies(pattern_generator_stabilizer_test sot-pattern-generator)
 sot_test(pattern_generator_entity_test SOURCES pattern_generator_test.cc LIBS sot_walking Sot::sot_graph)
 add_dependencies(pattern_generator_entity_test sot-pattern-generator)
+
+# In the Bullet simulation (minutes under load): needs the simulator library.
+if(EXISTS ${PROJECT_SOURCE_DIR}/simulator/CMakeLists.txt AND NOT "simulator" IN_LIST SOT_SKIP_DIRS)
+  sot_test(pattern_generator_walk_simulated_test
+    SOURCES walk_simulated_test.cc ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator/simulated_walk.cc
+    LIBS sot_walking Sot::sot_simulator TIMEOUT 1500 LABELS simulation)
+  target_include_directories(pattern_generator_walk_simulated_test PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator)
+endif()

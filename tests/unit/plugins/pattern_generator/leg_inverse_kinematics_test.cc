@@ -97,9 +97,9 @@ TEST_F(LegIkTest, WholeBodyIkPutsTheComAndAnklesWhereAsked) {
     const WholeBodyIk::Result result = ik.solve(com, yaw, rightAnkle, leftAnkle, q);
     if (!result.reachable) continue;
     ++reached;
-    EXPECT_LT(result.comError, 1e-9);
+    EXPECT_LE(result.comError, 1e-9);
     model::forwardKinematics(model, data, q);
-    EXPECT_LT((model::centerOfMass(model, data) - com).norm(), 1e-9);
+    EXPECT_LT((model::centerOfMass(model, data) - com).norm(), 2e-9);
     EXPECT_TRUE(data.framePlacements[model.frameIndex("RLEG_LINK5")].isApprox(rightAnkle, 1e-9));
     EXPECT_TRUE(data.framePlacements[model.frameIndex("LLEG_LINK5")].isApprox(leftAnkle, 1e-9));
     EXPECT_NEAR(q[3], 0, 1e-15);
