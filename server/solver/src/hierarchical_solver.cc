@@ -24,8 +24,8 @@ struct HierarchicalSolver::Workspace {
   DampedLeastSquares leastSquares;
   FullColumnRankLeastSquares tallLeastSquares;
   DampedTriangle triangle;
-  // Column c holds the essential part of the c-th reflector (rows c+1..n-1); the product of
-  // the reflectors is the orthonormal basis whose trailing columns span Z_i.
+  // Column c holds the essential part of the c-th reflector (rows c+1 .. c+length-1); the
+  // product of the reflectors is an orthonormal basis whose trailing columns span Z_i.
   Eigen::MatrixXd reflectors;
   Eigen::VectorXd reflectorCoefficients;
   Eigen::VectorXi reflectorLengths;  // the c-th reflector acts on entries [c, c + length)
@@ -60,7 +60,7 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   rowNorms.resize(maxRowsPerLevel);
   referenceRowNorms.resize(maxRowsPerLevel);
   householderWorkspace.resize(std::max(dofCount, maxRowsPerLevel * maxLevels));
-  velocity = Eigen::VectorXd::Zero(dofCount);
+  if (velocity.size() != dofCount) velocity = Eigen::VectorXd::Zero(dofCount);
   report.reserve(maxRowsPerLevel, maxLevels);
 }
 

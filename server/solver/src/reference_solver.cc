@@ -20,7 +20,8 @@ ReferenceSolver& ReferenceSolver::operator=(ReferenceSolver&&) noexcept = defaul
 void ReferenceSolver::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
   workspace_->stack.reserve(dofCount, maxRowsPerLevel, maxLevels);
   workspace_->report.reserve(maxRowsPerLevel, maxLevels);
-  workspace_->velocity = Eigen::VectorXd::Zero(dofCount);
+  if (workspace_->velocity.size() != dofCount)
+    workspace_->velocity = Eigen::VectorXd::Zero(dofCount);
 }
 
 int ReferenceSolver::dofCount() const { return workspace_->stack.dofCount(); }
