@@ -33,8 +33,8 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
     offsets_.resize(maxLevels + 1, 0);
   }
   if (cholesky_.rows() != dofCount) {
-    cholesky_ = Eigen::LLT<Eigen::MatrixXd>(dofCount);
-    reversedWeight_.resize(dofCount, dofCount);
+    reversedWeight_.setIdentity(dofCount, dofCount);
+    cholesky_.compute(reversedWeight_);  // sizes its storage now rather than in `load`
   }
 }
 
