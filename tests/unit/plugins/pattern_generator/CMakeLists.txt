@@ -15,3 +15,15 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/simulator/CMakeLists.txt AND NOT "simulator" IN_
   target_include_directories(pattern_generator_walk_simulated_test PRIVATE
     ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator)
 endif()
+
+# With the SoT in the loop (the bridge's controller driving the simulation): the bridge is added
+# after this folder, so the test is declared once every folder is known.
+function(pattern_generator_add_sot_loop_test)
+  if(TARGET sot_openhrp)
+    set(_dir ${PROJECT_SOURCE_DIR}/tests/unit/plugins/pattern_generator)
+    sot_test(pattern_generator_walk_sot_test SOURCES ${_dir}/walk_sot_test.cc
+      LIBS Sot::sot_openhrp Sot::sot_simulator Sot::sot_model TIMEOUT 2400 LABELS simulation)
+    add_dependencies(pattern_generator_walk_sot_test sot-pattern-generator sot-core sot-dynamic)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL pattern_generator_add_sot_loop_test)
