@@ -133,11 +133,13 @@ void SotController::output() {
 }
 
 void SotController::stop() {
+  // Released first: from now on a posted job runs at once, so the calls the coshell waits for
+  // finish although no tick will come.
+  loop_.reset();
   if (coshell_) {
-    coshell_->stop();  // while the loop still owns the engine: calls in progress get answered
+    coshell_->stop();
     coshell_.reset();
   }
-  loop_.reset();
   if (!times_.microseconds.empty()) {
     const double periodUs = engine_.dt() * 1e6;
     std::fprintf(stderr,

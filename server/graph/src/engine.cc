@@ -84,21 +84,23 @@ void Engine::removeTicking(Entity* entity) {
 }
 
 std::future<std::string> Engine::post(Job job) {
+  std::list<Pending> item;
+  item.push_back(Pending{std::move(job), {}});
+  std::future<std::string> queued = item.back().result.get_future();
   std::unique_lock queue(queueMutex_);
   if (loopOwned_) {
-    queue_.push_back(Pending{std::move(job), {}});
-    return queue_.back().result.get_future();
+    queue_.splice(queue_.end(), item);
+    return queued;
   }
   queue.unlock();
-  std::promise<std::string> result;
-  std::future<std::string> future = result.get_future();
+  Pending& now = item.back();
   std::lock_guard graph(graphMutex_);
   try {
-    result.set_value(job());
+    now.result.set_value(now.job());
   } catch (...) {
-    result.set_exception(std::current_exception());
+    now.result.set_exception(std::current_exception());
   }
-  return future;
+  return queued;
 }
 
 std::string Engine::execute(Job job) { return post(std::move(job)).get(); }

@@ -12,9 +12,13 @@ namespace {
 // The chain of outputs being computed on this thread: names a cycle when one closes, and
 // bounds the depth so that a runaway chain is an error, not a stack overflow.
 constexpr int kMaxEvaluationDepth = 512;
-// initial-exec: the library is linked at start-up, and the general TLS model costs a call per access.
-[[gnu::tls_model("initial-exec")]] thread_local std::array<const SignalBase*, kMaxEvaluationDepth> evaluationStack;
-[[gnu::tls_model("initial-exec")]] thread_local int evaluationDepth = 0;
+// One thread-local record (one TLS look-up per access): the library may be loaded by dlopen
+// (under a controller plugin), so the initial-exec model is not available to it.
+struct EvaluationStack {
+  std::array<const SignalBase*, kMaxEvaluationDepth> signals;
+  int depth = 0;
+};
+thread_local EvaluationStack evaluation;
 
 }  // namespace
 
@@ -133,25 +137,26 @@ void SignalBase::eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s) 
 }
 
 void SignalBase::beginEvaluation() {
+  EvaluationStack& stack = evaluation;
   if (evaluating_) {
     std::string cycle;
-    int from = evaluationDepth - 1;
-    while (from > 0 && evaluationStack[from] != this) --from;
-    for (int i = from; i < evaluationDepth; ++i) cycle += evaluationStack[i]->path() + " -> ";
+    int from = stack.depth - 1;
+    while (from > 0 && stack.signals[from] != this) --from;
+    for (int i = from; i < stack.depth; ++i) cycle += stack.signals[i]->path() + " -> ";
     cycle += path();
     throw GraphError("dependency cycle: " + cycle);
   }
-  if (evaluationDepth == kMaxEvaluationDepth) {
+  if (stack.depth == kMaxEvaluationDepth) {
     throw GraphError("evaluating " + path() + ": more than " + std::to_string(kMaxEvaluationDepth) +
-                     " signals deep; the chain starts at " + evaluationStack[0]->path());
+                     " signals deep; the chain starts at " + stack.signals[0]->path());
   }
   evaluating_ = true;
-  evaluationStack[evaluationDepth++] = this;
+  stack.signals[stack.depth++] = this;
 }
 
 void SignalBase::endEvaluation() {
   evaluating_ = false;
-  --evaluationDepth;
+  --evaluation.depth;
 }
 
 void SignalBase::markComputed(Time t) {

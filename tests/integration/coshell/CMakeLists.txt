@@ -13,3 +13,7 @@ if(TARGET sot-core)
   sot_test(integration_coshell_sot_core_test SOURCES coshell_sot_core_test.cc LIBS Sot::sot_client Sot::sot_orb TIMEOUT 120 LABELS integration)
   add_dependencies(integration_coshell_sot_core_test sot-server sot-core)
 endif()
+# It measures the tick period under load: alone, so that other tests do not take its cores.
+if(TEST integration_coshell_server_test)
+  set_tests_properties(integration_coshell_server_test PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -6,7 +6,7 @@
 #include <sot/graph/pool.hh>
 
 #include <atomic>
-#include <deque>
+#include <list>
 #include <functional>
 #include <future>
 #include <mutex>
@@ -79,8 +79,10 @@ class Engine {
 
   std::recursive_mutex graphMutex_;  // held while the graph is being changed or ticked
   mutable std::mutex queueMutex_;
-  std::deque<Pending> queue_;
-  std::deque<Pending> draining_;
+  // Lists, so that a job is allocated outside the lock and spliced in: a client preempted while
+  // posting never holds the lock the loop takes.
+  std::list<Pending> queue_;
+  std::list<Pending> draining_;
   bool drainingNow_ = false;
   bool loopOwned_ = false;
 };
