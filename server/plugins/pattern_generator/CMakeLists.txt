@@ -19,6 +19,7 @@ target_compile_definitions(sot-pattern-generator PRIVATE
 # tests/CMakeLists.txt reaches tests/*/*; until tests/unit/plugins has a CMakeLists.txt of its
 # own, this plugin's unit tests are added from here.
 set(_pg_tests ${PROJECT_SOURCE_DIR}/tests/unit/plugins/pattern_generator)
-if(SOT_BUILD_TESTS AND EXISTS ${_pg_tests}/CMakeLists.txt AND NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/unit/plugins/CMakeLists.txt)
+if(SOT_BUILD_TESTS AND EXISTS ${_pg_tests}/CMakeLists.txt AND NOT EXISTS ${PROJECT_SOURCE_DIR}/tests/unit/plugins/CMakeLists.txt
+   AND NOT "tests/unit/plugins/pattern_generator" IN_LIST SOT_SKIP_DIRS)
   add_subdirectory(${_pg_tests} ${PROJECT_BINARY_DIR}/tests/unit/plugins/pattern_generator)
 endif()
