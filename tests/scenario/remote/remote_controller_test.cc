@@ -42,14 +42,13 @@ double distance(const Position& a, const Position& b) {
 // The robot as the simulator has it, read through its own DynamicsSimulator object.
 class SimulatedRobot {
  public:
-  explicit SimulatedRobot(const coshell::OrbArguments& orb) {
-    CORBA::ORB_var process = coshell::initOrb(orb.orb);
-    root_ = coshell::namingRoot(process, orb.namingService);
-  }
+  explicit SimulatedRobot(const coshell::OrbArguments& orb) : orb_(orb) {}
+  // Retries while omniNames starts up and until the simulator has registered.
   bool connect(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       try {
+        if (CORBA::is_nil(root_)) root_ = coshell::namingRoot(coshell::initOrb(orb_.orb), orb_.namingService);
         dynamics_ = OpenHRP::DynamicsSimulator::_narrow(coshell::resolveName(root_, {"sot", "DynamicsSimulator"}));
         if (!CORBA::is_nil(dynamics_)) return true;
       } catch (const coshell::CorbaError&) {
@@ -65,6 +64,7 @@ class SimulatedRobot {
   }
 
  private:
+  coshell::OrbArguments orb_;
   CosNaming::NamingContext_var root_;
   OpenHRP::DynamicsSimulator_var dynamics_;
 };
@@ -145,12 +145,15 @@ TEST_F(RemoteControllerScenario, StandsReachesAndOutlivesKilledCoshellClients) {
     }
   }
   EXPECT_LE(reachedAt - pushedAfter, kReachWithin) << "featureRarm.error norm " << lastError;
+  RecordProperty("wrist_task_error_under_1cm_after_s", std::to_string(reachedAt - pushedAfter));
 
   // The wrist as Bullet has it, 3 s after the push: 20 cm forward and 10 cm up from where it was.
   ASSERT_FALSE(std::isnan(waitForRobotTime(pushedAfter + kReachWithin)));
   const Position wrist = robot.position("RARM_LINK5");
   EXPECT_LT(distance(wrist, {wrist0[0] + 0.2, wrist0[1], wrist0[2] + 0.1}), 0.01)
       << wrist[0] - wrist0[0] << " " << wrist[1] - wrist0[1] << " " << wrist[2] - wrist0[2];
+  RecordProperty("wrist_from_target_after_3s_mm",
+                 std::to_string(1e3 * distance(wrist, {wrist0[0] + 0.2, wrist0[1], wrist0[2] + 0.1})));
 
   // Clients killed in the middle of a stream of calls (each call waits for a tick, so one is
   // almost always in flight): the loop must not notice.
