@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 namespace sot::openhrp {
 
@@ -137,7 +138,9 @@ void SotController::stop() {
   // finish although no tick will come.
   loop_.reset();
   if (coshell_) {
-    coshell_->stop();
+    // From a thread of its own: in sot-controller, stop() is a CORBA upcall, and a POA of the
+    // same ORB cannot wait there for its calls in progress (BAD_INV_ORDER_WouldDeadLock).
+    std::thread([this] { coshell_->stop(); }).join();
     coshell_.reset();
   }
   if (!times_.microseconds.empty()) {
