@@ -77,6 +77,10 @@ class TerminalSession {
   bool finished_ = false;
 };
 
+// After Enter, wait for the prompt at the start of a line: on a dumb terminal a completion
+// redraws the whole line from "\r", prompt included, before the command has even run.
+constexpr const char* kFreshPrompt = "\nsot> ";
+
 std::string contents(const std::filesystem::path& path) {
   std::ifstream file(path);
   std::stringstream text;
@@ -91,12 +95,12 @@ TEST(ShellInteractiveTest, TabCompletesAndHistoryIsKept) {
     EXPECT_NE(session.type("", "sot> ").find("sot> "), std::string::npos);
     // Ctrl-C drops the typed line (it reaches neither the interpreter nor the history).
     EXPECT_NE(session.type("destroy pool\x03", "sot> ").find("sot> "), std::string::npos);
-    session.type("loadPl\tsot-test-ent\t\n", "sot> ");
-    session.type("new VectorSo\tv\n", "sot> ");
-    session.type("set v.va\t[1](4)\n", "sot> ");
-    EXPECT_NE(session.type("get v.o\t\n", "sot> ").find("[1](4)"), std::string::npos);
-    EXPECT_NE(session.type("get v.nothing\n", "sot> ").find("unknown signal 'nothing'"), std::string::npos);
-    EXPECT_NE(session.type("engine.tim\t\n", "sot> ").find("sot> "), std::string::npos);
+    session.type("loadPl\tsot-test-ent\t\n", kFreshPrompt);
+    session.type("new VectorSo\tv\n", kFreshPrompt);
+    session.type("set v.va\t[1](4)\n", kFreshPrompt);
+    EXPECT_NE(session.type("get v.o\t\n", kFreshPrompt).find("[1](4)"), std::string::npos);
+    EXPECT_NE(session.type("get v.nothing\n", kFreshPrompt).find("unknown signal 'nothing'"), std::string::npos);
+    EXPECT_NE(session.type("engine.tim\t\n", kFreshPrompt).find("sot> "), std::string::npos);
     session.type("\x04", "");
     EXPECT_EQ(session.exitStatus(), 1);  // one line failed
   }
@@ -106,7 +110,7 @@ TEST(ShellInteractiveTest, TabCompletesAndHistoryIsKept) {
   // A new session starts from that history: previous-history (C-p) brings back the last line.
   TerminalSession again(home.path().string());
   again.type("", "sot> ");
-  EXPECT_NE(again.type("\x10\n", "sot> ").find("engine.time \r\n0\r\n"), std::string::npos);
+  EXPECT_NE(again.type("\x10\n", kFreshPrompt).find("engine.time \r\n0\r\n"), std::string::npos);
   again.type("\x04", "");
   EXPECT_EQ(again.exitStatus(), 0);
 }
