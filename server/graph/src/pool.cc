@@ -57,14 +57,16 @@ class PoolEntity final : public Entity {
   }
 };
 
-std::string dotId(const std::string& s) {
-  std::string id = "\"";
+std::string dotEscaped(const std::string& s) {
+  std::string escaped;
   for (char c : s) {
-    if (c == '"' || c == '\\') id += '\\';
-    id += c;
+    if (c == '"' || c == '\\') escaped += '\\';
+    escaped += c;
   }
-  return id + "\"";
+  return escaped;
 }
+
+std::string dotId(const std::string& s) { return "\"" + dotEscaped(s) + "\""; }
 
 }  // namespace
 
@@ -184,7 +186,8 @@ std::string Pool::graphviz() const {
     if (e->kind() == Entity::Kind::Task) color = "blue";
     if (e->kind() == Entity::Kind::Solver) color = "red";
     if (e->kind() == Entity::Kind::Device) color = "purple";
-    dot += "  " + dotId(e->name()) + " [label=" + dotId(e->name() + "\\n" + e->className()) + ", color=" + color + "];\n";
+    dot += "  " + dotId(e->name()) + " [label=\"" + dotEscaped(e->name()) + "\\n" + dotEscaped(e->className()) +
+           "\", color=" + color + "];\n";
   }
   for (const Entity* e : all) {
     const std::vector<const Entity*> stack = e->stackedTasks();
