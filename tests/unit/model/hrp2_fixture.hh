@@ -9,8 +9,12 @@
 
 namespace sot::model::test {
 
+// ctest sets SOT_SOURCE_DIR; benchmarks, run by hand, know the source tree they were built from.
 inline std::string hrp2UrdfPath() {
   const char* source = std::getenv("SOT_SOURCE_DIR");
+#ifdef SOT_BUILD_SOURCE_DIR
+  if (!source) source = SOT_BUILD_SOURCE_DIR;
+#endif
   return std::string(source ? source : ".") + "/simulator/models/hrp2/hrp2.urdf";
 }
 
