@@ -7,3 +7,9 @@ if(SOT_SANITIZE)
 endif()
 sot_target_warnings(sot_allocation_counter)
 add_library(Sot::allocation_counter ALIAS sot_allocation_counter)
+
+# source_tree.hh, which every test and benchmark can include.
+add_library(sot_source_tree INTERFACE)
+target_include_directories(sot_source_tree INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(sot_source_tree INTERFACE SOT_BUILD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(Sot::source_tree ALIAS sot_source_tree)

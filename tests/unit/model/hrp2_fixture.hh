@@ -6,17 +6,11 @@
 #include <string>
 
 #include "sot/model/load_urdf.hh"
+#include "source_tree.hh"
 
 namespace sot::model::test {
 
-// ctest sets SOT_SOURCE_DIR; benchmarks, run by hand, know the source tree they were built from.
-inline std::string hrp2UrdfPath() {
-  const char* source = std::getenv("SOT_SOURCE_DIR");
-#ifdef SOT_BUILD_SOURCE_DIR
-  if (!source) source = SOT_BUILD_SOURCE_DIR;
-#endif
-  return std::string(source ? source : ".") + "/simulator/models/hrp2/hrp2.urdf";
-}
+using sot::test::hrp2UrdfPath;
 
 inline const Model& hrp2() {
   static const Model model = loadUrdf(hrp2UrdfPath());

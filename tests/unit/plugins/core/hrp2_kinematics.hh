@@ -8,16 +8,15 @@
 #include <sot/model/frame_jacobian.hh>
 #include <sot/model/load_urdf.hh>
 
+#include "source_tree.hh"
+
 #include <cstdlib>
 #include <string>
 
 namespace sot::core::test {
 
 inline const model::Model& hrp2() {
-  static const model::Model robot = [] {
-    const char* source = std::getenv("SOT_SOURCE_DIR");
-    return model::loadUrdf(std::string(source ? source : ".") + "/simulator/models/hrp2/hrp2.urdf");
-  }();
+  static const model::Model robot = model::loadUrdf(sot::test::hrp2UrdfPath());
   return robot;
 }
 

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "source_tree.hh"
+
 #include <cstdlib>
 #include <functional>
 #include <random>
@@ -15,12 +17,7 @@
 
 namespace sot::dynamic::test {
 
-inline std::string sourceDir() {
-  const char* source = std::getenv("SOT_SOURCE_DIR");
-  return source ? source : ".";
-}
-
-inline std::string hrp2Urdf() { return sourceDir() + "/simulator/models/hrp2/hrp2.urdf"; }
+inline std::string hrp2Urdf() { return sot::test::hrp2UrdfPath(); }
 
 // DESIGN.md §7: half-sitting, waist at z = 0.6487.
 inline Vector halfSitting() {

@@ -3,15 +3,14 @@
 
 #include <sot/model/load_urdf.hh>
 
+#include "source_tree.hh"
+
 #include <cstdlib>
 #include <string>
 
 namespace sot::pattern_generator::test {
 
-inline std::string hrp2Urdf() {
-  const char* root = std::getenv("SOT_SOURCE_DIR");
-  return std::string(root ? root : ".") + "/simulator/models/hrp2/hrp2.urdf";
-}
+inline std::string hrp2Urdf() { return sot::test::hrp2UrdfPath(); }
 
 inline Eigen::VectorXd halfSitting() {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(36);
