@@ -202,19 +202,30 @@ std::span<const std::string> CommandArgs::rest(std::size_t from) const {
   return words_.subspan(from);
 }
 
-double parseNumber(std::string_view word, std::string_view what) {
-  double value = 0;
+namespace {
+
+// from_chars without its leniencies: a leading '+' is accepted, "+-5" and trailing junk are not.
+template <typename T>
+T parseDecimal(std::string_view word, std::string_view what, std::string_view kind, std::string_view range) {
+  T value{};
   const char* begin = word.data();
   const char* end = word.data() + word.size();
   if (begin != end && *begin == '+') ++begin;
-  const bool twoSigns = begin != word.data() && begin != end && *begin == '-';  // "+-5"
+  const bool twoSigns = begin != word.data() && begin != end && *begin == '-';
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range && !twoSigns) {
-    throw GraphError(std::string(what) + ": '" + std::string(word) + "' is out of the range of a double");
+    throw GraphError(std::string(what) + ": '" + std::string(word) + "' is out of " + std::string(range));
   }
   if (ec != std::errc() || ptr != end || word.empty() || twoSigns) {
-    throw GraphError(std::string(what) + ": expected a number, got '" + std::string(word) + "'");
+    throw GraphError(std::string(what) + ": expected " + std::string(kind) + ", got '" + std::string(word) + "'");
   }
+  return value;
+}
+
+}  // namespace
+
+double parseNumber(std::string_view word, std::string_view what) {
+  const double value = parseDecimal<double>(word, what, "a number", "the range of a double");
   if (!std::isfinite(value)) {
     throw GraphError(std::string(what) + ": expected a finite number, got '" + std::string(word) + "'");
   }
@@ -222,19 +233,7 @@ double parseNumber(std::string_view word, std::string_view what) {
 }
 
 long parseInteger(std::string_view word, std::string_view what) {
-  long value = 0;
-  const char* begin = word.data();
-  const char* end = word.data() + word.size();
-  if (begin != end && *begin == '+') ++begin;
-  const bool twoSigns = begin != word.data() && begin != end && *begin == '-';  // "+-5"
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range && !twoSigns) {
-    throw GraphError(std::string(what) + ": '" + std::string(word) + "' is out of range");
-  }
-  if (ec != std::errc() || ptr != end || word.empty() || twoSigns) {
-    throw GraphError(std::string(what) + ": expected a whole number, got '" + std::string(word) + "'");
-  }
-  return value;
+  return parseDecimal<long>(word, what, "a whole number", "range");
 }
 
 }  // namespace sot

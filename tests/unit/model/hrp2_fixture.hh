@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sot/model/load_urdf.hh"
+#include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
 
 namespace sot::model::test {
@@ -17,17 +18,7 @@ inline const Model& hrp2() {
   return model;
 }
 
-// DESIGN.md §7: waist at z = 0.6487, upright.
-inline Eigen::VectorXd halfSitting() {
-  Eigen::VectorXd q(36);
-  q << 0, 0, 0.6487, 0, 0, 0,                              //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,             //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,             //
-      0, 0, 0, 0,                                          //
-      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,         //
-      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
-  return q;
-}
+using sot::test::halfSitting;
 
 // A reproducible state away from every singular or symmetric posture.
 inline Eigen::VectorXd randomVector(int size, unsigned seed, double scale = 1.0) {

@@ -8,6 +8,7 @@
 #include <sot/model/frame_jacobian.hh>
 #include <sot/model/load_urdf.hh>
 
+#include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
 
 #include <cstdlib>
@@ -20,17 +21,7 @@ inline const model::Model& hrp2() {
   return robot;
 }
 
-// DESIGN.md §7.
-inline Vector halfSitting() {
-  Vector q(36);
-  q << 0, 0, 0.6487, 0, 0, 0,                       //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
-      0, 0, 0, 0,                                   //
-      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,  //
-      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
-  return q;
-}
+using sot::test::halfSitting;
 
 class Hrp2Kinematics {
  public:

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
 
 #include <cstdlib>
@@ -19,17 +20,7 @@ namespace sot::dynamic::test {
 
 inline std::string hrp2Urdf() { return sot::test::hrp2UrdfPath(); }
 
-// DESIGN.md §7: half-sitting, waist at z = 0.6487.
-inline Vector halfSitting() {
-  Vector q(36);
-  q << 0, 0, 0.6487, 0, 0, 0,                       //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
-      0, 0, -0.453786, 0.872665, -0.418879, 0,      //
-      0, 0, 0, 0,                                   //
-      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,  //
-      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1;
-  return q;
-}
+using sot::test::halfSitting;
 
 inline Vector randomVector(int size, unsigned seed, double scale) {
   std::mt19937 generator(seed);
