@@ -1,0 +1,7 @@
+# The footstep planner, checked against the pattern generator's own footprint composition and
+# feasibility test (sot_walking), and against HRP-2's half-sitting stance.
+if(NOT TARGET sot_planner OR NOT TARGET sot_walking)
+  return()
+endif()
+sot_test(planner_footstep_test SOURCES footstep_planner_test.cc LIBS Sot::sot_planner sot_walking)
+target_include_directories(planner_footstep_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/plugins/pattern_generator)
