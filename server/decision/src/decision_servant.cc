@@ -1,0 +1,53 @@
+#include "decision_servant.hh"
+
+namespace sot::decision {
+namespace {
+
+Decision::MachineState idlState(State s) {
+  switch (s) {
+    case State::Starting:
+      return Decision::STARTING;
+    case State::Planning:
+      return Decision::PLANNING;
+    case State::Walking:
+      return Decision::WALKING;
+    case State::Switching:
+      return Decision::SWITCHING;
+    case State::Interacting:
+      return Decision::INTERACTING;
+    case State::Failed:
+      return Decision::FAILED;
+  }
+  return Decision::FAILED;
+}
+
+}  // namespace
+
+Decision::StatusReport* DecisionServant::status() {
+  const Snapshot now = record_.snapshot();
+  auto* report = new Decision::StatusReport;
+  report->state = idlState(now.state);
+  report->stateName = CORBA::string_dup(stateName(now.state));
+  report->robotTime = now.robotTime;
+  report->message = CORBA::string_dup(now.message.c_str());
+  report->stepseq = CORBA::string_dup(now.stepseq.c_str());
+  report->polls = now.polls;
+  return report;
+}
+
+Decision::TransitionSequence* DecisionServant::history() {
+  const Snapshot now = record_.snapshot();
+  auto* history = new Decision::TransitionSequence;
+  history->length(static_cast<CORBA::ULong>(now.history.size()));
+  for (std::size_t i = 0; i < now.history.size(); ++i) {
+    const Transition& t = now.history[i];
+    Decision::Transition& out = (*history)[static_cast<CORBA::ULong>(i)];
+    out.from = idlState(t.from);
+    out.to = idlState(t.to);
+    out.robotTime = t.robotTime;
+    out.reason = CORBA::string_dup(t.reason.c_str());
+  }
+  return history;
+}
+
+}  // namespace sot::decision
