@@ -14,11 +14,13 @@
 
 namespace sot::decision {
 
-struct DecisionMachine::Failure : std::runtime_error {
+namespace {
+
+// What stops the machine in the FAILED state; what() is the whole story.
+class Failure : public std::runtime_error {
+ public:
   using std::runtime_error::runtime_error;
 };
-
-namespace {
 
 // Between two readings of the robot's clock while waiting for the next poll.
 constexpr std::chrono::milliseconds kClockInterval{50};

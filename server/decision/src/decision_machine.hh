@@ -47,7 +47,6 @@ class DecisionMachine {
   void run(std::stop_token stop);
 
  private:
-  struct Failure;
   void runStates(std::stop_token stop);
   std::string command(const std::string& text);
   std::vector<double> readVector(const std::string& signal);
