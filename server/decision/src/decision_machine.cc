@@ -212,7 +212,8 @@ void DecisionMachine::runStates(std::stop_token stop) {
     const std::string stepseq = plan->stepseq.in();
     record_.setStepseq(stepseq);
     command(pg + ".parsecmd :stepseq " + stepseq);
-    double nextPoll = robotTime() + options_.pollPeriod;
+    const double walkStart = robotTime();
+    double nextPoll = walkStart + options_.pollPeriod;
     record_.enter(State::Walking, std::to_string(plan->steps.length() - 1) + " steps to " + goal + " sent to " + pg);
 
     // WALKING: pg.inprocess every poll period of robot time.
@@ -224,6 +225,10 @@ void DecisionMachine::runStates(std::stop_token stop) {
         record_.countPoll();
         if (walking.size() != 1) throw Failure(inprocess + " has " + std::to_string(walking.size()) + " entries, not 1");
         if (walking[0] == 0) break;
+        if (now - walkStart > options_.walkTimeout) {
+          throw Failure(inprocess + " is still 1 after " + fixed(now - walkStart, 1) +
+                        " s of robot time (the walk timeout is " + fixed(options_.walkTimeout, 1) + " s)");
+        }
         while (nextPoll <= now + 1e-9) nextPoll += options_.pollPeriod;
         record_.setMessage("walking to " + goal + ": " + inprocess + " is 1 at " + fixed(now) + " s");
       }

@@ -35,6 +35,7 @@ struct MachineOptions {
   FirstFoot firstFoot = FirstFoot::Auto;
   std::string patternGenerator = "pg";
   double pollPeriod = 1.0;  // s of robot time between two readings of pg.inprocess
+  double walkTimeout = 600;  // s of robot time after which a walk still in process is a failure
   std::string scriptPath;   // for messages
   std::string scriptText;   // the interaction script, sent whole so that it runs between two ticks
   std::chrono::milliseconds connectTimeout{10000};

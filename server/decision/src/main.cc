@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
       ("first-foot", po::value(&firstFoot)->default_value("auto"), "auto, right or left: the foot that steps first")
       ("pg", po::value(&machine.patternGenerator)->default_value("pg"), "the pattern generator entity")
       ("poll-period", po::value(&machine.pollPeriod)->default_value(1.0), "s of robot time between two readings of pg.inprocess")
+      ("walk-timeout", po::value(&machine.walkTimeout)->default_value(600),
+       "s of robot time: a walk still in process after that is a failure")
       ("interaction-script", po::value(&machine.scriptPath)->default_value("scripts/interact.sot"),
        "the script run through the coshell once the walk is over (read here, sent whole)")
       ("connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
     if (vm.count("person")) machine.person = parsePerson(person);
     machine.firstFoot = parseFoot(firstFoot);
     if (!(machine.pollPeriod > 0)) throw std::invalid_argument("--poll-period must be positive");
+    if (!(machine.walkTimeout > 0)) throw std::invalid_argument("--walk-timeout must be positive");
     if (!(connectTimeout >= 0)) throw std::invalid_argument("--connect-timeout must be at least 0");
     machine.connectTimeout = std::chrono::milliseconds(static_cast<long>(connectTimeout * 1000));
     machine.scriptText = readFile(machine.scriptPath);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <numbers>
+#include <sstream>
 
 namespace sot::testing {
 namespace {
@@ -73,6 +74,31 @@ TEST(DecisionFailureTest, ACommandTheCoshellRefusesIsReportedWithTheCommand) {
   // The graph was left alone: taskLegs still in the stack.
   client::CoshellClient coshell = coshellClient("nopg/coshell");
   EXPECT_TRUE(contains(coshell.runAndRead("sot.display"), "1. taskLegs")) << coshell.runAndRead("sot.display");
+}
+
+TEST(DecisionFailureTest, AWalkStillInProcessAfterTheTimeoutIsAFailure) {
+  auto server = startServer("sot-server", {"--name", "slow/coshell", "--script", fixture("robot.sot")});
+  auto plannerProcess = startServer("sot-planner", {"--name", "slow/planner"});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name", "slow/decision",
+                         "--coshell", "slow/coshell", "--planner", "slow/planner", "--person", "1.2,0,180",
+                         "--poll-period", "0.5", "--walk-timeout", "1.2", "--interaction-script", fixture("interact.sot"),
+                         "--exit-when-finished"});
+  EXPECT_EQ(decision.wait(std::chrono::seconds(30)), 1) << decision.output();
+  // Polls at 0.5, 1.0, 1.5 s: the third finds the walk (6 s long) still in process.
+  const std::string output = decision.output();
+  const std::string failure = "WALKING -> FAILED: pg.inprocess is still 1 after ";
+  const std::size_t at = output.find(failure);
+  ASSERT_NE(at, std::string::npos) << output;
+  std::istringstream rest(output.substr(at + failure.size()));
+  double after = 0;
+  std::string unit, remainder;
+  rest >> after >> unit;
+  std::getline(rest, remainder);
+  EXPECT_GE(after, 1.5);
+  EXPECT_LT(after, 2.5);
+  EXPECT_EQ(remainder, " of robot time (the walk timeout is 1.2 s)");
+  client::CoshellClient coshell = coshellClient("slow/coshell");
+  EXPECT_TRUE(contains(coshell.runAndRead("sot.display"), "1. taskLegs")) << "the script did not run";
 }
 
 TEST(DecisionFailureTest, NoPlannerIsAFailureAfterTheConnectTimeout) {
