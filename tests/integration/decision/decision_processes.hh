@@ -4,6 +4,7 @@
 #pragma once
 
 #include "../common/corba_processes.hh"
+#include "source_tree.hh"
 
 #include <sot/client/coshell_client.hh>
 #include <sot/coshell/naming.hh>
@@ -26,13 +27,7 @@ inline coshell::OrbArguments clientArguments() {
   return coshell::splitOrbArguments({"test", "--naming", sharedNamingService().hostPort()}, coshell::OrbRole::Client);
 }
 
-inline std::string sourceFile(const std::string& relative) {
-  const char* dir = std::getenv("SOT_SOURCE_DIR");
-  if (!dir) throw std::runtime_error("SOT_SOURCE_DIR is not set (run the test through ctest)");
-  return std::string(dir) + "/" + relative;
-}
-
-inline std::string fixture(const std::string& name) { return sourceFile("tests/integration/decision/" + name); }
+inline std::string fixture(const std::string& name) { return test::sourceTreePath("tests/integration/decision/" + name); }
 
 // A child process started with `--naming` and waited for until it prints "PROGRAM: serving".
 inline std::unique_ptr<ChildProcess> startServer(const std::string& program, std::vector<std::string> arguments) {

@@ -1,8 +1,11 @@
 #include <sot/planner/footstep_planner.hh>
 
 #include "footstep_plan.hh"
-#include "hrp2_fixture.hh"
+#include "hrp2_half_sitting.hh"
+#include "source_tree.hh"
 #include "walk_generator.hh"
+
+#include <sot/model/load_urdf.hh>
 
 #include <gtest/gtest.h>
 
@@ -181,10 +184,10 @@ TEST(PlannerTest, StepseqArgumentsReadBackExactly) {
 }
 
 TEST(PlannerTest, TheStanceIsHrp2sHalfSitting) {
-  const model::Model model = model::loadUrdf(pattern_generator::test::hrp2Urdf());
+  const model::Model model = model::loadUrdf(sot::test::hrp2UrdfPath());
   pg::WalkGenerator generator(model);
   Eigen::Isometry3d right, left;
-  generator.ankles(pattern_generator::test::halfSitting(), right, left);
+  generator.ankles(sot::test::halfSitting(), right, left);
   const PlannerParameters standing;
   EXPECT_NEAR(right.translation().x(), standing.ankleForward, 1e-3);
   EXPECT_NEAR(left.translation().x(), standing.ankleForward, 1e-3);
