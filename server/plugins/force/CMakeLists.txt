@@ -1,0 +1,9 @@
+# The admittance tasks of the paper's §IV-C live in the shared library sot_force (deriving from
+# sot_core's Task); the module sot-force only registers them.
+sot_library(sot_force
+  SOURCES
+    src/admittance.cc
+    src/task_force.cc
+  PUBLIC_LIBS Sot::sot_core)
+
+sot_plugin(sot-force SOURCES register.cc LIBS Sot::sot_force)

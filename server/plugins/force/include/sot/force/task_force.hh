@@ -1,0 +1,94 @@
+// TaskForce: the admittance task of the paper's §IV-C on a contact point r (a wrist), for a
+// velocity-resolved SOT whose `weight` is the robot's inertia A (eq. 12 with W = A).
+//
+// Each tick, from the wrench f measured by the wrist sensor (bias removed, dead band applied,
+// moved to r, in world axes), the reference velocity of r is integrated from eq. 11 with the
+// virtual mass M = Λ = (J A⁻¹ Jᵀ)⁻¹:
+//   (I + dt·Λ⁻¹B) ṙ*(k+1) = ṙ*(k) + dt·Λ⁻¹f,   then saturated
+// The SOT gives q̇ = A⁻¹Jᵀ(J A⁻¹Jᵀ)⁻¹ ṙ*, so that the whole body obeys
+//   A q̈ = Jᵀf − JᵀBJ q̇   (eq. 14)
+// with the damping integrated implicitly (see admittance.hh).
+//
+//   error    = f, the wrench at r in world axes [f; τ about r]
+//   jacobian = J, r's Jacobian with [v; ω] in world axes (the axes of f and B)
+//   task     = ṙ*
+//
+// Any unusable input (a NaN, a wrong size, an A that is not positive definite, a singular Λ)
+// makes `jacobian` or `task` fail with a message naming it: the SOT then gives control = 0 for
+// the tick, as for any failing task, `status` says why, and ṙ* starts again from 0.
+#pragma once
+
+#include <sot/core/task.hh>
+#include <sot/force/admittance.hh>
+
+#include <Eigen/Cholesky>
+
+#include <string>
+
+namespace sot::force {
+
+class TaskForce : public core::Task {
+ public:
+  enum class JacobianFrame { Local, World };
+  // Λ⁻¹ with λ_min/λ_max under this (a singular value ratio of 1e-5) is taken as singular.
+  static constexpr double kSingularEigenvalueRatio = 1e-10;
+
+  explicit TaskForce(const std::string& name);
+
+  JacobianFrame jacobianFrame() const { return frame_; }
+  void setJacobianFrame(JacobianFrame frame);
+  // Takes the wrench read now as the hand's own (see SensorBias), replacing the previous samples
+  // or adding to them; throws when it cannot be read.
+  void calibrate(bool addSample = false);
+  void clearCalibration();
+  const SensorBias& bias() const { return bias_; }
+  // ṙ* back to rest.
+  void reset();
+
+  // Empty when the last computation succeeded; otherwise what went wrong.
+  const std::string& failure() const { return failure_; }
+  bool saturated() const { return saturated_; }
+  std::string statusText() const;
+  std::string helpText() const override;
+
+  Input<Vector> force{this, "force", "measured wrench [f; τ] (6), in the sensor frame, about its origin"};
+  Input<Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
+  Input<Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
+  Input<Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
+  Input<Matrix> damping{this, "damping", "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
+                        Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
+  Input<Homogeneous> sensorPlacement{this, "sensorPlacement", "the sensor frame in r's frame (4x4)",
+                                     Homogeneous::Identity()};
+  Input<double> forceDeadband{this, "forceDeadband", "|f| under this is ignored, above it shortened by it (N)", 1.0};
+  Input<double> torqueDeadband{this, "torqueDeadband", "the same for |τ| (N·m)", 0.1};
+  Input<double> maxVelocity{this, "maxVelocity", "bound on |v*| (m/s)", 0.3};
+  Input<double> maxAngularVelocity{this, "maxAngularVelocity", "bound on |ω*| (rad/s)", 1.0};
+
+ private:
+  [[noreturn]] void fail(const std::string& what, Time t);
+  void computeWrench(Vector& wrench, Time t);
+  void computeJacobian(Matrix& J, Time t);
+  void computeVelocity(Vector& velocity, Time t);
+  const Matrix6& inverseApparentInertia(const Matrix& J, Time t);
+  const Matrix6& checkedDamping(Time t);
+  double checkedLimit(Input<double>& limit, Time t);
+  Eigen::Matrix3d sensorRotation(Time t);
+
+  JacobianFrame frame_ = JacobianFrame::Local;
+  SensorBias bias_;
+  // ṙ* after the last step, and before it: a second computation in the same tick redoes that
+  // step from `previous_` instead of integrating twice.
+  Vector6 velocity_ = Vector6::Zero();
+  Vector6 previous_ = Vector6::Zero();
+  Time stepTime_;
+  Eigen::LLT<Matrix> inertiaFactor_;
+  Matrix inverseInertiaJt_;  // A⁻¹Jᵀ
+  Matrix6 inverseLambda_;
+  Matrix6 damping_;
+  bool saturated_ = false;
+  std::string failure_;
+  Time failureTime_ = 0;
+  long failedTicks_ = 0;
+};
+
+}  // namespace sot::force

@@ -1,0 +1,267 @@
+#include <sot/force/task_force.hh>
+
+#include <sot/graph/engine.hh>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace sot::force {
+namespace {
+
+constexpr Time kNever = std::numeric_limits<Time>::min();
+
+std::string format(const char* pattern, double a, double b = 0, double c = 0) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, a, b, c);
+  return text;
+}
+
+}  // namespace
+
+TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
+  // Every output records its failure before passing it on, so that `status` can tell why.
+  auto guarded = [this](auto compute) {
+    return [this, compute](auto& value, Time t) {
+      try {
+        (this->*compute)(value, t);
+      } catch (const std::exception& e) {
+        fail(e.what(), t);
+      }
+    };
+  };
+  error.computeWith(guarded(&TaskForce::computeWrench))
+      .dependsOn(force, position, sensorPlacement, forceDeadband, torqueDeadband);
+  jacobian.computeWith(guarded(&TaskForce::computeJacobian)).dependsOn(position, Jq);
+  task.computeWith(guarded(&TaskForce::computeVelocity))
+      .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity);
+
+  addCommand(
+      "add", {{"FEATURE", ArgKind::Entity}}, "refused: a TaskForce has no features",
+      [this](const CommandArgs&) -> std::string {
+        throw GraphError(this->name() + ".add: a TaskForce has no features; plug force, position, Jq and inertia");
+      });
+  addCommand("frame", {{"local|world", ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
+             [this](const CommandArgs& args) {
+               if (args.has(0)) {
+                 if (args.text(0) == "local") {
+                   setJacobianFrame(JacobianFrame::Local);
+                 } else if (args.text(0) == "world") {
+                   setJacobianFrame(JacobianFrame::World);
+                 } else {
+                   throw GraphError(args.where() + ": expected local or world, got '" + args.text(0) + "'");
+                 }
+               }
+               return std::string(frame_ == JacobianFrame::Local ? "local\n" : "world\n");
+             });
+  addCommand("calibrate", {{"add", ArgKind::Text, true}},
+             "take the wrench read now, nothing touching the hand, as the hand's own; with add, as one more sample "
+             "(three orientations make its torque exact at every orientation)",
+             [this](const CommandArgs& args) {
+               if (args.has(0) && args.text(0) != "add") {
+                 throw GraphError(args.where() + ": expected add or nothing, got '" + args.text(0) + "'");
+               }
+               calibrate(args.has(0));
+               return statusText();
+             });
+  addCommand("clearCalibration", {}, "forget the hand's wrench", [this](const CommandArgs&) {
+    clearCalibration();
+    return std::string();
+  });
+  addCommand("reset", {}, "set the reference velocity back to 0", [this](const CommandArgs&) {
+    reset();
+    return std::string();
+  });
+  addCommand("status", {}, "wrench, velocity, saturation, calibration, or why the last tick failed",
+             [this](const CommandArgs&) { return statusText(); });
+}
+
+void TaskForce::setJacobianFrame(JacobianFrame frame) {
+  frame_ = frame;
+  jacobian.invalidate();
+}
+
+Eigen::Matrix3d TaskForce::sensorRotation(Time t) {
+  return position(t).topLeftCorner<3, 3>() * sensorPlacement(t).topLeftCorner<3, 3>();
+}
+
+void TaskForce::calibrate(bool addSample) {
+  const Time now = engine().time();
+  const Vector& wrench = force(now);
+  if (wrench.size() != 6 || !wrench.allFinite()) {
+    throw GraphError(name() + ".calibrate: " + force.path() + " must be 6 finite numbers, got " +
+                     std::to_string(wrench.size()) + (wrench.allFinite() ? " entries" : " entries with a NaN"));
+  }
+  const Eigen::Matrix3d rotation = sensorRotation(now);
+  if (!rotation.allFinite()) throw GraphError(name() + ".calibrate: the sensor's orientation is not finite");
+  if (!addSample) bias_.clear();
+  bias_.addSample(wrench, rotation);
+  error.invalidate();
+}
+
+void TaskForce::clearCalibration() {
+  bias_.clear();
+  error.invalidate();
+}
+
+void TaskForce::reset() {
+  velocity_.setZero();
+  previous_.setZero();
+  stepTime_ = kNever;
+  task.invalidate();
+}
+
+void TaskForce::fail(const std::string& what, Time t) {
+  if (failedTicks_ == 0 || failureTime_ != t || failure_.empty()) ++failedTicks_;
+  failure_ = what;
+  failureTime_ = t;
+  velocity_.setZero();
+  previous_.setZero();
+  stepTime_ = kNever;
+  throw GraphError(what);
+}
+
+void TaskForce::computeWrench(Vector& wrench, Time t) {
+  const Vector& measured = force(t);
+  if (measured.size() != 6) {
+    throw GraphError(force.path() + ": expected 6 entries [f; τ], got " + std::to_string(measured.size()));
+  }
+  if (!measured.allFinite()) throw GraphError(force.path() + ": the wrench has a NaN or infinite entry");
+  const Homogeneous& contact = position(t);
+  const Homogeneous& sensor = sensorPlacement(t);
+  if (!contact.allFinite()) throw GraphError(position.path() + ": has a NaN or infinite entry");
+  if (!sensor.allFinite()) throw GraphError(sensorPlacement.path() + ": has a NaN or infinite entry");
+  const double forceBand = forceDeadband(t);
+  const double torqueBand = torqueDeadband(t);
+  if (!(forceBand >= 0) || !(torqueBand >= 0) || !std::isfinite(forceBand + torqueBand)) {
+    throw GraphError(name() + ": forceDeadband and torqueDeadband must be finite and >= 0");
+  }
+  const Eigen::Matrix3d contactRotation = contact.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d sensorRotation = sensor.topLeftCorner<3, 3>();
+  Vector6 compensated = measured;
+  if (bias_.calibrated()) compensated -= bias_.at(contactRotation * sensorRotation);
+  compensated.head<3>() = deadband(compensated.head<3>(), forceBand);
+  compensated.tail<3>() = deadband(compensated.tail<3>(), torqueBand);
+  wrench = contactWrench(compensated, contactRotation, sensorRotation, sensor.topRightCorner<3, 1>());
+}
+
+void TaskForce::computeJacobian(Matrix& J, Time t) {
+  const Matrix& given = Jq(t);
+  if (given.rows() != 6) throw GraphError(Jq.path() + ": expected 6 rows [v; ω], got " + std::to_string(given.rows()));
+  if (!given.allFinite()) throw GraphError(Jq.path() + ": has a NaN or infinite entry");
+  if (frame_ == JacobianFrame::World) {
+    J = given;
+    return;
+  }
+  const Homogeneous& contact = position(t);
+  if (!contact.allFinite()) throw GraphError(position.path() + ": has a NaN or infinite entry");
+  const Eigen::Matrix3d rotation = contact.topLeftCorner<3, 3>();
+  J.resize(6, given.cols());
+  J.topRows<3>().noalias() = rotation * given.topRows<3>();
+  J.bottomRows<3>().noalias() = rotation * given.bottomRows<3>();
+}
+
+const Matrix6& TaskForce::inverseApparentInertia(const Matrix& J, Time t) {
+  const Matrix& A = inertia(t);
+  if (A.rows() != J.cols() || A.cols() != J.cols()) {
+    throw GraphError(inertia.path() + ": expected " + std::to_string(J.cols()) + "x" + std::to_string(J.cols()) +
+                     " (the Jacobian's width), got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
+  }
+  if (!A.allFinite()) throw GraphError(inertia.path() + ": has a NaN or infinite entry");
+  inertiaFactor_.compute(A);
+  if (inertiaFactor_.info() != Eigen::Success) throw GraphError(inertia.path() + ": A is not positive definite");
+  inverseInertiaJt_ = J.transpose();
+  inertiaFactor_.solveInPlace(inverseInertiaJt_);
+  inverseLambda_.noalias() = J * inverseInertiaJt_;
+  const double ratio = eigenvalueRatio(inverseLambda_);
+  if (ratio < kSingularEigenvalueRatio) {
+    throw GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
+                     "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
+  }
+  return inverseLambda_;
+}
+
+const Matrix6& TaskForce::checkedDamping(Time t) {
+  const Matrix& B = damping(t);
+  if (B.rows() != 6 || B.cols() != 6) {
+    throw GraphError(damping.path() + ": expected 6x6, got " + std::to_string(B.rows()) + "x" +
+                     std::to_string(B.cols()));
+  }
+  damping_ = B;
+  if (!damping_.allFinite()) throw GraphError(damping.path() + ": has a NaN or infinite entry");
+  // A positive definite symmetric part is what makes the admittance dissipate energy.
+  const Matrix6 symmetric = 0.5 * (damping_ + damping_.transpose());
+  if (symmetric.llt().info() != Eigen::Success) throw GraphError(damping.path() + ": B is not positive definite");
+  return damping_;
+}
+
+double TaskForce::checkedLimit(Input<double>& limit, Time t) {
+  const double value = limit(t);
+  if (!(value > 0) || !std::isfinite(value)) {
+    throw GraphError(limit.path() + ": must be finite and > 0, got " + format("%g", value));
+  }
+  return value;
+}
+
+void TaskForce::computeVelocity(Vector& velocity, Time t) {
+  const Vector6 wrench = error(t);
+  const Matrix& J = jacobian(t);
+  const Matrix6& inverseLambda = inverseApparentInertia(J, t);
+  const Matrix6& B = checkedDamping(t);
+  const double maxLinear = checkedLimit(maxVelocity, t);
+  const double maxAngular = checkedLimit(maxAngularVelocity, t);
+  // One step per tick: a recomputation within the tick redoes it; after a gap (the task was out
+  // of the stack, or a tick failed) the contact starts again from rest.
+  if (t == stepTime_) {
+    velocity_ = previous_;
+  } else if (stepTime_ == kNever || t != stepTime_ + 1) {
+    velocity_.setZero();
+  }
+  previous_ = velocity_;
+  velocity_ = admittanceStep(inverseLambda, B, wrench, velocity_, engine().dt());
+  saturated_ = saturate(velocity_, maxLinear, maxAngular);
+  stepTime_ = t;
+  failure_.clear();
+  velocity = velocity_;
+}
+
+std::string TaskForce::statusText() const {
+  std::string text;
+  if (task.lastComputed() == kNever && failure_.empty()) {
+    text = "not computed yet\n";
+  } else if (!failure_.empty()) {
+    text = "failed at tick " + std::to_string(failureTime_) +
+           ", the reference velocity is reset to 0 and the SOT gives control = 0: " + failure_ + "\n";
+  } else {
+    const Vector& f = error.cached();
+    text = "ok at tick " + std::to_string(task.lastComputed()) + ": " +
+           format("|f| = %.4g N, |τ| = %.4g N·m", f.head<3>().norm(), f.tail<3>().norm()) +
+           format(", |v*| = %.4g m/s, |ω*| = %.4g rad/s", velocity_.head<3>().norm(), velocity_.tail<3>().norm()) +
+           (saturated_ ? " (saturated)\n" : "\n");
+  }
+  if (bias_.calibrated()) {
+    const Eigen::Vector3d& w = bias_.worldForce();
+    const Eigen::Vector3d& c = bias_.lever();
+    text += format("bias: the hand's %.4g N, world (%.4g, ", w.norm(), w.x(), w.y()) +
+            format("%.4g), at (%.4g, %.4g, ", w.z(), c.x(), c.y()) + format("%.4g) m in the sensor frame, ", c.z()) +
+            std::to_string(bias_.sampleCount()) + (bias_.sampleCount() == 1 ? " sample\n" : " samples\n");
+  } else {
+    text += "bias: none (calibrate with nothing touching the hand)\n";
+  }
+  if (failedTicks_ > 0) text += std::to_string(failedTicks_) + " failed ticks so far\n";
+  return text;
+}
+
+std::string TaskForce::helpText() const {
+  return Entity::helpText() +
+         "Admittance of the contact point r (paper eq. 11-14), for a SOT whose weight is A:\n"
+         "  (I + dt·Λ⁻¹B) ṙ*(k+1) = ṙ*(k) + dt·Λ⁻¹f,  Λ⁻¹ = J A⁻¹ Jᵀ,  ṙ* saturated by maxVelocity/maxAngularVelocity\n"
+         "Frames: force is [f; τ] in the sensor frame about its origin; sensorPlacement puts the sensor in r's frame\n"
+         "(identity: r is the sensor frame, e.g. dyn.createOpPoint rwrist RARM_FORCE_SENSOR). error is the wrench at "
+         "r\n"
+         "in world axes (bias removed, dead band applied), jacobian and task are [v; ω] of r in world axes, damping B\n"
+         "too. controlGain is not used. Plug: force <- OpenHRP.forceRARM, position <- dyn.NAME, Jq <- dyn.JNAME,\n"
+         "inertia <- dyn.inertia, and plug dyn.inertia into the SOT's weight.\n";
+}
+
+}  // namespace sot::force

@@ -1,0 +1,199 @@
+// TaskForce on HRP-2's right wrist (no physics, q += q̇·dt), in the stack of the case study
+// after walking: feet fixed, CoM held, taskForce, posture, the SOT weighted by A(q). A person
+// pushes the wrist with a constant 10 N for 1 s, then lets go. Measured on the model, not read
+// from the task: the wrist moves along the push at B⁻¹f, the feet and the CoM stay, and the
+// wrist stops once released.
+#include "../core/hrp2_kinematics.hh"
+
+#include <sot/core/feature_generic.hh>
+#include <sot/core/feature_point6d.hh>
+#include <sot/core/feature_posture.hh>
+#include <sot/core/stack_of_tasks.hh>
+#include <sot/force/task_force.hh>
+#include <sot/graph/engine.hh>
+#include <sot/model/joint_space_inertia.hh>
+
+#include <allocation_counter.hh>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace sot::force {
+namespace {
+
+using core::test::halfSitting;
+using core::test::hrp2;
+
+constexpr const char* kRightAnkle = "RLEG_LINK5";
+constexpr const char* kLeftAnkle = "LLEG_LINK5";
+constexpr const char* kSensor = "RARM_FORCE_SENSOR";
+
+class Hrp2ForceStack {
+  Engine& engine_;
+
+ public:
+  explicit Hrp2ForceStack(Engine& engine, const Vector& q0) : engine_(withPlugins(engine)), data(hrp2()) {
+    setState(q0);
+    rleg0 = kin.pose(kRightAnkle);
+    lleg0 = kin.pose(kLeftAnkle);
+    com0 = kin.com();
+    auto& rlegDes = make<core::FeaturePoint6d>("FeaturePoint6d", "featureRlegDes");
+    auto& llegDes = make<core::FeaturePoint6d>("FeaturePoint6d", "featureLlegDes");
+    rlegDes.position.set(rleg0);
+    llegDes.position.set(lleg0);
+    rleg.sdes.set(EntityRef{&rlegDes});
+    lleg.sdes.set(EntityRef{&llegDes});
+    taskFeet.addFeature(rleg);
+    taskFeet.addFeature(lleg);
+    taskFeet.controlGain.set(50.0);
+    auto& comDes = make<core::FeatureGeneric>("FeatureGeneric", "featureComDes");
+    comDes.errorIN.set(com0);
+    com.sdes.set(EntityRef{&comDes});
+    taskCom.addFeature(com);
+    taskCom.controlGain.set(2.0);
+    posture.posture.set(halfSitting());
+    posture.selec.set(Flags::fromBits("000000" + std::string(30, '1')));
+    taskPosture.addFeature(posture);
+    taskPosture.controlGain.set(0.5);
+    for (core::Task* task : {&taskFeet, &taskCom, static_cast<core::Task*>(&taskForce), &taskPosture}) {
+      sot.push(*task);
+    }
+  }
+
+  // What dyn and the device would give at state q.
+  void setState(const Vector& q) {
+    kin.update(q);
+    rleg.position.set(kin.pose(kRightAnkle));
+    rleg.Jq.set(kin.jacobian(kRightAnkle, model::ReferenceFrame::Local));
+    lleg.position.set(kin.pose(kLeftAnkle));
+    lleg.Jq.set(kin.jacobian(kLeftAnkle, model::ReferenceFrame::Local));
+    com.errorIN.set(kin.com());
+    com.jacobianIN.set(kin.comJacobian());
+    posture.state.set(q);
+    taskForce.position.set(kin.pose(kSensor));
+    taskForce.Jq.set(kin.jacobian(kSensor, model::ReferenceFrame::Local));
+    const Matrix& A = model::jointSpaceInertia(hrp2(), data, q);
+    taskForce.inertia.set(A);
+    sot.weight.set(A);
+  }
+
+  // A force on the sensor's origin, given in the world, as the sensor reads it.
+  void push(const Eigen::Vector3d& worldForce) {
+    Vector wrench = Vector::Zero(6);
+    wrench.head<3>() = kin.pose(kSensor).topLeftCorner<3, 3>().transpose() * worldForce;
+    taskForce.force.set(wrench);
+  }
+
+  Eigen::Vector3d wrist() const { return kin.pose(kSensor).topRightCorner<3, 1>(); }
+
+  core::test::Hrp2Kinematics kin;
+  model::Data data;
+  Homogeneous rleg0, lleg0;
+  Vector com0;
+
+ private:
+  template <class T>
+  T& make(const std::string& className, const std::string& name) {
+    return dynamic_cast<T&>(engine_.pool().create(className, name));
+  }
+  static Engine& withPlugins(Engine& engine) {
+    engine.plugins().load("sot-core");
+    engine.plugins().load("sot-force");
+    return engine;
+  }
+
+ public:
+  core::FeaturePoint6d& rleg = make<core::FeaturePoint6d>("FeaturePoint6d", "featureRleg");
+  core::FeaturePoint6d& lleg = make<core::FeaturePoint6d>("FeaturePoint6d", "featureLleg");
+  core::FeatureGeneric& com = make<core::FeatureGeneric>("FeatureGeneric", "featureCom");
+  core::FeaturePosture& posture = make<core::FeaturePosture>("FeaturePosture", "featurePosture");
+  core::Task& taskFeet = make<core::Task>("Task", "taskFeet");
+  core::Task& taskCom = make<core::Task>("Task", "taskCom");
+  TaskForce& taskForce = make<TaskForce>("TaskForce", "taskForce");
+  core::Task& taskPosture = make<core::Task>("Task", "taskPosture");
+  core::StackOfTasks& sot = make<core::StackOfTasks>("SOT", "sot");
+};
+
+double drift(const Homogeneous& a, const Homogeneous& b) {
+  return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
+}
+
+TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
+  Engine engine;
+  Vector q = halfSitting();
+  Hrp2ForceStack stack(engine, q);
+  const double dt = engine.dt();
+  const double linearDamping = 100;  // the default B: 100 N·s/m, 2 N·m·s/rad
+  const double band = 1.0;           // the default dead band: the task sees 9 N of the 10
+  stack.taskForce.forceDeadband.set(band);
+  const Eigen::Vector3d f = Eigen::Vector3d(1, -0.3, 0.5).normalized() * 10;
+  const Eigen::Vector3d steadyVelocity = f * (1 - band / f.norm()) / linearDamping;  // B⁻¹f, 0.09 m/s
+  const Eigen::Vector3d wrist0 = stack.wrist();
+
+  double feetDrift = 0;
+  double comDrift = 0;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  const int pushTicks = static_cast<int>(std::lround(1.0 / dt));
+  for (int k = 1; k <= 2 * pushTicks; ++k) {
+    stack.push(k <= pushTicks ? f : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d before = stack.wrist();
+    const Vector& qdot = stack.sot.control(k);
+    ASSERT_EQ(stack.sot.failure(), "") << "tick " << k;
+    q += qdot * dt;
+    stack.setState(q);
+    velocity = (stack.wrist() - before) / dt;
+    feetDrift = std::max(
+        {feetDrift, drift(stack.kin.pose(kRightAnkle), stack.rleg0), drift(stack.kin.pose(kLeftAnkle), stack.lleg0)});
+    comDrift = std::max(comDrift, (stack.kin.com() - stack.com0).norm());
+    for (int i = 6; i < 36; ++i) {
+      ASSERT_GE(q[i], hrp2().lowerPositionLimits[i]) << hrp2().jointNames[i - 6];
+      ASSERT_LE(q[i], hrp2().upperPositionLimits[i]) << hrp2().jointNames[i - 6];
+    }
+    if (k == pushTicks) {
+      const Eigen::Vector3d displacement = stack.wrist() - wrist0;
+      const double angle = std::acos(displacement.normalized().dot(f.normalized())) * 180 / std::numbers::pi;
+      std::printf(
+          "after 1 s of 10 N: wrist moved %.4f m, %.3f deg off the push; speed %.5f m/s (B⁻¹f %.5f), "
+          "%.3f deg off\n",
+          displacement.norm(), angle, velocity.norm(), steadyVelocity.norm(),
+          std::acos(velocity.normalized().dot(f.normalized())) * 180 / std::numbers::pi);
+      EXPECT_LT(angle, 3.0);
+      EXPECT_LT((velocity - steadyVelocity).norm(), 0.02 * steadyVelocity.norm());
+      // Nearly 1 s at B⁻¹f, less the transient of Λ/B (some tens of ms).
+      EXPECT_GT(displacement.norm(), 0.9 * steadyVelocity.norm());
+      EXPECT_LT(displacement.norm(), 1.0 * steadyVelocity.norm());
+    }
+  }
+  std::printf("released for 1 s: wrist speed %.3g m/s; feet drift %.3g m, CoM drift %.3g m over 2 s\n", velocity.norm(),
+              feetDrift, comDrift);
+  EXPECT_LT(velocity.norm(), 1e-4 * steadyVelocity.norm());
+  EXPECT_LT(feetDrift, 1e-6);
+  EXPECT_LT(comDrift, 1e-5);
+}
+
+TEST(Hrp2Force, JacobianIsTheWristsWorldJacobianAndTheTickAllocatesNothing) {
+  Engine engine;
+  Vector q = halfSitting();
+  Hrp2ForceStack stack(engine, q);
+  const Matrix expected = stack.kin.jacobian(kSensor, model::ReferenceFrame::World);
+  EXPECT_LT((stack.taskForce.jacobian(1) - expected).norm(), 1e-12 * expected.norm());
+
+  stack.push(Eigen::Vector3d(5, 0, 0));
+  for (Time t = 1; t <= 3; ++t) stack.sot.control(t);
+  long allocations = 0;
+  for (Time t = 4; t <= 40; ++t) {
+    q += stack.sot.control(t - 1) * engine.dt();
+    stack.setState(q);
+    stack.push(Eigen::Vector3d(5, 0, 0));
+    sot::test::AllocationScope scope;
+    stack.sot.control(t);
+    allocations += scope.allocations();
+  }
+  EXPECT_EQ(stack.sot.failure(), "");
+  EXPECT_EQ(allocations, 0);
+}
+
+}  // namespace
+}  // namespace sot::force
