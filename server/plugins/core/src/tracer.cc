@@ -52,12 +52,17 @@ Tracer::Tracer(const std::string& name) : Entity(name) {
                if (args.has(0)) setBufferSize(args.integer(0));
                return std::to_string(capacity_) + "\n";
              });
-  addCommand("dump", {{"FILE", ArgKind::Text}}, "write the recorded rows as CSV", [this](const CommandArgs& args) {
-    const long rows = dump(args.text(0));
-    std::string text = std::to_string(rows) + " rows written to " + args.text(0) + "\n";
-    if (readErrors_ > 0) text += std::to_string(readErrors_) + " values recorded as NaN; last: " + lastReadError_ + "\n";
-    return text;
-  });
+  addCommand("dump", {{"FILE", ArgKind::Text}}, "write the recorded rows as CSV, in the background (see wait)",
+             [this](const CommandArgs& args) {
+               const long rows = startDump(args.text(0));
+               std::string text = "writing " + std::to_string(rows) + " rows to " + args.text(0) + "\n";
+               if (readErrors_ > 0) {
+                 text += std::to_string(readErrors_) + " values recorded as NaN; last: " + lastReadError_ + "\n";
+               }
+               return text;
+             });
+  addCommand("wait", {}, "wait until the last dump is written, and say what it wrote",
+             [this](const CommandArgs&) { return waitForDump(); });
 }
 
 void Tracer::add(SignalBase& signal, const std::string& column) {
@@ -196,9 +201,15 @@ void Tracer::onTick(Time t) {
   rowCount_ = std::min(rowCount_ + 1, capacity_);
 }
 
-long Tracer::dump(const std::string& path) const {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!file) throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
+Tracer::~Tracer() {
+  if (writing_.valid()) writing_.wait();
+}
+
+long Tracer::startDump(const std::string& path) {
+  if (writing_.valid()) writing_.wait();
+  std::FILE* opened = std::fopen(path.c_str(), "w");
+  if (!opened) throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
+  const std::shared_ptr<std::FILE> file(opened, &std::fclose);
   std::string header = "time";
   for (const Trace& trace : traces_) {
     if (trace.scalar) {
@@ -213,16 +224,38 @@ long Tracer::dump(const std::string& path) const {
       }
     }
   }
-  std::fprintf(file.get(), "%s\n", header.c_str());
+  // The rows, oldest first, with their time in the first line.
+  Matrix rows(width_ + 1, rowCount_);
   const long first = rowCount_ < capacity_ ? 0 : next_;
   for (long k = 0; k < rowCount_; ++k) {
     const long col = (first + k) % capacity_;
-    std::fprintf(file.get(), "%.17g", times_[col]);
-    for (Eigen::Index i = 0; i < width_; ++i) std::fprintf(file.get(), ",%.17g", buffer_(i, col));
-    std::fputc('\n', file.get());
+    rows(0, k) = times_[col];
+    rows.col(k).tail(width_) = buffer_.col(col);
   }
-  if (std::fflush(file.get()) != 0) throw GraphError(this->name() + ".dump: writing '" + path + "' failed");
-  return rowCount_;
+  const long count = rowCount_;
+  writing_ = std::async(std::launch::async, [file, path, header = std::move(header), rows = std::move(rows),
+                                              count, owner = this->name()] {
+    std::fprintf(file.get(), "%s\n", header.c_str());
+    for (Eigen::Index k = 0; k < rows.cols(); ++k) {
+      std::fprintf(file.get(), "%.17g", rows(0, k));
+      for (Eigen::Index i = 1; i < rows.rows(); ++i) std::fprintf(file.get(), ",%.17g", rows(i, k));
+      std::fputc('\n', file.get());
+    }
+    if (std::fflush(file.get()) != 0) throw GraphError(owner + ".dump: writing '" + path + "' failed");
+    return std::to_string(count) + " rows written to " + path + "\n";
+  });
+  return count;
+}
+
+std::string Tracer::waitForDump() {
+  if (!writing_.valid()) return "no dump under way\n";
+  return writing_.get();
+}
+
+long Tracer::dump(const std::string& path) {
+  const long rows = startDump(path);
+  waitForDump();
+  return rows;
 }
 
 }  // namespace sot::core

@@ -147,7 +147,11 @@ TEST_F(OperatorsTest, TracerRecordsEveryTickWhileStartedAndDumpsCsv) {
   const std::string path = std::string(std::getenv("SOT_BINARY_DIR") ? std::getenv("SOT_BINARY_DIR") : ".") +
                            "/tracer_test.csv";
   const std::string answer = tracer.runCommand("dump", std::vector<std::string>{path});
-  EXPECT_NE(answer.find("5 rows"), std::string::npos) << answer;
+  EXPECT_NE(answer.find("writing 5 rows"), std::string::npos) << answer;
+  const std::string written = tracer.runCommand("wait", {});
+  EXPECT_EQ(written, "5 rows written to " + path + "\n");
+  EXPECT_EQ(tracer.runCommand("wait", {}), "no dump under way\n");
+  EXPECT_THROW(tracer.runCommand("dump", std::vector<std::string>{"/nonexistent-folder/t.csv"}), GraphError);
   const auto rows = readCsv(path);
   ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"time", "v_0", "v_1", "lambda"}));
@@ -167,6 +171,7 @@ TEST_F(OperatorsTest, TracerRecordsEveryTickWhileStartedAndDumpsCsv) {
     engine.tick();
   }
   tracer.runCommand("dump", std::vector<std::string>{path});
+  tracer.runCommand("wait", {});
   const auto ring = readCsv(path);
   ASSERT_EQ(ring.size(), 4u);
   EXPECT_EQ(std::stod(ring[1][1]), 30);
@@ -176,6 +181,7 @@ TEST_F(OperatorsTest, TracerRecordsEveryTickWhileStartedAndDumpsCsv) {
   engine.pool().destroy("gain");
   for (int k = 0; k < 2; ++k) engine.tick();
   tracer.runCommand("dump", std::vector<std::string>{path});
+  tracer.runCommand("wait", {});
   const auto afterDestroy = readCsv(path);
   ASSERT_EQ(afterDestroy.size(), 4u);
   EXPECT_EQ(afterDestroy[3][3], "nan");

@@ -4,7 +4,10 @@
 //   tracer.start               # preallocates the buffer: recording does not allocate
 //   tracer.stop
 //   tracer.dump /tmp/log.csv   # header "time,com_0,com_1,com_2"; time in seconds (tick·dt)
+//   tracer.wait                # until the file is written
 //
+// `dump` copies the rows and writes the file on a thread of its own: a large file takes tens of
+// milliseconds to format, which must not be taken from the control loop the command runs in.
 // Doubles, ints and bools take one column, vectors one per entry, matrices one per entry in
 // row-major order (NAME_r_c). The buffer keeps the last `bufferSize` ticks (default 20000).
 // A value that cannot be read at a tick, or whose size changed, is recorded as NaN. Each
@@ -14,6 +17,7 @@
 
 #include <sot/graph/entity.hh>
 
+#include <future>
 #include <string>
 #include <vector>
 
@@ -36,8 +40,14 @@ class Tracer : public Entity {
   void stop();
   bool recording() const { return recording_; }
   void setBufferSize(long rows);
-  // Writes the CSV and returns the number of rows written.
-  long dump(const std::string& path) const;
+  ~Tracer() override;
+  // Opens `path` (throws if it cannot), copies the recorded rows and starts writing them in the
+  // background, after any dump still being written; returns the number of rows.
+  long startDump(const std::string& path);
+  // Waits for the dump under way, if any, and says what it wrote; throws if writing failed.
+  std::string waitForDump();
+  // Both: writes the CSV and returns the number of rows written.
+  long dump(const std::string& path);
   long rowCount() const { return rowCount_; }
 
  private:
@@ -64,6 +74,7 @@ class Tracer : public Entity {
   long next_ = 0;        // column to write next
   long readErrors_ = 0;
   std::string lastReadError_;
+  std::future<std::string> writing_;  // the dump being written: what it wrote, or its error
 };
 
 }  // namespace sot::core
