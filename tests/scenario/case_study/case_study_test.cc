@@ -1,0 +1,139 @@
+// The case study (DESIGN.md §9), every part its own process over a real omniNames: the
+// simulator runs HRP-2 under the SoT (scripts/case-study.sot), sot-decision asks sot-planner
+// for the footsteps to the person, sends them to pg, polls pg.inprocess and, once the walk is
+// over, runs scripts/interact.sot; the scene's person then holds both wrists, pulls them 8 cm
+// towards itself, lets them come back and lifts them 5 cm. Checked from the simulator's log
+// (the robot as Bullet has it) and from the tracer of the init script.
+#include "../../integration/common/corba_processes.hh"
+#include "../../integration/simulator/csv_table.hh"
+
+#include <sot/client/coshell_client.hh>
+#include <sot/coshell/orb_arguments.hh>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <regex>
+#include <thread>
+
+namespace sot::testing {
+namespace {
+
+using namespace std::chrono_literals;
+using simulator::testing::CsvTable;
+
+constexpr double kDuration = 20.0;     // robot seconds of the run
+constexpr double kPersonStart = 12.0;  // case-study.scene: the person takes the wrists
+constexpr double kWalkLength = 0.7;    // the person at 1.2 m, the robot to stop 0.5 m from them
+
+std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+
+// The robot time of a transition in sot-decision's output ("t = 8.055 s  WALKING -> SWITCHING").
+double transitionTime(const std::string& output, const std::string& transition) {
+  std::smatch match;
+  if (!std::regex_search(output, match, std::regex("t = ([0-9.]+) s  " + transition))) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::stod(match[1]);
+}
+
+TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
+  NamingService naming;
+  TemporaryDirectory directory;
+  const std::string logPath = (directory.path() / "trace.csv").string();
+  const std::string signalsPath = (directory.path() / "signals.csv").string();
+
+  ChildProcess planner({binary("bin/sot-planner"), "--naming", naming.hostPort()});
+  ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming.hostPort(), "--scene",
+                          source("simulator/scenes/case-study.scene"), "--duration", std::to_string(kDuration + 10),
+                          "--log", logPath, "--controller", binary("lib/sot-openhrp-controller.so"),
+                          "--controller-option", "script=" + source("scripts/case-study.sot"),
+                          "--controller-option", "naming=" + naming.hostPort()});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", naming.hostPort(), "--person", "1.2,0,180",
+                         "--distance", "0.5", "--interaction-script", source("scripts/interact.sot"),
+                         "--exit-when-finished"});
+
+  const coshell::OrbArguments orb =
+      coshell::splitOrbArguments({"test", "--naming", naming.hostPort()}, coshell::OrbRole::Client);
+  client::CoshellClient shell({.orbArguments = orb.orb, .namingService = orb.namingService,
+                               .namePath = {"sot", "coshell"}, .ior = {}, .reconnectTimeout = 30s});
+
+  // The decision server walks the robot there and switches to the interaction by itself.
+  ASSERT_EQ(decision.wait(120s), 0) << decision.output() << simulator.output();
+  const double walkSent = transitionTime(decision.output(), "PLANNING -> WALKING");
+  const double walkOver = transitionTime(decision.output(), "WALKING -> SWITCHING");
+  const double switched = transitionTime(decision.output(), "SWITCHING -> INTERACTING");
+  ASSERT_FALSE(std::isnan(switched)) << decision.output();
+  EXPECT_LT(walkSent, 1.0) << decision.output();
+  EXPECT_LT(switched, kPersonStart) << "the force tasks must be there before the person takes the hands";
+  EXPECT_LE(switched - walkOver, 0.1);
+  RecordProperty("walk_over_at_s", std::to_string(walkOver));
+
+  // Until the end of the person's moves, then the tracer's rows.
+  double now = 0;
+  while ((now = std::stod(shell.runAndRead("get OpenHRP.time"))) < kDuration) std::this_thread::sleep_for(50ms);
+  EXPECT_NE(shell.runAndRead("sot.display").find("taskForceLH"), std::string::npos);
+  EXPECT_NE(shell.runAndRead("OpenHRP.status").find("held 0 ticks"), std::string::npos);
+  shell.runAndRead("tracer.stop");
+  shell.runAndRead("tracer.dump " + signalsPath);
+  shell.runAndRead("tracer.wait");
+  simulator.sendSignal(SIGTERM);
+  EXPECT_EQ(simulator.wait(30s), 0) << simulator.output();
+
+  // The walk, as Bullet has it: the waist 0.7 m ahead, upright all along.
+  const CsvTable log(logPath);
+  double maxTilt = 0, minHeight = 1;
+  for (const auto& row : log.rows) {
+    maxTilt = std::max(maxTilt, std::hypot(row[log.column("base_roll")], row[log.column("base_pitch")]));
+    minHeight = std::min(minHeight, row[log.column("base_z")]);
+  }
+  EXPECT_NEAR(log.last("base_x"), kWalkLength, 0.02);
+  EXPECT_NEAR(log.last("base_y"), 0.0, 0.02);
+  EXPECT_NEAR(log.last("base_yaw"), 0.0, 1.0 * M_PI / 180);
+  EXPECT_LT(maxTilt, 0.1);
+  EXPECT_GT(minHeight, 0.6);
+  RecordProperty("max_tilt_rad", std::to_string(maxTilt));
+
+  const CsvTable signals(signalsPath);
+  auto at = [&](const std::vector<double>& row, const std::string& name) { return row[signals.column(name)]; };
+  // The feet where pg planned them once the walk is over (within 1 cm), then not moving while
+  // the person pulls (within 1 mm); the wrists following the person's 8 cm pull, coming back, and
+  // rising with the 5 cm lift: a stiff arm would hardly move against its 300 N/m spring.
+  const std::vector<double>* switchRow = nullptr;
+  double footSlide = 0, rightPull = 0, leftPull = 0;
+  for (const auto& row : signals.rows) {
+    const double t = at(row, "time");
+    if (!switchRow && t >= switched + 0.01) {
+      switchRow = &row;
+      for (const char* foot : {"rleg", "lleg"}) {
+        const std::string ref = std::string(foot) + "ref";
+        EXPECT_LT(std::hypot(at(row, std::string(foot) + "_0_3") - at(row, ref + "_0_3"),
+                             at(row, std::string(foot) + "_1_3") - at(row, ref + "_1_3")),
+                  0.01)
+            << foot;
+      }
+    }
+    if (!switchRow) continue;
+    for (const char* foot : {"rleg_0_3", "rleg_1_3", "rleg_2_3", "lleg_0_3", "lleg_1_3", "lleg_2_3"}) {
+      footSlide = std::max(footSlide, std::abs(at(row, foot) - at(*switchRow, foot)));
+    }
+    if (t >= kPersonStart + 2.5 && t <= kPersonStart + 3.0) {  // the anchors 8 cm ahead since 1 s
+      rightPull = std::max(rightPull, at(row, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"));
+      leftPull = std::max(leftPull, at(row, "lwrist_0_3") - at(*switchRow, "lwrist_0_3"));
+    }
+  }
+  ASSERT_NE(switchRow, nullptr);
+  EXPECT_LT(footSlide, 1e-3);
+  EXPECT_GT(rightPull, 0.06);
+  EXPECT_GT(leftPull, 0.06);
+  const auto& last = signals.rows.back();
+  EXPECT_NEAR(at(last, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"), 0.0, 0.015);
+  EXPECT_GT(at(last, "rwrist_2_3") - at(*switchRow, "rwrist_2_3"), 0.035);
+  EXPECT_GT(at(last, "lwrist_2_3") - at(*switchRow, "lwrist_2_3"), 0.035);
+  RecordProperty("right_wrist_pull_mm", std::to_string(1e3 * rightPull));
+  RecordProperty("feet_slide_during_interaction_mm", std::to_string(1e3 * footSlide));
+}
+
+}  // namespace
+}  // namespace sot::testing
