@@ -112,7 +112,7 @@ void TaskForce::reset() {
 }
 
 void TaskForce::fail(const std::string& what, Time t) {
-  if (failedTicks_ == 0 || failureTime_ != t || failure_.empty()) ++failedTicks_;
+  if (failedTicks_ == 0 || failureTime_ != t) ++failedTicks_;  // once per tick, whichever output saw it
   failure_ = what;
   failureTime_ = t;
   velocity_.setZero();
@@ -248,7 +248,7 @@ std::string TaskForce::statusText() const {
   } else {
     text += "bias: none (calibrate with nothing touching the hand)\n";
   }
-  if (failedTicks_ > 0) text += std::to_string(failedTicks_) + " failed ticks so far\n";
+  if (failedTicks_ > 0) text += "failed ticks so far: " + std::to_string(failedTicks_) + "\n";
   return text;
 }
 

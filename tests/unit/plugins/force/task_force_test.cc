@@ -330,6 +330,7 @@ TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
     EXPECT_NE(rig.sot.failure().find(c.message), std::string::npos) << rig.sot.failure();
     EXPECT_NE(rig.task.statusText().find("failed at tick 4"), std::string::npos) << rig.task.statusText();
     EXPECT_NE(rig.task.statusText().find(c.message), std::string::npos) << rig.task.statusText();
+    EXPECT_NE(rig.task.statusText().find("failed ticks so far: 1\n"), std::string::npos) << rig.task.statusText();
 
     // Repaired: the next tick is the first step from rest, not a continuation.
     Rig fresh(p);
