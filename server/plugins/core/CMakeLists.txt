@@ -3,6 +3,7 @@
 sot_library(sot_core
   SOURCES
     src/rotation_vector.cc
+    src/jacobian_frame.cc
     src/row_selection.cc
     src/feature.cc
     src/feature_generic.cc

@@ -8,16 +8,8 @@ FeaturePoint6d::FeaturePoint6d(const std::string& name) : Feature(name) {
   jacobian.dependsOn(position, Jq);
   addCommand("frame", {{"local|world", ArgKind::Text, true}},
              "print, or set, the frame in which Jq is expressed", [this](const CommandArgs& args) {
-               if (args.has(0)) {
-                 if (args.text(0) == "local") {
-                   setJacobianFrame(JacobianFrame::Local);
-                 } else if (args.text(0) == "world") {
-                   setJacobianFrame(JacobianFrame::World);
-                 } else {
-                   throw GraphError(args.where() + ": expected local or world, got '" + args.text(0) + "'");
-                 }
-               }
-               return std::string(frame_ == JacobianFrame::Local ? "local\n" : "world\n");
+               if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
+               return core::jacobianFrameText(frame_);
              });
 }
 

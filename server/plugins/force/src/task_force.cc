@@ -43,16 +43,8 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
       });
   addCommand("frame", {{"local|world", ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
              [this](const CommandArgs& args) {
-               if (args.has(0)) {
-                 if (args.text(0) == "local") {
-                   setJacobianFrame(JacobianFrame::Local);
-                 } else if (args.text(0) == "world") {
-                   setJacobianFrame(JacobianFrame::World);
-                 } else {
-                   throw GraphError(args.where() + ": expected local or world, got '" + args.text(0) + "'");
-                 }
-               }
-               return std::string(frame_ == JacobianFrame::Local ? "local\n" : "world\n");
+               if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
+               return core::jacobianFrameText(frame_);
              });
   addCommand("calibrate", {{"add", ArgKind::Text, true}},
              "take the wrench read now, nothing touching the hand, as the hand's own; with add, as one more sample "

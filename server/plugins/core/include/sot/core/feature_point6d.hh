@@ -10,12 +10,13 @@
 #pragma once
 
 #include <sot/core/feature.hh>
+#include <sot/core/jacobian_frame.hh>
 
 namespace sot::core {
 
 class FeaturePoint6d : public Feature {
  public:
-  enum class JacobianFrame { Local, World };
+  using JacobianFrame = core::JacobianFrame;
 
   explicit FeaturePoint6d(const std::string& name);
   // The pose this feature stands for; what a feature naming this one as `sdes` aims at.

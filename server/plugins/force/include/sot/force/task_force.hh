@@ -18,6 +18,7 @@
 // the tick, as for any failing task, `status` says why, and ṙ* starts again from 0.
 #pragma once
 
+#include <sot/core/jacobian_frame.hh>
 #include <sot/core/task.hh>
 #include <sot/force/admittance.hh>
 
@@ -29,7 +30,7 @@ namespace sot::force {
 
 class TaskForce : public core::Task {
  public:
-  enum class JacobianFrame { Local, World };
+  using JacobianFrame = core::JacobianFrame;
   // Λ⁻¹ with λ_min/λ_max under this (a singular value ratio of 1e-5) is taken as singular.
   static constexpr double kSingularEigenvalueRatio = 1e-10;
 
