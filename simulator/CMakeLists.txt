@@ -19,6 +19,7 @@ sot_library(sot_simulator
     src/reference_guard.cc
     src/person.cc
     src/simulation.cc
+    src/joint_servo.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::BULLET PkgConfig::URDFDOM)
 target_sources(sot_simulator PRIVATE

@@ -6,7 +6,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -16,6 +15,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "joint_servo.hh"
 #include "sot/simulator/person.hh"
 
 namespace sot::simulator {
@@ -128,7 +128,7 @@ struct Simulation::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per link
   std::vector<std::unique_ptr<btRigidBody>> statics;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       // per joint
+  std::vector<std::unique_ptr<JointServo>> motors;       // per joint
   std::vector<int> footLinks;
   std::vector<SceneFoot> feet;
 
@@ -307,8 +307,7 @@ void Simulation::Impl::build() {
   previousReferences = references;
   servoTargets = references;
   for (const RobotJoint& joint : robot.joints) {
-    auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), bulletIndex(joint.link), 0.0,
-                                                         joint.effort * kPhysicsStep);
+    auto motor = std::make_unique<JointServo>(body.get(), bulletIndex(joint.link), joint.effort * kPhysicsStep);
     world.addMultiBodyConstraint(motor.get());
     motors.push_back(std::move(motor));
   }
@@ -430,8 +429,7 @@ void Simulation::Impl::physicsStep(double fraction) {
                                                         : std::numeric_limits<double>::infinity();
     const double move = std::clamp(interpolated - servoTargets[j], -limit, limit);
     servoTargets[j] += move;
-    motors[j]->setPositionTarget(servoTargets[j], scene.servoPositionGain);
-    motors[j]->setVelocityTarget(move / kPhysicsStep, scene.servoVelocityGain);
+    motors[j]->setTargets(servoTargets[j], scene.servoPositionGain, move / kPhysicsStep, scene.servoVelocityGain);
   }
   applyExternalForces();
   world.stepSimulation(kPhysicsStep, 0, kPhysicsStep);
