@@ -20,6 +20,7 @@ sot_library(sot_simulator
     src/person.cc
     src/simulation.cc
     src/joint_servo.cc
+    src/multi_body_pgs_solver.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::BULLET PkgConfig::URDFDOM)
 target_sources(sot_simulator PRIVATE

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "joint_servo.hh"
+#include "multi_body_pgs_solver.hh"
 #include "sot/simulator/person.hh"
 
 namespace sot::simulator {
@@ -122,7 +123,7 @@ struct Simulation::Impl {
   btDefaultCollisionConfiguration collisionConfiguration;
   btCollisionDispatcher dispatcher{&collisionConfiguration};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  MultiBodyPgsSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collisionConfiguration};
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;

@@ -6,9 +6,14 @@ sot_test(test_simulator_physics SOURCES simulation_test.cc LIBS Sot::sot_simulat
 sot_test(test_simulator_control_loop SOURCES control_loop_test.cc LIBS Sot::sot_simulator LABELS simulator)
 add_dependencies(test_simulator_control_loop hold_posture_controller)
 sot_test(test_simulator_csv_log SOURCES csv_log_test.cc LIBS Sot::sot_simulator LABELS simulator)
-# The servo is private to the simulator: built here from its source, against Bullet.
+# The servo and the solver are private to the simulator: built here from their sources.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 sot_test(test_simulator_joint_servo
   SOURCES joint_servo_test.cc ${PROJECT_SOURCE_DIR}/simulator/src/joint_servo.cc
   LIBS PkgConfig::BULLET LABELS simulator)
 target_include_directories(test_simulator_joint_servo PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
+sot_test(test_simulator_multi_body_pgs_solver
+  SOURCES multi_body_pgs_solver_test.cc ${PROJECT_SOURCE_DIR}/simulator/src/multi_body_pgs_solver.cc
+          ${PROJECT_SOURCE_DIR}/simulator/src/joint_servo.cc
+  LIBS PkgConfig::BULLET LABELS simulator)
+target_include_directories(test_simulator_multi_body_pgs_solver PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
