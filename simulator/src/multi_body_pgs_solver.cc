@@ -3,6 +3,7 @@
 #include <BulletDynamics/ConstraintSolver/btContactSolverInfo.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 
 #include "joint_servo.hh"
@@ -149,16 +150,20 @@ btScalar MultiBodyPgsSolver::impulseChange(const btMultiBodySolverConstraint& ro
 }
 
 void MultiBodyPgsSolver::apply(const btMultiBodySolverConstraint& row, btScalar impulse) {
+  // Element by element as Bullet's applyDeltaVee, but vectorised.
+  const auto add = [&](const btMultiBody* body, int jacobian, int block) {
+    const int dofs = body->getNumDofs() + 6;
+    Eigen::Map<Eigen::VectorXd>(&m_data.m_deltaVelocities[block], dofs) +=
+        Eigen::Map<const Eigen::VectorXd>(&m_data.m_deltaVelocitiesUnitImpulse[jacobian], dofs) * impulse;
+  };
   if (row.m_multiBodyA) {
-    applyDeltaVee(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex], impulse, row.m_deltaVelAindex,
-                  row.m_multiBodyA->getNumDofs() + 6);
+    add(row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex);
   } else if (row.m_solverBodyIdA >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
     body.internalApplyImpulse(row.m_contactNormal1 * body.internalGetInvMass(), row.m_angularComponentA, impulse);
   }
   if (row.m_multiBodyB) {
-    applyDeltaVee(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacBindex], impulse, row.m_deltaVelBindex,
-                  row.m_multiBodyB->getNumDofs() + 6);
+    add(row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex);
   } else if (row.m_solverBodyIdB >= 0) {
     btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
     body.internalApplyImpulse(row.m_contactNormal2 * body.internalGetInvMass(), row.m_angularComponentB, impulse);

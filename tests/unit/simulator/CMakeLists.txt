@@ -15,5 +15,5 @@ target_include_directories(test_simulator_joint_servo PRIVATE ${PROJECT_SOURCE_D
 sot_test(test_simulator_multi_body_pgs_solver
   SOURCES multi_body_pgs_solver_test.cc ${PROJECT_SOURCE_DIR}/simulator/src/multi_body_pgs_solver.cc
           ${PROJECT_SOURCE_DIR}/simulator/src/joint_servo.cc
-  LIBS PkgConfig::BULLET LABELS simulator)
+  LIBS PkgConfig::BULLET Eigen3::Eigen LABELS simulator)
 target_include_directories(test_simulator_multi_body_pgs_solver PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
