@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
-#include <regex>
 #include <sstream>
 
 namespace sot::decision {
@@ -60,11 +59,13 @@ int firstCommandLine(const std::string& text) {
 // The coshell names the script "<coshell>" and its lines from 1 ("<coshell>:3: unknown entity…",
 // the prefix left out when the script has one line); the message names the file and quotes the line.
 std::string scriptFailure(const std::string& path, const std::string& text, std::string message) {
-  static const std::regex located("<coshell>:([0-9]+): ");
-  std::smatch match;
+  static const std::string prefix = "<coshell>:";
+  const std::size_t at = message.find(prefix);
+  const std::size_t digits = at == std::string::npos ? 0 : at + prefix.size();
+  const std::size_t end = at == std::string::npos ? 0 : message.find_first_not_of("0123456789", digits);
   int line = 0;
-  if (std::regex_search(message, match, located)) {
-    line = std::stoi(match[1].str());
+  if (at != std::string::npos && end != std::string::npos && end > digits && message.compare(end, 2, ": ") == 0) {
+    line = std::stoi(message.substr(digits, end - digits));
   } else {
     line = firstCommandLine(text);
     message = "<coshell>:" + std::to_string(line) + ": " + message;

@@ -4,19 +4,20 @@
 #include "decision_processes.hh"
 
 #include <csignal>
-#include <regex>
+#include <sstream>
 
 namespace sot::testing {
 namespace {
 
 // The translation (x, y) of a homogeneous matrix as `get` prints it: [4,4]((r,r,r,x),(r,r,r,y),…).
 std::pair<double, double> translationOf(const std::string& printed) {
-  const std::string body = printed.substr(printed.find("(("));
-  static const std::regex number("[-+0-9.eE]+");
-  std::vector<double> values;
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), number); it != std::sregex_iterator(); ++it) {
-    values.push_back(std::stod(it->str()));
+  std::string body = printed.substr(printed.find("(("));
+  for (char& c : body) {
+    if (c == '(' || c == ')' || c == ',') c = ' ';
   }
+  std::istringstream numbers(body);
+  std::vector<double> values;
+  for (double value; numbers >> value;) values.push_back(value);
   if (values.size() != 16) throw std::runtime_error("not a 4x4 matrix: " + printed);
   return {values[3], values[7]};
 }

@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <thread>
 
 namespace sot::testing {
@@ -31,11 +30,10 @@ std::string source(const std::string& relative) { return std::string(std::getenv
 
 // The robot time of a transition in sot-decision's output ("t = 8.055 s  WALKING -> SWITCHING").
 double transitionTime(const std::string& output, const std::string& transition) {
-  std::smatch match;
-  if (!std::regex_search(output, match, std::regex("t = ([0-9.]+) s  " + transition))) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return std::stod(match[1]);
+  const std::size_t end = output.find(" s  " + transition);
+  const std::size_t start = output.rfind("t = ", end);
+  if (end == std::string::npos || start == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  return std::stod(output.substr(start + 4, end - start - 4));
 }
 
 TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
