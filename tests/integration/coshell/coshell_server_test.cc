@@ -253,7 +253,9 @@ TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
   EXPECT_GT(statistic(stats, "periods"), 0.8 * elapsed / 0.005) << stats;
   EXPECT_LT(statistic(stats, "p99"), 1.1 * dtMicroseconds) << stats;
   EXPECT_GT(statistic(stats, "p99"), 0.9 * dtMicroseconds) << stats;
-  EXPECT_NEAR(statistic(stats, "mean"), dtMicroseconds, 0.02 * dtMicroseconds) << stats;
+  // The median, not the mean: one stall of the machine (100 ms, seen under a parallel build)
+  // moves the mean of 400 periods by 5 % without the loop being at fault.
+  EXPECT_NEAR(statistic(stats, "p50"), dtMicroseconds, 0.02 * dtMicroseconds) << stats;
   std::cout << rounds << " rounds of 8 x 500 commands in " << elapsed << " s; tick periods (us):\n" << stats;
 }
 
