@@ -15,6 +15,11 @@ function(sot_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   if(SOT_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    # GCC's -Wmaybe-uninitialized is known to misfire under the sanitizers' instrumentation (inside
+    # <regex> and Eigen, here); the normal build keeps it as an error.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
