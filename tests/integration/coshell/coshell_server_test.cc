@@ -182,7 +182,7 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
       "engine.tick 5",
       "engine.dt -1",
       "help no-such-command",
-      std::string("get \0\x01\x02 stuff", 15),
+      std::string("get \0\x01\x02 stuff", 13),  // the NUL and control bytes included
       std::string(100000, '['),
       std::string(2000, 'x') + ".y",
   };
