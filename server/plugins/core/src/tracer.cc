@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <pthread.h>
+#include <sched.h>
 
 namespace sot::core {
 namespace {
@@ -98,6 +100,8 @@ void Tracer::add(SignalBase& signal, const std::string& column) {
 }
 
 void Tracer::clear() {
+  if (writing_.valid()) writing_.wait();
+  snapshot_.resize(0, 0);
   for (const Trace& trace : traces_) removeDynamicSignal(trace.signal->name());
   traces_.clear();
   recording_ = false;
@@ -148,6 +152,9 @@ void Tracer::start() {
   width_ = width;
   buffer_.resize(width_, capacity_);
   times_.resize(capacity_);
+  // Touched now, so that copying the rows for a dump later costs no page faults in a tick.
+  if (writing_.valid()) writing_.wait();
+  snapshot_.setZero(width_ + 1, capacity_);
   rowCount_ = 0;
   next_ = 0;
   readErrors_ = 0;
@@ -224,19 +231,22 @@ long Tracer::startDump(const std::string& path) {
       }
     }
   }
-  // The rows, oldest first, with their time in the first line.
-  Matrix rows(width_ + 1, rowCount_);
+  // The rows, oldest first, with their time in the first line, into the snapshot that start()
+  // sized; the writer reads it until done (start, clear and the destructor wait for it).
   const long first = rowCount_ < capacity_ ? 0 : next_;
   for (long k = 0; k < rowCount_; ++k) {
     const long col = (first + k) % capacity_;
-    rows(0, k) = times_[col];
-    rows.col(k).tail(width_) = buffer_.col(col);
+    snapshot_(0, k) = times_[col];
+    snapshot_.col(k).tail(width_) = buffer_.col(col);
   }
   const long count = rowCount_;
-  writing_ = std::async(std::launch::async, [file, path, header = std::move(header), rows = std::move(rows),
-                                              count, owner = this->name()] {
+  writing_ = std::async(std::launch::async, [file, path, header = std::move(header), &rows = snapshot_, count,
+                                              owner = this->name()] {
+    // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
+    const sched_param idle{};
+    pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
     std::fprintf(file.get(), "%s\n", header.c_str());
-    for (Eigen::Index k = 0; k < rows.cols(); ++k) {
+    for (Eigen::Index k = 0; k < count; ++k) {
       std::fprintf(file.get(), "%.17g", rows(0, k));
       for (Eigen::Index i = 1; i < rows.rows(); ++i) std::fprintf(file.get(), ",%.17g", rows(i, k));
       std::fputc('\n', file.get());

@@ -74,6 +74,7 @@ class Tracer : public Entity {
   long next_ = 0;        // column to write next
   long readErrors_ = 0;
   std::string lastReadError_;
+  Matrix snapshot_;                   // (width_ + 1) × capacity_: the rows a dump writes, time first
   std::future<std::string> writing_;  // the dump being written: what it wrote, or its error
 };
 
