@@ -43,7 +43,9 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   const std::string signalsPath = (directory.path() / "signals.csv").string();
 
   ChildProcess planner({binary("bin/sot-planner"), "--naming", naming.hostPort()});
-  ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming.hostPort(), "--scene",
+  // Paced at wall time, as in the demo: the decision server's start-up and polling then take the
+  // robot time they take on the robot (run as fast as it can, the simulation outruns them).
+  ChildProcess simulator({binary("bin/sot-simulator"), "--realtime", "--naming", naming.hostPort(), "--scene",
                           source("simulator/scenes/case-study.scene"), "--duration", std::to_string(kDuration + 10),
                           "--log", logPath, "--controller", binary("lib/sot-openhrp-controller.so"),
                           "--controller-option", "script=" + source("scripts/case-study.sot"),
