@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
     return kUsage;
   }
   if (vm.count("help")) {
-    std::cout << kUsageText << options << "  -ORBxxx VALUE         any omniORB option\n";
+    std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Client);
     return kOk;
   }
   if (!(wait >= 0)) {

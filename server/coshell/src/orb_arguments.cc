@@ -71,4 +71,9 @@ OrbArguments splitOrbArguments(int argc, const char* const* argv, OrbRole role) 
   return splitOrbArguments(std::vector<std::string>(argv, argv + argc), role);
 }
 
+std::string orbOptionsHelp(OrbRole role) {
+  return std::string("  -ORB<option> VALUE    any omniORB option") +
+         (role == OrbRole::Server ? " (endpoint: giop:tcp:127.0.0.1: by default)\n" : "\n");
+}
+
 }  // namespace sot::coshell

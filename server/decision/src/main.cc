@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end())).options(options).run(), vm);
     po::notify(vm);
     if (vm.count("help")) {
-      std::cout << kUsageText << options << "  -ORBxxx VALUE         any omniORB option (endpoint: giop:tcp:127.0.0.1: by default)\n";
+      std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Server);
       return 0;
     }
     if (vm.count("person") == vm.count("person-signal")) throw std::invalid_argument("give either --person or --person-signal");

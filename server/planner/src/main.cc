@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (vm.count("help")) {
-    std::cout << kUsageText << options << "  -ORBxxx VALUE         any omniORB option (endpoint: giop:tcp:127.0.0.1: by default)\n";
+    std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Server);
     return 0;
   }
 

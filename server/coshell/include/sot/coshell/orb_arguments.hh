@@ -1,7 +1,7 @@
 // Command-line arguments of a CORBA process: what goes to ORB_init, what stays for the program.
 //
 //   --naming HOST:PORT   becomes  -ORBInitRef NameService=corbaname::HOST:PORT
-//   -ORBxxx VALUE        goes to the ORB unchanged
+//   -ORB<option> VALUE   goes to the ORB unchanged
 //
 // A server listens on loopback (-ORBendPoint giop:tcp:127.0.0.1:) unless an endpoint is given.
 #pragma once
@@ -22,6 +22,9 @@ struct OrbArguments {
 // Throws std::invalid_argument on a malformed --naming or an -ORB option without its value.
 OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole role);
 OrbArguments splitOrbArguments(int argc, const char* const* argv, OrbRole role);
+
+// The --help line for the -ORB options, the same in every program; a server says its default endpoint.
+std::string orbOptionsHelp(OrbRole role);
 
 // "HOST:PORT" → "corbaname::HOST:PORT"; throws std::invalid_argument when it is not HOST:PORT.
 std::string corbanameOf(const std::string& hostPort);
