@@ -115,34 +115,33 @@ btScalar MultiBodyPgsSolver::solveSingleIteration(int iteration, btCollisionObje
   return residual;
 }
 
+// One side of a row: the velocity change along it that the impulses applied so far have made, on
+// a multibody (its Jacobian against its velocity changes) or a rigid solver body.
+btScalar MultiBodyPgsSolver::velocityChangeAlong(const btMultiBody* body, int jacobianIndex, int deltaIndex,
+                                                 int solverBodyId, const btVector3& normal,
+                                                 const btVector3& relposCrossNormal) {
+  btScalar along = 0;
+  if (body) {
+    const int dofs = body->getNumDofs() + 6;
+    for (int i = 0; i < dofs; ++i) along += m_data.m_jacobians[jacobianIndex + i] * m_data.m_deltaVelocities[deltaIndex + i];
+  } else if (solverBodyId >= 0) {
+    btSolverBody& solverBody = m_tmpSolverBodyPool[solverBodyId];
+    along = normal.dot(solverBody.internalGetDeltaLinearVelocity()) +
+            relposCrossNormal.dot(solverBody.internalGetDeltaAngularVelocity());
+  }
+  return along;
+}
+
 // The impulse change the row asks for, given the velocity change along it that the impulses
 // applied so far have made.
 btScalar MultiBodyPgsSolver::impulseChange(const btMultiBodySolverConstraint& row, int servoDof) {
-  btScalar alongA = 0, alongB = 0;
-  if (row.m_multiBodyA) {
-    if (servoDof >= 0) {
-      alongA = m_data.m_deltaVelocities[row.m_deltaVelAindex + servoDof];
-    } else {
-      const int dofs = row.m_multiBodyA->getNumDofs() + 6;
-      for (int i = 0; i < dofs; ++i) {
-        alongA += m_data.m_jacobians[row.m_jacAindex + i] * m_data.m_deltaVelocities[row.m_deltaVelAindex + i];
-      }
-    }
-  } else if (row.m_solverBodyIdA >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdA];
-    alongA = row.m_contactNormal1.dot(body.internalGetDeltaLinearVelocity()) +
-             row.m_relpos1CrossNormal.dot(body.internalGetDeltaAngularVelocity());
-  }
-  if (row.m_multiBodyB) {
-    const int dofs = row.m_multiBodyB->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) {
-      alongB += m_data.m_jacobians[row.m_jacBindex + i] * m_data.m_deltaVelocities[row.m_deltaVelBindex + i];
-    }
-  } else if (row.m_solverBodyIdB >= 0) {
-    btSolverBody& body = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-    alongB = row.m_contactNormal2.dot(body.internalGetDeltaLinearVelocity()) +
-             row.m_relpos2CrossNormal.dot(body.internalGetDeltaAngularVelocity());
-  }
+  const btScalar alongA =
+      row.m_multiBodyA && servoDof >= 0
+          ? m_data.m_deltaVelocities[row.m_deltaVelAindex + servoDof]
+          : velocityChangeAlong(row.m_multiBodyA, row.m_jacAindex, row.m_deltaVelAindex, row.m_solverBodyIdA,
+                                row.m_contactNormal1, row.m_relpos1CrossNormal);
+  const btScalar alongB = velocityChangeAlong(row.m_multiBodyB, row.m_jacBindex, row.m_deltaVelBindex,
+                                              row.m_solverBodyIdB, row.m_contactNormal2, row.m_relpos2CrossNormal);
   btScalar change = row.m_rhs - btScalar(row.m_appliedImpulse) * row.m_cfm;
   change -= alongA * row.m_jacDiagABInv;
   change -= alongB * row.m_jacDiagABInv;

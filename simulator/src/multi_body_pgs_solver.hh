@@ -31,6 +31,8 @@ class MultiBodyPgsSolver final : public btMultiBodyConstraintSolver {
 
  private:
   btScalar impulseChange(const btMultiBodySolverConstraint& row, int servoDof);
+  btScalar velocityChangeAlong(const btMultiBody* body, int jacobianIndex, int deltaIndex, int solverBodyId,
+                               const btVector3& normal, const btVector3& relposCrossNormal);
   void apply(const btMultiBodySolverConstraint& row, btScalar impulse);
   btScalar resolve(btMultiBodySolverConstraint& row, int servoDof);
   btScalar resolveFrictionPair(btMultiBodySolverConstraint& first, btMultiBodySolverConstraint& second);
