@@ -8,6 +8,7 @@
 #pragma once
 
 #include <arpa/inet.h>
+#include <dirent.h>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -16,11 +17,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -58,21 +62,57 @@ class TemporaryDirectory {
   std::filesystem::path path_;
 };
 
-// A loopback port nobody listens on at the time of the call.
+// A loopback port nobody listens on at the time of the call, below the kernel's ephemeral range:
+// the ORBs of other tests running in parallel bind their endpoints in that range, and one of them
+// could take a port between this call and the moment our server binds it.
 inline int freeLoopbackPort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  socklen_t length = sizeof address;
-  if (bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
-      getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+  int ephemeralLow = 32768, ephemeralHigh = 60999;
+  std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> ephemeralLow >> ephemeralHigh;
+  std::random_device seed;
+  std::mt19937 random(seed());
+  std::uniform_int_distribution<int> candidates(std::max(1024, ephemeralLow - 12000), std::max(1025, ephemeralLow - 1));
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const int port = candidates(random);
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = htons(static_cast<uint16_t>(port));
+    const bool free = bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
     close(fd);
-    throw std::runtime_error("cannot find a free loopback port");
+    if (free) return port;
   }
-  close(fd);
-  return ntohs(address.sin_port);
+  throw std::runtime_error("cannot find a free loopback port");
+}
+
+// Whether process `pid` holds a socket listening on loopback `port`: a connection that succeeds
+// proves only that somebody listens there.
+inline bool listensOn(pid_t pid, int port) {
+  char localAddress[32];
+  std::snprintf(localAddress, sizeof localAddress, "0100007F:%04X", port);
+  std::vector<std::string> listeningInodes;
+  std::ifstream table("/proc/net/tcp");
+  std::string line;
+  std::getline(table, line);  // the header
+  while (std::getline(table, line)) {
+    std::istringstream fields(line);
+    std::string slot, local, remote, state, queues, timer, retransmits, uid, timeout, inode;
+    fields >> slot >> local >> remote >> state >> queues >> timer >> retransmits >> uid >> timeout >> inode;
+    if (local == localAddress && state == "0A") listeningInodes.push_back("socket:[" + inode + "]");
+  }
+  const std::string descriptors = "/proc/" + std::to_string(pid) + "/fd";
+  DIR* directory = opendir(descriptors.c_str());
+  if (!directory) return false;
+  bool found = false;
+  while (dirent* entry = readdir(directory)) {
+    char target[64];
+    const ssize_t length = readlink((descriptors + "/" + entry->d_name).c_str(), target, sizeof target - 1);
+    if (length <= 0) continue;
+    target[length] = '\0';
+    for (const std::string& inode : listeningInodes) found = found || inode == target;
+  }
+  closedir(directory);
+  return found;
 }
 
 inline bool acceptsConnections(int port) {
@@ -86,18 +126,29 @@ inline bool acceptsConnections(int port) {
   return ok;
 }
 
-// A child process with its standard output and error captured in a file.
+// Where a child's standard error goes: into its output log, in the order a user would see them, or
+// into a log of its own for tests that tell errors from output.
+enum class StandardError { WithOutput, Separate };
+
+// A child process with its standard output and error captured in files.
 class ChildProcess {
  public:
   // `standardInput`: a file the child reads as its standard input.
   explicit ChildProcess(std::vector<std::string> argv, std::vector<std::string> extraEnvironment = {},
-                        const std::string& standardInput = "/dev/null")
+                        const std::string& standardInput = "/dev/null",
+                        StandardError standardError = StandardError::WithOutput)
       : argv_(std::move(argv)) {
     logPath_ = (log_.path() / "output.log").string();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, logPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    if (standardError == StandardError::Separate) {
+      errorLogPath_ = (log_.path() / "errors.log").string();
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errorLogPath_.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                       0644);
+    } else {
+      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    }
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, standardInput.c_str(), O_RDONLY, 0);
     std::vector<char*> args;
     for (std::string& a : argv_) args.push_back(a.data());
@@ -151,46 +202,60 @@ class ChildProcess {
     }
     return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
   }
-  std::string output() const {
-    std::ifstream in(logPath_);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  // What it wrote on its standard output (and error, unless StandardError::Separate).
+  std::string output() const { return read(logPath_); }
+  // What it wrote on its standard error with StandardError::Separate; empty otherwise.
+  std::string errors() const { return errorLogPath_.empty() ? std::string() : read(errorLogPath_); }
+  // Waits until the text appears in its output or errors; false if it exits or the time passes first.
   bool waitForOutput(const std::string& text, std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (output().find(text) == std::string::npos) {
-      if (std::chrono::steady_clock::now() >= deadline || !running()) return output().find(text) != std::string::npos;
+    const auto written = [&] { return (output() + errors()).find(text) != std::string::npos; };
+    while (!written()) {
+      if (std::chrono::steady_clock::now() >= deadline || !running()) return written();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return true;
   }
 
  private:
+  static std::string read(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
   std::vector<std::string> argv_;
   TemporaryDirectory log_;
-  std::string logPath_;
+  std::string logPath_, errorLogPath_;
   pid_t pid_ = -1;
   bool exited_ = false;
   int status_ = 0;
 };
 
 // omniNames on a free loopback port, with its data in a temporary directory; answering once
-// constructed.
+// constructed. Should another process take the port first, omniNames cannot bind it: it starts
+// again on another port.
 class NamingService {
  public:
-  NamingService() : port_(freeLoopbackPort()) {
-    const std::string port = std::to_string(port_);
-    process_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        "/usr/bin/omniNames", "-start", port, "-always", "-datadir", data_.path().string(), "-errlog",
-        (data_.path() / "errors.log").string(), "-ORBendPoint", "giop:tcp:127.0.0.1:" + port});
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (!acceptsConnections(port_)) {
-      if (!process_->running() || std::chrono::steady_clock::now() >= deadline) {
-        throw std::runtime_error("omniNames did not start on port " + port + ": " + process_->output());
+  NamingService() {
+    std::string failures;
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      port_ = freeLoopbackPort();
+      const std::string port = std::to_string(port_);
+      process_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+          "/usr/bin/omniNames", "-start", port, "-always", "-datadir", data_.path().string(), "-errlog",
+          (data_.path() / "errors.log").string(), "-ORBendPoint", "giop:tcp:127.0.0.1:" + port});
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (process_->running() && !listensOn(process_->pid(), port_) && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (process_->running() && listensOn(process_->pid(), port_)) return;
+      failures += "omniNames did not start on port " + port + ": " + process_->output() + "\n";
+      process_.reset();
+      for (const auto& file : std::filesystem::directory_iterator(data_.path())) std::filesystem::remove_all(file);
     }
+    throw std::runtime_error(failures);
   }
   int port() const { return port_; }
   std::string hostPort() const { return "127.0.0.1:" + std::to_string(port_); }
@@ -199,7 +264,7 @@ class NamingService {
 
  private:
   TemporaryDirectory data_;
-  int port_;
+  int port_ = 0;
   std::unique_ptr<ChildProcess> process_;
 };
 

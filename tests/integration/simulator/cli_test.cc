@@ -6,40 +6,33 @@
 #include <filesystem>
 #include <fstream>
 
-#include "child_process.hh"
+#include "../common/corba_processes.hh"
 #include "csv_table.hh"
+#include "source_tree.hh"
 
 namespace sot::simulator {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::ChildProcess;
+using sot::testing::binary;
+using sot::testing::ChildProcess;
+using sot::testing::StandardError;
 using testing::CsvTable;
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("sot_simulator_cli_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
-
-  std::string path(const std::string& name) const { return (directory_ / name).string(); }
-  static std::string binary(const std::string& relative) { return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative; }
-  static std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+  std::string path(const std::string& name) const { return (directory_.path() / name).string(); }
 
   int run(std::vector<std::string> arguments, std::string& output, std::string& error) {
     arguments.insert(arguments.begin(), binary("bin/sot-simulator"));
-    ChildProcess child(arguments, path("out.txt"), path("err.txt"));
+    ChildProcess child(arguments, {}, "/dev/null", StandardError::Separate);
     const int status = child.wait(120s);
-    output = child.outputText();
-    error = child.errorText();
+    output = child.output();
+    error = child.errors();
     return status;
   }
 
-  std::filesystem::path directory_;
+  sot::testing::TemporaryDirectory directory_;
 };
 
 TEST_F(CliTest, HelpListsTheOptions) {
@@ -53,7 +46,7 @@ TEST_F(CliTest, HelpListsTheOptions) {
 
 TEST_F(CliTest, ASceneErrorNamesTheFileAndTheLine) {
   const std::string scene = path("broken.scene");
-  std::ofstream(scene) << "robot " << source("simulator/models/hrp2/hrp2.urdf") << "\n# fine so far\nfrictoin 1\n";
+  std::ofstream(scene) << "robot " << sot::test::hrp2UrdfPath() << "\n# fine so far\nfrictoin 1\n";
   std::string output, error;
   EXPECT_EQ(run({"--scene", scene, "--duration", "1"}, output, error), 1);
   EXPECT_NE(error.find(scene + ":3: unknown setting 'frictoin'"), std::string::npos) << error;
@@ -90,16 +83,16 @@ TEST_F(CliTest, LogsEveryControlPeriodAndPrintsASummary) {
 }
 
 TEST_F(CliTest, StopsCleanlyOnSigint) {
-  ChildProcess child({binary("bin/sot-simulator"), "--realtime"}, path("out.txt"), path("err.txt"));
+  ChildProcess child({binary("bin/sot-simulator"), "--realtime"}, {}, "/dev/null", StandardError::Separate);
   std::this_thread::sleep_for(1500ms);
-  child.signal(SIGINT);
+  child.sendSignal(SIGINT);
   EXPECT_EQ(child.wait(20s), 0);
-  EXPECT_NE(child.outputText().find("stopped by signal"), std::string::npos) << child.outputText();
-  EXPECT_NE(child.outputText().find("overruns"), std::string::npos) << child.outputText();
+  EXPECT_NE(child.output().find("stopped by signal"), std::string::npos) << child.output();
+  EXPECT_NE(child.output().find("overruns"), std::string::npos) << child.output();
   // Paced at wall time: never faster than real time.
   double simulated = 0.0, wall = 0.0;
-  ASSERT_EQ(std::sscanf(child.outputText().c_str(), "sot-simulator: simulated %lf s in %lf s wall", &simulated, &wall), 2)
-      << child.outputText();
+  ASSERT_EQ(std::sscanf(child.output().c_str(), "sot-simulator: simulated %lf s in %lf s wall", &simulated, &wall), 2)
+      << child.output();
   EXPECT_GT(simulated, 0.0);
   EXPECT_LE(simulated, wall * 1.02 + 0.01);
 }

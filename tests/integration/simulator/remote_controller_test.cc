@@ -1,86 +1,45 @@
 // The OpenHRP way over a real omniNames: a controller in another process holds the robot
 // through CORBA, and the DynamicsSimulator answers a client directly.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <omniORB4/CORBA.h>
 #include <omniORB4/Naming.hh>
-#include <sys/socket.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "../common/corba_processes.hh"
 #include "OpenHRP.hh"
-#include "child_process.hh"
 #include "csv_table.hh"
+#include "source_tree.hh"
 
 namespace sot::simulator {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::ChildProcess;
+using sot::testing::binary;
+using sot::testing::ChildProcess;
+using sot::testing::NamingService;
+using sot::testing::StandardError;
+using sot::testing::TemporaryDirectory;
 using testing::CsvTable;
 
-int freeLoopbackPort() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = 0;
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address));
-  socklen_t length = sizeof(address);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-  close(fd);
-  return ntohs(address.sin_port);
-}
-
-bool accepting(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  const bool connected = connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
-  close(fd);
-  return connected;
+// A program of the build, its standard error kept apart from its output.
+std::unique_ptr<ChildProcess> start(std::vector<std::string> argv) {
+  return std::make_unique<ChildProcess>(std::move(argv), std::vector<std::string>{}, "/dev/null",
+                                        StandardError::Separate);
 }
 
 class RemoteControllerTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("sot_simulator_remote_" + std::to_string(::getpid()) + "_" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(directory_ / "names");
-    port_ = freeLoopbackPort();
-    naming_ = "127.0.0.1:" + std::to_string(port_);
-    names_ = std::make_unique<ChildProcess>(
-        std::vector<std::string>{"/usr/bin/omniNames", "-start", std::to_string(port_), "-datadir",
-                                 (directory_ / "names").string(), "-ORBendPoint",
-                                 "giop:tcp:127.0.0.1:" + std::to_string(port_)},
-        path("names.out"), path("names.err"));
-    for (int attempt = 0; attempt < 100 && !accepting(port_); ++attempt) std::this_thread::sleep_for(50ms);
-    ASSERT_TRUE(accepting(port_)) << names_->errorText();
-  }
-
-  void TearDown() override {
-    names_->signal(SIGTERM);
-    names_->wait(5s);
-    names_.reset();
-    std::filesystem::remove_all(directory_);
-  }
-
-  std::string path(const std::string& name) const { return (directory_ / name).string(); }
-  static std::string binary(const std::string& relative) { return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative; }
-  static std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+  std::string path(const std::string& name) const { return (directory_.path() / name).string(); }
 
   // The default scene with the right shoulder at 0 instead of half-sitting.
   std::string sceneWithArmDown() const {
-    std::ifstream defaults(source("simulator/scenes/default.scene"));
+    std::ifstream defaults(sot::test::sourceTreePath("simulator/scenes/default.scene"));
     std::ofstream scene(path("arm_down.scene"));
-    scene << "robot " << source("simulator/models/hrp2/hrp2.urdf") << "\n";
+    scene << "robot " << sot::test::hrp2UrdfPath() << "\n";
     for (std::string line; std::getline(defaults, line);) {
       if (line.rfind("robot ", 0) != 0) scene << line << "\n";
     }
@@ -88,22 +47,19 @@ class RemoteControllerTest : public ::testing::Test {
     return path("arm_down.scene");
   }
 
-  std::filesystem::path directory_;
-  int port_ = 0;
-  std::string naming_;
-  std::unique_ptr<ChildProcess> names_;
+  TemporaryDirectory directory_;
+  NamingService names_;
+  std::string naming_ = names_.hostPort();
 };
 
 TEST_F(RemoteControllerTest, AControllerInAnotherProcessHoldsTheRobot) {
-  ChildProcess controller({binary("bin/sot-remote-controller"), "--controller", binary("lib/hold_posture_controller.so"),
-                           "--naming", naming_, "--name", "sot/test-holder"},
-                          path("controller.out"), path("controller.err"));
-  ASSERT_TRUE(controller.waitForError("controller registered as sot/test-holder", 20s)) << controller.errorText();
+  auto controller = start({binary("bin/sot-remote-controller"), "--controller", binary("lib/hold_posture_controller.so"),
+                           "--naming", naming_, "--name", "sot/test-holder"});
+  ASSERT_TRUE(controller->waitForOutput("controller registered as sot/test-holder", 20s)) << controller->errors();
 
-  ChildProcess simulator({binary("bin/sot-simulator"), "--scene", sceneWithArmDown(), "--naming", naming_,
-                          "--remote-controller", "sot/test-holder", "--duration", "1", "--log", path("run.csv")},
-                         path("sim.out"), path("sim.err"));
-  ASSERT_EQ(simulator.wait(120s), 0) << simulator.errorText();
+  auto simulator = start({binary("bin/sot-simulator"), "--scene", sceneWithArmDown(), "--naming", naming_,
+                          "--remote-controller", "sot/test-holder", "--duration", "1", "--log", path("run.csv")});
+  ASSERT_EQ(simulator->wait(120s), 0) << simulator->errors();
   const CsvTable log(path("run.csv"));
   ASSERT_EQ(log.rows.size(), 201u);
   EXPECT_NEAR(log.rows.front()[log.column("RARM_JOINT0")], 0.0, 1e-6);
@@ -111,14 +67,13 @@ TEST_F(RemoteControllerTest, AControllerInAnotherProcessHoldsTheRobot) {
   EXPECT_NEAR(log.last("RLEG_JOINT3"), 0.872665, 1e-3);
   EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
 
-  controller.signal(SIGTERM);
-  EXPECT_EQ(controller.wait(10s), 0) << controller.errorText();
+  controller->sendSignal(SIGTERM);
+  EXPECT_EQ(controller->wait(10s), 0) << controller->errors();
   // Unregistered on shutdown: a new simulator cannot find it any more.
-  ChildProcess orphan({binary("bin/sot-simulator"), "--naming", naming_, "--remote-controller", "sot/test-holder",
-                       "--duration", "0.1"},
-                      path("orphan.out"), path("orphan.err"));
-  EXPECT_EQ(orphan.wait(60s), 1);
-  EXPECT_NE(orphan.errorText().find("no sot/test-holder in the naming service"), std::string::npos) << orphan.errorText();
+  auto orphan = start({binary("bin/sot-simulator"), "--naming", naming_, "--remote-controller", "sot/test-holder",
+                       "--duration", "0.1"});
+  EXPECT_EQ(orphan->wait(60s), 1);
+  EXPECT_NE(orphan->errors().find("no sot/test-holder in the naming service"), std::string::npos) << orphan->errors();
 }
 
 class OrbClient {
@@ -133,17 +88,22 @@ class OrbClient {
   }
   ~OrbClient() { orb_->destroy(); }
 
+  // Retries until the simulator has registered; nil after the timeout, with lastError() saying why.
   OpenHRP::DynamicsSimulator_ptr simulator(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
       try {
         return OpenHRP::DynamicsSimulator::_narrow(CORBA::Object_var(naming_->resolve_str("sot/DynamicsSimulator")));
       } catch (const CosNaming::NamingContext::NotFound&) {
-        std::this_thread::sleep_for(50ms);
+        lastError_ = "sot/DynamicsSimulator not registered";
+      } catch (const CORBA::SystemException& error) {
+        lastError_ = std::string(error._name()) + " (" + error.NP_minorString() + ")";
       }
+      std::this_thread::sleep_for(50ms);
     }
     return OpenHRP::DynamicsSimulator::_nil();
   }
+  const std::string& lastError() const { return lastError_; }
 
   bool registered(const char* name) {
     try {
@@ -157,6 +117,7 @@ class OrbClient {
  private:
   CORBA::ORB_var orb_;
   CosNaming::NamingContextExt_var naming_;
+  std::string lastError_;
 };
 
 double distance(const OpenHRP::DblSequence& a, const OpenHRP::DblSequence& b) {
@@ -164,11 +125,10 @@ double distance(const OpenHRP::DblSequence& a, const OpenHRP::DblSequence& b) {
 }
 
 TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
-  ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming_, "--realtime"}, path("sim.out"),
-                         path("sim.err"));
+  auto simulator = start({binary("bin/sot-simulator"), "--naming", naming_, "--realtime"});
   OrbClient client(naming_);
   OpenHRP::DynamicsSimulator_var dynamics = client.simulator(30s);
-  ASSERT_FALSE(CORBA::is_nil(dynamics)) << simulator.errorText();
+  ASSERT_FALSE(CORBA::is_nil(dynamics)) << client.lastError() << "\n" << simulator->errors();
 
   OpenHRP::StringSequence_var joints = dynamics->getCharacterJointNames("hrp2");
   ASSERT_EQ(joints->length(), 30u);
@@ -178,7 +138,7 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   ASSERT_EQ(sensors->length(), 4u);
   EXPECT_STREQ(sensors[2].in(), "RARM_FORCE_SENSOR");
   CORBA::String_var model = dynamics->getCharacterModelPath("hrp2");
-  EXPECT_EQ(std::string(model.in()), source("simulator/models/hrp2/hrp2.urdf"));
+  EXPECT_EQ(std::string(model.in()), sot::test::hrp2UrdfPath());
 
   while (dynamics->currentTime() < 0.5) std::this_thread::sleep_for(50ms);
   OpenHRP::SensorState_var state;
@@ -240,9 +200,9 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   dynamics->stepSimulation();
   EXPECT_GE(dynamics->currentTime(), beforeStep + 0.005 - 1e-9);
 
-  simulator.signal(SIGTERM);
-  EXPECT_EQ(simulator.wait(20s), 0) << simulator.errorText();
-  EXPECT_NE(simulator.outputText().find("stopped by signal"), std::string::npos);
+  simulator->sendSignal(SIGTERM);
+  EXPECT_EQ(simulator->wait(20s), 0) << simulator->errors();
+  EXPECT_NE(simulator->output().find("stopped by signal"), std::string::npos);
   EXPECT_FALSE(client.registered("sot/DynamicsSimulator"));
 }
 
