@@ -5,7 +5,14 @@
 //   ControlLaw/fast, ControlLaw/reference   sot.control recomputed, the tasks cached
 //   Tick/fast                               new tick: features, tasks and control recomputed
 //   Solver/fast, Solver/reference           the solvers alone on the same levels (no entity)
+//
+// And the time the Tracer's `dump` command takes from the control loop with a full buffer
+// (20000 ticks of 60 values), beside copying those rows once, which is what a dump cost the loop
+// before it wrote straight from the ring:
+//   Tracer/dump, Tracer/copyOfTheRows
 #include "hrp2_stack.hh"
+
+#include <sot/core/tracer.hh>
 
 #include <sot/solver/hierarchical_solver.hh>
 #include <sot/solver/reference_solver.hh>
@@ -63,11 +70,42 @@ void BM_Solver(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(solver.solve(levels, 0.0).data());
 }
 
+constexpr long kTracerRows = 20000;
+constexpr int kTracerValues = 60;
+
+void BM_TracerDump(benchmark::State& state) {
+  Engine engine;
+  engine.plugins().load("sot-core");
+  engine.pool().create("VectorConstant", "values").runCommand("resize", std::vector<std::string>{std::to_string(kTracerValues)});
+  auto& tracer = dynamic_cast<Tracer&>(engine.pool().create("Tracer", "tracer"));
+  tracer.runCommand("add", std::vector<std::string>{"values.sout", "v"});
+  tracer.runCommand("start", {});
+  for (long k = 0; k < kTracerRows; ++k) engine.tick();
+  for (auto _ : state) {
+    tracer.startDump("/dev/null");
+    state.PauseTiming();
+    tracer.waitForDump();
+    state.ResumeTiming();
+  }
+}
+
+void BM_TracerCopyOfTheRows(benchmark::State& state) {
+  const Matrix ring = Matrix::Random(kTracerValues + 1, kTracerRows);
+  Matrix copy = Matrix::Zero(kTracerValues + 1, kTracerRows);
+  for (auto _ : state) {
+    copy = ring;
+    benchmark::DoNotOptimize(copy.data());
+  }
+}
+
 BENCHMARK(BM_ControlLawFast)->Name("ControlLaw/fast")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlLawReference)->Name("ControlLaw/reference")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TickFast)->Name("Tick/fast")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Solver<solver::HierarchicalSolver>)->Name("Solver/fast")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Solver<solver::ReferenceSolver>)->Name("Solver/reference")->Unit(benchmark::kMicrosecond);
+// Each dump formats 1.2 million numbers in the background before the next: a few iterations.
+BENCHMARK(BM_TracerDump)->Name("Tracer/dump")->Unit(benchmark::kMicrosecond)->Iterations(10);
+BENCHMARK(BM_TracerCopyOfTheRows)->Name("Tracer/copyOfTheRows")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sot::core::test

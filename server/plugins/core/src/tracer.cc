@@ -3,6 +3,7 @@
 #include <sot/graph/engine.hh>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -29,6 +30,19 @@ bool isNumeric(SignalType type) {
 }
 
 }  // namespace
+
+// The recorded rows, one column per tick with its time first. The tick writes them and dumps read
+// them, one double at a time through atomic_ref, so that a dump can read while recording goes on.
+// `rowsBegun` says whether the tick has come back round to a column: a reader that read row k
+// from column k % capacity holds what the tick recorded as row k if, after an acquire fence,
+// rowsBegun ≤ k + capacity (writing row k + capacity into that column begins with rowsBegun =
+// k + capacity + 1, published by a release fence before the column's first store).
+struct Tracer::Ring {
+  Ring(Eigen::Index width, long capacity) : values(Matrix::Zero(width + 1, capacity)) {}
+  long capacity() const { return values.cols(); }
+  Matrix values;
+  std::atomic<long> rowsBegun{0};
+};
 
 Tracer::Tracer(const std::string& name) : Entity(name) {
   addCommand("add", {{"E.sig", ArgKind::Text}, {"NAME", ArgKind::Text, true}},
@@ -100,16 +114,15 @@ void Tracer::add(SignalBase& signal, const std::string& column) {
 }
 
 void Tracer::clear() {
-  if (writing_.valid()) writing_.wait();
-  snapshot_.resize(0, 0);
   for (const Trace& trace : traces_) removeDynamicSignal(trace.signal->name());
   traces_.clear();
   recording_ = false;
-  rowCount_ = 0;
-  next_ = 0;
+  ring_.reset();  // a dump being written keeps the rows it reads
+  rowsWritten_ = 0;
   width_ = 0;
-  buffer_.resize(0, 0);
 }
+
+long Tracer::rowCount() const { return ring_ ? std::min(rowsWritten_, ring_->capacity()) : 0; }
 
 void Tracer::setBufferSize(long rows) {
   if (recording_) throw GraphError(this->name() + ".bufferSize: stop recording first");
@@ -150,13 +163,11 @@ void Tracer::start() {
     width += trace.rows * trace.cols;
   }
   width_ = width;
-  buffer_.resize(width_, capacity_);
-  times_.resize(capacity_);
-  // Touched now, so that copying the rows for a dump later costs no page faults in a tick.
-  if (writing_.valid()) writing_.wait();
-  snapshot_.setZero(width_ + 1, capacity_);
-  rowCount_ = 0;
-  next_ = 0;
+  row_.resize(width_ + 1);
+  // A new ring, zeroed so that its pages are touched here and not in a tick; a dump still being
+  // written keeps the old one.
+  ring_ = std::make_shared<Ring>(width_, capacity_);
+  rowsWritten_ = 0;
   readErrors_ = 0;
   recording_ = true;
 }
@@ -192,10 +203,9 @@ void Tracer::recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd>
 
 void Tracer::onTick(Time t) {
   if (!recording_) return;
-  times_[next_] = static_cast<double>(t) * (inPool() ? engine().dt() : 1.0);
-  auto row = buffer_.col(next_);
+  row_[0] = static_cast<double>(t) * (inPool() ? engine().dt() : 1.0);
   for (const Trace& trace : traces_) {
-    auto out = row.segment(trace.offset, trace.rows * trace.cols);
+    auto out = row_.segment(1 + trace.offset, trace.rows * trace.cols);
     try {
       recordTrace(trace, t, out);
     } catch (const std::exception& e) {
@@ -204,19 +214,53 @@ void Tracer::onTick(Time t) {
       lastReadError_ = e.what();
     }
   }
-  next_ = (next_ + 1) % capacity_;
-  rowCount_ = std::min(rowCount_ + 1, capacity_);
+  Ring& ring = *ring_;
+  const long row = rowsWritten_;
+  ring.rowsBegun.store(row + 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
+  double* column = ring.values.col(row % ring.capacity()).data();
+  for (Eigen::Index i = 0; i < row_.size(); ++i) {
+    std::atomic_ref<double>(column[i]).store(row_[i], std::memory_order_relaxed);
+  }
+  rowsWritten_ = row + 1;
 }
 
 Tracer::~Tracer() {
-  if (writing_.valid()) writing_.wait();
+  if (writing_.valid()) writing_.wait();  // so that a file being written is whole
 }
 
+namespace {
+
+// Writes rows [first, first + count) of `ring` (null: none) as CSV lines, oldest first, leaving
+// out those the tick has already overwritten; returns how many it left out.
+long writeRows(std::FILE* file, Tracer::Ring* ring, long first, long count) {
+  if (!ring) return 0;
+  const long capacity = ring->capacity();
+  std::vector<double> values(static_cast<size_t>(ring->values.rows()));
+  long lost = 0;
+  for (long row = first; row < first + count; ++row) {
+    double* column = ring->values.col(row % capacity).data();
+    for (size_t i = 0; i < values.size(); ++i) {
+      values[i] = std::atomic_ref<double>(column[i]).load(std::memory_order_relaxed);
+    }
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (ring->rowsBegun.load(std::memory_order_relaxed) > row + capacity) {
+      ++lost;
+      continue;
+    }
+    std::fprintf(file, "%.17g", values[0]);
+    for (size_t i = 1; i < values.size(); ++i) std::fprintf(file, ",%.17g", values[i]);
+    std::fputc('\n', file);
+  }
+  return lost;
+}
+
+}  // namespace
+
 long Tracer::startDump(const std::string& path) {
-  if (writing_.valid()) writing_.wait();
   std::FILE* opened = std::fopen(path.c_str(), "w");
   if (!opened) throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
-  const std::shared_ptr<std::FILE> file(opened, &std::fclose);
+  std::shared_ptr<std::FILE> file(opened, &std::fclose);
   std::string header = "time";
   for (const Trace& trace : traces_) {
     if (trace.scalar) {
@@ -231,31 +275,37 @@ long Tracer::startDump(const std::string& path) {
       }
     }
   }
-  // The rows, oldest first, with their time in the first line, into the snapshot that start()
-  // sized; the writer reads it until done (start, clear and the destructor wait for it).
-  const long first = rowCount_ < capacity_ ? 0 : next_;
-  for (long k = 0; k < rowCount_; ++k) {
-    const long col = (first + k) % capacity_;
-    snapshot_(0, k) = times_[col];
-    snapshot_.col(k).tail(width_) = buffer_.col(col);
-  }
-  const long count = rowCount_;
-  writing_ = std::async(std::launch::async, [file, path, header = std::move(header), &rows = snapshot_, count,
-                                              owner = this->name()] {
+  const long count = rowCount();
+  const long first = rowsWritten_ - count;
+  writing_ = std::async(std::launch::async, [file = std::move(file), path, header = std::move(header), ring = ring_, first, count,
+                                              previous = std::move(writing_), owner = this->name()]() mutable {
+    std::string report, failures;
+    if (previous.valid()) {
+      try {
+        report = previous.get();
+      } catch (const std::exception& e) {
+        failures = std::string(e.what()) + "\n";
+      }
+    }
     // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
     const sched_param idle{};
     pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
     std::fprintf(file.get(), "%s\n", header.c_str());
-    for (Eigen::Index k = 0; k < count; ++k) {
-      std::fprintf(file.get(), "%.17g", rows(0, k));
-      for (Eigen::Index i = 1; i < rows.rows(); ++i) std::fprintf(file.get(), ",%.17g", rows(i, k));
-      std::fputc('\n', file.get());
+    const long lost = writeRows(file.get(), ring.get(), first, count);
+    const bool flushed = std::fflush(file.get()) == 0;
+    file.reset();  // closed now, not when the last future of this dump is gone
+    if (!flushed) throw GraphError(failures + owner + ".dump: writing '" + path + "' failed");
+    report += std::to_string(count - lost) + " rows written to " + path + "\n";
+    if (lost > 0) {
+      report += std::to_string(lost) + " rows left out: the ring buffer came round onto them before they were " +
+                "written (a larger bufferSize, or a dump sooner, keeps them)\n";
     }
-    if (std::fflush(file.get()) != 0) throw GraphError(owner + ".dump: writing '" + path + "' failed");
-    return std::to_string(count) + " rows written to " + path + "\n";
+    if (!failures.empty()) throw GraphError(failures + report);
+    return report;
   });
   return count;
 }
+
 
 std::string Tracer::waitForDump() {
   if (!writing_.valid()) return "no dump under way\n";

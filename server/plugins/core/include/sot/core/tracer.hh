@@ -6,8 +6,11 @@
 //   tracer.dump /tmp/log.csv   # header "time,com_0,com_1,com_2"; time in seconds (tick·dt)
 //   tracer.wait                # until the file is written
 //
-// `dump` copies the rows and writes the file on a thread of its own: a large file takes tens of
-// milliseconds to format, which must not be taken from the control loop the command runs in.
+// `dump` writes the file on a thread of its own, straight from the ring buffer, while recording
+// goes on: formatting a large file takes tens of milliseconds, and copying the rows milliseconds,
+// neither of which may be taken from the control loop the command runs in. Should the ring wrap
+// onto rows the writer has not reached yet (a buffer nearly full and a writer starved of CPU),
+// those rows are left out and `wait` says how many. Dumps asked in a row are written in turn.
 // Doubles, ints and bools take one column, vectors one per entry, matrices one per entry in
 // row-major order (NAME_r_c). The buffer keeps the last `bufferSize` ticks (default 20000).
 // A value that cannot be read at a tick, or whose size changed, is recorded as NaN. Each
@@ -18,6 +21,7 @@
 #include <sot/graph/entity.hh>
 
 #include <future>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,14 +45,17 @@ class Tracer : public Entity {
   bool recording() const { return recording_; }
   void setBufferSize(long rows);
   ~Tracer() override;
-  // Opens `path` (throws if it cannot), copies the recorded rows and starts writing them in the
-  // background, after any dump still being written; returns the number of rows.
+  // Opens `path` (throws if it cannot) and starts writing the rows recorded so far in the
+  // background, after any dump still being written; returns the number of rows. Never waits.
   long startDump(const std::string& path);
-  // Waits for the dump under way, if any, and says what it wrote; throws if writing failed.
+  // Waits for the dumps under way, if any, and says what they wrote; throws if writing failed.
   std::string waitForDump();
   // Both: writes the CSV and returns the number of rows written.
   long dump(const std::string& path);
-  long rowCount() const { return rowCount_; }
+  // The rows a dump would write now: those recorded since start, at most the buffer's size.
+  long rowCount() const;
+
+  struct Ring;  // the recorded rows, shared with the dumps that read them
 
  private:
   struct Trace {
@@ -68,14 +75,12 @@ class Tracer : public Entity {
   bool recording_ = false;
   long capacity_ = 20000;
   Eigen::Index width_ = 0;
-  Matrix buffer_;        // width_ × capacity_, one column per recorded tick
-  Eigen::VectorXd times_;
-  long rowCount_ = 0;    // rows held (≤ capacity_)
-  long next_ = 0;        // column to write next
+  std::shared_ptr<Ring> ring_;  // since the last start
+  long rowsWritten_ = 0;        // since the last start; row k is in the ring's column k % its size
+  Eigen::VectorXd row_;         // the row being recorded, before it goes into the ring
   long readErrors_ = 0;
   std::string lastReadError_;
-  Matrix snapshot_;                   // (width_ + 1) × capacity_: the rows a dump writes, time first
-  std::future<std::string> writing_;  // the dump being written: what it wrote, or its error
+  std::future<std::string> writing_;  // the last dump asked for: what it and those before it wrote
 };
 
 }  // namespace sot::core
