@@ -62,6 +62,14 @@ class TemporaryDirectory {
   std::filesystem::path path_;
 };
 
+inline sockaddr_in loopbackAddress(int port) {
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  return address;
+}
+
 // A loopback port nobody listens on at the time of the call, below the kernel's ephemeral range:
 // the ORBs of other tests running in parallel bind their endpoints in that range, and one of them
 // could take a port between this call and the moment our server binds it.
@@ -74,11 +82,8 @@ inline int freeLoopbackPort() {
   for (int attempt = 0; attempt < 200; ++attempt) {
     const int port = candidates(random);
     const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = htons(static_cast<uint16_t>(port));
-    const bool free = bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+    const sockaddr_in address = loopbackAddress(port);
+    const bool free = bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;
     close(fd);
     if (free) return port;
   }
@@ -113,17 +118,6 @@ inline bool listensOn(pid_t pid, int port) {
   }
   closedir(directory);
   return found;
-}
-
-inline bool acceptsConnections(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  const bool ok = connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  close(fd);
-  return ok;
 }
 
 // Where a child's standard error goes: into its output log, in the order a user would see them, or
