@@ -14,11 +14,12 @@ namespace {
 constexpr int kMaxEvaluationDepth = 512;
 // One thread-local record (one TLS look-up per access): the library may be loaded by dlopen
 // (under a controller plugin), so the initial-exec model is not available to it.
+// Constant-initialised, so that an access needs no guard of a dynamic initialisation.
 struct EvaluationStack {
-  std::array<const SignalBase*, kMaxEvaluationDepth> signals;
+  std::array<const SignalBase*, kMaxEvaluationDepth> signals{};
   int depth = 0;
 };
-thread_local EvaluationStack evaluation;
+constinit thread_local EvaluationStack evaluation{};
 
 }  // namespace
 
@@ -136,32 +137,27 @@ void SignalBase::eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s) 
   list.erase(std::remove(list.begin(), list.end(), s), list.end());
 }
 
-void SignalBase::beginEvaluation() {
+int& SignalBase::beginEvaluation() {
   EvaluationStack& stack = evaluation;
-  if (evaluating_) {
-    std::string cycle;
-    int from = stack.depth - 1;
-    while (from > 0 && stack.signals[from] != this) --from;
-    for (int i = from; i < stack.depth; ++i) cycle += stack.signals[i]->path() + " -> ";
-    cycle += path();
-    throw GraphError("dependency cycle: " + cycle);
-  }
-  if (stack.depth == kMaxEvaluationDepth) {
-    throw GraphError("evaluating " + path() + ": more than " + std::to_string(kMaxEvaluationDepth) +
-                     " signals deep; the chain starts at " + stack.signals[0]->path());
+  if (evaluating_ || stack.depth == kMaxEvaluationDepth) [[unlikely]] {
+    throwEvaluationError(stack.signals.data(), stack.depth);
   }
   evaluating_ = true;
   stack.signals[stack.depth++] = this;
+  return stack.depth;
 }
 
-void SignalBase::endEvaluation() {
-  evaluating_ = false;
-  --evaluation.depth;
-}
-
-void SignalBase::markComputed(Time t) {
-  lastTime_ = t;
-  dirty_ = false;
+void SignalBase::throwEvaluationError(const SignalBase* const* chain, int depth) const {
+  if (evaluating_) {
+    std::string cycle;
+    int from = depth - 1;
+    while (from > 0 && chain[from] != this) --from;
+    for (int i = from; i < depth; ++i) cycle += chain[i]->path() + " -> ";
+    cycle += path();
+    throw GraphError("dependency cycle: " + cycle);
+  }
+  throw GraphError("evaluating " + path() + ": more than " + std::to_string(kMaxEvaluationDepth) +
+                   " signals deep; the chain starts at " + chain[0]->path());
 }
 
 void SignalBase::throwNoValue() const {

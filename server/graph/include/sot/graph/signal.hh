@@ -68,12 +68,22 @@ class SignalBase {
  protected:
   void addDependency(SignalBase& upstream);
   void removeDependency(SignalBase& upstream);
-  // Bracket a computation: detects a cycle (naming its signals) and runaway depth.
-  void beginEvaluation();
-  void endEvaluation();
-  void markComputed(Time t);
+  // Bracket a computation: detects a cycle (naming its signals) and runaway depth. begin
+  // returns this thread's evaluation depth, which end decrements: one thread-local look-up
+  // per computation, not two.
+  int& beginEvaluation();
+  void endEvaluation(int& depth) {
+    evaluating_ = false;
+    --depth;
+  }
+  void markComputed(Time t) {
+    lastTime_ = t;
+    dirty_ = false;
+  }
   bool stale(Time t) const { return dirty_ || t > lastTime_; }
   [[noreturn]] void throwNoValue() const;
+  // The error of beginEvaluation: a cycle through this signal, or `chain` too deep.
+  [[noreturn]] void throwEvaluationError(const SignalBase* const* chain, int depth) const;
   // The owner's engine time, or the last computation's when the owner is not in a pool.
   Time currentTime() const;
   // Called by plug/unplug so typed inputs can keep their typed source pointer.
@@ -158,11 +168,11 @@ class Output final : public TypedSignal<T> {
 
  private:
   void evaluate(Time t) {
-    this->beginEvaluation();
     struct End {
       Output* self;
-      ~End() { self->endEvaluation(); }
-    } end{this};
+      int& depth;
+      ~End() { self->endEvaluation(depth); }
+    } end{this, this->beginEvaluation()};
     compute_(value_, t);
     computed_ = true;
     this->markComputed(t);
