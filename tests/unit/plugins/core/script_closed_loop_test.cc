@@ -3,6 +3,7 @@
 // held by a VectorConstant standing for the device. Checks the same properties: feet fixed,
 // CoM and wrist decaying at their gains, joint limits kept.
 #include "hrp2_kinematics.hh"
+#include "source_tree.hh"
 
 #include <sot/core/stack_of_tasks.hh>
 #include <sot/core/vector_constant.hh>
@@ -39,32 +40,8 @@ dyn.createOpPoint rwrist RARM_JOINT6
   wristTarget(0, 3) += 0.2;
   const Vector comTarget = std::get<Vector>(value("dyn.com")) + Eigen::Vector3d(0.03, 0, 0);
 
-  interpreter.runText(R"(new FeaturePoint6d featureRleg
-plug dyn.rleg featureRleg.position
-plug dyn.Jrleg featureRleg.Jq
-new FeaturePoint6d featureRlegDes
-set featureRlegDes.position )" + formatValue(value("dyn.rleg")) + R"(
-set featureRleg.sdes featureRlegDes
-new FeaturePoint6d featureLleg
-plug dyn.lleg featureLleg.position
-plug dyn.Jlleg featureLleg.Jq
-new FeaturePoint6d featureLlegDes
-set featureLlegDes.position )" + formatValue(value("dyn.lleg")) + R"(
-set featureLleg.sdes featureLlegDes
-new Task taskFeet
-taskFeet.add featureRleg
-taskFeet.add featureLleg
-set taskFeet.controlGain 50
-
-new FeatureGeneric featureCom
-plug dyn.com featureCom.errorIN
-plug dyn.Jcom featureCom.jacobianIN
-new FeatureGeneric featureComDes
-set featureComDes.errorIN )" + formatValue(comTarget) + R"(
-set featureCom.sdes featureComDes
-new Task taskCom
-taskCom.add featureCom
-set taskCom.controlGain 2
+  interpreter.runFile(sot::test::sourceTreePath("tests/unit/plugins/standing-tasks.sot"));
+  interpreter.runText("set featureComDes.errorIN " + formatValue(comTarget) + R"(
 
 new FeaturePoint6d featureWrist
 plug dyn.rwrist featureWrist.position

@@ -3,6 +3,7 @@
 // is over removes taskLegs and pushes them. The device is stood for by VectorConstants (state,
 // and the wrist sensors, which read each hand's weight plus the person's push).
 #include "../core/hrp2_kinematics.hh"
+#include "source_tree.hh"
 
 #include <sot/core/stack_of_tasks.hh>
 #include <sot/core/vector_constant.hh>
@@ -57,35 +58,8 @@ dyn.createOpPoint lwrist LARM_FORCE_SENSOR
                       "robot.sot");
   Pool& pool = engine.pool();
   auto value = [&](const std::string& signal) { return pool.signal(signal).read(engine.time()); };
-  interpreter.runText(R"(new FeaturePoint6d featureRleg
-plug dyn.rleg featureRleg.position
-plug dyn.Jrleg featureRleg.Jq
-new FeaturePoint6d featureRlegDes
-set featureRlegDes.position )" +
-                          formatValue(value("dyn.rleg")) + R"(
-set featureRleg.sdes featureRlegDes
-new FeaturePoint6d featureLleg
-plug dyn.lleg featureLleg.position
-plug dyn.Jlleg featureLleg.Jq
-new FeaturePoint6d featureLlegDes
-set featureLlegDes.position )" +
-                          formatValue(value("dyn.lleg")) + R"(
-set featureLleg.sdes featureLlegDes
-new Task taskFeet
-taskFeet.add featureRleg
-taskFeet.add featureLleg
-set taskFeet.controlGain 50
-new FeatureGeneric featureCom
-plug dyn.com featureCom.errorIN
-plug dyn.Jcom featureCom.jacobianIN
-new FeatureGeneric featureComDes
-set featureComDes.errorIN )" +
-                          formatValue(value("dyn.com")) + R"(
-set featureCom.sdes featureComDes
-new Task taskCom
-taskCom.add featureCom
-set taskCom.controlGain 2
-# taskLegs stands for the walk's articular references
+  interpreter.runFile(sot::test::sourceTreePath("tests/unit/plugins/standing-tasks.sot"));
+  interpreter.runText(R"(# taskLegs stands for the walk's articular references
 new FeaturePosture featureLegs
 plug state.sout featureLegs.state
 set featureLegs.posture )" +
