@@ -3,12 +3,8 @@
 // pushes the wrist with a constant 10 N for 1 s, then lets go. Measured on the model, not read
 // from the task: the wrist moves along the push at B⁻¹f, the feet and the CoM stay, and the
 // wrist stops once released.
-#include "../core/hrp2_kinematics.hh"
+#include "../core/hrp2_standing_tasks.hh"
 
-#include <sot/core/feature_generic.hh>
-#include <sot/core/feature_point6d.hh>
-#include <sot/core/feature_posture.hh>
-#include <sot/core/stack_of_tasks.hh>
 #include <sot/force/task_force.hh>
 #include <sot/graph/engine.hh>
 #include <sot/model/joint_space_inertia.hh>
@@ -26,37 +22,20 @@ namespace {
 using core::test::halfSitting;
 using core::test::hrp2;
 
-constexpr const char* kRightAnkle = "RLEG_LINK5";
-constexpr const char* kLeftAnkle = "LLEG_LINK5";
+using core::test::Hrp2StandingTasks;
+
+constexpr const char* kRightAnkle = Hrp2StandingTasks::kRightAnkle;
+constexpr const char* kLeftAnkle = Hrp2StandingTasks::kLeftAnkle;
 constexpr const char* kSensor = "RARM_FORCE_SENSOR";
 
-class Hrp2ForceStack {
-  Engine& engine_;
-
+// The standing tasks with taskForce on the right wrist between the CoM and the posture, and the
+// SOT weighted by A(q).
+class Hrp2ForceStack : public Hrp2StandingTasks {
  public:
-  explicit Hrp2ForceStack(Engine& engine, const Vector& q0) : engine_(withPlugins(engine)), data(hrp2()) {
+  explicit Hrp2ForceStack(Engine& engine, const Vector& q0)
+      : Hrp2StandingTasks(engine, {"sot-core", "sot-force"}, q0, Eigen::Vector3d::Zero(), {}), data(hrp2()) {
+    com0 = comTarget;
     setState(q0);
-    rleg0 = kin.pose(kRightAnkle);
-    lleg0 = kin.pose(kLeftAnkle);
-    com0 = kin.com();
-    auto& rlegDes = make<core::FeaturePoint6d>("FeaturePoint6d", "featureRlegDes");
-    auto& llegDes = make<core::FeaturePoint6d>("FeaturePoint6d", "featureLlegDes");
-    rlegDes.position.set(rleg0);
-    llegDes.position.set(lleg0);
-    rleg.sdes.set(EntityRef{&rlegDes});
-    lleg.sdes.set(EntityRef{&llegDes});
-    taskFeet.addFeature(rleg);
-    taskFeet.addFeature(lleg);
-    taskFeet.controlGain.set(50.0);
-    auto& comDes = make<core::FeatureGeneric>("FeatureGeneric", "featureComDes");
-    comDes.errorIN.set(com0);
-    com.sdes.set(EntityRef{&comDes});
-    taskCom.addFeature(com);
-    taskCom.controlGain.set(2.0);
-    posture.posture.set(halfSitting());
-    posture.selec.set(Flags::fromBits("000000" + std::string(30, '1')));
-    taskPosture.addFeature(posture);
-    taskPosture.controlGain.set(0.5);
     for (core::Task* task : {&taskFeet, &taskCom, static_cast<core::Task*>(&taskForce), &taskPosture}) {
       sot.push(*task);
     }
@@ -64,14 +43,7 @@ class Hrp2ForceStack {
 
   // What dyn and the device would give at state q.
   void setState(const Vector& q) {
-    kin.update(q);
-    rleg.position.set(kin.pose(kRightAnkle));
-    rleg.Jq.set(kin.jacobian(kRightAnkle, model::ReferenceFrame::Local));
-    lleg.position.set(kin.pose(kLeftAnkle));
-    lleg.Jq.set(kin.jacobian(kLeftAnkle, model::ReferenceFrame::Local));
-    com.errorIN.set(kin.com());
-    com.jacobianIN.set(kin.comJacobian());
-    posture.state.set(q);
+    setStandingState(q);
     taskForce.position.set(kin.pose(kSensor));
     taskForce.Jq.set(kin.jacobian(kSensor, model::ReferenceFrame::Local));
     const Matrix& A = model::jointSpaceInertia(hrp2(), data, q);
@@ -88,32 +60,9 @@ class Hrp2ForceStack {
 
   Eigen::Vector3d wrist() const { return kin.pose(kSensor).topRightCorner<3, 1>(); }
 
-  core::test::Hrp2Kinematics kin;
   model::Data data;
-  Homogeneous rleg0, lleg0;
   Vector com0;
-
- private:
-  template <class T>
-  T& make(const std::string& className, const std::string& name) {
-    return dynamic_cast<T&>(engine_.pool().create(className, name));
-  }
-  static Engine& withPlugins(Engine& engine) {
-    engine.plugins().load("sot-core");
-    engine.plugins().load("sot-force");
-    return engine;
-  }
-
- public:
-  core::FeaturePoint6d& rleg = make<core::FeaturePoint6d>("FeaturePoint6d", "featureRleg");
-  core::FeaturePoint6d& lleg = make<core::FeaturePoint6d>("FeaturePoint6d", "featureLleg");
-  core::FeatureGeneric& com = make<core::FeatureGeneric>("FeatureGeneric", "featureCom");
-  core::FeaturePosture& posture = make<core::FeaturePosture>("FeaturePosture", "featurePosture");
-  core::Task& taskFeet = make<core::Task>("Task", "taskFeet");
-  core::Task& taskCom = make<core::Task>("Task", "taskCom");
   TaskForce& taskForce = make<TaskForce>("TaskForce", "taskForce");
-  core::Task& taskPosture = make<core::Task>("Task", "taskPosture");
-  core::StackOfTasks& sot = make<core::StackOfTasks>("SOT", "sot");
 };
 
 double drift(const Homogeneous& a, const Homogeneous& b) {
