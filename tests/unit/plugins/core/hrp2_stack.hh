@@ -10,11 +10,8 @@
 
 namespace sot::core::test {
 
-struct Hrp2StackGains {
-  double feet = 50;
-  double com = 2;
+struct Hrp2StackGains : StandingGains {
   double wrist = 2;
-  double posture = 0.5;
 };
 
 class Hrp2Stack : public Hrp2StandingTasks {
@@ -22,8 +19,7 @@ class Hrp2Stack : public Hrp2StandingTasks {
   static constexpr const char* kRightWrist = "RARM_LINK6";
 
   Hrp2Stack(Engine& engine, const Vector& q0, Hrp2StackGains gains = {})
-      : Hrp2StandingTasks(engine, {"sot-core"}, q0, Eigen::Vector3d(0.03, 0, 0),
-                          {.feet = gains.feet, .com = gains.com, .posture = gains.posture}) {
+      : Hrp2StandingTasks(engine, {"sot-core"}, q0, Eigen::Vector3d(0.03, 0, 0), gains) {
     wristTarget = kin.pose(kRightWrist);
     wristTarget(0, 3) += 0.2;
     auto& wristDes = make<FeaturePoint6d>("FeaturePoint6d", "featureWristDes");
