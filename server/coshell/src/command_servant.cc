@@ -82,12 +82,28 @@ void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Comm
 void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
   const std::string name = textOf(signalName);
   DoubleSeq_var result = new DoubleSeq;
+  std::shared_ptr<VectorProbes> probes;
+  {
+    std::lock_guard lock(probesMutex_);
+    probes = probes_;
+  }
+  if (Vector copy; probes && probes->read(name, engine_, copy)) {
+    copyInto(copy, result.inout());
+    value = result._retn();
+    return;
+  }
   onGraph([&] {
     SignalBase& signal = engine_.pool().signal(name);
     if (signal.type() != SignalType::Vector) {
       throw GraphError("readVector: " + name + " is a " + std::string(typeName(signal.type())) + ", not a vector");
     }
-    copyInto(std::get<Vector>(signal.read(engine_.time())), result.inout());
+    auto& vectorSignal = static_cast<TypedSignal<Vector>&>(signal);
+    copyInto(vectorSignal.get(engine_.time()), result.inout());
+    if (auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_))) {
+      entity->watch(vectorSignal);
+      std::lock_guard lock(probesMutex_);
+      probes_ = entity->probes();
+    }
     return std::string();
   });
   value = result._retn();

@@ -1,12 +1,15 @@
 // The SOT_Server_Command servant: each operation becomes a job on the engine's queue.
 #pragma once
 
+#include <sot/coshell/coshell_entity.hh>
 #include <sot/script/interpreter.hh>
 
 #include "SOT_Server_Command.hh"
 
 #include <functional>
 #include <future>
+#include <memory>
+#include <mutex>
 #include <string>
 
 namespace sot::coshell {
@@ -34,6 +37,8 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
 
   Engine& engine_;
   script::Interpreter& interpreter_;
+  std::mutex probesMutex_;
+  std::shared_ptr<VectorProbes> probes_;  // the coshell entity's, once a read found it
   std::function<void()> wake_;
   std::string entityName_;
 };

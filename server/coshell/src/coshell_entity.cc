@@ -1,11 +1,84 @@
 #include <sot/coshell/coshell_entity.hh>
+#include <sot/graph/engine.hh>
 #include <sot/graph/pool.hh>
 
 #include <memory>
 
 namespace sot::coshell {
 
-CoshellEntity::CoshellEntity(std::string name) : Entity(std::move(name)) {}
+bool VectorProbes::read(const std::string& path, const Engine& engine, Vector& out) {
+  std::lock_guard lock(mutex_);
+  for (Probe& probe : probes_) {
+    if (probe.path != path) continue;
+    probe.lastRead = engine.time();
+    // Read under the lock, after the copy: a job posted or a tick begun since makes it stale.
+    if (probe.copiedAt == 0 || probe.copiedAt != engine.changes()) {
+      ++probe.missed;
+      return false;
+    }
+    out = probe.value;
+    ++probe.answered;
+    return true;
+  }
+  return false;
+}
+
+CoshellEntity::CoshellEntity(std::string name) : Entity(std::move(name)) {
+  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick", [this](const CommandArgs&) {
+    std::lock_guard lock(probes_->mutex_);
+    std::string text;
+    for (const VectorProbes::Probe& probe : probes_->probes_) {
+      text += probe.path + " (" + probe.input->name() + "): " + std::to_string(probe.answered) +
+              " reads answered from the copy, " + std::to_string(probe.missed) + " through the loop" +
+              (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
+    }
+    return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
+  });
+}
+
+CoshellEntity::~CoshellEntity() {
+  // The inputs go with this entity; a servant that keeps the table finds no probe in it.
+  std::lock_guard lock(probes_->mutex_);
+  probes_->probes_.clear();
+}
+
+void CoshellEntity::onTick(Time t) {
+  std::unique_lock lock(probes_->mutex_, std::try_to_lock);
+  if (!lock) return;
+  const std::uint64_t copiedAt = inPool() ? engine().tickChanges() : 0;
+  for (VectorProbes::Probe& probe : probes_->probes_) {
+    probe.copiedAt = 0;
+    if (t - probe.lastRead > VectorProbes::kIdleTicks || !probe.input->hasValue()) continue;
+    try {
+      const Vector& value = (*probe.input)(t);
+      if (value.size() != probe.value.size()) continue;  // resized by the next read, off the tick
+      probe.value = value;
+      probe.copiedAt = copiedAt;
+    } catch (const std::exception&) {
+      // The read through the loop will say what is wrong.
+    }
+  }
+}
+
+void CoshellEntity::watch(TypedSignal<Vector>& signal) {
+  std::unique_lock lock(probes_->mutex_, std::try_to_lock);
+  if (!lock) return;
+  const Time now = inPool() ? engine().time() : 0;
+  const std::string path = signal.path();
+  for (VectorProbes::Probe& probe : probes_->probes_) {
+    if (probe.path != path) continue;
+    if (probe.input->source() != &signal) probe.input->plug(signal);  // the entity was made again
+    probe.value = signal.get(now);
+    probe.lastRead = now;
+    return;
+  }
+  if (probes_->probes_.size() == VectorProbes::kMaxProbes) return;
+  const std::string name = "probe" + std::to_string(probes_->probes_.size());
+  Input<Vector>& input = addDynamicSignal(
+      std::make_unique<Input<Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
+  input.plug(signal);
+  probes_->probes_.push_back(VectorProbes::Probe{path, &input, signal.get(now), 0, now, 0, 1});
+}
 
 int CoshellEntity::createOutputVectorSignal(const std::string& name) {
   if (!isValidEntityName(name)) throw GraphError("createOutputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");

@@ -56,6 +56,11 @@ void Engine::setDt(double dt) {
 
 void Engine::tick() {
   std::lock_guard graph(graphMutex_);
+  {
+    // Under the queue's lock: every job counted before this is in the queue runPending takes.
+    std::lock_guard queue(queueMutex_);
+    tickChanges_ = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
+  }
   runPending();
   tickOnGraph();
 }
@@ -88,6 +93,7 @@ std::future<std::string> Engine::post(Job job) {
   item.push_back(Pending{std::move(job), {}});
   std::future<std::string> queued = item.back().result.get_future();
   std::unique_lock queue(queueMutex_);
+  changes_.fetch_add(1, std::memory_order_acq_rel);
   if (loopOwned_) {
     queue_.splice(queue_.end(), item);
     return queued;

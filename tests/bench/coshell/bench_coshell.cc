@@ -4,6 +4,10 @@
 // The two are called in turns (see BM_Pair), so that both figures come from the same moments.
 // The coshell side is what sot-server runs: an engine ticking every 5 ms in a TickLoop, each call
 // a job applied between ticks.
+//
+// At the end, the server's tick periods (p50, p99, max) while the benchmarks called it, beside
+// the same loop's periods over as many seconds with no call at all, measured first: what the
+// clients cost the control loop's regularity.
 #include "echo_servant.hh"
 
 #include <sot/coshell/coshell_server.hh>
@@ -20,6 +24,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <sstream>
+#include <thread>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -157,6 +163,29 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
+// The server's loop statistics ("periods N\nmean …\np50 …"), as a map of name to value.
+std::map<std::string, double> loopStatistics() {
+  Command::StringStreamer_var output;
+  coshell->runAndRead(charSeqOf("loop.stats"), output.out());
+  std::map<std::string, double> values;
+  std::string text(reinterpret_cast<const char*>(output->get_buffer()), output->length());
+  std::istringstream lines(text);
+  std::string name, value;
+  while (lines >> name >> value) {
+    try {
+      values[name] = std::stod(value);
+    } catch (const std::exception&) {
+      // "realtime yes": not a number, not a figure.
+    }
+  }
+  return values;
+}
+
+void resetLoopStatistics() {
+  Command::StringStreamer_var output;
+  coshell->runAndRead(charSeqOf("loop.resetStats"), output.out());
+}
+
 int main(int argc, char** argv) {
   int pipeFds[2];
   if (pipe(pipeFds) != 0) return 1;
@@ -188,8 +217,21 @@ int main(int argc, char** argv) {
         ->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
+  // The idle reference: the loop alone for as long as the benchmarks will take (3 operations,
+  // 3 repetitions of at least 1 s each).
+  resetLoopStatistics();
+  std::this_thread::sleep_for(std::chrono::seconds(9));
+  const std::map<std::string, double> idle = loopStatistics();
+  resetLoopStatistics();
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  const std::map<std::string, double> loaded = loopStatistics();
+  std::printf("\nserver tick period, us   p50      p99      max   periods   (dt 5000)\n");
+  for (const auto& [label, figures] : {std::pair{"no calls", idle}, std::pair{"under the calls", loaded}}) {
+    std::printf("%-22s %7.0f  %7.0f  %7.0f  %8.0f\n", label, figures.at("p50"), figures.at("p99"), figures.at("max"),
+                figures.at("periods"));
+  }
+  std::printf("p99 under the calls / p99 with no calls: %.3f\n", loaded.at("p99") / idle.at("p99"));
   benchmark::Shutdown();
   coshell = Command::_nil();
   echo = Command::_nil();

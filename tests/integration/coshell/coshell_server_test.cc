@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <thread>
 
@@ -72,6 +73,38 @@ TEST_F(CoshellServerTest, ReadVectorReadsTheValueAtTheCurrentTick) {
   }
   // An input that was never set has no value: an error, not an empty vector.
   EXPECT_THROW(client_->readVector("all.vectorIn"), CommandError);
+}
+
+// readVector answers from the copy the coshell entity takes each tick (a probe) while nothing
+// happened since; a command sent before the read, even by run (which does not wait), is seen.
+TEST_F(CoshellServerTest, ReadVectorAnswersFromTheTicksCopyAndStillSeesEveryCommandBeforeIt) {
+  client_->runAndRead("new VectorSource probed\nset probed.value [2](0,0)");
+  for (int k = 1; k <= 40; ++k) {
+    client_->run("set probed.value [2](" + std::to_string(k) + ",-1)");
+    EXPECT_EQ(client_->readVector("probed.out"), (std::vector<double>{double(k), -1})) << "read " << k;
+    // With no command in between, the next reads after a tick come from the copy.
+    std::this_thread::sleep_for(std::chrono::milliseconds(12));
+    EXPECT_EQ(client_->readVector("probed.out"), (std::vector<double>{double(k), -1})) << "read " << k;
+    EXPECT_EQ(client_->readVector("probed.out"), (std::vector<double>{double(k), -1})) << "read " << k;
+  }
+  const std::string probes = client_->runAndRead("coshell.probes");
+  long fromCopy = -1, throughLoop = -1;
+  const std::size_t at = probes.find("probed.out (probe");
+  ASSERT_NE(at, std::string::npos) << probes;
+  ASSERT_EQ(std::sscanf(probes.c_str() + probes.find("): ", at), "): %ld reads answered from the copy, %ld through",
+                        &fromCopy, &throughLoop),
+            2)
+      << probes;
+  EXPECT_EQ(fromCopy + throughLoop, 120) << probes;
+  // The read right after each run goes through the loop; most of the others do not (a read
+  // that falls in the same 5 ms as a tick's start may go through it too).
+  EXPECT_GE(throughLoop, 40) << probes;
+  EXPECT_GE(fromCopy, 40) << probes;
+  RecordProperty("reads_answered_from_the_copy", std::to_string(fromCopy));
+
+  // Its source destroyed: the read is an error again, not the last copy.
+  client_->runAndRead("destroy probed");
+  EXPECT_THROW(client_->readVector("probed.out"), CommandError);
 }
 
 TEST_F(CoshellServerTest, OutputSignalsFeedTheGraph) {

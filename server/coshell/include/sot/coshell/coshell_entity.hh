@@ -4,18 +4,62 @@
 //   createInputVectorSignal NAME  → coshell.NAME, an input the graph plugs into, read by clients
 //
 // Ranks count outputs and inputs separately, from 0, in order of creation.
+//
+// It also keeps readVector's probes: each vector signal a client reads is plugged into an input
+// `probeN` of this entity and copied at the end of every tick, after every other entity, so that
+// the next reads are answered from the copy without waiting for the loop (the paper's "readVector
+// acts as probe"). A copy is used only while nothing happened since it was taken (no job posted,
+// no new tick: Engine::changes), so a read still sees every command sent before it. A probe
+// nobody reads for kIdleTicks stops being copied; `probes` lists them.
 #pragma once
 
 #include <sot/graph/entity.hh>
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace sot::coshell {
 
+// The copies, shared between the entity (which fills them in its tick) and the servants (which
+// read them from CORBA threads). The tick never waits for a reader: it skips a tick's copy when
+// a reader holds the lock, and the copies are then not current until the next tick.
+class VectorProbes {
+ public:
+  static constexpr Time kIdleTicks = 1000;
+  static constexpr std::size_t kMaxProbes = 64;
+
+  // Copies the value of signal `path` into `out` if a current copy of it is held.
+  bool read(const std::string& path, const Engine& engine, Vector& out);
+
+ private:
+  friend class CoshellEntity;
+  struct Probe {
+    std::string path;
+    Input<Vector>* input = nullptr;
+    Vector value;
+    std::uint64_t copiedAt = 0;  // Engine::tickChanges() of the copy; 0: none current
+    Time lastRead = 0;
+    long answered = 0;  // reads answered from the copy
+    long missed = 0;    // reads that had to go through the loop
+  };
+  std::mutex mutex_;
+  std::vector<Probe> probes_;
+};
+
 class CoshellEntity final : public Entity {
  public:
   explicit CoshellEntity(std::string name = "coshell");
+  ~CoshellEntity() override;
+
+  // After every other entity (the Tracer is 1000): the copies hold the tick's final values.
+  int tickPriority() const override { return 2000; }
+  void onTick(Time t) override;
+  // Called by readVector on the loop thread after a read that went through it: from now on the
+  // signal is copied every tick (unless kMaxProbes are taken, or a reader holds the lock).
+  void watch(TypedSignal<Vector>& signal);
+  const std::shared_ptr<VectorProbes>& probes() const { return probes_; }
 
   // The rank of the new signal, or of the existing one when NAME is already an output (an input).
   // Throws GraphError when NAME is not an identifier or is a signal of the other direction.
@@ -36,6 +80,7 @@ class CoshellEntity final : public Entity {
 
   std::vector<WrittenOutput> outputs_;
   std::vector<Input<Vector>*> inputs_;
+  std::shared_ptr<VectorProbes> probes_ = std::make_shared<VectorProbes>();
 };
 
 }  // namespace sot::coshell

@@ -59,6 +59,13 @@ class Engine {
   // Runs what is queued now (called by tick; a loop may call it while idle).
   void runPending();
 
+  // Counts what can change a signal's value between two reads: every job posted, every tick.
+  // A copy of a value taken at the end of a tick is current while changes() still equals that
+  // tick's tickChanges() (so readVector can answer from a copy without waiting for the loop).
+  std::uint64_t changes() const { return changes_.load(std::memory_order_acquire); }
+  // changes() as the running tick began, after taking the queued jobs (ticking thread only).
+  std::uint64_t tickChanges() const { return tickChanges_; }
+
  private:
   friend class Pool;
   struct Pending {
@@ -85,6 +92,8 @@ class Engine {
   std::list<Pending> draining_;
   bool drainingNow_ = false;
   bool loopOwned_ = false;
+  std::atomic<std::uint64_t> changes_{0};  // changed under queueMutex_, with the queue
+  std::uint64_t tickChanges_ = 0;
 };
 
 }  // namespace sot

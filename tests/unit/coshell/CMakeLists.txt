@@ -1,0 +1,3 @@
+if(TARGET Sot::sot_coshell)
+  sot_test(coshell_probes_test SOURCES probes_test.cc LIBS Sot::sot_coshell Sot::allocation_counter)
+endif()

@@ -1,0 +1,105 @@
+// readVector's probes on the coshell entity, in-process: a copy taken at the end of each tick,
+// used only while nothing happened since, never allocating in the tick, and safe against the
+// signal's entity going away.
+#include <sot/coshell/coshell_entity.hh>
+#include <sot/graph/engine.hh>
+
+#include <allocation_counter.hh>
+
+#include <gtest/gtest.h>
+
+namespace sot::coshell {
+namespace {
+
+// out = in * tick number: a value that changes every tick.
+class Ramp final : public Entity {
+ public:
+  explicit Ramp(const std::string& name) : Entity(name) {
+    out.computeWith([this](Vector& y, Time t) { y = in(t) * static_cast<double>(t); }).dependsOn(in);
+  }
+  Input<Vector> in{this, "in", ""};
+  Output<Vector> out{this, "out", ""};
+};
+
+class ProbesTest : public ::testing::Test {
+ protected:
+  ProbesTest() {
+    shell = &static_cast<CoshellEntity&>(engine.pool().add(std::make_unique<CoshellEntity>(), "Coshell"));
+    addRamp();
+  }
+  Ramp& addRamp() {
+    auto& ramp = static_cast<Ramp&>(engine.pool().add(std::make_unique<Ramp>("ramp"), "Ramp"));
+    ramp.in.set(Vector::Constant(36, 0.5));
+    return ramp;
+  }
+  Ramp& ramp() { return static_cast<Ramp&>(engine.pool().get("ramp")); }
+  bool readCopy(Vector& out) { return shell->probes()->read("ramp.out", engine, out); }
+
+  Engine engine;
+  CoshellEntity* shell = nullptr;
+};
+
+TEST_F(ProbesTest, ACopyIsUsedOnlyUntilAJobIsPostedOrATickBegins) {
+  Vector copy;
+  EXPECT_FALSE(readCopy(copy)) << "nothing is copied before the first read through the loop";
+  engine.tick();
+  shell->watch(ramp().out);
+  EXPECT_FALSE(readCopy(copy)) << "watched, but not yet copied by a tick";
+  engine.tick();
+  ASSERT_TRUE(readCopy(copy));
+  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * 2));
+  ASSERT_TRUE(readCopy(copy)) << "still current: nothing happened";
+
+  engine.post([] { return std::string(); }).get();  // a job: it could have changed anything
+  EXPECT_FALSE(readCopy(copy));
+  engine.tick();
+  ASSERT_TRUE(readCopy(copy));
+  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * 3));
+
+  const std::string probes = shell->runCommand("probes", {});
+  EXPECT_NE(probes.find("ramp.out (probe0): 3 reads answered from the copy, 3 through the loop"), std::string::npos)
+      << probes;
+}
+
+TEST_F(ProbesTest, CopyingInTheTickAllocatesNothing) {
+  shell->watch(ramp().out);
+  for (int k = 0; k < 3; ++k) engine.tick();
+  Vector copy;
+  long allocations = 0;
+  for (int k = 0; k < 100; ++k) {
+    sot::test::AllocationScope scope;
+    engine.tick();
+    allocations += scope.allocations();
+    ASSERT_TRUE(readCopy(copy));
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+}
+
+TEST_F(ProbesTest, AProbeWhoseSignalIsDestroyedIsNotUsedAndAWatchPlugsItAgain) {
+  shell->watch(ramp().out);
+  engine.tick();
+  Vector copy;
+  ASSERT_TRUE(readCopy(copy));
+  engine.pool().destroy("ramp");
+  engine.tick();
+  EXPECT_FALSE(readCopy(copy)) << "no copy of a signal that is gone";
+  EXPECT_EQ(engine.tickErrors(), 0u);
+
+  Ramp& again = addRamp();  // same name: readVector("ramp.out") finds the new one
+  shell->watch(again.out);
+  engine.tick();
+  ASSERT_TRUE(readCopy(copy));
+  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+}
+
+TEST_F(ProbesTest, AProbeNobodyReadsStopsBeingCopied) {
+  shell->watch(ramp().out);
+  for (Time k = 0; k <= VectorProbes::kIdleTicks; ++k) engine.tick();
+  Vector copy;
+  EXPECT_FALSE(readCopy(copy));
+  EXPECT_NE(shell->runCommand("probes", {}).find("not copied now"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sot::coshell
