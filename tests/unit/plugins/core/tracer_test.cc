@@ -107,20 +107,25 @@ TEST_F(TracerDumpTest, AWriterOvertakenByTheRingLeavesOutTheOverwrittenRowsAndSa
   ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
   const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // so that the dump's open does not wait
   ASSERT_GE(reader, 0);
+  // 64 KB whatever the system's default: far less than the ~160 KB of the rows.
+  fcntl(reader, F_SETPIPE_SZ, 65536);
+  const int capacity = fcntl(reader, F_GETPIPE_SZ);
+  ASSERT_GT(capacity, 0);
+  ASSERT_LE(capacity, 65536);
   tracer->runCommand("bufferSize", std::vector<std::string>{"4000"});
   tracer->runCommand("start", {});
   for (int i = 0; i < 4000; ++i) tick();
   tracer->runCommand("dump", std::vector<std::string>{fifo});
 
-  // Until the pipe is full and stays so: the writer is blocked.
+  // Until the pipe is full (to within the writer's last buffer) and stays so: the writer is blocked.
   int queued = 0, before = -1;
   for (auto deadline = std::chrono::steady_clock::now() + 20s;
-       (queued < 60000 || queued != before) && std::chrono::steady_clock::now() < deadline;) {
+       (queued < capacity - 8192 || queued != before) && std::chrono::steady_clock::now() < deadline;) {
     before = queued;
     std::this_thread::sleep_for(100ms);
     ioctl(reader, FIONREAD, &queued);
   }
-  ASSERT_GE(queued, 60000);
+  ASSERT_GE(queued, capacity - 8192);
 
   // The loop's commands do not wait for the blocked writer.
   auto commands = std::async(std::launch::async, [&] {
