@@ -8,10 +8,14 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace po = boost::program_options;
@@ -29,9 +33,13 @@ Sends Stack of Tasks commands to a server (sot-server, the robot controller) and
 print. The -c lines run first, then the scripts in order ('-' is standard input), one command per
 line, stopping at the first that fails. With neither, commands come from standard input: an
 interactive prompt with history and completion of entity and signal names when it is a terminal.
+With --watch, after the commands, it samples vector signals through readVector (answered from the
+copy the server takes each tick, so watching does not disturb the control loop) and prints them as
+CSV: a header "time,SIGNAL_0,...", then a row every --every seconds (time in seconds since the
+first sample), until --count rows or Ctrl-C.
 
-Exit status: 0 when every command succeeded, 1 when one failed, 2 on a bad command line,
-3 when the server cannot be reached.
+Exit status: 0 when every command (and every read) succeeded, 1 when one failed, 2 on a bad
+command line, 3 when the server cannot be reached.
 
 Options:
 )";
@@ -138,6 +146,59 @@ int runAll(CoshellClient& client, const std::vector<std::string>& commands, cons
   return kOk;
 }
 
+volatile std::sig_atomic_t interrupted = 0;
+
+void onInterrupt(int) { interrupted = 1; }
+
+// Samples `signals` every `period` seconds, `count` rows (0: until interrupted), as CSV.
+int watch(CoshellClient& client, const std::vector<std::string>& signals, double period, long count) {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  std::vector<std::size_t> sizes;
+  for (long row = 0; (count == 0 || row < count) && !interrupted; ++row) {
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(period * static_cast<double>(row))));
+    if (interrupted) break;
+    const double time = std::chrono::duration<double>(Clock::now() - start).count();
+    std::vector<std::vector<double>> values;
+    for (const std::string& signal : signals) {
+      try {
+        values.push_back(client.readVector(signal));
+      } catch (const CommandError& error) {
+        std::cerr << "coshell: --watch " << signal << ": " << error.what() << std::endl;
+        return kCommandFailed;
+      }
+    }
+    if (sizes.empty()) {
+      std::string header = "time";
+      for (std::size_t i = 0; i < signals.size(); ++i) {
+        sizes.push_back(values[i].size());
+        for (std::size_t k = 0; k < values[i].size(); ++k) header += "," + signals[i] + "_" + std::to_string(k);
+      }
+      std::cout << header << '\n';
+    }
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.3f", time);
+    std::string line = stamp;
+    for (std::size_t i = 0; i < signals.size(); ++i) {
+      if (values[i].size() != sizes[i]) {
+        std::cerr << "coshell: --watch " << signals[i] << " changed size (" << sizes[i] << " -> " << values[i].size()
+                  << "); stopping" << std::endl;
+        return kCommandFailed;
+      }
+      for (double v : values[i]) {
+        char number[32];
+        std::snprintf(number, sizeof number, ",%.10g", v);
+        line += number;
+      }
+    }
+    std::cout << line << std::endl;
+  }
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -148,13 +209,19 @@ int main(int argc, char** argv) {
   double wait = 2;
   std::vector<std::string> commands;
   std::vector<std::string> scripts;
+  std::vector<std::string> watched;
+  double every = 0.1;
+  long count = 0;
   options.add_options()
       ("help,h", "print this help")
       ("command,c", po::value(&commands)->composing(), "run LINE (repeatable)")
       ("name", po::value(&name)->default_value("sot/coshell"), "the server's name in the naming service (CONTEXT/.../OBJECT)")
       ("ior", po::value(&ior), "reach the server by this IOR instead of the naming service")
       ("wait", po::value(&wait)->default_value(2), "seconds to keep trying a server that is away (restarting)")
-      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)");
+      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
+      ("watch", po::value(&watched)->composing(), "print vector signal E.SIG as CSV rows (repeatable)")
+      ("every", po::value(&every)->default_value(0.1), "seconds between two --watch rows")
+      ("count", po::value(&count)->default_value(0), "--watch rows to print (0: until Ctrl-C)");
   po::options_description hidden;
   hidden.add_options()("script", po::value(&scripts));
   po::positional_options_description positional;
@@ -179,6 +246,10 @@ int main(int argc, char** argv) {
     std::cerr << "coshell: --wait must be a number of seconds >= 0" << std::endl;
     return kUsage;
   }
+  if (!(every >= 0.001 && every <= 3600) || count < 0) {
+    std::cerr << "coshell: --every must be 0.001 to 3600 seconds and --count >= 0" << std::endl;
+    return kUsage;
+  }
   try {
     CoshellClient client({.orbArguments = args.orb,
                           .namingService = args.namingService,
@@ -186,11 +257,12 @@ int main(int argc, char** argv) {
                           .ior = ior,
                           .reconnectTimeout = std::chrono::milliseconds(static_cast<long>(wait * 1000))});
     client.connect();
-    if (commands.empty() && scripts.empty()) {
+    if (commands.empty() && scripts.empty() && watched.empty()) {
       if (isatty(STDIN_FILENO)) return interactive(client);
       scripts.push_back("-");
     }
-    return runAll(client, commands, scripts);
+    if (const int status = runAll(client, commands, scripts)) return status;
+    return watched.empty() ? kOk : watch(client, watched, every, count);
   } catch (const ConnectionError& error) {
     std::cerr << "coshell: " << error.what() << std::endl;
     return kUnreachable;

@@ -12,7 +12,9 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace sot::testing {
@@ -91,6 +93,33 @@ TEST_F(CoshellCliTest, StandardInputIsAScript) {
   const std::string failing = writeFile("failing.sot", "fromStdin.echo one\nfromStdin.nothing\n");
   EXPECT_EQ(coshell({}, failing), 1) << output;
   EXPECT_NE(output.find("<stdin>:2: "), std::string::npos) << output;
+}
+
+TEST_F(CoshellCliTest, WatchPrintsVectorSignalsAsCsvRows) {
+  ASSERT_EQ(coshell({"-c", "new VectorSource watched", "-c", "set watched.value [3](1.5,-2,1e-3)", "-c",
+                     "new VectorSource flag", "-c", "set flag.value [1](1)", "--watch", "watched.out", "--watch",
+                     "flag.out", "--every", "0.02", "--count", "4"}),
+            0)
+      << output;
+  std::vector<std::string> lines;
+  std::istringstream text(output);
+  for (std::string line; std::getline(text, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u) << output;
+  EXPECT_EQ(lines[0], "time,watched.out_0,watched.out_1,watched.out_2,flag.out_0");
+  double previous = -1;
+  for (std::size_t row = 1; row < lines.size(); ++row) {
+    double time = 0;
+    ASSERT_EQ(std::sscanf(lines[row].c_str(), "%lf,", &time), 1) << lines[row];
+    EXPECT_GT(time, previous);
+    previous = time;
+    EXPECT_EQ(lines[row].substr(lines[row].find(',')), ",1.5,-2,0.001,1") << lines[row];
+  }
+  EXPECT_GE(previous, 0.06 - 0.005) << "3 periods of 0.02 s after the first row";
+
+  EXPECT_EQ(coshell({"--watch", "watched.nothing", "--count", "1"}), 1);
+  EXPECT_NE(output.find("--watch watched.nothing: "), std::string::npos) << output;
+  EXPECT_EQ(coshell({"--watch", "watched.out", "--every", "0"}), 2);
+  EXPECT_NE(output.find("--every"), std::string::npos) << output;
 }
 
 TEST_F(CoshellCliTest, AnUnreachableServerSaysWhereItLooked) {
