@@ -80,9 +80,19 @@ int run(const po::variables_map& arguments) {
     loop.start();
     if (log) log->write(simulation.sensors());
     Clock::time_point deadline = wallStart;
+    std::vector<std::string> awaitedPersons;
+    for (const ScenePerson& person : scene.persons) awaitedPersons.push_back(person.frame);
     while (!stopRequested && simulation.time() < duration - 1e-9) {
       loop.runPeriod();
       if (log) log->write(simulation.sensors());
+      std::erase_if(awaitedPersons, [&](const std::string& frame) {
+        const std::optional<double> since = simulation.personHoldStart(frame);
+        if (since) {
+          std::printf("sot-simulator: t=%.3f s: the person takes hold of %s\n", *since, frame.c_str());
+          std::fflush(stdout);  // a log file is read while the run goes on (scripts/demo)
+        }
+        return since.has_value();
+      });
       if (realtime) {
         deadline += period;
         const Clock::time_point now = Clock::now();

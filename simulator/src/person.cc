@@ -19,12 +19,29 @@ Eigen::Vector3d PersonSpring::displacementAt(double elapsed) const {
   return points.back().displacement;
 }
 
+bool PersonSpring::holding(double time, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  if (holdStart_) return true;
+  if (!config_.reach) {
+    if (time >= config_.start) holdStart_ = config_.start;
+    return holdStart_.has_value();
+  }
+  const SceneReach& reach = *config_.reach;
+  if ((position - reach.point).norm() > reach.radius || velocity.norm() > SceneReach::kStillSpeed) {
+    stillSince_.reset();
+    return false;
+  }
+  if (!stillSince_) stillSince_ = time;
+  if (time - *stillSince_ >= reach.still) holdStart_ = time;
+  return holdStart_.has_value();
+}
+
 Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position,
                                     const Eigen::Vector3d& velocity) {
   anchor_.reset();
-  if (!enabled_ || (!target_ && time < config_.start)) return Eigen::Vector3d::Zero();
+  if (!enabled_) return Eigen::Vector3d::Zero();
+  if (!target_ && !holding(time, position, velocity)) return Eigen::Vector3d::Zero();
   if (!grip_) grip_ = position;
-  anchor_ = target_ ? *target_ : Eigen::Vector3d(*grip_ + displacementAt(time - config_.start));
+  anchor_ = target_ ? *target_ : Eigen::Vector3d(*grip_ + displacementAt(time - *holdStart_));
   return config_.stiffness * (*anchor_ - position) - config_.damping * velocity;
 }
 

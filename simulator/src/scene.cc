@@ -141,8 +141,20 @@ Scene parseScene(const std::string& text, const std::string& path) {
       person.stiffness = reader.positive("stiffness");
       reader.keyword("damping");
       person.damping = reader.number("damping");
-      reader.keyword("start");
-      person.start = reader.number("start time");
+      const std::string when = reader.word("'start' or 'reach'");
+      if (when == "start") {
+        person.start = reader.number("start time");
+      } else if (when == "reach") {
+        SceneReach reach;
+        reach.point = reader.vector("reach point");
+        reach.radius = reader.positive("reach radius");
+        reader.keyword("still");
+        reach.still = reader.number("still time");
+        if (reach.still < 0.0) reader.fail("person: the still time must be >= 0");
+        person.reach = reach;
+      } else {
+        reader.fail("person: expected 'start' or 'reach', got '" + when + "'");
+      }
       for (const ScenePerson& other : scene.persons) {
         if (other.frame == person.frame) reader.fail("person: '" + person.frame + "' is already held");
       }

@@ -603,4 +603,11 @@ Eigen::Vector3d Simulation::personForce(const std::string& frame) const {
   return Eigen::Vector3d::Zero();
 }
 
+std::optional<double> Simulation::personHoldStart(const std::string& frame) const {
+  for (const Person& person : impl_->persons) {
+    if (person.spring.frame() == frame) return person.spring.holdStart();
+  }
+  return std::nullopt;
+}
+
 }  // namespace sot::simulator

@@ -22,11 +22,19 @@ namespace {
 using namespace std::chrono_literals;
 using simulator::testing::CsvTable;
 
-constexpr double kDuration = 20.0;     // robot seconds of the run
-constexpr double kPersonStart = 12.0;  // case-study.scene: the person takes the wrists
-constexpr double kWalkLength = 0.7;    // the person at 1.2 m, the robot to stop 0.5 m from them
+constexpr double kDuration = 20.0;   // robot seconds of the run
+constexpr double kWalkLength = 0.7;  // the person at 1.2 m, the robot to stop 0.5 m from them
 
 std::string source(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+
+// When the simulator says the person took hold of `frame` ("t=11.145 s: the person takes hold of
+// RARM_FORCE_SENSOR"); NaN if it did not.
+double holdTime(const std::string& output, const std::string& frame) {
+  const std::size_t end = output.find(" s: the person takes hold of " + frame);
+  if (end == std::string::npos) return std::nan("");
+  const std::size_t start = output.rfind("t=", end);
+  return std::stod(output.substr(start + 2, end - start - 2));
+}
 
 // The robot time of a transition in sot-decision's output ("t = 8.055 s  WALKING -> SWITCHING").
 double transitionTime(const std::string& output, const std::string& transition) {
@@ -66,7 +74,6 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   const double switched = transitionTime(decision.output(), "SWITCHING -> INTERACTING");
   ASSERT_FALSE(std::isnan(switched)) << decision.output();
   EXPECT_LT(walkSent, 1.0) << decision.output();
-  EXPECT_LT(switched, kPersonStart) << "the force tasks must be there before the person takes the hands";
   EXPECT_LE(switched - walkOver, 0.1);
   RecordProperty("walk_over_at_s", std::to_string(walkOver));
 
@@ -80,6 +87,15 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   shell.runAndRead("tracer.wait");
   simulator.sendSignal(SIGTERM);
   EXPECT_EQ(simulator.wait(30s), 0) << simulator.output();
+  // The person, waiting with its hands out, takes the wrists once they have rested there 3 s (since
+  // the walk ended, or since the switch if that moved them): after the switch has put the force
+  // tasks in place, and in time for its moves to end within the run.
+  const double personStart = holdTime(simulator.output(), "RARM_FORCE_SENSOR");
+  ASSERT_FALSE(std::isnan(personStart)) << simulator.output();
+  EXPECT_NEAR(holdTime(simulator.output(), "LARM_FORCE_SENSOR"), personStart, 0.1) << simulator.output();
+  EXPECT_GT(personStart, switched) << "the force tasks must be there before the person takes the hands";
+  EXPECT_LT(personStart, switched + 4.0) << simulator.output();
+  RecordProperty("person_takes_hold_at_s", std::to_string(personStart));
 
   // The walk, as Bullet has it: the waist 0.7 m ahead, upright all along.
   const CsvTable log(logPath);
@@ -118,7 +134,7 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
     for (const char* foot : {"rleg_0_3", "rleg_1_3", "rleg_2_3", "lleg_0_3", "lleg_1_3", "lleg_2_3"}) {
       footSlide = std::max(footSlide, std::abs(at(row, foot) - at(*switchRow, foot)));
     }
-    if (t >= kPersonStart + 2.5 && t <= kPersonStart + 3.0) {  // the anchors 8 cm ahead since 1 s
+    if (t >= personStart + 2.5 && t <= personStart + 3.0) {  // the anchors 8 cm ahead since 1 s
       rightPull = std::max(rightPull, at(row, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"));
       leftPull = std::max(leftPull, at(row, "lwrist_0_3") - at(*switchRow, "lwrist_0_3"));
     }

@@ -50,5 +50,31 @@ TEST(PersonSpringTest, CanBeSwitchedOffAndRetargeted) {
   EXPECT_TRUE(person.force(2.0, grip, Eigen::Vector3d::Zero()).isApprox(Eigen::Vector3d(0.0, 0.0, 5.0)));
 }
 
+// Waiting at (1, 0, 1) with a 0.1 m reach, for the hand to rest there 0.5 s.
+ScenePerson waitingConfig() {
+  ScenePerson person = config();
+  person.reach = SceneReach{.point = {1.0, 0.0, 1.0}, .radius = 0.1, .still = 0.5};
+  return person;
+}
+
+TEST(PersonSpringTest, TakesHoldOnceTheHandHasRestedWithinReach) {
+  PersonSpring person(waitingConfig());
+  const Eigen::Vector3d far(0.5, 0.0, 1.0), near(1.05, 0.0, 1.0);
+  const Eigen::Vector3d still = Eigen::Vector3d::Zero(), passing(0.2, 0.0, 0.0);
+  EXPECT_EQ(person.force(0.0, far, still), Eigen::Vector3d::Zero()) << "out of reach";
+  EXPECT_EQ(person.force(1.0, near, passing), Eigen::Vector3d::Zero()) << "within reach, but moving";
+  EXPECT_EQ(person.force(1.1, near, still), Eigen::Vector3d::Zero());
+  EXPECT_EQ(person.force(1.5, near, still), Eigen::Vector3d::Zero()) << "0.4 s of rest";
+  EXPECT_EQ(person.force(1.55, near, passing), Eigen::Vector3d::Zero()) << "moved: the wait starts again";
+  EXPECT_EQ(person.force(1.6, near, still), Eigen::Vector3d::Zero());
+  EXPECT_FALSE(person.holdStart().has_value());
+  EXPECT_EQ(person.force(2.1, near, still), Eigen::Vector3d::Zero()) << "grips where the hand is: no jerk";
+  ASSERT_TRUE(person.holdStart().has_value());
+  EXPECT_EQ(*person.holdStart(), 2.1);
+  // The waypoints count from the grip: halfway to the first one (2 s) 1 s later.
+  EXPECT_TRUE(person.force(3.1, near, still).isApprox(Eigen::Vector3d(100.0 * 0.1, 0.0, 0.0)));
+  EXPECT_TRUE(person.force(3.2, far, passing).norm() > 0) << "holding: it follows the hand anywhere";
+}
+
 }  // namespace
 }  // namespace sot::simulator

@@ -83,6 +83,22 @@ TEST(SceneTest, ErrorsNameTheFileAndTheLine) {
             "/scenes/test.scene:2: person: stiffness must be positive");
 }
 
+TEST(SceneTest, APersonCanWaitForTheRobotToComeAndStop) {
+  const Scene scene = parseScene("robot r.urdf\nperson H stiffness 300 damping 30 reach 0.78 -0.34 0.66 0.1 still 1.5\n",
+                                 "/scenes/test.scene");
+  ASSERT_EQ(scene.persons.size(), 1u);
+  ASSERT_TRUE(scene.persons[0].reach.has_value());
+  EXPECT_EQ(scene.persons[0].reach->point, Eigen::Vector3d(0.78, -0.34, 0.66));
+  EXPECT_EQ(scene.persons[0].reach->radius, 0.1);
+  EXPECT_EQ(scene.persons[0].reach->still, 1.5);
+  EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness 1 damping 0 begin 0\n"),
+            "/scenes/test.scene:2: person: expected 'start' or 'reach', got 'begin'");
+  EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness 1 damping 0 reach 0 0 0 0.1\n"),
+            "/scenes/test.scene:2: person: missing still");
+  EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness 1 damping 0 reach 0 0 0 0 still 1\n"),
+            "/scenes/test.scene:2: person: reach radius must be positive");
+}
+
 TEST(SceneTest, LoadsTheDefaultSceneFromDisk) {
   const std::string path = std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/scenes/default.scene";
   const Scene scene = loadScene(path);

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,12 +39,22 @@ struct SceneWaypoint {
 };
 
 // A person holding a robot frame through a spring-damper whose anchor follows waypoints.
+// Where a person waits for the robot: it takes hold once the frame has stayed within `radius` of
+// `point` (world, m), slower than kStillSpeed, for `still` seconds.
+struct SceneReach {
+  static constexpr double kStillSpeed = 0.01;  // m/s
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  double still = 0.0;
+};
+
 struct ScenePerson {
   int line = 0;
   std::string frame;
   double stiffness = 0.0;  // N/m
   double damping = 0.0;    // N s/m
-  double start = 0.0;      // s; the anchor starts at the frame's position then
+  double start = 0.0;      // s; the anchor starts at the frame's position then (unless `reach`)
+  std::optional<SceneReach> reach;  // instead of `start`: when the robot comes and stops
   std::vector<SceneWaypoint> waypoints;
 };
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,8 @@ class Simulation {
   void setPersonTarget(const std::string& frame, const Eigen::Vector3d& anchor);
   // Force the person applied to the frame in the last physics step (zero if none).
   Eigen::Vector3d personForce(const std::string& frame) const;
+  // When the person holding `frame` took hold (scene time); none before, or if nobody holds it.
+  std::optional<double> personHoldStart(const std::string& frame) const;
 
  private:
   struct Impl;
