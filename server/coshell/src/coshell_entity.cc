@@ -48,7 +48,7 @@ void CoshellEntity::onTick(Time t) {
   const std::uint64_t copiedAt = inPool() ? engine().tickChanges() : 0;
   for (VectorProbes::Probe& probe : probes_->probes_) {
     probe.copiedAt = 0;
-    if (t - probe.lastRead > VectorProbes::kIdleTicks || !probe.input->hasValue()) continue;
+    if (t - probe.lastRead > VectorProbes::kIdleTicks || probe.input->source() != probe.source) continue;
     try {
       const Vector& value = (*probe.input)(t);
       if (value.size() != probe.value.size()) continue;  // resized by the next read, off the tick
@@ -68,6 +68,7 @@ void CoshellEntity::watch(TypedSignal<Vector>& signal) {
   for (VectorProbes::Probe& probe : probes_->probes_) {
     if (probe.path != path) continue;
     if (probe.input->source() != &signal) probe.input->plug(signal);  // the entity was made again
+    probe.source = &signal;
     probe.value = signal.get(now);
     probe.lastRead = now;
     return;
@@ -77,7 +78,7 @@ void CoshellEntity::watch(TypedSignal<Vector>& signal) {
   Input<Vector>& input = addDynamicSignal(
       std::make_unique<Input<Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
   input.plug(signal);
-  probes_->probes_.push_back(VectorProbes::Probe{path, &input, signal.get(now), 0, now, 0, 1});
+  probes_->probes_.push_back(VectorProbes::Probe{path, &input, &signal, signal.get(now), 0, now, 0, 1});
 }
 
 int CoshellEntity::createOutputVectorSignal(const std::string& name) {

@@ -93,6 +93,25 @@ TEST_F(ProbesTest, AProbeWhoseSignalIsDestroyedIsNotUsedAndAWatchPlugsItAgain) {
   EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
 }
 
+TEST_F(ProbesTest, AProbeUnpluggedOrRepluggedByAScriptIsNotUsed) {
+  shell->watch(ramp().out);
+  engine.tick();
+  Vector copy;
+  ASSERT_TRUE(readCopy(copy));
+  engine.pool().signal("coshell.probe0").unplug();  // it would hold the value frozen
+  engine.tick();
+  EXPECT_FALSE(readCopy(copy));
+  auto& other = static_cast<Ramp&>(engine.pool().add(std::make_unique<Ramp>("other"), "Ramp"));
+  other.in.set(Vector::Constant(36, -1.0));
+  engine.pool().signal("coshell.probe0").plug(other.out);
+  engine.tick();
+  EXPECT_FALSE(readCopy(copy)) << "not ramp.out any more";
+  shell->watch(ramp().out);  // the next read through the loop plugs it back
+  engine.tick();
+  ASSERT_TRUE(readCopy(copy));
+  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+}
+
 TEST_F(ProbesTest, AProbeNobodyReadsStopsBeingCopied) {
   shell->watch(ramp().out);
   for (Time k = 0; k <= VectorProbes::kIdleTicks; ++k) engine.tick();

@@ -38,6 +38,9 @@ class VectorProbes {
   struct Probe {
     std::string path;
     Input<Vector>* input = nullptr;
+    // What `input` was plugged into, compared (never read) in the tick: a script that unplugs or
+    // re-plugs the probe, or the signal's end, stops the copying.
+    const SignalBase* source = nullptr;
     Vector value;
     std::uint64_t copiedAt = 0;  // Engine::tickChanges() of the copy; 0: none current
     Time lastRead = 0;
