@@ -38,7 +38,10 @@ bool PersonSpring::holding(double time, const Eigen::Vector3d& position, const E
 Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position,
                                     const Eigen::Vector3d& velocity) {
   anchor_.reset();
-  if (!enabled_) return Eigen::Vector3d::Zero();
+  if (!enabled_) {
+    stillSince_.reset();  // switched on again, the person waits for the hand to rest anew
+    return Eigen::Vector3d::Zero();
+  }
   if (!target_ && !holding(time, position, velocity)) return Eigen::Vector3d::Zero();
   if (!grip_) grip_ = position;
   anchor_ = target_ ? *target_ : Eigen::Vector3d(*grip_ + displacementAt(time - *holdStart_));

@@ -74,7 +74,8 @@ void CoshellEntity::watch(TypedSignal<Vector>& signal) {
     return;
   }
   if (probes_->probes_.size() == VectorProbes::kMaxProbes) return;
-  const std::string name = "probe" + std::to_string(probes_->probes_.size());
+  std::string name;
+  for (std::size_t n = probes_->probes_.size(); name.empty() || findSignal(name); ++n) name = "probe" + std::to_string(n);
   Input<Vector>& input = addDynamicSignal(
       std::make_unique<Input<Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
   input.plug(signal);

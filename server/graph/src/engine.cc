@@ -58,8 +58,11 @@ void Engine::tick() {
   std::lock_guard graph(graphMutex_);
   {
     // Under the queue's lock: every job counted before this is in the queue runPending takes.
+    // A tick run by a job (engine.tick with no loop) stamps nothing: the rest of that job may
+    // change the graph after it, uncounted.
     std::lock_guard queue(queueMutex_);
-    tickChanges_ = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
+    const std::uint64_t changes = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
+    tickChanges_ = runningJob_ ? 0 : changes;
   }
   runPending();
   tickOnGraph();
@@ -101,11 +104,7 @@ std::future<std::string> Engine::post(Job job) {
   queue.unlock();
   Pending& now = item.back();
   std::lock_guard graph(graphMutex_);
-  try {
-    now.result.set_value(now.job());
-  } catch (...) {
-    now.result.set_exception(std::current_exception());
-  }
+  runJob(now);
   return queued;
 }
 
@@ -121,15 +120,20 @@ void Engine::runPending() {
     draining_.swap(queue_);
   }
   drainingNow_ = true;
-  for (Pending& p : draining_) {
-    try {
-      p.result.set_value(p.job());
-    } catch (...) {
-      p.result.set_exception(std::current_exception());
-    }
-  }
+  for (Pending& p : draining_) runJob(p);
   draining_.clear();
   drainingNow_ = false;
+}
+
+void Engine::runJob(Pending& pending) {
+  const bool outer = !runningJob_;
+  runningJob_ = true;
+  try {
+    pending.result.set_value(pending.job());
+  } catch (...) {
+    pending.result.set_exception(std::current_exception());
+  }
+  if (outer) runningJob_ = false;
 }
 
 bool Engine::loopOwned() const {

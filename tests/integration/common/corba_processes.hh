@@ -78,7 +78,10 @@ inline int freeLoopbackPort() {
   std::ifstream("/proc/sys/net/ipv4/ip_local_port_range") >> ephemeralLow >> ephemeralHigh;
   std::random_device seed;
   std::mt19937 random(seed());
-  std::uniform_int_distribution<int> candidates(std::max(1024, ephemeralLow - 12000), std::max(1025, ephemeralLow - 1));
+  // Below the range when there is room for it there, else above it.
+  std::uniform_int_distribution<int> candidates =
+      ephemeralLow > 4096 ? std::uniform_int_distribution<int>(std::max(1024, ephemeralLow - 12000), ephemeralLow - 1)
+                          : std::uniform_int_distribution<int>(ephemeralHigh + 1, 65535);
   for (int attempt = 0; attempt < 200; ++attempt) {
     const int port = candidates(random);
     const int fd = socket(AF_INET, SOCK_STREAM, 0);

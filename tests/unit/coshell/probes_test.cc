@@ -61,6 +61,24 @@ TEST_F(ProbesTest, ACopyIsUsedOnlyUntilAJobIsPostedOrATickBegins) {
       << probes;
 }
 
+// A job that ticks the engine (engine.tick with no loop) then changes the graph: the copies of
+// that tick are not used, since the rest of the job is not counted.
+TEST_F(ProbesTest, ACopyTakenByATickInsideAJobIsNotUsed) {
+  shell->watch(ramp().out);
+  engine.tick();
+  Vector copy;
+  ASSERT_TRUE(readCopy(copy));
+  engine.post([&] {
+    engine.tick();
+    ramp().in.set(Vector::Constant(36, 7.0));
+    return std::string();
+  }).get();
+  EXPECT_FALSE(readCopy(copy));
+  engine.tick();
+  ASSERT_TRUE(readCopy(copy));
+  EXPECT_EQ(copy, Vector::Constant(36, 7.0 * static_cast<double>(engine.time())));
+}
+
 TEST_F(ProbesTest, CopyingInTheTickAllocatesNothing) {
   shell->watch(ramp().out);
   for (int k = 0; k < 3; ++k) engine.tick();
@@ -110,6 +128,13 @@ TEST_F(ProbesTest, AProbeUnpluggedOrRepluggedByAScriptIsNotUsed) {
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
   EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+}
+
+TEST_F(ProbesTest, AProbeTakesANameNoClientSignalHas) {
+  shell->createInputVectorSignal("probe0");
+  shell->watch(ramp().out);
+  const std::string probes = shell->runCommand("probes", {});
+  EXPECT_NE(probes.find("ramp.out (probe1)"), std::string::npos) << probes;
 }
 
 TEST_F(ProbesTest, AProbeNobodyReadsStopsBeingCopied) {

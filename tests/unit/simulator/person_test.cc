@@ -76,5 +76,20 @@ TEST(PersonSpringTest, TakesHoldOnceTheHandHasRestedWithinReach) {
   EXPECT_TRUE(person.force(3.2, far, passing).norm() > 0) << "holding: it follows the hand anywhere";
 }
 
+TEST(PersonSpringTest, SwitchedOffWhileWaitingItWaitsAnewWhenSwitchedOn) {
+  PersonSpring person(waitingConfig());
+  const Eigen::Vector3d near(1.05, 0.0, 1.0), still = Eigen::Vector3d::Zero();
+  person.force(1.0, near, still);
+  person.force(1.4, near, still);
+  person.setEnabled(false);
+  person.force(1.45, near, still);
+  person.setEnabled(true);
+  person.force(1.6, near, still);
+  EXPECT_FALSE(person.holdStart().has_value()) << "0.6 s since the first rest, but only 0 s since switched on";
+  person.force(2.1, near, still);
+  ASSERT_TRUE(person.holdStart().has_value());
+  EXPECT_EQ(*person.holdStart(), 2.1);
+}
+
 }  // namespace
 }  // namespace sot::simulator

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <fcntl.h>
 #include <limits>
 #include <memory>
 #include <pthread.h>
 #include <sched.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace sot::core {
 namespace {
@@ -258,8 +261,14 @@ long writeRows(std::FILE* file, Tracer::Ring* ring, long first, long count) {
 }  // namespace
 
 long Tracer::startDump(const std::string& path) {
-  std::FILE* opened = std::fopen(path.c_str(), "w");
-  if (!opened) throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
+  // Opened here, so that a path that cannot be written is the command's error, but not emptied:
+  // a dump asked before this one may still be writing the same file. The writer empties it.
+  const int descriptor = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  std::FILE* opened = descriptor >= 0 ? fdopen(descriptor, "w") : nullptr;
+  if (!opened) {
+    if (descriptor >= 0) ::close(descriptor);
+    throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
+  }
   std::shared_ptr<std::FILE> file(opened, &std::fclose);
   std::string header = "time";
   for (const Trace& trace : traces_) {
@@ -290,11 +299,16 @@ long Tracer::startDump(const std::string& path) {
     // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
     const sched_param idle{};
     pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
+    struct stat status{};
+    const int fd = fileno(file.get());
+    if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && ftruncate(fd, 0) != 0) {
+      throw GraphError(failures + report + owner + ".dump: cannot empty '" + path + "'");
+    }
     std::fprintf(file.get(), "%s\n", header.c_str());
     const long lost = writeRows(file.get(), ring.get(), first, count);
     const bool flushed = std::fflush(file.get()) == 0;
     file.reset();  // closed now, not when the last future of this dump is gone
-    if (!flushed) throw GraphError(failures + owner + ".dump: writing '" + path + "' failed");
+    if (!flushed) throw GraphError(failures + report + owner + ".dump: writing '" + path + "' failed");
     report += std::to_string(count - lost) + " rows written to " + path + "\n";
     if (lost > 0) {
       report += std::to_string(lost) + " rows left out: the ring buffer came round onto them before they were " +

@@ -100,6 +100,25 @@ TEST_F(TracerDumpTest, ADumpWritesTheRowsOfItsMomentWhileRecordingGoesOn) {
   EXPECT_EQ(tracer->rowCount(), 1500);
 }
 
+// Two dumps to one file, the second asked while the first may be writing it: the file ends up
+// the second's, whole (it is emptied only once the first is done).
+TEST_F(TracerDumpTest, ASecondDumpToTheSameFileReplacesTheFirstWhole) {
+  tracer->runCommand("start", {});
+  for (int i = 0; i < 3000; ++i) tick();
+  tracer->runCommand("dump", std::vector<std::string>{path("same.csv")});
+  tracer->runCommand("clear", {});
+  tracer->runCommand("add", std::vector<std::string>{"v.sout", "v"});
+  tracer->runCommand("start", {});
+  for (int i = 0; i < 10; ++i) tick();
+  tracer->runCommand("dump", std::vector<std::string>{path("same.csv")});
+  tracer->runCommand("wait", {});
+  const std::string text = readFile(path("same.csv"));
+  EXPECT_EQ(text.find('\0'), std::string::npos);
+  const auto rows = parseCsvRows(text);
+  ASSERT_EQ(rows.size(), 10u);
+  for (long k = 0; k < 10; ++k) expectRowOfTick(rows[static_cast<std::size_t>(k)], 3001 + k);
+}
+
 // The file is a FIFO that the test stops reading: the writer blocks with the ring's rows half
 // written, and the ring comes round onto the rest.
 TEST_F(TracerDumpTest, AWriterOvertakenByTheRingLeavesOutTheOverwrittenRowsAndSaysSo) {

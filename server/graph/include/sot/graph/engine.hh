@@ -63,7 +63,8 @@ class Engine {
   // A copy of a value taken at the end of a tick is current while changes() still equals that
   // tick's tickChanges() (so readVector can answer from a copy without waiting for the loop).
   std::uint64_t changes() const { return changes_.load(std::memory_order_acquire); }
-  // changes() as the running tick began, after taking the queued jobs (ticking thread only).
+  // changes() as the running tick began, after taking the queued jobs; 0 for a tick run by a job
+  // (ticking thread only).
   std::uint64_t tickChanges() const { return tickChanges_; }
 
  private:
@@ -73,6 +74,8 @@ class Engine {
     std::promise<std::string> result;
   };
   void tickOnGraph();
+  // Runs a job, its result or exception into its promise (graphMutex_ held).
+  void runJob(Pending& pending);
   void addTicking(Entity* entity);
   void removeTicking(Entity* entity);
 
@@ -94,6 +97,7 @@ class Engine {
   bool loopOwned_ = false;
   std::atomic<std::uint64_t> changes_{0};  // changed under queueMutex_, with the queue
   std::uint64_t tickChanges_ = 0;
+  bool runningJob_ = false;  // graphMutex_ held
 };
 
 }  // namespace sot
