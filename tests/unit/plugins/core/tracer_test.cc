@@ -138,7 +138,8 @@ TEST_F(TracerDumpTest, AWriterOvertakenByTheRingLeavesOutTheOverwrittenRowsAndSa
 
   // Until the pipe is full (to within the writer's last buffer) and stays so: the writer is blocked.
   int queued = 0, before = -1;
-  for (auto deadline = std::chrono::steady_clock::now() + 20s;
+  // The writer runs at idle priority: under a loaded machine it may take a while.
+  for (auto deadline = std::chrono::steady_clock::now() + 60s;
        (queued < capacity - 8192 || queued != before) && std::chrono::steady_clock::now() < deadline;) {
     before = queued;
     std::this_thread::sleep_for(100ms);
