@@ -19,18 +19,21 @@ Eigen::Vector3d PersonSpring::displacementAt(double elapsed) const {
   return points.back().displacement;
 }
 
-bool PersonSpring::holding(double time, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+bool PersonSpring::holding(double time, const Eigen::Vector3d& position) {
   if (holdStart_) return true;
   if (!config_.reach) {
     if (time >= config_.start) holdStart_ = config_.start;
     return holdStart_.has_value();
   }
   const SceneReach& reach = *config_.reach;
-  if ((position - reach.point).norm() > reach.radius || velocity.norm() > SceneReach::kStillSpeed) {
+  if ((position - reach.point).norm() > reach.radius) {
     stillSince_.reset();
     return false;
   }
-  if (!stillSince_) stillSince_ = time;
+  if (!stillSince_ || (position - restPoint_).norm() > SceneReach::kRestTolerance) {
+    stillSince_ = time;
+    restPoint_ = position;
+  }
   if (time - *stillSince_ >= reach.still) holdStart_ = time;
   return holdStart_.has_value();
 }
@@ -42,7 +45,7 @@ Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position
     stillSince_.reset();  // switched on again, the person waits for the hand to rest anew
     return Eigen::Vector3d::Zero();
   }
-  if (!target_ && !holding(time, position, velocity)) return Eigen::Vector3d::Zero();
+  if (!target_ && !holding(time, position)) return Eigen::Vector3d::Zero();
   if (!grip_) grip_ = position;
   anchor_ = target_ ? *target_ : Eigen::Vector3d(*grip_ + displacementAt(time - *holdStart_));
   return config_.stiffness * (*anchor_ - position) - config_.damping * velocity;

@@ -90,12 +90,16 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   // The person, waiting with its hands out, takes the wrists once they have rested there 3 s (since
   // the walk ended, or since the switch if that moved them): after the switch has put the force
   // tasks in place, and in time for its moves to end within the run.
-  const double personStart = holdTime(simulator.output(), "RARM_FORCE_SENSOR");
-  ASSERT_FALSE(std::isnan(personStart)) << simulator.output();
-  EXPECT_NEAR(holdTime(simulator.output(), "LARM_FORCE_SENSOR"), personStart, 0.1) << simulator.output();
-  EXPECT_GT(personStart, switched) << "the force tasks must be there before the person takes the hands";
-  EXPECT_LT(personStart, switched + 4.0) << simulator.output();
-  RecordProperty("person_takes_hold_at_s", std::to_string(personStart));
+  // Each hand is taken when it has rested: the two within a fraction of a second.
+  const double rightHeld = holdTime(simulator.output(), "RARM_FORCE_SENSOR");
+  const double leftHeld = holdTime(simulator.output(), "LARM_FORCE_SENSOR");
+  ASSERT_FALSE(std::isnan(rightHeld) || std::isnan(leftHeld)) << simulator.output();
+  EXPECT_NEAR(leftHeld, rightHeld, 0.5) << simulator.output();
+  for (const double held : {rightHeld, leftHeld}) {
+    EXPECT_GT(held, switched) << "the force tasks must be there before the person takes the hands";
+    EXPECT_LT(held, switched + 4.0) << simulator.output();
+  }
+  RecordProperty("person_takes_hold_at_s", std::to_string(rightHeld));
 
   // The walk, as Bullet has it: the waist 0.7 m ahead, upright all along.
   const CsvTable log(logPath);
@@ -134,8 +138,11 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
     for (const char* foot : {"rleg_0_3", "rleg_1_3", "rleg_2_3", "lleg_0_3", "lleg_1_3", "lleg_2_3"}) {
       footSlide = std::max(footSlide, std::abs(at(row, foot) - at(*switchRow, foot)));
     }
-    if (t >= personStart + 2.5 && t <= personStart + 3.0) {  // the anchors 8 cm ahead since 1 s
+    // Each hand's anchor 8 cm ahead since 1 s.
+    if (t >= rightHeld + 2.5 && t <= rightHeld + 3.0) {
       rightPull = std::max(rightPull, at(row, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"));
+    }
+    if (t >= leftHeld + 2.5 && t <= leftHeld + 3.0) {
       leftPull = std::max(leftPull, at(row, "lwrist_0_3") - at(*switchRow, "lwrist_0_3"));
     }
   }

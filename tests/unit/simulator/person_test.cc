@@ -59,21 +59,21 @@ ScenePerson waitingConfig() {
 
 TEST(PersonSpringTest, TakesHoldOnceTheHandHasRestedWithinReach) {
   PersonSpring person(waitingConfig());
-  const Eigen::Vector3d far(0.5, 0.0, 1.0), near(1.05, 0.0, 1.0);
-  const Eigen::Vector3d still = Eigen::Vector3d::Zero(), passing(0.2, 0.0, 0.0);
+  const Eigen::Vector3d far(0.5, 0.0, 1.0), near(1.05, 0.0, 1.0), still = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d jitter(0.004, 0.0, 0.0), moved(0.02, 0.0, 0.0);
   EXPECT_EQ(person.force(0.0, far, still), Eigen::Vector3d::Zero()) << "out of reach";
-  EXPECT_EQ(person.force(1.0, near, passing), Eigen::Vector3d::Zero()) << "within reach, but moving";
-  EXPECT_EQ(person.force(1.1, near, still), Eigen::Vector3d::Zero());
-  EXPECT_EQ(person.force(1.5, near, still), Eigen::Vector3d::Zero()) << "0.4 s of rest";
-  EXPECT_EQ(person.force(1.55, near, passing), Eigen::Vector3d::Zero()) << "moved: the wait starts again";
-  EXPECT_EQ(person.force(1.6, near, still), Eigen::Vector3d::Zero());
+  EXPECT_EQ(person.force(1.0, near, still), Eigen::Vector3d::Zero()) << "comes to rest";
+  EXPECT_EQ(person.force(1.2, near + jitter, Eigen::Vector3d(0.5, 0, 0)), Eigen::Vector3d::Zero())
+      << "a few mm, and a jittery speed: still at rest";
+  EXPECT_EQ(person.force(1.4, near + moved, still), Eigen::Vector3d::Zero()) << "moved 2 cm: the wait starts again";
+  EXPECT_EQ(person.force(1.8, near + moved - jitter, still), Eigen::Vector3d::Zero());
   EXPECT_FALSE(person.holdStart().has_value());
-  EXPECT_EQ(person.force(2.1, near, still), Eigen::Vector3d::Zero()) << "grips where the hand is: no jerk";
+  EXPECT_EQ(person.force(1.9, near + moved, still), Eigen::Vector3d::Zero()) << "grips where the hand is: no jerk";
   ASSERT_TRUE(person.holdStart().has_value());
-  EXPECT_EQ(*person.holdStart(), 2.1);
+  EXPECT_EQ(*person.holdStart(), 1.9);
   // The waypoints count from the grip: halfway to the first one (2 s) 1 s later.
-  EXPECT_TRUE(person.force(3.1, near, still).isApprox(Eigen::Vector3d(100.0 * 0.1, 0.0, 0.0)));
-  EXPECT_TRUE(person.force(3.2, far, passing).norm() > 0) << "holding: it follows the hand anywhere";
+  EXPECT_TRUE(person.force(2.9, near + moved, still).isApprox(Eigen::Vector3d(100.0 * 0.1, 0.0, 0.0)));
+  EXPECT_TRUE(person.force(3.0, far, still).norm() > 0) << "holding: it follows the hand anywhere";
 }
 
 TEST(PersonSpringTest, SwitchedOffWhileWaitingItWaitsAnewWhenSwitchedOn) {

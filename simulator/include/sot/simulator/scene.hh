@@ -39,10 +39,11 @@ struct SceneWaypoint {
 };
 
 // A person holding a robot frame through a spring-damper whose anchor follows waypoints.
-// Where a person waits for the robot: it takes hold once the frame has stayed within `radius` of
-// `point` (world, m), slower than kStillSpeed, for `still` seconds.
+// Where a person waits for the robot: it takes hold once the frame, within `radius` of `point`
+// (world, m), has stayed within kRestTolerance of where it came to rest for `still` seconds.
+// (Judged on positions, not on speeds: contact noise makes the speed of a resting hand jitter.)
 struct SceneReach {
-  static constexpr double kStillSpeed = 0.01;  // m/s
+  static constexpr double kRestTolerance = 0.01;  // m
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double radius = 0.0;
   double still = 0.0;
