@@ -96,9 +96,10 @@ TEST_F(CoshellServerTest, ReadVectorAnswersFromTheTicksCopyAndStillSeesEveryComm
             2)
       << probes;
   EXPECT_EQ(fromCopy + throughLoop, 120) << probes;
-  // The read right after each run goes through the loop; most of the others do not (a read
-  // that falls in the same 5 ms as a tick's start may go through it too).
-  EXPECT_GE(throughLoop, 40) << probes;
+  // The read right after each run goes through the loop, unless a tick ran the command in between
+  // (then the tick's copy has it); most of the others are answered from the copy (one that comes
+  // as a tick begins goes through the loop too).
+  EXPECT_GE(throughLoop, 20) << probes;
   EXPECT_GE(fromCopy, 40) << probes;
   RecordProperty("reads_answered_from_the_copy", std::to_string(fromCopy));
 
