@@ -56,15 +56,7 @@ void Engine::setDt(double dt) {
 
 void Engine::tick() {
   std::lock_guard graph(graphMutex_);
-  {
-    // Under the queue's lock: every job counted before this is in the queue runPending takes.
-    // A tick run by a job (engine.tick with no loop) stamps nothing: the rest of that job may
-    // change the graph after it, uncounted.
-    std::lock_guard queue(queueMutex_);
-    const std::uint64_t changes = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
-    tickChanges_ = runningJob_ ? 0 : changes;
-  }
-  runPending();
+  drainQueue(true);
   tickOnGraph();
 }
 
@@ -112,11 +104,21 @@ std::string Engine::execute(Job job) { return post(std::move(job)).get(); }
 
 void Engine::runPending() {
   std::lock_guard graph(graphMutex_);
+  drainQueue(false);
+}
+
+void Engine::drainQueue(bool tickBegins) {
   // A job that ticks (engine.tick with no loop) must not drain the batch it belongs to.
-  if (drainingNow_) return;
+  const bool drain = !drainingNow_;
   {
     std::lock_guard queue(queueMutex_);
-    if (queue_.empty()) return;
+    if (tickBegins) {
+      // Under the queue's lock: every job counted before this is in the queue taken now. A tick
+      // run by a job stamps nothing: the rest of that job may change the graph after it, uncounted.
+      const std::uint64_t changes = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
+      tickChanges_ = runningJob_ ? 0 : changes;
+    }
+    if (!drain || queue_.empty()) return;
     draining_.swap(queue_);
   }
   drainingNow_ = true;

@@ -76,6 +76,9 @@ class Engine {
   void tickOnGraph();
   // Runs a job, its result or exception into its promise (graphMutex_ held).
   void runJob(Pending& pending);
+  // Runs the queued jobs (graphMutex_ held); `tickBegins`: also counts the tick in changes_, in
+  // the same hold of the queue's lock as taking the jobs.
+  void drainQueue(bool tickBegins);
   void addTicking(Entity* entity);
   void removeTicking(Entity* entity);
 
