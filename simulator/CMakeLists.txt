@@ -61,3 +61,9 @@ add_library(hold_posture_controller MODULE plugins/hold_posture_controller.cc)
 target_link_libraries(hold_posture_controller PRIVATE Sot::sot_controller_api)
 set_target_properties(hold_posture_controller PROPERTIES PREFIX "")
 sot_target_warnings(hold_posture_controller)
+
+# The robot as the simulator had it: forward kinematics of a --log, for the report and the checks.
+add_executable(sot-trace-kinematics tools/trace_kinematics.cc)
+target_link_libraries(sot-trace-kinematics PRIVATE Sot::sot_model Boost::program_options)
+sot_target_warnings(sot-trace-kinematics)
+install(TARGETS sot-trace-kinematics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,6 +26,9 @@ namespace {
 constexpr int kEnvironmentGroup = 1 << 8;
 constexpr int kFootGroup = 1 << 9;
 constexpr int kInertGroup = 1 << 10;
+// Bullet takes the product of the two bodies' friction coefficients for a contact: the ground and
+// the boxes carry 1, the feet the scene's coefficient, so that a contact has exactly that one.
+constexpr double kEnvironmentFriction = 1.0;
 
 btVector3 toBullet(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d toEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
@@ -206,7 +209,7 @@ void Simulation::Impl::addStaticBox(const Eigen::Vector3d& size, const Eigen::Is
   auto& shape = shapes.emplace_back(std::make_unique<btBoxShape>(toBullet(size / 2.0)));
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
   info.m_startWorldTransform = toBullet(pose);
-  info.m_friction = scene.friction;
+  info.m_friction = kEnvironmentFriction;
   auto& rigid = statics.emplace_back(std::make_unique<btRigidBody>(info));
   world.addRigidBody(rigid.get(), kEnvironmentGroup, kFootGroup);
 }
@@ -285,7 +288,7 @@ void Simulation::Impl::build() {
     collisionConfiguration.setPlaneConvexMultipointIterations(4, 4);
     auto& plane = shapes.emplace_back(std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0));
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, plane.get());
-    info.m_friction = scene.friction;
+    info.m_friction = kEnvironmentFriction;
     auto& rigid = statics.emplace_back(std::make_unique<btRigidBody>(info));
     world.addRigidBody(rigid.get(), kEnvironmentGroup, kFootGroup);
   }

@@ -1,11 +1,11 @@
-// The case study (DESIGN.md §9), every part its own process over a real omniNames: the
+// The case study (docs/case-study.md), every part its own process over a real omniNames: the
 // simulator runs HRP-2 under the SoT (scripts/case-study.sot), sot-decision asks sot-planner
 // for the footsteps to the person, sends them to pg, polls pg.inprocess and, once the walk is
 // over, runs scripts/interact.sot; the scene's person then holds both wrists, pulls them 8 cm
-// towards itself, lets them come back and lifts them 5 cm. Checked from the simulator's log
-// (the robot as Bullet has it) and from the tracer of the init script.
-#include "../../integration/common/corba_processes.hh"
-#include "../../integration/simulator/csv_table.hh"
+// towards itself, lets them come back and lifts them 5 cm. What is claimed of the robot is checked
+// on the simulator's log (the robot as Bullet has it, simulated_robot.hh); pg's plan and the
+// decision server's transitions come from the tracer of the init script and its output.
+#include "simulated_robot.hh"
 
 #include <sot/client/coshell_client.hh>
 #include <sot/coshell/orb_arguments.hh>
@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <thread>
 
@@ -20,7 +21,6 @@ namespace sot::testing {
 namespace {
 
 using namespace std::chrono_literals;
-using simulator::testing::CsvTable;
 
 constexpr double kDuration = 20.0;   // robot seconds of the run
 constexpr double kWalkLength = 0.7;  // the person at 1.2 m, the robot to stop 0.5 m from them
@@ -115,47 +115,45 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   EXPECT_GT(minHeight, 0.6);
   RecordProperty("max_tilt_rad", std::to_string(maxTilt));
 
+  // The feet and the wrists as the simulator had them (forward kinematics of the measured joints
+  // and waist), against pg's plan from the tracer: the feet where pg planned them once the walk
+  // is over (within 1 cm), then not moving while the person pulls (within 1 mm); the wrists
+  // following the person's 8 cm pull, coming back, and rising with the 5 cm lift: a stiff arm
+  // would hardly move against its 300 N/m spring.
   const CsvTable signals(signalsPath);
-  auto at = [&](const std::vector<double>& row, const std::string& name) { return row[signals.column(name)]; };
-  // The feet where pg planned them once the walk is over (within 1 cm), then not moving while
-  // the person pulls (within 1 mm); the wrists following the person's 8 cm pull, coming back, and
-  // rising with the 5 cm lift: a stiff arm would hardly move against its 300 N/m spring.
-  const std::vector<double>* switchRow = nullptr;
-  double footSlide = 0, rightPull = 0, leftPull = 0;
-  for (const auto& row : signals.rows) {
-    const double t = at(row, "time");
-    if (!switchRow && t >= switched + 0.01) {
-      switchRow = &row;
-      for (const char* foot : {"rleg", "lleg"}) {
-        const std::string ref = std::string(foot) + "ref";
-        EXPECT_LT(std::hypot(at(row, std::string(foot) + "_0_3") - at(row, ref + "_0_3"),
-                             at(row, std::string(foot) + "_1_3") - at(row, ref + "_1_3")),
-                  0.01)
-            << foot;
-      }
-    }
-    if (!switchRow) continue;
-    for (const char* foot : {"rleg_0_3", "rleg_1_3", "rleg_2_3", "lleg_0_3", "lleg_1_3", "lleg_2_3"}) {
-      footSlide = std::max(footSlide, std::abs(at(row, foot) - at(*switchRow, foot)));
-    }
-    // Each hand's anchor 8 cm ahead since 1 s.
-    if (t >= rightHeld + 2.5 && t <= rightHeld + 3.0) {
-      rightPull = std::max(rightPull, at(row, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"));
-    }
-    if (t >= leftHeld + 2.5 && t <= leftHeld + 3.0) {
-      leftPull = std::max(leftPull, at(row, "lwrist_0_3") - at(*switchRow, "lwrist_0_3"));
-    }
+  const CsvTable robot = simulatedRobot(logPath, directory.path());
+  const double from = switched + 0.01;
+  const double end = robot.last("time");
+  for (const auto& [foot, reference] : {std::pair{"rleg", "rlegref"}, std::pair{"lleg", "llegref"}}) {
+    const double gap = horizontalGap(robot, foot, signals, reference, from);
+    EXPECT_LT(gap, kFeetOnPlanBound) << foot;
+    RecordProperty(std::string(foot) + "_off_plan_mm", std::to_string(1e3 * gap));
   }
-  ASSERT_NE(switchRow, nullptr);
-  EXPECT_LT(footSlide, 1e-3);
+  const double footSlide =
+      std::max(largestDisplacement(robot, "rleg", from, end), largestDisplacement(robot, "lleg", from, end));
+  EXPECT_LT(footSlide, kFeetStillBound);
+  // Each hand's anchor 8 cm ahead since 1 s: the largest pull between 2.5 and 3 s after the grip.
+  auto largestPull = [&](const std::string& wrist, double held) {
+    double pull = 0;
+    for (double t = held + 2.5; t <= held + 3.0; t += 0.005) pull = std::max(pull, displacement(robot, wrist, 0, from, t));
+    return pull;
+  };
+  const double rightPull = largestPull("rwrist", rightHeld);
+  const double leftPull = largestPull("lwrist", leftHeld);
   EXPECT_GT(rightPull, 0.06);
   EXPECT_GT(leftPull, 0.06);
-  const auto& last = signals.rows.back();
-  EXPECT_NEAR(at(last, "rwrist_0_3") - at(*switchRow, "rwrist_0_3"), 0.0, 0.015);
-  EXPECT_GT(at(last, "rwrist_2_3") - at(*switchRow, "rwrist_2_3"), 0.035);
-  EXPECT_GT(at(last, "lwrist_2_3") - at(*switchRow, "lwrist_2_3"), 0.035);
+  EXPECT_NEAR(displacement(robot, "rwrist", 0, from, end), 0.0, 0.015);
+  EXPECT_GT(displacement(robot, "rwrist", 2, from, end), 0.035);
+  EXPECT_GT(displacement(robot, "lwrist", 2, from, end), 0.035);
   RecordProperty("right_wrist_pull_mm", std::to_string(1e3 * rightPull));
   RecordProperty("feet_slide_during_interaction_mm", std::to_string(1e3 * footSlide));
+
+  // The report of the demo, on the same run, comes to the same verdict.
+  std::ofstream(directory.path() / "decision.log") << decision.output();
+  ChildProcess report({source("scripts/case-study-report"), directory.path().string()}, {"SOT_BIN_DIR=" + binary("bin")});
+  ASSERT_EQ(report.wait(60s), 0) << report.output();
+  EXPECT_NE(report.output().find("verdict: the robot stayed up and its feet held"), std::string::npos)
+      << report.output();
 }
 
 }  // namespace
