@@ -16,6 +16,8 @@ sot_library(sot_core
     src/gain_adaptive.cc
     src/stack_of_tasks.cc
     src/tracer.cc
+    src/tracer_ring.cc
+    src/tracer_writer.cc
     src/operator_checks.cc
     src/add.cc
     src/substract.cc

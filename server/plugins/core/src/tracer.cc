@@ -1,17 +1,10 @@
 #include <sot/core/tracer.hh>
 
+#include <sot/core/tracer_ring.hh>
 #include <sot/graph/engine.hh>
 
-#include <algorithm>
-#include <atomic>
-#include <cstdio>
-#include <fcntl.h>
 #include <limits>
 #include <memory>
-#include <pthread.h>
-#include <sched.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace sot::core {
 namespace {
@@ -34,20 +27,7 @@ bool isNumeric(SignalType type) {
 
 }  // namespace
 
-// The recorded rows, one column per tick with its time first. The tick writes them and dumps read
-// them, one double at a time through atomic_ref, so that a dump can read while recording goes on.
-// `rowsBegun` says whether the tick has come back round to a column: a reader that read row k
-// from column k % capacity holds what the tick recorded as row k if, after an acquire fence,
-// rowsBegun ≤ k + capacity (writing row k + capacity into that column begins with rowsBegun =
-// k + capacity + 1, published by a release fence before the column's first store).
-struct Tracer::Ring {
-  Ring(Eigen::Index width, long capacity) : values(Matrix::Zero(width + 1, capacity)) {}
-  long capacity() const { return values.cols(); }
-  Matrix values;
-  std::atomic<long> rowsBegun{0};
-};
-
-Tracer::Tracer(const std::string& name) : Entity(name) {
+Tracer::Tracer(const std::string& name) : Entity(name), writer_(name) {
   addCommand("add", {{"E.sig", ArgKind::Text}, {"NAME", ArgKind::Text, true}},
              "record signal E.sig under NAME (default: E.sig)", [this](const CommandArgs& args) {
                SignalBase& signal = engine().pool().signal(args.text(0));
@@ -121,11 +101,9 @@ void Tracer::clear() {
   traces_.clear();
   recording_ = false;
   ring_.reset();  // a dump being written keeps the rows it reads
-  rowsWritten_ = 0;
-  width_ = 0;
 }
 
-long Tracer::rowCount() const { return ring_ ? std::min(rowsWritten_, ring_->capacity()) : 0; }
+long Tracer::rowCount() const { return ring_ ? ring_->rowsKept() : 0; }
 
 void Tracer::setBufferSize(long rows) {
   if (recording_) throw GraphError(this->name() + ".bufferSize: stop recording first");
@@ -165,12 +143,9 @@ void Tracer::start() {
     }
     width += trace.rows * trace.cols;
   }
-  width_ = width;
-  row_.resize(width_ + 1);
-  // A new ring, zeroed so that its pages are touched here and not in a tick; a dump still being
-  // written keeps the old one.
-  ring_ = std::make_shared<Ring>(width_, capacity_);
-  rowsWritten_ = 0;
+  row_.resize(width + 1);
+  // A new ring, its pages touched here and not in a tick; a dump still being written keeps the old one.
+  ring_ = std::make_shared<TracerRing>(width + 1, capacity_);
   readErrors_ = 0;
   recording_ = true;
 }
@@ -217,59 +192,10 @@ void Tracer::onTick(Time t) {
       lastReadError_ = e.what();
     }
   }
-  Ring& ring = *ring_;
-  const long row = rowsWritten_;
-  ring.rowsBegun.store(row + 1, std::memory_order_relaxed);
-  std::atomic_thread_fence(std::memory_order_release);
-  double* column = ring.values.col(row % ring.capacity()).data();
-  for (Eigen::Index i = 0; i < row_.size(); ++i) {
-    std::atomic_ref<double>(column[i]).store(row_[i], std::memory_order_relaxed);
-  }
-  rowsWritten_ = row + 1;
+  ring_->push(std::span<const double>(row_.data(), static_cast<std::size_t>(row_.size())));
 }
-
-Tracer::~Tracer() {
-  if (writing_.valid()) writing_.wait();  // so that a file being written is whole
-}
-
-namespace {
-
-// Writes rows [first, first + count) of `ring` (null: none) as CSV lines, oldest first, leaving
-// out those the tick has already overwritten; returns how many it left out.
-long writeRows(std::FILE* file, Tracer::Ring* ring, long first, long count) {
-  if (!ring) return 0;
-  const long capacity = ring->capacity();
-  std::vector<double> values(static_cast<size_t>(ring->values.rows()));
-  long lost = 0;
-  for (long row = first; row < first + count; ++row) {
-    double* column = ring->values.col(row % capacity).data();
-    for (size_t i = 0; i < values.size(); ++i) {
-      values[i] = std::atomic_ref<double>(column[i]).load(std::memory_order_relaxed);
-    }
-    std::atomic_thread_fence(std::memory_order_acquire);
-    if (ring->rowsBegun.load(std::memory_order_relaxed) > row + capacity) {
-      ++lost;
-      continue;
-    }
-    std::fprintf(file, "%.17g", values[0]);
-    for (size_t i = 1; i < values.size(); ++i) std::fprintf(file, ",%.17g", values[i]);
-    std::fputc('\n', file);
-  }
-  return lost;
-}
-
-}  // namespace
 
 long Tracer::startDump(const std::string& path) {
-  // Opened here, so that a path that cannot be written is the command's error, but not emptied:
-  // a dump asked before this one may still be writing the same file. The writer empties it.
-  const int descriptor = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-  std::FILE* opened = descriptor >= 0 ? fdopen(descriptor, "w") : nullptr;
-  if (!opened) {
-    if (descriptor >= 0) ::close(descriptor);
-    throw GraphError(this->name() + ".dump: cannot write '" + path + "'");
-  }
-  std::shared_ptr<std::FILE> file(opened, &std::fclose);
   std::string header = "time";
   for (const Trace& trace : traces_) {
     if (trace.scalar) {
@@ -284,47 +210,11 @@ long Tracer::startDump(const std::string& path) {
       }
     }
   }
-  const long count = rowCount();
-  const long first = rowsWritten_ - count;
-  writing_ = std::async(std::launch::async, [file = std::move(file), path, header = std::move(header), ring = ring_, first, count,
-                                              previous = std::move(writing_), owner = this->name()]() mutable {
-    std::string report, failures;
-    if (previous.valid()) {
-      try {
-        report = previous.get();
-      } catch (const std::exception& e) {
-        failures = std::string(e.what()) + "\n";
-      }
-    }
-    // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
-    const sched_param idle{};
-    pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
-    struct stat status{};
-    const int fd = fileno(file.get());
-    if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && ftruncate(fd, 0) != 0) {
-      throw GraphError(failures + report + owner + ".dump: cannot empty '" + path + "'");
-    }
-    std::fprintf(file.get(), "%s\n", header.c_str());
-    const long lost = writeRows(file.get(), ring.get(), first, count);
-    const bool flushed = std::fflush(file.get()) == 0;
-    file.reset();  // closed now, not when the last future of this dump is gone
-    if (!flushed) throw GraphError(failures + report + owner + ".dump: writing '" + path + "' failed");
-    report += std::to_string(count - lost) + " rows written to " + path + "\n";
-    if (lost > 0) {
-      report += std::to_string(lost) + " rows left out: the ring buffer came round onto them before they were " +
-                "written (a larger bufferSize, or a dump sooner, keeps them)\n";
-    }
-    if (!failures.empty()) throw GraphError(failures + report);
-    return report;
-  });
-  return count;
+  writer_.queue(path, std::move(header), ring_);
+  return rowCount();
 }
 
-
-std::string Tracer::waitForDump() {
-  if (!writing_.valid()) return "no dump under way\n";
-  return writing_.get();
-}
+std::string Tracer::waitForDump() { return writer_.wait(); }
 
 long Tracer::dump(const std::string& path) {
   const long rows = startDump(path);

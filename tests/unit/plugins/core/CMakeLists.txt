@@ -18,3 +18,5 @@ sot_test(core_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_core Sot:
 add_dependencies(core_allocation_test sot-core)
 sot_test(core_tracer_test SOURCES tracer_test.cc LIBS Sot::sot_core)
 add_dependencies(core_tracer_test sot-core)
+sot_test(core_tracer_ring_test SOURCES tracer_ring_test.cc LIBS Sot::sot_core Sot::allocation_counter)
+sot_test(core_tracer_writer_test SOURCES tracer_writer_test.cc LIBS Sot::sot_core)

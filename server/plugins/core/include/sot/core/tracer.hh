@@ -6,11 +6,12 @@
 //   tracer.dump /tmp/log.csv   # header "time,com_0,com_1,com_2"; time in seconds (tick·dt)
 //   tracer.wait                # until the file is written
 //
-// `dump` writes the file on a thread of its own, straight from the ring buffer, while recording
-// goes on: formatting a large file takes tens of milliseconds, and copying the rows milliseconds,
-// neither of which may be taken from the control loop the command runs in. Should the ring wrap
-// onto rows the writer has not reached yet (a buffer nearly full and a writer starved of CPU),
-// those rows are left out and `wait` says how many. Dumps asked in a row are written in turn.
+// `dump` writes the file on a thread of its own (TracerWriter), straight from the ring buffer
+// (TracerRing), while recording goes on: formatting a large file takes tens of milliseconds, and
+// copying the rows milliseconds, neither of which may be taken from the control loop the command
+// runs in. Should the ring wrap onto rows the writer has not reached yet (a buffer nearly full and
+// a writer starved of CPU), those rows are left out and `wait` says how many. Dumps asked in a row
+// are written in turn.
 // Doubles, ints and bools take one column, vectors one per entry, matrices one per entry in
 // row-major order (NAME_r_c). The buffer keeps the last `bufferSize` ticks (default 20000).
 // A value that cannot be read at a tick, or whose size changed, is recorded as NaN. Each
@@ -18,14 +19,16 @@
 // disappears (its entity destroyed, an op point removed) only turns its columns into NaN.
 #pragma once
 
+#include <sot/core/tracer_writer.hh>
 #include <sot/graph/entity.hh>
 
-#include <future>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace sot::core {
+
+class TracerRing;
 
 class Tracer : public Entity {
  public:
@@ -44,7 +47,6 @@ class Tracer : public Entity {
   void stop();
   bool recording() const { return recording_; }
   void setBufferSize(long rows);
-  ~Tracer() override;
   // Opens `path` (throws if it cannot) and starts writing the rows recorded so far in the
   // background, after any dump still being written; returns the number of rows. Never waits.
   long startDump(const std::string& path);
@@ -54,8 +56,6 @@ class Tracer : public Entity {
   long dump(const std::string& path);
   // The rows a dump would write now: those recorded since start, at most the buffer's size.
   long rowCount() const;
-
-  struct Ring;  // the recorded rows, shared with the dumps that read them
 
  private:
   struct Trace {
@@ -74,13 +74,11 @@ class Tracer : public Entity {
   long inputsMade_ = 0;  // names the inputs: trace0, trace1, ...
   bool recording_ = false;
   long capacity_ = 20000;
-  Eigen::Index width_ = 0;
-  std::shared_ptr<Ring> ring_;  // since the last start
-  long rowsWritten_ = 0;        // since the last start; row k is in the ring's column k % its size
-  Eigen::VectorXd row_;         // the row being recorded, before it goes into the ring
+  std::shared_ptr<TracerRing> ring_;  // the rows since the last start: time, then the columns
+  Eigen::VectorXd row_;               // the row being recorded, before it goes into the ring
   long readErrors_ = 0;
   std::string lastReadError_;
-  std::future<std::string> writing_;  // the last dump asked for: what it and those before it wrote
+  TracerWriter writer_;  // its destruction waits for the dumps under way, so that their files are whole
 };
 
 }  // namespace sot::core
