@@ -3,19 +3,19 @@
 namespace sot::decision {
 namespace {
 
-Decision::MachineState idlState(State s) {
+Decision::MachineState idlState(StateId s) {
   switch (s) {
-    case State::Starting:
+    case StateId::Starting:
       return Decision::STARTING;
-    case State::Planning:
+    case StateId::Planning:
       return Decision::PLANNING;
-    case State::Walking:
+    case StateId::Walking:
       return Decision::WALKING;
-    case State::Switching:
+    case StateId::Switching:
       return Decision::SWITCHING;
-    case State::Interacting:
+    case StateId::Interacting:
       return Decision::INTERACTING;
-    case State::Failed:
+    case StateId::Failed:
       return Decision::FAILED;
   }
   return Decision::FAILED;

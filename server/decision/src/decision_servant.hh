@@ -1,7 +1,7 @@
 // The Decision::DecisionServer servant: the machine's record, as IDL types.
 #pragma once
 
-#include "record.hh"
+#include <sot/decision/record.hh>
 
 #include "Decision.hh"
 

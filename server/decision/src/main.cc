@@ -1,6 +1,7 @@
 // sot-decision: the decision server of the case study (paper §IV-B), serving Decision.idl.
-#include "decision_machine.hh"
 #include "decision_servant.hh"
+
+#include <sot/decision/decision_machine.hh>
 
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
@@ -153,5 +154,5 @@ int main(int argc, char** argv) {
   decision.join();
   served.reset();
   orb->destroy();
-  return exitWhenFinished && record.snapshot().state == sot::decision::State::Failed ? 1 : 0;
+  return exitWhenFinished && record.snapshot().state == sot::decision::StateId::Failed ? 1 : 0;
 }

@@ -1,4 +1,4 @@
-#include "record.hh"
+#include <sot/decision/record.hh>
 
 #include <cstdio>
 #include <iostream>
@@ -14,25 +14,25 @@ std::string line(const Transition& t) {
 
 }  // namespace
 
-const char* stateName(State state) {
+const char* stateName(StateId state) {
   switch (state) {
-    case State::Starting:
+    case StateId::Starting:
       return "STARTING";
-    case State::Planning:
+    case StateId::Planning:
       return "PLANNING";
-    case State::Walking:
+    case StateId::Walking:
       return "WALKING";
-    case State::Switching:
+    case StateId::Switching:
       return "SWITCHING";
-    case State::Interacting:
+    case StateId::Interacting:
       return "INTERACTING";
-    case State::Failed:
+    case StateId::Failed:
       return "FAILED";
   }
   return "?";
 }
 
-void Record::enter(State to, std::string reason) {
+void Record::enter(StateId to, std::string reason) {
   std::lock_guard lock(mutex_);
   Transition t{now_.state, to, now_.robotTime, std::move(reason)};
   std::cout << "sot-decision: " << line(t) << std::endl;

@@ -1,5 +1,5 @@
-// What the decision machine did: its state, its transitions with the robot's time, and what it
-// is doing. Written by the machine's thread, read by the CORBA servant's threads.
+// The decision machine's record: which state it is in, its transitions with the robot's time, and
+// what it is doing. Written by the machine's thread, read by the CORBA servant's threads.
 #pragma once
 
 #include <mutex>
@@ -8,17 +8,18 @@
 
 namespace sot::decision {
 
-enum class State { Starting, Planning, Walking, Switching, Interacting, Failed };
-const char* stateName(State state);
+// Which state the machine is in (Decision::MachineState); each one not final is run by a State.
+enum class StateId { Starting, Planning, Walking, Switching, Interacting, Failed };
+const char* stateName(StateId state);
 
 struct Transition {
-  State from = State::Starting, to = State::Starting;
+  StateId from = StateId::Starting, to = StateId::Starting;
   double robotTime = -1;  // s; -1 before the robot's clock was read
   std::string reason;
 };
 
 struct Snapshot {
-  State state = State::Starting;
+  StateId state = StateId::Starting;
   double robotTime = -1;
   std::string message, stepseq;
   unsigned polls = 0;
@@ -28,7 +29,7 @@ struct Snapshot {
 class Record {
  public:
   // Records the transition from the current state and prints it.
-  void enter(State to, std::string reason);
+  void enter(StateId to, std::string reason);
   void setRobotTime(double seconds);
   void setMessage(std::string message);
   void setStepseq(std::string stepseq);

@@ -1,16 +1,11 @@
-// The case study's decision (paper §IV-B): ask the planner for the footsteps to the person, send
-// them to the pattern generator, read `pg.inprocess` every poll period of robot time, and once
-// the walk is over run the interaction script (which removes taskLegs and pushes the force
-// tasks) through the coshell. Any failure stops it in the FAILED state, with what failed.
+// What sot-decision was asked to do: where the servers are, where the person is, how the walk is
+// watched and which script runs once it is over. Read by every state of the machine.
 #pragma once
-
-#include "record.hh"
 
 #include <sot/client/coshell_client.hh>
 
 #include <chrono>
 #include <optional>
-#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -39,25 +34,6 @@ struct MachineOptions {
   std::string scriptPath;   // for messages
   std::string scriptText;   // the interaction script, sent whole so that it runs between two ticks
   std::chrono::milliseconds connectTimeout{10000};
-};
-
-class DecisionMachine {
- public:
-  DecisionMachine(MachineOptions options, Record& record);
-  // Runs until INTERACTING or FAILED, or until a stop is requested.
-  void run(std::stop_token stop);
-
- private:
-  void runStates(std::stop_token stop);
-  std::string command(const std::string& text);
-  std::vector<double> readVector(const std::string& signal);
-  double robotTime();
-  bool waitWall(std::stop_token stop, std::chrono::milliseconds duration);
-
-  MachineOptions options_;
-  Record& record_;
-  std::optional<client::CoshellClient> coshell_;
-  double dt_ = 0;
 };
 
 }  // namespace sot::decision

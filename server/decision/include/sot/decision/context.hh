@@ -1,0 +1,55 @@
+// What the states of the decision machine share: the options, the record, the coshell client
+// and the planner, the robot's clock, and what one state hands on to the next.
+#pragma once
+
+#include <sot/client/coshell_client.hh>
+#include <sot/decision/options.hh>
+#include <sot/decision/record.hh>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sot::decision {
+
+// What stops the machine in the FAILED state; what() is the whole story.
+class Failure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The planner's object reference; defined where it is used, so that the public headers need no
+// generated stubs.
+struct PlannerReference;
+
+struct PlanarPose {
+  double x = 0, y = 0, yaw = 0;  // m, m, rad
+};
+
+struct Context {
+  Context(const MachineOptions& options, Record& record);
+  ~Context();
+
+  // The coshell's answer to `text`; throws Failure naming the command.
+  std::string command(const std::string& text);
+  // Throws Failure naming the signal.
+  std::vector<double> readVector(const std::string& signal);
+  // s: engine.time (ticks) times dt; recorded, it is the time of the next transition.
+  double robotTime();
+
+  const MachineOptions& options;
+  Record& record;
+  const std::string plannerName;                 // "sot/planner", for messages
+  std::optional<client::CoshellClient> coshell;  // made by STARTING
+  double dt = 0;                                 // s per tick, read by STARTING
+  std::unique_ptr<PlannerReference> planner;     // found by STARTING
+
+  // Handed on from one state to the next.
+  PlanarPose robotStart, person;  // read by STARTING
+  std::string goal;               // where the walk ends, described for messages (PLANNING)
+  double walkStart = 0;           // s of robot time once PLANNING has sent the steps
+};
+
+}  // namespace sot::decision

@@ -1,0 +1,42 @@
+// One state of the decision machine, as an object: entered once, stepped until it says how it
+// finished (the outcome, which the transition table turns into the next state, and the reason
+// recorded with the transition), then left. A state fails by throwing Failure (context.hh).
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+namespace sot::decision {
+
+struct Context;
+
+// How a state finished; with the state it leaves, the key of the transition table.
+enum class Outcome {
+  Ready,         // STARTING: the coshell, the robot's clock, the planner and both poses are known
+  StepsSent,     // PLANNING: the pattern generator has the footsteps
+  NoStepToMake,  // PLANNING: the robot already stands where it should
+  WalkOver,      // WALKING: pg.inprocess is 0
+  ScriptRan,     // SWITCHING: the interaction script ran
+  Failed,        // any state: what failed is the reason
+};
+
+struct Finished {
+  Outcome outcome;
+  std::string reason;
+};
+
+class State {
+ public:
+  virtual ~State() = default;
+  virtual void enter(Context&) {}
+  // Nothing while the state goes on; the machine then waits stepPeriod() of wall time (or stops,
+  // when asked to) and steps it again.
+  virtual std::optional<Finished> step(Context& context) = 0;
+  // Once step has finished (not after a failure, nor when the machine is stopped).
+  virtual void leave(Context&) {}
+  // The wall time between two steps of a state that has not finished.
+  virtual std::chrono::milliseconds stepPeriod() const { return std::chrono::milliseconds(50); }
+};
+
+}  // namespace sot::decision

@@ -1,0 +1,53 @@
+#include <sot/decision/context.hh>
+#include <sot/decision/planning_state.hh>
+
+#include "planner_reference.hh"
+#include "text.hh"
+
+#include <sot/coshell/orb.hh>
+
+namespace sot::decision {
+namespace {
+
+PathPlanner::FirstFoot idlFoot(FirstFoot f) {
+  switch (f) {
+    case FirstFoot::Right:
+      return PathPlanner::RIGHT;
+    case FirstFoot::Left:
+      return PathPlanner::LEFT;
+    case FirstFoot::Auto:
+      break;
+  }
+  return PathPlanner::AUTO;
+}
+
+PathPlanner::Pose2D idlPose(const PlanarPose& pose) { return {pose.x, pose.y, pose.yaw}; }
+
+}  // namespace
+
+std::optional<Finished> PlanningState::step(Context& context) {
+  const MachineOptions& options = context.options;
+  PathPlanner::Plan_var plan;
+  try {
+    plan = context.planner->planner->planToPerson(idlPose(context.robotStart), idlPose(context.person),
+                                                  options.distance, idlFoot(options.firstFoot));
+  } catch (const PathPlanner::PlanningFailed& refused) {
+    throw Failure("the planner refused: " + std::string(refused.message.in()));
+  } catch (const CORBA::Exception& error) {
+    throw Failure("the planner " + context.plannerName + " failed: " + coshell::describe(error));
+  }
+  context.goal = describePose(plan->goal.x, plan->goal.y, plan->goal.yaw);
+  if (plan->steps.length() == 0) {
+    context.robotTime();
+    return Finished{Outcome::NoStepToMake, "already at " + context.goal + ": no step to make"};
+  }
+  const std::string stepseq = plan->stepseq.in();
+  context.record.setStepseq(stepseq);
+  const std::string& pg = options.patternGenerator;
+  context.command(pg + ".parsecmd :stepseq " + stepseq);
+  context.walkStart = context.robotTime();
+  return Finished{Outcome::StepsSent,
+                  std::to_string(plan->steps.length() - 1) + " steps to " + context.goal + " sent to " + pg};
+}
+
+}  // namespace sot::decision

@@ -1,0 +1,72 @@
+#include <sot/decision/context.hh>
+#include <sot/decision/starting_state.hh>
+
+#include "planner_reference.hh"
+#include "text.hh"
+
+#include <sot/coshell/naming.hh>
+#include <sot/coshell/orb.hh>
+
+#include <numbers>
+
+namespace sot::decision {
+
+void StartingState::enter(Context& context) {
+  const MachineOptions& options = context.options;
+  client::ClientOptions coshellOptions = options.coshell;
+  coshellOptions.reconnectTimeout = options.connectTimeout;
+  context.coshell.emplace(coshellOptions);
+  const std::string dtText = context.command("engine.dt");
+  try {
+    context.dt = std::stod(dtText);
+  } catch (const std::exception&) {
+    throw Failure("`engine.dt` answered '" + dtText + "', not a number of seconds");
+  }
+  context.robotTime();
+  orb_ = coshell::initOrb(options.orbArguments);
+  deadline_ = std::chrono::steady_clock::now() + options.connectTimeout;
+}
+
+std::optional<Finished> StartingState::step(Context& context) {
+  const MachineOptions& options = context.options;
+  std::string why;
+  try {
+    CosNaming::NamingContext_var root = coshell::namingRoot(orb_, options.namingService);
+    CORBA::Object_var object = coshell::resolveName(root, options.plannerPath);
+    PathPlanner::Planner_var planner = PathPlanner::Planner::_narrow(object);
+    if (CORBA::is_nil(planner)) {
+      throw Failure("'" + context.plannerName + "' in the naming service is not a PathPlanner::Planner");
+    }
+    context.planner = std::make_unique<PlannerReference>(planner);
+  } catch (const coshell::CorbaError& error) {
+    why = error.what();
+  } catch (const CORBA::Exception& error) {
+    why = "'" + context.plannerName + "' does not answer: " + coshell::describe(error);
+  }
+  if (!why.empty()) {
+    if (std::chrono::steady_clock::now() >= deadline_) throw Failure("cannot find the planner: " + why);
+    return std::nullopt;
+  }
+
+  const std::vector<double> q = context.readVector(options.robotStateSignal);
+  if (q.size() < 6) {
+    throw Failure(options.robotStateSignal + " has " + std::to_string(q.size()) +
+                  " entries, not the robot state [x y z roll pitch yaw …]");
+  }
+  context.robotStart = {q[0], q[1], q[5]};
+  if (options.person) {
+    context.person = {options.person->x, options.person->y, options.person->yawDegrees * std::numbers::pi / 180};
+  } else {
+    const std::vector<double> p = context.readVector(options.personSignal);
+    if (p.size() != 3) {
+      throw Failure(options.personSignal + " has " + std::to_string(p.size()) + " entries, not the person's [x y yaw]");
+    }
+    context.person = {p[0], p[1], p[2]};
+  }
+  const PlanarPose& start = context.robotStart;
+  const PlanarPose& person = context.person;
+  return Finished{Outcome::Ready, "the robot at " + describePose(start.x, start.y, start.yaw) + ", the person at " +
+                                      describePose(person.x, person.y, person.yaw) + "; asking " + context.plannerName};
+}
+
+}  // namespace sot::decision

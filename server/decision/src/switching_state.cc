@@ -1,0 +1,64 @@
+#include <sot/decision/context.hh>
+#include <sot/decision/switching_state.hh>
+
+#include <sstream>
+
+namespace sot::decision {
+namespace {
+
+std::string lineOf(const std::string& text, int number) {
+  std::istringstream in(text);
+  std::string line;
+  for (int i = 0; i < number && std::getline(in, line); ++i) {
+  }
+  const std::size_t first = line.find_first_not_of(" \t");
+  const std::size_t last = line.find_last_not_of(" \t\r");
+  return first == std::string::npos ? std::string() : line.substr(first, last - first + 1);
+}
+
+// The first line that is more than blanks and a comment.
+int firstCommandLine(const std::string& text) {
+  std::istringstream in(text);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::string code = line.substr(0, line.find('#'));
+    if (code.find_first_not_of(" \t\r") != std::string::npos) return number;
+  }
+  return 1;
+}
+
+// The coshell names the script "<coshell>" and its lines from 1 ("<coshell>:3: unknown entity…",
+// the prefix left out when the script has one line); the message names the file and quotes the line.
+std::string scriptFailure(const std::string& path, const std::string& text, std::string message) {
+  static const std::string prefix = "<coshell>:";
+  const std::size_t at = message.find(prefix);
+  const std::size_t digits = at == std::string::npos ? 0 : at + prefix.size();
+  const std::size_t end = at == std::string::npos ? 0 : message.find_first_not_of("0123456789", digits);
+  int line = 0;
+  if (at != std::string::npos && end != std::string::npos && end > digits && message.compare(end, 2, ": ") == 0) {
+    line = std::stoi(message.substr(digits, end - digits));
+  } else {
+    line = firstCommandLine(text);
+    message = "<coshell>:" + std::to_string(line) + ": " + message;
+  }
+  for (std::size_t at; (at = message.find("<coshell>")) != std::string::npos;) message.replace(at, 9, path);
+  return "the interaction script failed at `" + lineOf(text, line) + "`: " + message;
+}
+
+}  // namespace
+
+std::optional<Finished> SwitchingState::step(Context& context) {
+  const MachineOptions& options = context.options;
+  try {
+    context.coshell->runAndRead(options.scriptText);
+  } catch (const client::CommandError& error) {
+    throw Failure(scriptFailure(options.scriptPath, options.scriptText, error.what()));
+  } catch (const client::ConnectionError& error) {
+    throw Failure("running the interaction script " + options.scriptPath + ": " + error.what());
+  }
+  context.robotTime();
+  return Finished{Outcome::ScriptRan, "ran the interaction script " + options.scriptPath};
+}
+
+}  // namespace sot::decision

@@ -1,0 +1,80 @@
+// The decision machine's transition table: one next state per (state, outcome), every state
+// reachable from STARTING, FAILED reachable from every state that runs, and an object for each
+// state that is not final.
+#include <sot/decision/state_table.hh>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace sot::decision {
+namespace {
+
+constexpr StateId kAllStates[] = {StateId::Starting,  StateId::Planning,    StateId::Walking,
+                                  StateId::Switching, StateId::Interacting, StateId::Failed};
+
+TEST(DecisionStateTableTest, EachStateAndOutcomeHasOneNextState) {
+  std::map<std::pair<StateId, Outcome>, int> rows;
+  for (const TransitionRow& row : transitionTable()) ++rows[{row.from, row.outcome}];
+  for (const auto& [key, count] : rows) {
+    EXPECT_EQ(count, 1) << stateName(key.first) << " outcome " << static_cast<int>(key.second);
+  }
+  EXPECT_EQ(rows.size(), transitionTable().size());
+}
+
+TEST(DecisionStateTableTest, TheCaseStudyGoesFromStartingToInteracting) {
+  EXPECT_EQ(nextState(StateId::Starting, Outcome::Ready), StateId::Planning);
+  EXPECT_EQ(nextState(StateId::Planning, Outcome::StepsSent), StateId::Walking);
+  EXPECT_EQ(nextState(StateId::Planning, Outcome::NoStepToMake), StateId::Switching);
+  EXPECT_EQ(nextState(StateId::Walking, Outcome::WalkOver), StateId::Switching);
+  EXPECT_EQ(nextState(StateId::Switching, Outcome::ScriptRan), StateId::Interacting);
+  EXPECT_EQ(transitionTable().size(), 9u);
+}
+
+TEST(DecisionStateTableTest, EveryStateIsReachableFromStarting) {
+  std::set<StateId> reached{StateId::Starting};
+  std::vector<StateId> toVisit{StateId::Starting};
+  while (!toVisit.empty()) {
+    const StateId from = toVisit.back();
+    toVisit.pop_back();
+    for (const TransitionRow& row : transitionTable()) {
+      if (row.from == from && reached.insert(row.to).second) toVisit.push_back(row.to);
+    }
+  }
+  for (StateId state : kAllStates) EXPECT_TRUE(reached.contains(state)) << stateName(state);
+}
+
+TEST(DecisionStateTableTest, EveryRunningStateCanFail) {
+  for (StateId state : kAllStates) {
+    if (isFinal(state)) continue;
+    EXPECT_EQ(nextState(state, Outcome::Failed), StateId::Failed) << stateName(state);
+  }
+}
+
+TEST(DecisionStateTableTest, InteractingAndFailedAreTheFinalStates) {
+  std::vector<StateId> finals;
+  std::ranges::copy_if(kAllStates, std::back_inserter(finals), isFinal);
+  EXPECT_EQ(finals, (std::vector<StateId>{StateId::Interacting, StateId::Failed}));
+  EXPECT_THROW(nextState(StateId::Failed, Outcome::Failed), std::logic_error);
+  EXPECT_THROW(nextState(StateId::Interacting, Outcome::Ready), std::logic_error);
+}
+
+TEST(DecisionStateTableTest, AStateThatRunsHasAnObjectAndAFinalOneHasNone) {
+  for (StateId state : kAllStates) {
+    EXPECT_EQ(makeState(state) == nullptr, isFinal(state)) << stateName(state);
+  }
+}
+
+TEST(DecisionStateTableTest, AnOutcomeWithoutARowIsALogicError) {
+  EXPECT_THROW(nextState(StateId::Walking, Outcome::ScriptRan), std::logic_error);
+  EXPECT_THROW(nextState(StateId::Starting, Outcome::WalkOver), std::logic_error);
+}
+
+}  // namespace
+}  // namespace sot::decision
