@@ -1,6 +1,8 @@
-// sot_model on HRP-2 beside KDL doing the same work, in the same run (DESIGN.md §10).
-// KDL has no free-flyer: its tree is fixed at the base, so its inertia matrix is 30 × 30
-// (built from 30 inverse-dynamics calls, KDL having no tree CRBA) and its RNEA 30 joints.
+// sot_model on HRP-2 beside KDL doing the same work, in the same run (docs/benchmarks.md).
+// Every compared pair starts from the joint positions, so both sides include their forward
+// kinematics. KDL has no free-flyer: its tree is fixed at the base, so its inertia matrix is
+// 30 × 30 and its RNEA 30 joints. Its CoM and inertia matrix are composed from the calls it has
+// (kdl_tree_from_model.hh, checked against sot's by tests/unit/model/kdl_comparison_test.cc).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -49,7 +51,8 @@ struct Fixture {
     fk = std::make_unique<KDL::TreeFkSolverPos_recursive>(kdl.tree);
     jac = std::make_unique<KDL::TreeJntToJacSolver>(kdl.tree);
     id = std::make_unique<KDL::TreeIdSolver_RNE>(kdl.tree, KDL::Vector(0, 0, -9.81));
-    idNoGravity = std::make_unique<KDL::TreeIdSolver_RNE>(kdl.tree, KDL::Vector::Zero());
+    kdlCom = std::make_unique<test::KdlCenterOfMass>(kdl);
+    kdlInertia = std::make_unique<test::KdlJointSpaceInertia>(kdl.tree);
     kdlJacobian = KDL::Jacobian(n);
     for (const char* end : kLimbEnds) limbEnds.push_back(model.frameIndex(end));
   }
@@ -64,7 +67,9 @@ struct Fixture {
   KDL::Jacobian kdlJacobian;
   std::unique_ptr<KDL::TreeFkSolverPos_recursive> fk;
   std::unique_ptr<KDL::TreeJntToJacSolver> jac;
-  std::unique_ptr<KDL::TreeIdSolver_RNE> id, idNoGravity;
+  std::unique_ptr<KDL::TreeIdSolver_RNE> id;
+  std::unique_ptr<test::KdlCenterOfMass> kdlCom;
+  std::unique_ptr<test::KdlJointSpaceInertia> kdlInertia;
 };
 
 Fixture& fixture() {
@@ -102,7 +107,8 @@ void LimbJacobians_sot(benchmark::State& state) {
   }
 }
 
-// The Dynamic entity runs the kinematics once per tick for all its operational points.
+// The Dynamic entity runs the kinematics once per tick for all its operational points. KDL has
+// no counterpart: its JntToJac always redoes the chain's kinematics.
 void LimbJacobiansAfterKinematics_sot(benchmark::State& state) {
   Fixture& f = fixture();
   forwardKinematics(f.model, f.data, f.q);
@@ -132,25 +138,12 @@ void ComAndJacobian_sot(benchmark::State& state) {
   }
 }
 
-// KDL has no CoM: every body's placement and Jacobian at its CoM, weighted by its mass.
 void ComAndJacobian_kdl(benchmark::State& state) {
   Fixture& f = fixture();
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jcom(3, f.kdlQ.rows());
-  KDL::Frame frame;
   for (auto _ : state) {
-    KDL::Vector com = KDL::Vector::Zero();
-    Jcom.setZero();
-    for (std::size_t b = 0; b < f.model.bodies.size(); ++b) {
-      const Body& body = f.model.bodies[b];
-      f.fk->JntToCart(f.kdlQ, frame, f.kdl.segmentOfBody[b]);
-      const KDL::Vector bodyCom = frame * KDL::Vector(body.com.x(), body.com.y(), body.com.z());
-      com += body.mass * bodyCom;
-      f.jac->JntToJac(f.kdlQ, f.kdlJacobian, f.kdl.segmentOfBody[b]);
-      f.kdlJacobian.changeRefPoint(bodyCom - frame.p);
-      Jcom += body.mass * f.kdlJacobian.data.topRows<3>();
-    }
-    benchmark::DoNotOptimize(com);
-    benchmark::DoNotOptimize(Jcom.data());
+    f.kdlCom->compute(f.kdlQ);
+    benchmark::DoNotOptimize(f.kdlCom->com().data());
+    benchmark::DoNotOptimize(f.kdlCom->jacobian().data());
   }
 }
 
@@ -161,18 +154,7 @@ void JointSpaceInertia_sot(benchmark::State& state) {
 
 void JointSpaceInertia_kdl(benchmark::State& state) {
   Fixture& f = fixture();
-  const unsigned n = f.kdlQ.rows();
-  KDL::JntArray zero(n), unit(n);
-  Eigen::MatrixXd A(n, n);
-  for (auto _ : state) {
-    for (unsigned k = 0; k < n; ++k) {
-      unit(k) = 1;
-      f.idNoGravity->CartToJnt(f.kdlQ, zero, unit, KDL::WrenchMap(), f.kdlTorques);
-      A.col(k) = f.kdlTorques.data;
-      unit(k) = 0;
-    }
-    benchmark::DoNotOptimize(A.data());
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(f.kdlInertia->compute(f.kdlQ).data());
 }
 
 void InverseDynamics_sot(benchmark::State& state) {
@@ -220,22 +202,36 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  // Pinocchio on a 36-DoF humanoid on this machine (given as orientation, not measured here).
-  const std::vector<std::pair<std::string, double>> algorithms = {
-      {"ForwardKinematics", 1.2}, {"LimbJacobians", 0},      {"LimbJacobiansAfterKinematics", 0},
-      {"ComAndJacobian", 1.8},    {"JointSpaceInertia", 2.4}, {"InverseDynamics", 4.0}};
-  std::printf("\nCPU time per call on HRP-2 (36 DoF)\n%-28s %10s %10s %10s %15s\n", "algorithm", "sot (us)",
-              "KDL (us)", "KDL / sot", "Pinocchio (us)");
-  for (const auto& [name, pinocchio] : algorithms) {
-    const auto sot = reporter.nanoseconds.find(name + "_sot");
-    const bool shared = name == "LimbJacobiansAfterKinematics";
-    const auto kdl = reporter.nanoseconds.find(shared ? std::string("LimbJacobians_kdl") : name + "_kdl");
-    if (sot == reporter.nanoseconds.end() || kdl == reporter.nanoseconds.end()) continue;
-    char reference[16] = "-";
-    if (pinocchio > 0) std::snprintf(reference, sizeof reference, "%.1f", pinocchio);
-    std::printf("%-28s %10.3f %10.3f %9.1fx %15s\n", name.c_str(), sot->second / 1e3, kdl->second / 1e3,
-                kdl->second / sot->second, reference);
+  struct Row {
+    const char* label;
+    std::string sot, kdl;  // benchmark names; no KDL name: KDL has no such call
+  };
+  const Row rows[] = {
+      {"FK: every body's placement", "ForwardKinematics_sot", "ForwardKinematics_kdl"},
+      {"4 limb Jacobians, FK included", "LimbJacobians_sot", "LimbJacobians_kdl"},
+      {"4 limb Jacobians after FK (KDL has none)", "LimbJacobiansAfterKinematics_sot", ""},
+      {"CoM + Jcom, FK included", "ComAndJacobian_sot", "ComAndJacobian_kdl"},
+      {"inertia matrix, FK included", "JointSpaceInertia_sot", "JointSpaceInertia_kdl"},
+      {"RNEA, FK included", "InverseDynamics_sot", "InverseDynamics_kdl"},
+  };
+  std::printf("\nCPU time per call on HRP-2, measured in this run: sot with the free flyer (36 DoF),\n"
+              "KDL with the base fixed (30 joints; inertia matrix from 30 RNEA calls, KDL having no CRBA)\n"
+              "%-40s %10s %10s %10s\n",
+              "what is timed", "sot (us)", "KDL (us)", "KDL / sot");
+  for (const Row& row : rows) {
+    const auto sot = reporter.nanoseconds.find(row.sot);
+    if (sot == reporter.nanoseconds.end()) continue;
+    const auto kdl = reporter.nanoseconds.find(row.kdl);
+    if (kdl == reporter.nanoseconds.end()) {
+      std::printf("%-40s %10.3f %10s %10s\n", row.label, sot->second / 1e3, "-", "-");
+    } else {
+      std::printf("%-40s %10.3f %10.3f %9.1fx\n", row.label, sot->second / 1e3, kdl->second / 1e3,
+                  kdl->second / sot->second);
+    }
   }
+  std::printf(
+      "goal, quoted (not measured here): Pinocchio 3.7 on this kind of machine (same URDF, -O3):\n"
+      "  FK 1.14 us, CoM + Jcom 2.05, CRBA 2.53, RNEA 3.90\n");
   benchmark::Shutdown();
   return 0;
 }

@@ -1,8 +1,8 @@
 // Cost per control tick of the walking pattern generator: preview control, whole-body IK
 // (closed-form legs inside a quasi-Newton loop on the waist), the multibody ZMP of the result,
-// and a whole walk sample by sample. References printed beside them: the prototype's 25 µs per
-// tick for preview + IK (WALKING-NOTES.md) and a plain Newton IK on the model's Jacobians,
-// solving the same references in the same binary.
+// and a whole walk sample by sample, beside a plain Newton IK on the model's Jacobians solving
+// the same references in the same run. The earlier prototype's preview + IK per tick
+// (docs/walking.md) was not measured here: the summary quotes it as a goal.
 #include "walk_generator.hh"
 
 #include <sot/model/center_of_mass.hh>
@@ -14,6 +14,9 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/LU>
+#include <cstdio>
+#include <map>
+#include <string>
 
 namespace sot::pattern_generator {
 namespace {
@@ -64,10 +67,6 @@ const Walk& referenceWalk() {
   return walk;
 }
 
-void addReference(benchmark::State& state) {
-  state.counters["prototype_us"] = 25.0;  // WALKING-NOTES.md: preview + IK per tick
-}
-
 void BM_PreviewControlBothAxes(benchmark::State& state) {
   const PreviewController controller(PreviewController::Parameters{});
   PreviewController::AxisState x, y;
@@ -99,7 +98,6 @@ void BM_WholeBodyIk(benchmark::State& state) {
     if (k == 0) q = walk.q[0];
   }
   state.counters["waist_iterations"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
-  addReference(state);
 }
 BENCHMARK(BM_WholeBodyIk);
 
@@ -145,7 +143,6 @@ void BM_NewtonIkReference(benchmark::State& state) {
     if (k == 0) q = walk.q[0];
   }
   state.counters["newton_iterations"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
-  addReference(state);
 }
 BENCHMARK(BM_NewtonIkReference);
 
@@ -175,14 +172,73 @@ void BM_WalkPerTick(benchmark::State& state) {
     for (int k = 0; k < generator.length(); ++k) benchmark::DoNotOptimize(generator.sample(k).q.data());
     samples += generator.length();
   }
-  // Seconds per sample, scaled to microseconds.
-  state.counters["us_per_tick"] =
-      benchmark::Counter(double(samples) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  addReference(state);
+  state.counters["ticks"] = benchmark::Counter(double(samples), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_WalkPerTick)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Keeps each run's CPU time per iteration (µs) and its counters for the summary.
+class RecordingReporter : public benchmark::ConsoleReporter {
+ public:
+  struct Figures {
+    double cpuMicroseconds;
+    benchmark::UserCounters counters;
+  };
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      const double microseconds = run.GetAdjustedCPUTime() * 1e6 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      figures[run.benchmark_name()] = {microseconds, run.counters};
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, Figures> figures;
+};
+
+void printSummary(const std::map<std::string, RecordingReporter::Figures>& figures) {
+  const auto figure = [&](const std::string& name) {
+    const auto found = figures.find(name);
+    return found == figures.end() ? nullptr : &found->second;
+  };
+  const auto* preview = figure("BM_PreviewControlBothAxes");
+  const auto* ik = figure("BM_WholeBodyIk");
+  const auto* newton = figure("BM_NewtonIkReference");
+  const auto* zmp = figure("BM_MultibodyZmp");
+  std::printf("\nCPU time per control tick, measured in this run\n");
+  if (preview) std::printf("  %-36s %8.2f us\n", "preview control, x and y", preview->cpuMicroseconds);
+  if (ik) {
+    std::printf("  %-36s %8.2f us  (%.2f waist iterations)\n", "whole-body IK", ik->cpuMicroseconds,
+                double(ik->counters.at("waist_iterations")));
+  }
+  if (preview && ik) {
+    std::printf("  %-36s %8.2f us\n", "preview + whole-body IK", preview->cpuMicroseconds + ik->cpuMicroseconds);
+  }
+  if (newton && ik) {
+    std::printf("  %-36s %8.2f us  (%.2f iterations), %.1fx the whole-body IK\n", "Newton IK, same references",
+                newton->cpuMicroseconds, double(newton->counters.at("newton_iterations")),
+                newton->cpuMicroseconds / ik->cpuMicroseconds);
+  }
+  if (zmp) std::printf("  %-36s %8.2f us\n", "multibody ZMP", zmp->cpuMicroseconds);
+  for (const std::string passes : {"0", "2"}) {
+    const auto* walk = figure("BM_WalkPerTick/" + passes);
+    if (!walk) continue;
+    const double ticks = walk->counters.at("ticks");
+    const std::string label = "whole walk, " + passes + " ZMP correction passes";
+    std::printf("  %-36s %8.2f us per tick (%.0f ticks)\n", label.c_str(), walk->cpuMicroseconds / ticks, ticks);
+  }
+  std::printf(
+      "goal, quoted (not measured here): preview + whole-body IK about 25 us per tick, measured by an\n"
+      "  earlier prototype on this kind of machine (docs/walking.md)\n");
+}
 
 }  // namespace
 }  // namespace sot::pattern_generator
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  sot::pattern_generator::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  sot::pattern_generator::printSummary(reporter.figures);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,5 +1,7 @@
 // µs per control law (eq. 8–9) on HRP-2-shaped stacks of 36 DoF: the hierarchical solver
-// beside the literal SVD implementation, measured in the same run, with their ratio.
+// beside the literal SVD implementation, measured in the same run, with their ratio. Neither
+// allocates once it has solved the stack (tests/unit/solver/allocation_test.cc), so the ratio
+// is the algorithms' and not the allocator's.
 
 #include <benchmark/benchmark.h>
 
@@ -107,6 +109,7 @@ int main(int argc, char** argv) {
                 fast->second.cpu, fast->second.real, reference->second.cpu, reference->second.real,
                 reference->second.cpu / fast->second.cpu);
   }
+  std::printf("reference: eq. 8-9 literally (an SVD per level), its workspaces preallocated\n");
   std::printf("goal: fast <= 20 us and >= 20x the reference; paper: about 3000 us on HRP-2\n");
   benchmark::Shutdown();
   return 0;

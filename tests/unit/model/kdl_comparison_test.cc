@@ -9,9 +9,11 @@
 
 #include "hrp2_fixture.hh"
 #include "kdl_tree_from_model.hh"
+#include "sot/model/center_of_mass.hh"
 #include "sot/model/forward_kinematics.hh"
 #include "sot/model/frame_jacobian.hh"
 #include "sot/model/inverse_dynamics.hh"
+#include "sot/model/joint_space_inertia.hh"
 
 namespace sot::model {
 namespace {
@@ -87,7 +89,36 @@ TEST_P(AgainstKdl, InverseDynamicsWithTheBaseAtRest) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomStates, AgainstKdl, ::testing::Values(21u, 22u, 23u));
+// KdlCenterOfMass is bench_model's reference: the base being fixed in KDL, its Jacobian is
+// sot's on the joint columns.
+TEST_P(AgainstKdl, CenterOfMassAndItsJacobian) {
+  test::KdlCenterOfMass expected(robot);
+  expected.compute(qKdl);
+  const Matrix3X& Jcom = centerOfMassJacobian(model, data);
+  EXPECT_LT((data.com - expected.com()).cwiseAbs().maxCoeff(), 1e-10);
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    EXPECT_LT((Jcom.col(model.bodies[b].velocityIndex) - expected.jacobian().col(qNumber(b))).cwiseAbs().maxCoeff(),
+              1e-10)
+        << model.bodies[b].name;
+  }
+}
+
+// KdlJointSpaceInertia is bench_model's reference: the inertia of the joints does not depend
+// on whether the base is free, so it is sot's joint block.
+TEST_P(AgainstKdl, JointSpaceInertiaOfTheJoints) {
+  const Eigen::MatrixXd& inertia = jointSpaceInertia(model, data, q);
+  test::KdlJointSpaceInertia kdlInertia(robot.tree);
+  const Eigen::MatrixXd& expected = kdlInertia.compute(qKdl);
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    for (std::size_t c = 1; c < model.bodies.size(); ++c) {
+      EXPECT_NEAR(inertia(model.bodies[b].velocityIndex, model.bodies[c].velocityIndex),
+                  expected(qNumber(b), qNumber(c)), 1e-10)
+          << model.bodies[b].name << " / " << model.bodies[c].name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomStates, AgainstKdl, ::testing::Values(21u, 22u, 23u, 24u, 25u));
 
 }  // namespace
 }  // namespace sot::model

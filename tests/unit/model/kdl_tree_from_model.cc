@@ -54,4 +54,54 @@ KdlRobot kdlTreeFromModel(const Model& model, const Eigen::Isometry3d& basePlace
   return robot;
 }
 
+KdlCenterOfMass::KdlCenterOfMass(const KdlRobot& robot)
+    : placements_(robot.tree),
+      jacobians_(robot.tree),
+      bodyJacobian_(robot.tree.getNrOfJoints()),
+      jacobian_(3, robot.tree.getNrOfJoints()) {
+  for (const std::string& name : robot.segmentOfBody) {
+    const KDL::RigidBodyInertia& inertia = GetTreeElementSegment(robot.tree.getSegments().at(name)).getInertia();
+    bodies_.push_back({name, inertia.getMass(), inertia.getCOG()});
+    totalMass_ += inertia.getMass();
+  }
+}
+
+void KdlCenterOfMass::compute(const KDL::JntArray& q) {
+  KDL::Vector firstMoment = KDL::Vector::Zero();
+  jacobian_.setZero();
+  KDL::Frame placement;
+  for (const BodySegment& body : bodies_) {
+    if (placements_.JntToCart(q, placement, body.name) < 0 || jacobians_.JntToJac(q, bodyJacobian_, body.name) < 0) {
+      throw std::runtime_error("KDL failed on segment " + body.name);
+    }
+    const KDL::Vector bodyCom = placement * body.com;
+    firstMoment += body.mass * bodyCom;
+    // KDL's Jacobian moves the segment's origin; the body's centre of mass is what counts.
+    bodyJacobian_.changeRefPoint(bodyCom - placement.p);
+    jacobian_ += body.mass * bodyJacobian_.data.topRows<3>();
+  }
+  com_ = Eigen::Vector3d(firstMoment.x(), firstMoment.y(), firstMoment.z()) / totalMass_;
+  jacobian_ /= totalMass_;
+}
+
+KdlJointSpaceInertia::KdlJointSpaceInertia(const KDL::Tree& tree)
+    : inverseDynamics_(tree, KDL::Vector::Zero()),
+      atRest_(tree.getNrOfJoints()),
+      unitAcceleration_(tree.getNrOfJoints()),
+      torques_(tree.getNrOfJoints()),
+      inertia_(tree.getNrOfJoints(), tree.getNrOfJoints()) {}
+
+const Eigen::MatrixXd& KdlJointSpaceInertia::compute(const KDL::JntArray& q) {
+  const KDL::WrenchMap noExternalForce;
+  for (unsigned k = 0; k < unitAcceleration_.rows(); ++k) {
+    unitAcceleration_(k) = 1;
+    if (inverseDynamics_.CartToJnt(q, atRest_, unitAcceleration_, noExternalForce, torques_) < 0) {
+      throw std::runtime_error("KDL's inverse dynamics failed");
+    }
+    inertia_.col(k) = torques_.data;
+    unitAcceleration_(k) = 0;
+  }
+  return inertia_;
+}
+
 }  // namespace sot::model::test

@@ -27,16 +27,15 @@ TEST(SolverAllocation, CounterSeesAllocations) {
   delete number;
 }
 
-// The reference solver allocates its projectors: proof that allocations made inside the
-// solver library are seen.
+// The reference solver sizes each level's matrices in the first solve that meets the level:
+// proof that allocations made inside the solver library are seen.
 TEST(SolverAllocation, CounterSeesTheLibrarysAllocations) {
   if (!kCountsMalloc) GTEST_SKIP() << "the sanitizers own malloc";
   std::mt19937 rng(1);
   const test::SampleStack stack = test::hrp2WalkingStack(rng);
+  const auto levels = stack.levels();
   ReferenceSolver solver;
   solver.reserve(36, 36, 4);
-  solver.solve(stack.levels(), 0.0);
-  const auto levels = stack.levels();
   const sot::test::AllocationScope scope;
   solver.solve(levels, 0.0);
   EXPECT_GT(scope.allocations(), 4);
@@ -58,6 +57,31 @@ TEST(SolverAllocation, ReservedSolveAllocatesNothing) {
         const Eigen::VectorXd& velocity = solver.solve(*levels, damping, w);
         const long allocations = scope.allocations();
         EXPECT_EQ(allocations, 0) << "damping " << damping << (w ? " weighted" : "");
+        EXPECT_TRUE(velocity.allFinite());
+      }
+    }
+  }
+}
+
+// Once a first solve has sized its levels for the stack's shape, eq. 8-9 run with no heap
+// allocation, whatever the damping and the weight.
+TEST(SolverAllocation, ReferenceSolverAllocatesNothingOnceItHasSeenTheStack) {
+  std::mt19937 rng(1);
+  const test::SampleStack interaction = test::hrp2InteractionStack(rng);
+  const test::SampleStack walking = test::hrp2WalkingStack(rng);
+  const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(36, rng);
+  for (const test::SampleStack* stack : {&interaction, &walking}) {
+    const auto levels = stack->levels();
+    ReferenceSolver solver;
+    solver.reserve(36, 36, static_cast<int>(levels.size()));
+    solver.solve(levels, 0.0);
+    for (const double damping : {0.0, 1e-3}) {
+      for (const Eigen::MatrixXd* w : {static_cast<const Eigen::MatrixXd*>(nullptr), &weight}) {
+        const sot::test::AllocationScope scope;
+        const Eigen::VectorXd& velocity = solver.solve(levels, damping, w);
+        const long allocations = scope.allocations();
+        EXPECT_EQ(allocations, 0) << stack->jacobians.size() << " levels, damping " << damping
+                                  << (w ? " weighted" : "");
         EXPECT_TRUE(velocity.allFinite());
       }
     }

@@ -22,7 +22,10 @@ namespace sot::solver {
 /// and q̇ = M⁻ᵀ u, which gives J^#W = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹ (eq. 12) and the least ‖q̇‖_W at each
 /// level; damping then applies to u: ‖J̃ u − ė‖² + λ²‖u‖² = ‖J q̇ − ė‖² + λ²‖q̇‖²_W.
 ///
-/// It is the yardstick of HierarchicalSolver, not meant for the control loop: it allocates.
+/// It is the yardstick of HierarchicalSolver. Each level keeps its own matrices, sized by the
+/// first `solve` that meets the level with its number of rows: as long as the stack keeps its
+/// shape, `solve` allocates no heap memory, so that timing it beside HierarchicalSolver
+/// measures the algorithm rather than the allocator.
 class ReferenceSolver {
  public:
   ReferenceSolver();
