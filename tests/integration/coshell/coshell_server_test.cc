@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -199,38 +200,48 @@ TEST_F(CoshellServerTest, ScriptsSentThroughRunAndRead) {
 }
 
 TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
-  const std::vector<std::string> malformed{
-      "plug",
-      "plug a",
-      "set",
-      "set coshell",
-      "new",
-      "new VectorSource",
-      "new VectorSource 1bad",
-      "set x.y [3](1,2",
-      "loadPlugin /no/such/plugin.so",
-      "destroy pool",
-      "compute",
-      "get .",
-      "...",
-      "engine.tick 5",
-      "engine.dt -1",
-      "help no-such-command",
-      std::string("get \0\x01\x02 stuff", 13),  // the NUL and control bytes included
-      std::string(100000, '['),
-      std::string(2000, 'x') + ".y",
+  // A signal that exists, so that the malformed literal sent to it is that command's only fault.
+  client_->runAndRead("new VectorSource literal");
+  struct Malformed {
+    std::string command;
+    std::string expectedError;
   };
-  for (const std::string& command : malformed) {
+  // Each input fails for its own fault, and the message says which.
+  const std::vector<Malformed> malformed{
+      {"plug", "plug: expected 2 arguments, got 0"},
+      {"plug a", "plug: expected 2 arguments, got 1"},
+      {"set", "set: expected at least 2 arguments, got 0"},
+      {"set coshell", "set: expected at least 2 arguments, got 1"},
+      {"new", "new: expected 2 arguments, got 0"},
+      {"new VectorSource", "new: expected 2 arguments, got 1"},
+      {"new VectorSource 1bad", "invalid entity name '1bad'"},
+      {"set literal.value [3](1,2", "bad vector literal '[3](1,2': expected ','"},
+      {"loadPlugin /no/such/plugin.so", "loadPlugin: no file '/no/such/plugin.so'"},
+      {"destroy pool", "entity 'pool' is built in and cannot be destroyed"},
+      {"compute", "compute: expected 1 or 2 arguments, got 0"},
+      {"get .", "'.' is not a signal: expected ENTITY.SIGNAL"},
+      {"...", "unknown entity ''"},
+      {"engine.tick 5", "engine.tick: a control loop is ticking this engine"},
+      {"engine.dt -1", "dt must be a positive number of seconds, got -1"},
+      {"help no-such-command", "help: no command or entity 'no-such-command'"},
+      // The NUL and control bytes included: they make one word, "stuff" a second argument.
+      {std::string("get \0\x01\x02 stuff", 13), "get: expected 1 argument, got 2"},
+      // Over-long words are named by their first 64 characters and their length.
+      {std::string(100000, '['), "unknown command '" + std::string(64, '[') + "... (100000 characters)'"},
+      {std::string(2000, 'x') + ".y", "unknown entity '" + std::string(64, 'x') + "... (2000 characters)'"},
+  };
+  for (const auto& [command, expectedError] : malformed) {
+    const std::string shown = command.substr(0, 40);
     try {
       client_->runAndRead(command);
-    } catch (const CommandError&) {
+      ADD_FAILURE() << "'" << shown << "' must fail";
+    } catch (const CommandError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find(expectedError), std::string::npos)
+          << "'" << shown << "': " << message.substr(0, 300);
     }
-    EXPECT_TRUE(server_->process().running()) << "after '" << command.substr(0, 40) << "'";
+    EXPECT_TRUE(server_->process().running()) << "after '" << shown << "'";
   }
-  EXPECT_THROW(client_->runAndRead("plug a"), CommandError);
-  EXPECT_THROW(client_->runAndRead("new VectorSource 1bad"), CommandError);
-  EXPECT_THROW(client_->runAndRead("engine.tick 5"), CommandError) << "the loop owns the clock";
-  EXPECT_THROW(client_->runAndRead("engine.dt -1"), CommandError);
   const std::string list = client_->runAndRead("pool.list");
   EXPECT_NE(list.find("pool (Pool)"), std::string::npos) << list;
   EXPECT_EQ(client_->runAndRead("engine.dt"), "0.005\n");
@@ -279,14 +290,17 @@ TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
     ++rounds;
     ASSERT_EQ(failures, 0) << "round " << rounds;
     ASSERT_EQ(wrongAnswers, 0) << "round " << rounds;
-    // 250 doublings each, from 1: exactly 2^250 when none was lost (powers of two are exact).
+    // 250 doublings each, from 1: exactly 2^250 when none was lost (powers of two are exact, and
+    // `get` prints a double that reads back to the same bits).
     for (int c = 0; c < kClients; ++c) {
-      ASSERT_EQ(client_->runAndRead("get a" + std::to_string(c) + ".doubleIn"), "1.8092513943330656e+75\n")
-          << "client " << c << ", round " << rounds;
+      const std::string answer = client_->runAndRead("get a" + std::to_string(c) + ".doubleIn");
+      char* end = nullptr;
+      const double value = std::strtod(answer.c_str(), &end);
+      ASSERT_EQ(std::string(end), "\n") << answer << "client " << c << ", round " << rounds;
+      ASSERT_EQ(value, std::ldexp(1.0, 250)) << answer << "client " << c << ", round " << rounds;
     }
     elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  EXPECT_EQ(std::ldexp(1.0, 250), 1.8092513943330656e+75);
   const std::string stats = client_->runAndRead("loop.stats");
   const double dtMicroseconds = 5000;
   EXPECT_GT(statistic(stats, "periods"), 0.8 * elapsed / 0.005) << stats;
@@ -294,7 +308,6 @@ TEST_F(CoshellServerTest, ConcurrentClientsWhileTheLoopTicks) {
   // wake-ups of even a SCHED_FIFO thread while both cores serve loopback calls (seen: 5.07 to 8.1 ms
   // from one run to the next, the same code), and timing belongs to the benchmarks.
   RecordProperty("tick_period_p99_us", std::to_string(statistic(stats, "p99")));
-  EXPECT_GT(statistic(stats, "p99"), 0.9 * dtMicroseconds) << stats;
   // The median, not the mean: one stall of the machine (100 ms, seen under a parallel build)
   // moves the mean of 400 periods by 5 % without the loop being at fault.
   EXPECT_NEAR(statistic(stats, "p50"), dtMicroseconds, 0.02 * dtMicroseconds) << stats;

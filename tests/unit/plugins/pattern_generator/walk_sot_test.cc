@@ -1,7 +1,8 @@
 // Walking with the SoT in the loop, as in the case study: the simulated HRP-2 controlled by the
 // SoT controller (scripts/hrp2-init.sot, then `taskLegs` tracking pg.jointref alone in the
 // stack), optionally through the Stabilizer. Each walk ends within 1 cm and 1° of its plan
-// with a tilt under 0.02 rad; stabilized, the robot survives a 5 mm tile and a 200 N push.
+// with a tilt under 0.02 rad; stabilized, the robot survives a 5 mm tile and a 200 N push, each
+// of which makes it fall open loop.
 #include <sot/graph/engine.hh>
 #include <sot/openhrp/sot_controller.hh>
 #include <sot/simulator/control_loop.hh>
@@ -27,6 +28,8 @@ std::string sourceDir() {
 struct Outcome {
   bool fell = false, finished = false;
   double footError = 0, footYawError = 0, maxTilt = 0, distance = 0;
+  // Where the simulated robot ends up turned (world yaw, rad), the simulator's ground truth.
+  double waistYaw = 0, rightFootYaw = 0, leftFootYaw = 0;
 };
 
 struct Walk {
@@ -38,6 +41,7 @@ struct Walk {
 };
 
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
 Outcome walkWithSot(const Walk& walk, const std::string& name) {
   const std::string dir = sourceDir();
@@ -110,10 +114,16 @@ Outcome walkWithSot(const Walk& walk, const std::string& name) {
       std::max(std::abs(std::remainder(yawOf(rightNow.linear()) - yawOf(right.topLeftCorner<3, 3>()), 2 * std::numbers::pi)),
                std::abs(std::remainder(yawOf(leftNow.linear()) - yawOf(left.topLeftCorner<3, 3>()), 2 * std::numbers::pi)));
   o.distance = (0.5 * (rightNow.translation() + leftNow.translation() - startRight - startLeft)).head<2>().norm();
+  o.waistYaw = simulation.sensors().basePose[5];
+  o.rightFootYaw = yawOf(rightNow.linear());
+  o.leftFootYaw = yawOf(leftNow.linear());
   loop.stop();
   std::filesystem::remove(script);
-  std::printf("%s: fell %d, distance %.4f m, foot error %.4f m, yaw error %.3f°, max tilt %.4f rad\n", name.c_str(),
-              o.fell, o.distance, o.footError, o.footYawError * 180 / std::numbers::pi, o.maxTilt);
+  std::printf(
+      "%s: fell %d, distance %.4f m, foot error %.4f m, yaw error %.3f°, max tilt %.4f rad, "
+      "yaw of the waist %.3f°, right foot %.3f°, left foot %.3f°\n",
+      name.c_str(), o.fell, o.distance, o.footError, o.footYawError * 180 / std::numbers::pi, o.maxTilt,
+      degrees(o.waistYaw), degrees(o.rightFootYaw), degrees(o.leftFootYaw));
   return o;
 }
 
@@ -130,28 +140,42 @@ const char* kSixForward = "0 -0.095 0 0.2 0.19 0 0.2 -0.19 0 0.2 0.19 0 0.2 -0.1
 
 TEST(WalkWithSot, SixStepsForward) { expectOnPlan(walkWithSot({kSixForward}, "forward"), 1.2); }
 
+// Each triple turns the next footprint 10° from the previous one, and pg's closing step sets the
+// other foot beside the last: the walk commands 4 × 10° = 40°. The simulated robot's feet and waist
+// must end there within 1°, the yaw accuracy every nominal walk keeps on its plan.
 TEST(WalkWithSot, FourTurningSteps) {
-  expectOnPlan(walkWithSot({"0 -0.095 0 0 0.19 10 0 -0.19 10 0 0.19 10 0 -0.19 10"}, "turning"), 0.0);
+  const Outcome o = walkWithSot({"0 -0.095 0 0 0.19 10 0 -0.19 10 0 0.19 10 0 -0.19 10"}, "turning");
+  expectOnPlan(o, 0.0);
+  constexpr double kCommandedYawDegrees = 4 * 10.0;
+  EXPECT_NEAR(degrees(o.rightFootYaw), kCommandedYawDegrees, 1.0);
+  EXPECT_NEAR(degrees(o.leftFootYaw), kCommandedYawDegrees, 1.0);
+  EXPECT_NEAR(degrees(o.waistYaw), kCommandedYawDegrees, 1.0);
 }
 
 TEST(WalkWithSot, FourSidewaysSteps) {
   expectOnPlan(walkWithSot({"0 -0.095 0 0 0.29 0 0 -0.19 0 0 0.29 0 0 -0.19 0"}, "sideways"), 0.2);
 }
 
+// The same disturbed walks open loop make HRP-2 fall (`fell`: the waist tilted past 0.5 rad or
+// dropped under 0.45 m), so the stabilizer is what keeps it up.
 TEST(WalkWithSot, StabilizedSurvivesATileAndAPush) {
   Walk tile{kSixForward, true, 0.005};
   tile.tileCentre << 0.0095 + 0.6 + 0.015, 0.095 + 0.01;  // under the third step (left foot, 0.6 m)
   const Outcome onTile = walkWithSot(tile, "tile-stabilized");
   EXPECT_FALSE(onTile.fell);
+  EXPECT_LT(onTile.maxTilt, 0.05);
   Walk push{kSixForward, true};
   push.pushForceY = 200;
   push.pushTime = 4.0;
   const Outcome pushed = walkWithSot(push, "push-stabilized");
   EXPECT_FALSE(pushed.fell);
-  // Open loop, side by side (reported, not asserted: WALKING-NOTES.md saw both fall).
+  EXPECT_LT(pushed.maxTilt, 0.1);
+
   tile.stabilized = push.stabilized = false;
-  walkWithSot(tile, "tile-open-loop");
-  walkWithSot(push, "push-open-loop");
+  const Outcome onTileOpenLoop = walkWithSot(tile, "tile-open-loop");
+  EXPECT_TRUE(onTileOpenLoop.fell) << "max tilt " << onTileOpenLoop.maxTilt << " rad";
+  const Outcome pushedOpenLoop = walkWithSot(push, "push-open-loop");
+  EXPECT_TRUE(pushedOpenLoop.fell) << "max tilt " << pushedOpenLoop.maxTilt << " rad";
 }
 
 }  // namespace
