@@ -66,6 +66,12 @@ function(sot_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
     ENVIRONMENT "SOT_PLUGIN_PATH=${SOT_PLUGIN_OUTPUT_DIR};SOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SOT_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  # A GTEST_SKIP() is reported by ctest as "Skipped", not "Passed". A matching skip expression
+  # wins over a failing exit code in ctest, so the expression only matches GoogleTest's list of
+  # skipped tests at the very end of the output: when the list of failed tests follows it, the
+  # run stays a failure.
+  set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION
+    "\\[  SKIPPED \\] [^\n]*, listed below:\n(\\[  SKIPPED \\] [^\n]*\n)*(\n  YOU HAVE [0-9]+ DISABLED TESTS?\n\n)?$")
   # Tests without a label are unit tests (also run in the sanitizer tree).
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)

@@ -1,5 +1,7 @@
 // The committed HRP-2 URDF (simulator/models/hrp2) against the facts of the robot and
 // against the converter that produced it.
+#include "source_tree.hh"
+
 #include <gtest/gtest.h>
 #include <tinyxml.h>
 
@@ -17,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path modelDir() { return fs::path(std::getenv("SOT_SOURCE_DIR")) / "simulator/models/hrp2"; }
+fs::path modelDir() { return sot::test::sourceTreePath("simulator/models/hrp2"); }
 
 std::string readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -48,7 +50,6 @@ std::map<std::string, double> halfSitting() {
 class Hrp2Urdf : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_NE(std::getenv("SOT_SOURCE_DIR"), nullptr);
     model = urdf::parseURDFFile((modelDir() / "hrp2.urdf").string());
     ASSERT_TRUE(model) << "urdfdom cannot parse " << modelDir() / "hrp2.urdf";
   }
@@ -154,11 +155,14 @@ TEST_F(Hrp2Urdf, EveryMeshIsABinaryStlBesideTheUrdf) {
 }
 
 TEST(Hrp2Converter, ReproducesTheCommittedFilesByteForByte) {
-  const fs::path reference = SOT_HRP2_REFERENCE_DIR;
-  if (!fs::exists(reference / "hrp2.rob")) GTEST_SKIP() << "no reference data at " << reference;
-  const fs::path out = fs::path(std::getenv("SOT_BINARY_DIR")) / "model_urdf_test_output";
+  // The converter's inputs are committed (tests/data/hrp2-reference/README.md).
+  const fs::path reference = sot::test::sourceTreePath("tests/data/hrp2-reference");
+  ASSERT_TRUE(fs::exists(reference / "hrp2.rob")) << reference;
+  const char* binaryDir = std::getenv("SOT_BINARY_DIR");
+  ASSERT_NE(binaryDir, nullptr) << "run by ctest, which gives the build folder";
+  const fs::path out = fs::path(binaryDir) / "model_urdf_test_output";
   fs::remove_all(out);
-  const std::string command = (fs::path(std::getenv("SOT_BINARY_DIR")) / "bin/sot-rob2urdf").string() + " " +
+  const std::string command = (fs::path(binaryDir) / "bin/sot-rob2urdf").string() + " " +
                               (reference / "hrp2.rob").string() + " " + (reference / "hrp2-meshes").string() + " " +
                               out.string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
