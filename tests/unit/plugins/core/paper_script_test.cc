@@ -1,87 +1,78 @@
-// The script snippets of the paper's §III-B, verbatim, through sot::script::Interpreter and the
-// sot-core plugin. The entities the paper takes from other plugins (dyn, dyn2, PGselec, pg)
-// are stand-ins with the same signals and commands, holding known values.
+// The script snippets of the paper's §III-B, verbatim, through sot::script::Interpreter on the
+// real classes: sot-core's features, Task and SOT, sot-dynamic's Dynamic (dyn, dyn2) loaded
+// with HRP-2 in half-sitting, sot-pattern-generator's PatternGenerator (pg).
+//
+// Only PGselec is a stand-in: the paper plugs `PGselec.scomref`, a signal no class has (the
+// real selection, sot-core's Selec_of_vector, has `sin` and `sout`). The stand-in forwards the
+// real pg's CoM reference under that name.
+#include "hrp2_half_sitting.hh"
+#include "source_tree.hh"
+
 #include <sot/core/stack_of_tasks.hh>
 #include <sot/graph/engine.hh>
+#include <sot/graph/value_text.hh>
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/load_urdf.hh>
 #include <sot/script/interpreter.hh>
 
 #include <gtest/gtest.h>
+
+#include <Eigen/QR>
 
 #include <memory>
 
 namespace sot::core::test {
 namespace {
 
-constexpr int kDofs = 8;
-
-// Like Dynamic: com, Jcom, and createOpPoint NAME RANK making NAME (pose) and JNAME (Jacobian).
-class StandInDynamic final : public Entity {
+class StandInPGselec final : public Entity {
  public:
-  explicit StandInDynamic(const std::string& name) : Entity(name) {
-    comValue << 0.01, 0.02, 0.7;
-    comJacobian = Matrix::Zero(3, kDofs);
-    comJacobian.leftCols(3).setIdentity();
-    com.publish(comValue, 0);
-    Jcom.publish(comJacobian, 0);
-    addCommand("createOpPoint", {{"NAME", ArgKind::Text}, {"RANK", ArgKind::Integer}}, "an operational point",
-               [this](const CommandArgs& args) {
-                 createOpPoint(args.text(0), args.integer(1));
-                 return std::string();
-               });
+  explicit StandInPGselec(const std::string& name) : Entity(name) {
+    scomref.computeWith([this](Vector& v, Time t) { v = sin(t); }).dependsOn(sin);
   }
-  void createOpPoint(const std::string& point, long rank) {
-    Homogeneous pose = Homogeneous::Identity();
-    pose(1, 3) = rank * 0.01;
-    addDynamicSignal(std::make_unique<Output<Homogeneous>>(this, point, "pose")).publish(pose, 0);
-    addDynamicSignal(std::make_unique<Output<Matrix>>(this, "J" + point, "Jacobian"))
-        .publish(Matrix::Identity(6, kDofs), 0);
-  }
-  Eigen::Vector3d comValue;
-  Matrix comJacobian;
-  Output<Vector> com{this, "com", "centre of mass"};
-  Output<Matrix> Jcom{this, "Jcom", "its Jacobian"};
-};
-
-class StandInSelection final : public Entity {
- public:
-  explicit StandInSelection(const std::string& name) : Entity(name) {
-    scomref.publish((Vector(3) << 0.03, 0, 0.68).finished(), 0);
-  }
-  Output<Vector> scomref{this, "scomref", "the CoM reference of the pattern generator"};
-};
-
-class StandInPatternGenerator final : public Entity {
- public:
-  explicit StandInPatternGenerator(const std::string& name) : Entity(name) {
-    addCommand("parsecmd", {{"ARGS", ArgKind::Rest}}, "a pattern-generator command", [this](const CommandArgs& args) {
-      for (const std::string& w : args.rest(0)) received += (received.empty() ? "" : " ") + w;
-      return std::string();
-    });
-  }
-  std::string received;
+  Input<Vector> sin{this, "sin", "pg's CoM reference"};
+  Output<Vector> scomref{this, "scomref", "the CoM reference of the pattern generator, as the paper names it"};
 };
 
 class PaperScriptTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    Pool& pool = engine.pool();
-    dyn = static_cast<StandInDynamic*>(&pool.add(std::make_unique<StandInDynamic>("dyn"), "Dynamic"));
-    // The paper creates the points on dyn2 and plugs them from dyn: both get them.
-    dyn->createOpPoint("rleg", 6);
-    dyn->createOpPoint("lleg", 12);
-    pool.add(std::make_unique<StandInDynamic>("dyn2"), "Dynamic");
-    pool.add(std::make_unique<StandInSelection>("PGselec"), "Selec_of_vector");
-    pg = static_cast<StandInPatternGenerator*>(
-        &pool.add(std::make_unique<StandInPatternGenerator>("pg"), "PatternGenerator"));
+  // The robot the paper's snippets talk to, standing still in half-sitting: the state comes from
+  // a VectorConstant (no device). The paper plugs dyn.rleg and dyn.lleg after creating them on
+  // dyn2, so dyn gets them here, as scripts/hrp2-init.sot does.
+  void buildRobot() {
+    interpreter.runText(R"(loadPlugin sot-core
+loadPlugin sot-dynamic
+loadPlugin sot-pattern-generator
+new VectorConstant state
+state.set )" + formatValue(sot::test::halfSitting()) + R"(
+new Dynamic dyn
+dyn.load hrp2
+plug state.sout dyn.position
+dyn.createOpPoint rleg 6
+dyn.createOpPoint lleg 12
+new Dynamic dyn2
+dyn2.load hrp2
+plug state.sout dyn2.position
+new PatternGenerator pg
+plug state.sout pg.position
+pg.parsecmd :singlesupporttime 0.7
+new SOT sot
+)",
+                        "robot.sot");
+    engine.pool().add(std::make_unique<StandInPGselec>("PGselec"), "StandInPGselec");
+    interpreter.runText("plug pg.comref PGselec.sin\n", "robot.sot");
   }
+  template <class T>
+  T read(const std::string& signal) {
+    return std::get<T>(engine.pool().signal(signal).read(engine.time()));
+  }
+
   Engine engine;
   script::Interpreter interpreter{engine};
-  StandInDynamic* dyn = nullptr;
-  StandInPatternGenerator* pg = nullptr;
 };
 
-TEST_F(PaperScriptTest, SectionIIIBSnippetsRunVerbatim) {
-  interpreter.runText("loadPlugin sot-core\nnew SOT sot\n", "setup");
+TEST_F(PaperScriptTest, SectionIIIBSnippetsRunVerbatimOnTheRealClasses) {
+  buildRobot();
   const std::string help = interpreter.runText("pool.help\n", "paper");
   EXPECT_EQ(help.rfind("Pool:\n", 0), 0u) << help;
   for (const char* line : {"- list", "- listFeature", "- listTask", "- writegraph"}) {
@@ -96,8 +87,22 @@ set featureComDes.errorIN [3](0,-0,0.64)
 set featureCom.sdes featureComDes
 )",
                       "paper");
-  const Vector first = std::get<Vector>(engine.pool().signal("featureCom.error").read(engine.time()));
-  EXPECT_LT((first - (Vector(3) << 0.01, 0.02, 0.06).finished()).norm(), 1e-15);
+  // dyn's CoM is HRP-2's in half-sitting, as the model library computes it on its own:
+  // 0.808 m high, within 4 mm of the middle of the ankles (0.0095 m ahead of the waist).
+  const model::Model hrp2 = model::loadUrdf(sot::test::hrp2UrdfPath());
+  model::Data data(hrp2);
+  model::forwardKinematics(hrp2, data, sot::test::halfSitting());
+  const Eigen::Vector3d com = model::centerOfMass(hrp2, data);
+  const Vector dynCom = read<Vector>("dyn.com");
+  EXPECT_LT((dynCom - com).norm(), 1e-12) << dynCom.transpose();
+  EXPECT_NEAR(dynCom.x(), 0.01289, 1e-4);
+  EXPECT_NEAR(dynCom.y(), 0.00157, 1e-4);
+  EXPECT_NEAR(dynCom.z(), 0.80850, 1e-4);
+  const Eigen::Vector3d betweenAnkles =
+      0.5 * (read<Homogeneous>("dyn.rleg").topRightCorner<3, 1>() + read<Homogeneous>("dyn.lleg").topRightCorner<3, 1>());
+  EXPECT_LT((dynCom.head<2>() - betweenAnkles.head<2>()).norm(), 0.004);
+  EXPECT_LT((read<Vector>("featureCom.error") - (dynCom - Eigen::Vector3d(0, 0, 0.64))).norm(), 1e-15);
+  EXPECT_EQ(read<Matrix>("featureCom.jacobian"), read<Matrix>("dyn.Jcom"));
 
   interpreter.runText(R"(plug PGselec.scomref featureComDes.errorIN
 new Task taskCom
@@ -113,20 +118,38 @@ plug dyn.lleg featureTwofeet.positionRef
 pg.parsecmd :singlesupporttime 0.780
 )",
                       "paper");
-  const Time t = engine.time();
-  // featureCom: s − s* with s* now from the pattern generator's reference.
-  const Vector expected = (Vector(3) << 0.01 - 0.03, 0.02, 0.7 - 0.68).finished();
-  EXPECT_LT((std::get<Vector>(engine.pool().signal("featureCom.error").read(t)) - expected).norm(), 1e-15);
-  // The SOT: Jcom = [I 0], gain 1, so q̇ = [−e; 0].
+  // Standing, pg's CoM reference is where dyn's CoM is: the CoM task has nothing to do.
+  EXPECT_LT(read<Vector>("featureCom.error").norm(), 1e-12) << read<Vector>("featureCom.error").transpose();
+  // featureTwofeet: the right ankle seen from the left one, 0.19 m to its right, both flat.
+  const Vector twoFeet = read<Vector>("featureTwofeet.error");
+  ASSERT_EQ(twoFeet.size(), 6);
+  EXPECT_LT((twoFeet - (Vector(6) << 0, -0.19, 0, 0, 0, 0).finished()).norm(), 1e-9) << twoFeet.transpose();
+  // The same right ankle from dyn2, which made its own op points in the same model.
+  EXPECT_TRUE(read<Homogeneous>("dyn2.rleg").isApprox(read<Homogeneous>("dyn.rleg"), 1e-15));
+
+  // A walk with the paper's timing: pg's CoM reference leaves dyn's CoM, and the SOT (taskCom
+  // alone, gain 1, no damping) answers with the least-norm q̇ that cancels the error: Jcom·q̇ = −e.
+  interpreter.runText("pg.parsecmd :stepseq 0 -0.095 0 0.2 0.19 0\n", "walk");
   auto& sot = dynamic_cast<StackOfTasks&>(engine.pool().get("sot"));
-  const Vector qdot = sot.control(t);
-  ASSERT_EQ(qdot.size(), kDofs);
-  EXPECT_LT((qdot.head<3>() + expected).norm(), 1e-12);
-  EXPECT_LT(qdot.tail(kDofs - 3).norm(), 1e-12);
-  // featureTwofeet: rleg relative to lleg is 0.06 m to the right.
-  const Vector twoFeet = std::get<Vector>(engine.pool().signal("featureTwofeet.error").read(t));
-  EXPECT_LT((twoFeet - (Vector(6) << 0, -0.06, 0, 0, 0, 0).finished()).norm(), 1e-15);
-  EXPECT_EQ(pg->received, ":singlesupporttime 0.780");
+  int singleSupportTicks = 0;
+  for (int tick = 0; tick < 2000 && read<Vector>("pg.inprocess")[0] == 1.0; ++tick) {
+    engine.tick();
+    if (read<int>("pg.contactphase") != 0) ++singleSupportTicks;
+    const Vector error = read<Vector>("featureCom.error");
+    EXPECT_LT((error - (read<Vector>("dyn.com") - read<Vector>("pg.comref"))).norm(), 1e-15) << "tick " << tick;
+    if (tick % 100 != 0) continue;
+    const Vector qdot = sot.control(engine.time());
+    ASSERT_EQ(sot.failure(), "") << "tick " << tick;
+    ASSERT_EQ(qdot.size(), 36);
+    const Matrix Jcom = read<Matrix>("dyn.Jcom");
+    EXPECT_LT((Jcom * qdot + error).norm(), 1e-9 * (1 + error.norm())) << "tick " << tick;
+    EXPECT_LT((qdot + Jcom.completeOrthogonalDecomposition().pseudoInverse() * error).norm(), 1e-9) << "tick " << tick;
+  }
+  EXPECT_EQ(read<Vector>("pg.inprocess")[0], 0.0) << "the walk ends";
+  // The one step and the closing one, 0.780 s each: the paper's line replaced the 0.7 s before it.
+  EXPECT_EQ(singleSupportTicks, 2 * 156);
+  // pg's CoM reference ends between the feet, 0.2 m ahead; dyn's stayed (nothing moves the robot here).
+  EXPECT_NEAR(read<Vector>("featureCom.error").x(), dynCom.x() - (0.00949046 + 0.2), 2e-3);
 
   EXPECT_EQ(interpreter.runText("pool.listFeature\n"), "featureCom\nfeatureComDes\nfeatureTwofeet\n");
   EXPECT_EQ(interpreter.runText("pool.listTask\n"), "taskCom\n");
