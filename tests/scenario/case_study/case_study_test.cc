@@ -87,7 +87,7 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   shell.runAndRead("tracer.wait");
   simulator.sendSignal(SIGTERM);
   EXPECT_EQ(simulator.wait(30s), 0) << simulator.output();
-  // The person, waiting with its hands out, takes the wrists once they have rested there 3 s (since
+  // The person, waiting with its hands out, takes the wrists once they have rested there 4 s (since
   // the walk ended, or since the switch if that moved them): after the switch has put the force
   // tasks in place, and in time for its moves to end within the run.
   // Each hand is taken when it has rested: the two within a fraction of a second.
@@ -117,9 +117,9 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
 
   // The feet and the wrists as the simulator had them (forward kinematics of the measured joints
   // and waist), against pg's plan from the tracer: the feet where pg planned them once the walk
-  // is over (within 1 cm), then not moving while the person pulls (within 1 mm); the wrists
-  // following the person's 8 cm pull, coming back, and rising with the 5 cm lift: a stiff arm
-  // would hardly move against its 300 N/m spring.
+  // is over (within 1 cm), then not moving while the person pulls (within 3 mm, kFeetStillBound);
+  // the wrists following the person's 8 cm pull, coming back, and rising with the 5 cm lift: a
+  // stiff arm would hardly move against its 300 N/m spring.
   const CsvTable signals(signalsPath);
   const CsvTable robot = simulatedRobot(logPath, directory.path());
   const double from = switched + 0.01;

@@ -59,7 +59,7 @@ TEST(CaseStudyChecks, SeeTheFeetSlideOnASlipperyFloor) {
                        directory.path().string()},
                       {"SOT_BIN_DIR=" + binary("bin")});
   ASSERT_EQ(report.wait(60s), 0) << report.output();
-  EXPECT_NE(report.output().find("verdict: FEET SLID: moved more than 1 mm during the interaction"), std::string::npos)
+  EXPECT_NE(report.output().find("verdict: FEET SLID: moved more than 3 mm during the interaction"), std::string::npos)
       << report.output();
   EXPECT_EQ(report.output().find("the robot stayed up and its feet held"), std::string::npos) << report.output();
 }
