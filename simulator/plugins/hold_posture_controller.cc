@@ -1,4 +1,4 @@
-// A controller plugin that holds HRP-2's half-sitting posture (DESIGN.md §7): joints it
+// A controller plugin that holds HRP-2's half-sitting posture (docs/architecture.md §5): joints it
 // does not know keep the angle their encoder read at start().
 #include <map>
 #include <string>

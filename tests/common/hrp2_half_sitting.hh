@@ -1,4 +1,4 @@
-// HRP-2's half-sitting state (DESIGN.md §7): waist at z = 0.6487, upright, then the 30 joints
+// HRP-2's half-sitting state (docs/architecture.md §5): waist at z = 0.6487, upright, then the 30 joints
 // in OpenHRP order.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The builtins of the script language (DESIGN.md §5) and the executor of one line.
+// The builtins of the script language (docs/script-language.md) and the executor of one line.
 #pragma once
 
 #include "line_lexer.hh"

@@ -1,4 +1,4 @@
-// Every builtin of DESIGN.md §5 and entity commands, checked against the graph itself.
+// Every builtin of docs/script-language.md and entity commands, checked against the graph itself.
 #include "script_fixture.hh"
 
 #include <sot/graph/factory.hh>

@@ -104,7 +104,7 @@ TEST(ControlLoopTest, APluginHoldsHalfSittingFromAnotherPosture) {
   while (simulation.time() < 1.0 - 1e-9) loop.runPeriod();
   loop.stop();
   const auto angle = [&](const char* joint) { return simulation.sensors().jointPositions[simulation.robot().jointIndex(joint)]; };
-  EXPECT_NEAR(angle("RARM_JOINT0"), 0.261799, 1e-3);  // DESIGN.md §7
+  EXPECT_NEAR(angle("RARM_JOINT0"), 0.261799, 1e-3);  // docs/architecture.md §5
   EXPECT_NEAR(angle("HEAD_JOINT1"), 0.0, 1e-3);
   EXPECT_NEAR(angle("RLEG_JOINT3"), 0.872665, 1e-3);
   EXPECT_NEAR(simulation.framePose("BODY").translation().z(), 0.6487, 0.005);

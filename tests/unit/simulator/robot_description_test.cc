@@ -68,7 +68,7 @@ TEST(RobotDescriptionTest, ReadsHrp2InOpenHrpOrder) {
   const int first[] = {0, 6, 12, 14, 16, 23};
   for (int group = 0; group < 6; ++group) EXPECT_EQ(robot.joints[first[group]].name, expected[group]);
   EXPECT_EQ(robot.links[0].name, "BODY");
-  EXPECT_NEAR(robot.totalMass(), 56.037, 0.01);  // BULLET-NOTES.md
+  EXPECT_NEAR(robot.totalMass(), 56.037, 0.01);  // docs/architecture.md §5
   for (const char* frame : {"RLEG_SOLE", "LLEG_SOLE", "RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR",
                             "RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR", "GAZE"}) {
     EXPECT_NE(robot.frame(frame), nullptr) << frame;

@@ -1,5 +1,5 @@
 // Physics of the simulated HRP-2 against the equations and the reference data
-// (BULLET-NOTES.md: 56.037 kg; DESIGN.md §7: waist at 0.6487 m with the soles on the ground).
+// (docs/simulator.md: 56.037 kg; docs/architecture.md §5: waist at 0.6487 m with the soles on the ground).
 #include "sot/simulator/simulation.hh"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The `OpenHRP` entity: the robot as the graph sees it (paper §III-C, DESIGN.md §6).
+// The `OpenHRP` entity: the robot as the graph sees it (paper §III-C, docs/architecture.md §5).
 //
 // Each tick it publishes the robot state and sensors, reads `control` (q̇, the time
 // derivative of the state vector) and integrates q += q̇·dt, free-flyer included. A control

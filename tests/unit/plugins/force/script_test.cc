@@ -1,4 +1,4 @@
-// The case study's switch (DESIGN.md §9 step 3-4) written as a user would: a script loads
+// The case study's switch (docs/case-study.md, the switch) written as a user would: a script loads
 // sot-force, builds taskForce and taskForceLH on Dynamic's wrist op points, and once "walking"
 // is over removes taskLegs and pushes them. The device is stood for by VectorConstants (state,
 // and the wrist sensors, which read each hand's weight plus the person's push).

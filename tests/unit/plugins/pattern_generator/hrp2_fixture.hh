@@ -1,4 +1,4 @@
-// HRP-2 in half-sitting (DESIGN.md §7), for the walking tests.
+// HRP-2 in half-sitting (docs/architecture.md §5), for the walking tests.
 #pragma once
 
 #include <sot/model/load_urdf.hh>

@@ -29,7 +29,7 @@ TEST(PreviewController, RiccatiSolutionSatisfiesTheEquation) {
       A.transpose() * P * A - A.transpose() * P * b * b.transpose() * P * A / (R + b.dot(P * b)) + Q - P;
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9 * P.cwiseAbs().maxCoeff());
   EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-9 * P.cwiseAbs().maxCoeff());
-  // WALKING-NOTES.md: plain iteration converged in about 1300 iterations.
+  // docs/walking.md: plain iteration converged in about 1300 iterations.
   EXPECT_GT(controller.riccatiIterations(), 800);
   EXPECT_LT(controller.riccatiIterations(), 2000);
 }

@@ -1,4 +1,4 @@
-// Support polygons of HRP-2's feet for the walking tests: the sole box of BULLET-NOTES.md
+// Support polygons of HRP-2's feet for the walking tests: the sole box of docs/simulator.md
 // (0.2412 × 0.138 m centred 0.015 m ahead of and 0.010 m outward from the ankle).
 #pragma once
 

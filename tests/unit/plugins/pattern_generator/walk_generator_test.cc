@@ -78,7 +78,7 @@ TEST_F(WalkGeneratorTest, ZmpPlanStaysInsideTheSupportPolygonWithACentimetreMarg
     }
     EXPECT_GE(worst, 0.01) << passes << " correction passes";
     const double rms = std::sqrt(squares / generator.length());
-    // WALKING-NOTES.md: the plan's multibody ZMP is 1.4–1.8 cm RMS from the cart-table reference;
+    // docs/walking.md: the plan's multibody ZMP is 1.4–1.8 cm RMS from the cart-table reference;
     // the correction passes bring it closer.
     if (passes == 0) {
       EXPECT_GT(rms, 0.010);

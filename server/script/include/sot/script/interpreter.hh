@@ -1,4 +1,4 @@
-// The script language of the Stack of Tasks (DESIGN.md §5): line oriented, `#` comments.
+// The script language of the Stack of Tasks (docs/script-language.md): line oriented, `#` comments.
 //
 //   loadPlugin NAME | unloadPlugin NAME | new CLASS NAME | destroy NAME
 //   plug A.out B.in | unplug B.in | set E.sig VALUE | get E.sig | compute E.sig [T]
