@@ -19,6 +19,12 @@ sot_library(sot_simulator
     src/reference_guard.cc
     src/person.cc
     src/simulation.cc
+    src/physics_world.cc
+    src/robot_body.cc
+    src/joint_servos.cc
+    src/external_loads.cc
+    src/force_sensors.cc
+    src/waist_imu.cc
     src/joint_servo.cc
     src/multi_body_pgs_solver.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
