@@ -12,7 +12,7 @@
 //   Tracer/dump, Tracer/copyOfTheRows
 #include "hrp2_stack.hh"
 
-#include <sot/core/tracer.hh>
+#include <sot/core/tools/tracer.hh>
 
 #include <sot/solver/hierarchical_solver.hh>
 #include <sot/solver/reference_solver.hh>

@@ -4,7 +4,7 @@
 #include "hrp2_stack.hh"
 
 #include <allocation_counter.hh>
-#include <sot/core/tracer.hh>
+#include <sot/core/tools/tracer.hh>
 
 #include <gtest/gtest.h>
 

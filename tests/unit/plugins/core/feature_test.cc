@@ -2,13 +2,13 @@
 // the error, on HRP-2 frames computed by sot_model.
 #include "hrp2_kinematics.hh"
 
-#include <sot/core/feature_generic.hh>
-#include <sot/core/feature_joint_limits.hh>
-#include <sot/core/feature_point6d.hh>
-#include <sot/core/feature_point6d_relative.hh>
-#include <sot/core/feature_posture.hh>
-#include <sot/core/feature_visual_point.hh>
-#include <sot/core/rotation_vector.hh>
+#include <sot/core/feature/feature_generic.hh>
+#include <sot/core/feature/feature_joint_limits.hh>
+#include <sot/core/feature/feature_point6d.hh>
+#include <sot/core/feature/feature_point6d_relative.hh>
+#include <sot/core/feature/feature_posture.hh>
+#include <sot/core/feature/feature_visual_point.hh>
+#include <sot/core/feature/rotation_vector.hh>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

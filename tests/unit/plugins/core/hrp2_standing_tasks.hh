@@ -9,11 +9,11 @@
 
 #include "hrp2_kinematics.hh"
 
-#include <sot/core/feature_generic.hh>
-#include <sot/core/feature_point6d.hh>
-#include <sot/core/feature_posture.hh>
-#include <sot/core/stack_of_tasks.hh>
-#include <sot/core/task.hh>
+#include <sot/core/feature/feature_generic.hh>
+#include <sot/core/feature/feature_point6d.hh>
+#include <sot/core/feature/feature_posture.hh>
+#include <sot/core/task/stack_of_tasks.hh>
+#include <sot/core/task/task.hh>
 #include <sot/graph/engine.hh>
 
 #include <string>

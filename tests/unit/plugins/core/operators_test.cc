@@ -1,5 +1,5 @@
 // The small operators and the Tracer, created by name from the sot-core plugin.
-#include <sot/core/tracer.hh>
+#include <sot/core/tools/tracer.hh>
 #include <sot/graph/engine.hh>
 
 #include <Eigen/Geometry>

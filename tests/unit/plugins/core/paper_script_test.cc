@@ -8,7 +8,7 @@
 #include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
 
-#include <sot/core/stack_of_tasks.hh>
+#include <sot/core/task/stack_of_tasks.hh>
 #include <sot/graph/engine.hh>
 #include <sot/graph/value_text.hh>
 #include <sot/model/center_of_mass.hh>

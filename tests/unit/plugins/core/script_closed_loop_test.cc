@@ -5,8 +5,8 @@
 #include "hrp2_kinematics.hh"
 #include "source_tree.hh"
 
-#include <sot/core/stack_of_tasks.hh>
-#include <sot/core/vector_constant.hh>
+#include <sot/core/operator/vector_constant.hh>
+#include <sot/core/task/stack_of_tasks.hh>
 #include <sot/graph/engine.hh>
 #include <sot/graph/value_text.hh>
 #include <sot/script/interpreter.hh>

@@ -1,9 +1,9 @@
 // Task, GainAdaptive and SOT, created by name from the sot-core plugin: the control against
 // sot::solver::ReferenceSolver fed with the same stack, the stack commands, and bad input.
-#include <sot/core/feature_generic.hh>
-#include <sot/core/gain_adaptive.hh>
-#include <sot/core/stack_of_tasks.hh>
-#include <sot/core/task.hh>
+#include <sot/core/feature/feature_generic.hh>
+#include <sot/core/task/gain_adaptive.hh>
+#include <sot/core/task/stack_of_tasks.hh>
+#include <sot/core/task/task.hh>
 #include <sot/graph/engine.hh>
 #include <sot/solver/reference_solver.hh>
 

@@ -1,6 +1,6 @@
 // TracerRing alone: it keeps the last `capacity` rows, tells a reader whether the pusher came
 // round onto the row it read, and pushes without allocating.
-#include <sot/core/tracer_ring.hh>
+#include <sot/core/tools/tracer_ring.hh>
 
 #include <allocation_counter.hh>
 

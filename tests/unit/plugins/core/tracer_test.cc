@@ -1,7 +1,7 @@
 // The Tracer's dump while recording goes on: written from the ring buffer by a thread of its own,
 // never waited for by the commands of the control loop, and honest about rows the ring came
 // round onto before they were written.
-#include <sot/core/tracer.hh>
+#include <sot/core/tools/tracer.hh>
 #include <sot/graph/engine.hh>
 
 #include <gtest/gtest.h>

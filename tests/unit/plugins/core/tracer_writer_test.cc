@@ -1,8 +1,8 @@
 // TracerWriter alone: a dump is its header then the ring's rows as CSV, dumps are written in turn,
 // rows the ring came round onto before the dump reached them are left out and counted, and a
 // dump that fails says so.
-#include <sot/core/tracer_ring.hh>
-#include <sot/core/tracer_writer.hh>
+#include <sot/core/tools/tracer_ring.hh>
+#include <sot/core/tools/tracer_writer.hh>
 #include <sot/graph/types.hh>
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // velocities of A q̈ = Jᵀf − JᵀBJ q̇ integrated in joint space with a direct solve, the exact
 // solution of eq. 11 (a matrix exponential), its steady state B⁻¹f; then the sensor's bias, the
 // dead band, the saturation, bad inputs and the allocation-free tick.
-#include <sot/core/stack_of_tasks.hh>
+#include <sot/core/task/stack_of_tasks.hh>
 #include <sot/force/task_force.hh>
 #include <sot/graph/engine.hh>
 

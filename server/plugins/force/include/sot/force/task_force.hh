@@ -18,8 +18,8 @@
 // the tick, as for any failing task, `status` says why, and ṙ* starts again from 0.
 #pragma once
 
-#include <sot/core/jacobian_frame.hh>
-#include <sot/core/task.hh>
+#include <sot/core/feature/jacobian_frame.hh>
+#include <sot/core/task/task.hh>
 #include <sot/force/admittance.hh>
 
 #include <Eigen/Cholesky>

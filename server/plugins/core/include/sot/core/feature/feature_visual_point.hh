@@ -1,0 +1,26 @@
+// FeatureVisualPoint: a point seen by a camera, s = (x, y) = (X/Z, Y/Z) in normalised image
+// coordinates, with depth Z. J = L·Jq with the classic interaction matrix
+//   L = [ −1/Z   0    x/Z   x·y     −(1+x²)   y ]
+//       [  0   −1/Z   y/Z   1+y²    −x·y     −x ]
+// and Jq the 6×n Jacobian [v; ω] of the camera frame, in the camera frame.
+#pragma once
+
+#include <sot/core/feature/feature.hh>
+
+namespace sot::core {
+
+class FeatureVisualPoint : public Feature {
+ public:
+  explicit FeatureVisualPoint(const std::string& name);
+  const Vector& value(Time t) override { return xy(t); }
+
+  Input<Vector> xy{this, "xy", "image point (x, y), normalised coordinates"};
+  Input<double> Z{this, "Z", "depth of the point in the camera frame", 1.0};
+  Input<Matrix> Jq{this, "Jq", "6×n Jacobian [v; ω] of the camera, camera frame"};
+
+ protected:
+  void computeError(Vector& fullError, Time t) override;
+  void computeJacobian(Matrix& fullJacobian, Time t) override;
+};
+
+}  // namespace sot::core

@@ -1,0 +1,68 @@
+#include <sot/core/feature/feature_joint_limits.hh>
+
+#include <sot/graph/value_text.hh>
+
+#include <cmath>
+
+namespace sot::core {
+namespace {
+
+// Distance of q past the safe band of [lower, upper], 0 inside it or for an unbounded joint.
+double pastSafeBand(double q, double lower, double upper, double margin) {
+  if (!std::isfinite(lower) || !std::isfinite(upper)) return 0;
+  const double band = margin * (upper - lower);
+  if (q > upper - band) return q - (upper - band);
+  if (q < lower + band) return q - (lower + band);
+  return 0;
+}
+
+}  // namespace
+
+FeatureJointLimits::FeatureJointLimits(const std::string& name) : Feature(name) {
+  error.dependsOn(joint, upperJl, lowerJl);
+  jacobian.dependsOn(joint, upperJl, lowerJl);
+  addCommand("margin", {{"FRACTION", ArgKind::Number, true}},
+             "print, or set, the fraction of each joint's range kept free at both ends", [this](const CommandArgs& args) {
+               if (args.has(0)) setMargin(args.number(0));
+               return formatNumber(margin_) + "\n";
+             });
+}
+
+void FeatureJointLimits::setMargin(double margin) {
+  if (!(margin >= 0 && margin < 0.5)) {
+    throw GraphError(this->name() + ".margin: expected a fraction in [0, 0.5), got " + formatNumber(margin));
+  }
+  margin_ = margin;
+  error.invalidate();
+  jacobian.invalidate();
+}
+
+void FeatureJointLimits::checkSizes(Time t) {
+  const auto n = joint(t).size();
+  if (upperJl(t).size() != n || lowerJl(t).size() != n) {
+    throw GraphError(this->name() + ": joint has " + std::to_string(n) + " entries, upperJl " +
+                     std::to_string(upperJl(t).size()) + ", lowerJl " + std::to_string(lowerJl(t).size()));
+  }
+}
+
+void FeatureJointLimits::computeError(Vector& fullError, Time t) {
+  checkSizes(t);
+  const Vector& q = joint(t);
+  const Vector& upper = upperJl(t);
+  const Vector& lower = lowerJl(t);
+  fullError.resize(q.size());
+  for (Eigen::Index i = 0; i < q.size(); ++i) fullError[i] = pastSafeBand(q[i], lower[i], upper[i], margin_);
+}
+
+void FeatureJointLimits::computeJacobian(Matrix& fullJacobian, Time t) {
+  checkSizes(t);
+  const Vector& q = joint(t);
+  const Vector& upper = upperJl(t);
+  const Vector& lower = lowerJl(t);
+  fullJacobian.setZero(q.size(), q.size());
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (pastSafeBand(q[i], lower[i], upper[i], margin_) != 0) fullJacobian(i, i) = 1;
+  }
+}
+
+}  // namespace sot::core
