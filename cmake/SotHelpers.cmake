@@ -1,14 +1,5 @@
 # Helpers shared by every folder of the project.
 
-# Each folder owns its CMakeLists.txt; a folder not yet written is skipped, and so is one
-# named in SOT_SKIP_DIRS (e.g. -DSOT_SKIP_DIRS="simulator;tests/bench/model").
-set(SOT_SKIP_DIRS "" CACHE STRING "Source folders to leave out of the build")
-macro(sot_add_subdirectory_if_present dir)
-  file(RELATIVE_PATH _sot_rel ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT _sot_rel IN_LIST SOT_SKIP_DIRS)
-    add_subdirectory(${dir})
-  endif()
-endmacro()
 
 # Warnings are errors on our own code, never on third-party headers.
 function(sot_target_warnings target)
@@ -41,16 +32,6 @@ function(sot_library name)
   endif()
 endfunction()
 
-# An entity plugin: a module loaded by `loadPlugin NAME` from the plugin folder.
-function(sot_plugin name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_library(${name} MODULE ${ARG_SOURCES})
-  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${SOT_PLUGIN_OUTPUT_DIR}
-    INSTALL_RPATH "$ORIGIN/../..")
-  target_link_libraries(${name} PRIVATE Sot::sot_graph ${ARG_LIBS})
-  sot_target_warnings(${name})
-  install(TARGETS ${name} LIBRARY DESTINATION ${SOT_PLUGIN_INSTALL_DIR})
-endfunction()
 
 # A GoogleTest executable registered with ctest.
 function(sot_test name)
@@ -82,12 +63,11 @@ endfunction()
 # A benchmark executable (never run by ctest: figures are printed, not asserted).
 function(sot_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  if(NOT SOT_BUILD_BENCHMARKS)
-    return()
-  endif()
   find_package(benchmark REQUIRED)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE benchmark::benchmark Sot::source_tree ${ARG_LIBS})
   sot_target_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
+
+include(SotPlugin)

@@ -11,5 +11,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/StackOfTasksConfig.cma
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/StackOfTasks)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/StackOfTasksConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
+# sot_plugin() beside the config, in the build tree as in the install tree.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/SotPlugin.cmake ${PROJECT_BINARY_DIR}/SotPlugin.cmake COPYONLY)
 install(FILES ${PROJECT_BINARY_DIR}/StackOfTasksConfig.cmake ${PROJECT_BINARY_DIR}/StackOfTasksConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/StackOfTasks)
+  ${PROJECT_SOURCE_DIR}/cmake/SotPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/StackOfTasks)

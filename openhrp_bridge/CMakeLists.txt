@@ -1,10 +1,6 @@
 # The SoT as the OpenHRP-style controller of the simulated robot: the `OpenHRP` device entity,
 # the controller (engine + interpreter + coshell), the module sot-simulator loads, and
 # sot-controller, which serves the same controller to a remote simulator over CORBA.
-if(NOT TARGET sot_coshell OR NOT TARGET sot_simulator)
-  return()
-endif()
-
 sot_library(sot_openhrp
   SOURCES src/device.cc src/sot_controller.cc
   PUBLIC_LIBS Sot::sot_graph Sot::sot_script Sot::sot_controller_api

@@ -51,13 +51,13 @@ sot_library(sot_simulator_corba
   PRIVATE_LIBS Sot::idl_OpenHRP)
 target_include_directories(sot_simulator_corba PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
-add_executable(sot-simulator app/sot_simulator.cc)
+add_executable(sot-simulator src/sot_simulator_main.cc)
 target_link_libraries(sot-simulator PRIVATE Sot::sot_simulator Sot::sot_simulator_corba Boost::program_options)
 target_compile_definitions(sot-simulator PRIVATE
   SOT_SIMULATOR_DEFAULT_SCENE="${CMAKE_CURRENT_SOURCE_DIR}/scenes/default.scene")
 sot_target_warnings(sot-simulator)
 
-add_executable(sot-remote-controller app/sot_remote_controller.cc)
+add_executable(sot-remote-controller src/sot_remote_controller_main.cc)
 target_link_libraries(sot-remote-controller PRIVATE Sot::sot_simulator Sot::sot_simulator_corba Boost::program_options)
 sot_target_warnings(sot-remote-controller)
 install(TARGETS sot-simulator sot-remote-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

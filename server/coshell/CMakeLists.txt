@@ -10,8 +10,6 @@ sot_library(sot_orb
 target_include_directories(sot_orb SYSTEM PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/idl/generated>)
 add_dependencies(sot_orb idl_SOT_Server_Command)
 
-if(TARGET sot_script)
-  sot_library(sot_coshell
-    SOURCES src/coshell_entity.cc src/tick_loop.cc src/command_servant.cc src/coshell_server.cc
-    PUBLIC_LIBS Sot::sot_orb Sot::sot_graph Sot::sot_script)
-endif()
+sot_library(sot_coshell
+  SOURCES src/coshell_entity.cc src/tick_loop.cc src/command_servant.cc src/coshell_server.cc
+  PUBLIC_LIBS Sot::sot_orb Sot::sot_graph Sot::sot_script)

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/control_loop.hh"
+#include <sot/simulator/control_loop.hh>
 
 namespace sot::simulator {
 

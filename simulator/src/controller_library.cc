@@ -1,4 +1,4 @@
-#include "sot/simulator/controller_library.hh"
+#include <sot/simulator/controller_library.hh>
 
 #include <dlfcn.h>
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/csv_log.hh"
+#include <sot/simulator/csv_log.hh>
 
 #include <stdexcept>
 

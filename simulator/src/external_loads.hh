@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "robot_body.hh"
-#include "sot/simulator/person.hh"
-#include "sot/simulator/robot_description.hh"
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/person.hh>
+#include <sot/simulator/robot_description.hh>
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "bullet_conversions.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator {
 

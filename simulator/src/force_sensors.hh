@@ -10,8 +10,8 @@
 
 #include "external_loads.hh"
 #include "robot_body.hh"
-#include "sot/simulator/controller.hh"
-#include "sot/simulator/robot_description.hh"
+#include <sot/simulator/controller.hh>
+#include <sot/simulator/robot_description.hh>
 
 namespace sot::simulator {
 

@@ -10,9 +10,9 @@
 
 #include "joint_servo.hh"
 #include "robot_body.hh"
-#include "sot/simulator/reference_guard.hh"
-#include "sot/simulator/robot_description.hh"
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/reference_guard.hh>
+#include <sot/simulator/robot_description.hh>
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "multi_body_pgs_solver.hh"
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/reference_guard.hh"
+#include <sot/simulator/reference_guard.hh>
 
 #include <cmath>
 #include <iostream>

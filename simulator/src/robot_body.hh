@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "physics_world.hh"
-#include "sot/simulator/robot_description.hh"
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/robot_description.hh>
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/robot_description.hh"
+#include <sot/simulator/robot_description.hh>
 
 #include <urdf_parser/urdf_parser.h>
 

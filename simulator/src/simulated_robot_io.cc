@@ -1,4 +1,4 @@
-#include "sot/simulator/simulated_robot_io.hh"
+#include <sot/simulator/simulated_robot_io.hh>
 
 namespace sot::simulator {
 

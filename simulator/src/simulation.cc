@@ -2,7 +2,7 @@
 // servos, the external loads and the sensors, and steps them: each physics step drives the
 // servos, applies the loads, steps Bullet and reads the links back; after each control period
 // the sensors are sampled.
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/simulation.hh>
 
 #include <algorithm>
 #include <limits>

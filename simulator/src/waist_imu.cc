@@ -2,7 +2,7 @@
 #include "waist_imu.hh"
 
 #include "bullet_conversions.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator {
 

@@ -3,7 +3,7 @@
 // the waist's ground-truth world pose for the log.
 
 #include "robot_body.hh"
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator {
 

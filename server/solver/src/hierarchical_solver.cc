@@ -1,4 +1,4 @@
-#include "sot/solver/hierarchical_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
 
 #include <Eigen/Householder>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/reference_solver.hh>
 
 #include <Eigen/SVD>
 #include <vector>

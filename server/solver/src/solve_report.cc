@@ -1,4 +1,4 @@
-#include "sot/solver/solve_report.hh"
+#include <sot/solver/solve_report.hh>
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "sot/solver/solver_input_error.hh"
+#include <sot/solver/solver_input_error.hh>
 
 namespace sot::solver {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "sot/solver/rank_threshold.hh"
-#include "sot/solver/solver_input_error.hh"
+#include <sot/solver/rank_threshold.hh>
+#include <sot/solver/solver_input_error.hh>
 
 namespace sot::solver {
 namespace {

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "sot/solver/task_level.hh"
+#include <sot/solver/task_level.hh>
 
 namespace sot::solver {
 

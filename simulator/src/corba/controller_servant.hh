@@ -6,7 +6,7 @@
 
 #include "OpenHRP.hh"
 #include "corba/remote_robot_io.hh"
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator::corba {
 

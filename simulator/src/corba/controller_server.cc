@@ -1,4 +1,4 @@
-#include "sot/simulator/corba/controller_server.hh"
+#include <sot/simulator/corba/controller_server.hh>
 
 #include <csignal>
 #include <iostream>

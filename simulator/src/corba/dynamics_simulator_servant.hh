@@ -4,7 +4,7 @@
 #include <mutex>
 
 #include "OpenHRP.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator::corba {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "OpenHRP.hh"
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator::corba {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "OpenHRP.hh"
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator::corba {
 

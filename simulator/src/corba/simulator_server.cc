@@ -1,4 +1,4 @@
-#include "sot/simulator/corba/simulator_server.hh"
+#include <sot/simulator/corba/simulator_server.hh>
 
 #include "corba/corba_context.hh"
 #include "corba/dynamics_simulator_servant.hh"

@@ -1,6 +1,2 @@
-if(TARGET sot_coshell)
-  sot_benchmark(bench_coshell SOURCES bench_coshell.cc LIBS Sot::sot_coshell)
-  if(TARGET bench_coshell)
-    add_dependencies(bench_coshell sot-test-entities)
-  endif()
-endif()
+sot_benchmark(bench_coshell SOURCES bench_coshell.cc LIBS Sot::sot_coshell)
+add_dependencies(bench_coshell sot-test-entities)

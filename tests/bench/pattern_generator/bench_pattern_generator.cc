@@ -3,7 +3,7 @@
 // and a whole walk sample by sample, beside a plain Newton IK on the model's Jacobians solving
 // the same references in the same run. The earlier prototype's preview + IK per tick
 // (docs/walking.md) was not measured here: the summary quotes it as a goal.
-#include "walk_generator.hh"
+#include <sot/pattern_generator/walk_generator.hh>
 
 #include <sot/model/center_of_mass.hh>
 #include <sot/model/forward_kinematics.hh>

@@ -3,8 +3,8 @@
 // what the references are worth physically, with and without the stabilizer.
 #pragma once
 
-#include "ankle_damping_control.hh"
-#include "walk_generator.hh"
+#include <sot/pattern_generator/ankle_damping_control.hh>
+#include <sot/pattern_generator/walk_generator.hh>
 
 #include <string>
 #include <vector>

@@ -1,4 +1,2 @@
 sot_benchmark(bench_script SOURCES script_bench.cc LIBS Sot::sot_script)
-if(TARGET bench_script)
-  add_dependencies(bench_script sot-test-entities)
-endif()
+add_dependencies(bench_script sot-test-entities)

@@ -1,7 +1,5 @@
 sot_benchmark(bench_simulator SOURCES bench_simulator.cc LIBS Sot::sot_simulator)
-if(TARGET bench_simulator)
-  add_dependencies(bench_simulator hold_posture_controller)
-  target_compile_definitions(bench_simulator PRIVATE
-    SOT_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/simulator/scenes/default.scene"
-    SOT_HOLD_POSTURE_CONTROLLER="$<TARGET_FILE:hold_posture_controller>")
-endif()
+add_dependencies(bench_simulator hold_posture_controller)
+target_compile_definitions(bench_simulator PRIVATE
+  SOT_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/simulator/scenes/default.scene"
+  SOT_HOLD_POSTURE_CONTROLLER="$<TARGET_FILE:hold_posture_controller>")

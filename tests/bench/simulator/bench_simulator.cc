@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "sot/simulator/control_loop.hh"
-#include "sot/simulator/controller_library.hh"
-#include "sot/simulator/simulated_robot_io.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/control_loop.hh>
+#include <sot/simulator/controller_library.hh>
+#include <sot/simulator/simulated_robot_io.hh>
+#include <sot/simulator/simulation.hh>
 
 namespace {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "sample_stacks.hh"
-#include "sot/solver/hierarchical_solver.hh"
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/reference_solver.hh>
 
 namespace {
 

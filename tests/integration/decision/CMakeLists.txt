@@ -1,8 +1,5 @@
 # The decision server and the planner over real processes: omniNames, a robot-less sot-server
 # with the real pattern generator, sot-planner and sot-decision.
-if(NOT TARGET sot-decision OR NOT TARGET sot-planner OR NOT TARGET sot-server OR NOT TARGET sot-pattern-generator)
-  return()
-endif()
 foreach(_test decision_walk_test decision_failure_test)
   sot_test(integration_${_test} SOURCES ${_test}.cc
     LIBS Sot::sot_client Sot::sot_orb Sot::idl_Decision Sot::idl_PathPlanner TIMEOUT 240 LABELS integration)

@@ -1,5 +1,3 @@
-if(TARGET sot_openhrp)
-  sot_test(scenario_bridge_standing_test SOURCES standing_test.cc
-    LIBS Sot::sot_openhrp Sot::sot_simulator LABELS scenario TIMEOUT 600)
-  add_dependencies(scenario_bridge_standing_test sot-core sot-dynamic)
-endif()
+sot_test(scenario_bridge_standing_test SOURCES standing_test.cc
+  LIBS Sot::sot_openhrp Sot::sot_simulator LABELS scenario TIMEOUT 600)
+add_dependencies(scenario_bridge_standing_test sot-core sot-dynamic)

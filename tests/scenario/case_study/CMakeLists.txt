@@ -1,11 +1,9 @@
 # The case study end to end: real omniNames, sot-simulator with the SoT in-process, sot-planner,
 # sot-decision and a coshell client; and its checks shown to fail on a robot whose feet slide.
-if(TARGET sot-decision AND TARGET sot-planner AND TARGET sot-simulator)
-  foreach(test case_study slippery_floor)
-    sot_test(scenario_${test}_test SOURCES ${test}_test.cc LIBS Sot::sot_client Sot::sot_orb
-      LABELS scenario TIMEOUT 240)
-    add_dependencies(scenario_${test}_test sot-decision sot-planner sot-simulator sot-openhrp-controller
-      sot-trace-kinematics sot-core sot-dynamic sot-pattern-generator sot-force)
-    set_tests_properties(scenario_${test}_test PROPERTIES RUN_SERIAL TRUE)
-  endforeach()
-endif()
+foreach(test case_study slippery_floor)
+  sot_test(scenario_${test}_test SOURCES ${test}_test.cc LIBS Sot::sot_client Sot::sot_orb
+    LABELS scenario TIMEOUT 240)
+  add_dependencies(scenario_${test}_test sot-decision sot-planner sot-simulator sot-openhrp-controller
+    sot-trace-kinematics sot-core sot-dynamic sot-pattern-generator sot-force)
+  set_tests_properties(scenario_${test}_test PROPERTIES RUN_SERIAL TRUE)
+endforeach()

@@ -1,3 +1,1 @@
-if(TARGET Sot::sot_coshell)
-  sot_test(coshell_probes_test SOURCES probes_test.cc LIBS Sot::sot_coshell Sot::allocation_counter)
-endif()
+sot_test(coshell_probes_test SOURCES probes_test.cc LIBS Sot::sot_coshell Sot::allocation_counter)

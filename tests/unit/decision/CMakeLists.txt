@@ -1,5 +1,2 @@
 # The decision machine's transition table, without servers.
-if(NOT TARGET sot_decision)
-  return()
-endif()
 sot_test(decision_state_table_test SOURCES state_table_test.cc LIBS Sot::sot_decision)

@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "hrp2_fixture.hh"
-#include "sot/model/center_of_mass.hh"
-#include "sot/model/forward_kinematics.hh"
-#include "sot/model/frame_jacobian.hh"
-#include "sot/model/inverse_dynamics.hh"
-#include "sot/model/joint_space_inertia.hh"
-#include "sot/model/zmp.hh"
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/inverse_dynamics.hh>
+#include <sot/model/joint_space_inertia.hh>
+#include <sot/model/zmp.hh>
 
 // Counted at malloc, not only at operator new: Eigen allocates with malloc directly, and
 // operator new ends there too. glibc's __libc_* entry points do the actual work.

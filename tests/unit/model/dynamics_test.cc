@@ -6,13 +6,13 @@
 #include <Eigen/Eigenvalues>
 
 #include "hrp2_fixture.hh"
-#include "sot/model/center_of_mass.hh"
-#include "sot/model/forward_kinematics.hh"
-#include "sot/model/frame_jacobian.hh"
-#include "sot/model/inverse_dynamics.hh"
-#include "sot/model/joint_space_inertia.hh"
-#include "sot/model/model_error.hh"
-#include "sot/model/zmp.hh"
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/inverse_dynamics.hh>
+#include <sot/model/joint_space_inertia.hh>
+#include <sot/model/model_error.hh>
+#include <sot/model/zmp.hh>
 
 namespace sot::model {
 namespace {

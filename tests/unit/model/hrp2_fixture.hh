@@ -5,7 +5,7 @@
 #include <random>
 #include <string>
 
-#include "sot/model/load_urdf.hh"
+#include <sot/model/load_urdf.hh>
 #include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
 

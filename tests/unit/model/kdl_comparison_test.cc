@@ -9,11 +9,11 @@
 
 #include "hrp2_fixture.hh"
 #include "kdl_tree_from_model.hh"
-#include "sot/model/center_of_mass.hh"
-#include "sot/model/forward_kinematics.hh"
-#include "sot/model/frame_jacobian.hh"
-#include "sot/model/inverse_dynamics.hh"
-#include "sot/model/joint_space_inertia.hh"
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/inverse_dynamics.hh>
+#include <sot/model/joint_space_inertia.hh>
 
 namespace sot::model {
 namespace {

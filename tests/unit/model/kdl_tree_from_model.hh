@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sot/model/model.hh"
+#include <sot/model/model.hh>
 
 namespace sot::model::test {
 

@@ -5,11 +5,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "hrp2_fixture.hh"
-#include "sot/model/center_of_mass.hh"
-#include "sot/model/forward_kinematics.hh"
-#include "sot/model/frame_jacobian.hh"
-#include "sot/model/free_flyer.hh"
-#include "sot/model/model_error.hh"
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/free_flyer.hh>
+#include <sot/model/model_error.hh>
 
 namespace sot::model {
 namespace {

@@ -1,5 +1,5 @@
 // Loading the HRP-2 URDF into a Model, and every malformed input it must reject.
-#include "sot/model/load_urdf.hh"
+#include <sot/model/load_urdf.hh>
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "hrp2_fixture.hh"
-#include "sot/model/model_error.hh"
+#include <sot/model/model_error.hh>
 
 namespace sot::model {
 namespace {

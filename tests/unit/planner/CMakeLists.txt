@@ -1,6 +1,3 @@
 # The footstep planner, checked against the pattern generator's own footprint composition and
 # feasibility test (sot_walking), and against HRP-2's half-sitting stance.
-if(NOT TARGET sot_planner OR NOT TARGET sot_walking)
-  return()
-endif()
 sot_test(planner_footstep_test SOURCES footstep_planner_test.cc LIBS Sot::sot_planner sot_walking)

@@ -1,9 +1,9 @@
 #include <sot/planner/footstep_planner.hh>
 
-#include "footstep_plan.hh"
+#include <sot/pattern_generator/footstep_plan.hh>
+#include <sot/pattern_generator/walk_generator.hh>
 #include "hrp2_half_sitting.hh"
 #include "source_tree.hh"
-#include "walk_generator.hh"
 
 #include <sot/model/load_urdf.hh>
 

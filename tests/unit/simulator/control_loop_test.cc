@@ -1,5 +1,5 @@
 // The controller bridge: OpenHRP call order, plugins loaded by path, references guarded.
-#include "sot/simulator/control_loop.hh"
+#include <sot/simulator/control_loop.hh>
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <optional>
 
-#include "sot/simulator/controller_library.hh"
-#include "sot/simulator/simulated_robot_io.hh"
+#include <sot/simulator/controller_library.hh>
+#include <sot/simulator/simulated_robot_io.hh>
 
 namespace sot::simulator {
 namespace {

@@ -1,4 +1,4 @@
-#include "sot/simulator/person.hh"
+#include <sot/simulator/person.hh>
 
 #include <gtest/gtest.h>
 

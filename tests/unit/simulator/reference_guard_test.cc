@@ -1,4 +1,4 @@
-#include "sot/simulator/reference_guard.hh"
+#include <sot/simulator/reference_guard.hh>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/robot_description.hh"
+#include <sot/simulator/robot_description.hh>
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/scene.hh>
 
 #include <gtest/gtest.h>
 

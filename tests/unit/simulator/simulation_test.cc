@@ -1,6 +1,6 @@
 // Physics of the simulated HRP-2 against the equations and the reference data
 // (docs/simulator.md: 56.037 kg; docs/architecture.md §5: waist at 0.6487 m with the soles on the ground).
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/simulation.hh>
 
 #include <gtest/gtest.h>
 

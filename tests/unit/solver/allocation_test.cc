@@ -5,8 +5,8 @@
 
 #include "allocation_counter.hh"
 #include "sample_stacks.hh"
-#include "sot/solver/hierarchical_solver.hh"
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/reference_solver.hh>
 
 namespace sot::solver {
 namespace {

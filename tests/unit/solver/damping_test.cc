@@ -3,8 +3,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "sot/solver/hierarchical_solver.hh"
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/reference_solver.hh>
 
 // A planar two-link arm (unit links) near full stretch, its hand asked to go further out:
 // the undamped inverse blows up as the elbow straightens, the damped one stays bounded by

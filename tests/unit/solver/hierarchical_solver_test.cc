@@ -1,4 +1,4 @@
-#include "sot/solver/hierarchical_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 
 #include "sample_stacks.hh"
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/reference_solver.hh>
 
 namespace sot::solver {
 namespace {

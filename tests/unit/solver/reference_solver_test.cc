@@ -1,4 +1,4 @@
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/reference_solver.hh>
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 
 #include "sample_stacks.hh"
-#include "sot/solver/hierarchical_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
 
 // Both solvers against the equations of the paper, written here a third way: Moore–Penrose
 // inverses from a complete orthogonal decomposition (checked against the four Penrose

@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "sot/solver/task_level.hh"
+#include <sot/solver/task_level.hh>
 
 namespace sot::solver::test {
 

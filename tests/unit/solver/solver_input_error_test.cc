@@ -1,4 +1,4 @@
-#include "sot/solver/solver_input_error.hh"
+#include <sot/solver/solver_input_error.hh>
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sot/solver/hierarchical_solver.hh"
-#include "sot/solver/reference_solver.hh"
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/reference_solver.hh>
 
 namespace sot::solver {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <mutex>
 
-#include "sot/simulator/controller.hh"
-#include "sot/simulator/simulated_robot_io.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/controller.hh>
+#include <sot/simulator/simulated_robot_io.hh>
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator {
 

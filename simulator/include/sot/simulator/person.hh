@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "sot/simulator/controller.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/controller.hh>
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator {
 

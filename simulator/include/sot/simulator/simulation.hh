@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "sot/simulator/controller.hh"
-#include "sot/simulator/reference_guard.hh"
-#include "sot/simulator/robot_description.hh"
-#include "sot/simulator/scene.hh"
+#include <sot/simulator/controller.hh>
+#include <sot/simulator/reference_guard.hh>
+#include <sot/simulator/robot_description.hh>
+#include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
 

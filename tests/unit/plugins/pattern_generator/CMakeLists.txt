@@ -7,23 +7,14 @@ add_dependencies(pattern_generator_stabilizer_test sot-pattern-generator)
 sot_test(pattern_generator_entity_test SOURCES pattern_generator_test.cc LIBS sot_walking Sot::sot_graph)
 add_dependencies(pattern_generator_entity_test sot-pattern-generator)
 
-# In the Bullet simulation (minutes under load): needs the simulator library.
-if(EXISTS ${PROJECT_SOURCE_DIR}/simulator/CMakeLists.txt AND NOT "simulator" IN_LIST SOT_SKIP_DIRS)
-  sot_test(pattern_generator_walk_simulated_test
-    SOURCES walk_simulated_test.cc ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator/simulated_walk.cc
-    LIBS sot_walking Sot::sot_simulator TIMEOUT 1500 LABELS simulation)
-  target_include_directories(pattern_generator_walk_simulated_test PRIVATE
-    ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator)
-endif()
+# In the Bullet simulation (minutes under load).
+sot_test(pattern_generator_walk_simulated_test
+  SOURCES walk_simulated_test.cc ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator/simulated_walk.cc
+  LIBS sot_walking Sot::sot_simulator TIMEOUT 1500 LABELS simulation)
+target_include_directories(pattern_generator_walk_simulated_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/bench/pattern_generator)
 
-# With the SoT in the loop (the bridge's controller driving the simulation): the bridge is added
-# after this folder, so the test is declared once every folder is known.
-function(pattern_generator_add_sot_loop_test)
-  if(TARGET sot_openhrp)
-    set(_dir ${PROJECT_SOURCE_DIR}/tests/unit/plugins/pattern_generator)
-    sot_test(pattern_generator_walk_sot_test SOURCES ${_dir}/walk_sot_test.cc
-      LIBS Sot::sot_openhrp Sot::sot_simulator Sot::sot_model TIMEOUT 2400 LABELS simulation)
-    add_dependencies(pattern_generator_walk_sot_test sot-pattern-generator sot-core sot-dynamic)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL pattern_generator_add_sot_loop_test)
+# With the SoT in the loop: the bridge's controller driving the simulation.
+sot_test(pattern_generator_walk_sot_test SOURCES walk_sot_test.cc
+  LIBS Sot::sot_openhrp Sot::sot_simulator Sot::sot_model TIMEOUT 2400 LABELS simulation)
+add_dependencies(pattern_generator_walk_sot_test sot-pattern-generator sot-core sot-dynamic)

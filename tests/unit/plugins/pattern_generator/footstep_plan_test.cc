@@ -1,4 +1,4 @@
-#include "footstep_plan.hh"
+#include <sot/pattern_generator/footstep_plan.hh>
 
 #include <gtest/gtest.h>
 

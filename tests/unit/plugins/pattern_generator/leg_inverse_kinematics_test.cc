@@ -1,6 +1,6 @@
-#include "leg_inverse_kinematics.hh"
+#include <sot/pattern_generator/leg_inverse_kinematics.hh>
+#include <sot/pattern_generator/whole_body_ik.hh>
 #include "hrp2_fixture.hh"
-#include "whole_body_ik.hh"
 
 #include <sot/model/center_of_mass.hh>
 #include <sot/model/forward_kinematics.hh>

@@ -1,4 +1,4 @@
-#include "preview_controller.hh"
+#include <sot/pattern_generator/preview_controller.hh>
 
 #include <gtest/gtest.h>
 

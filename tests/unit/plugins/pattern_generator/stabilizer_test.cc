@@ -1,4 +1,4 @@
-#include "ankle_damping_control.hh"
+#include <sot/pattern_generator/ankle_damping_control.hh>
 #include "hrp2_fixture.hh"
 
 #include <sot/graph/engine.hh>

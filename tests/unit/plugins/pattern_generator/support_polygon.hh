@@ -2,7 +2,7 @@
 // (0.2412 × 0.138 m centred 0.015 m ahead of and 0.010 m outward from the ankle).
 #pragma once
 
-#include "gait_schedule.hh"
+#include <sot/pattern_generator/gait_schedule.hh>
 
 #include <Eigen/Geometry>
 

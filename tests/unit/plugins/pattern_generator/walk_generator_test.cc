@@ -1,4 +1,4 @@
-#include "walk_generator.hh"
+#include <sot/pattern_generator/walk_generator.hh>
 #include "hrp2_fixture.hh"
 #include "support_polygon.hh"
 

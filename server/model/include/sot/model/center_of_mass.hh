@@ -2,7 +2,7 @@
 // Both read the placements of the last forwardKinematics call.
 #pragma once
 
-#include "sot/model/data.hh"
+#include <sot/model/data.hh>
 
 namespace sot::model {
 

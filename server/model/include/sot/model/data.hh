@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "sot/model/model.hh"
-#include "sot/model/spatial_inertia.hh"
+#include <sot/model/model.hh>
+#include <sot/model/spatial_inertia.hh>
 
 namespace sot::model {
 

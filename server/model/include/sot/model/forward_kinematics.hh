@@ -3,7 +3,7 @@
 // (frame_jacobian.hh, center_of_mass.hh) read these: call this first.
 #pragma once
 
-#include "sot/model/data.hh"
+#include <sot/model/data.hh>
 
 namespace sot::model {
 

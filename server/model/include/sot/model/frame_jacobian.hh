@@ -4,7 +4,7 @@
 // Reads the placements of the last forwardKinematics call.
 #pragma once
 
-#include "sot/model/data.hh"
+#include <sot/model/data.hh>
 
 namespace sot::model {
 

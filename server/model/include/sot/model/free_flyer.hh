@@ -1,7 +1,7 @@
 // The free-flyer's roll-pitch-yaw parameterisation: R = Rz(yaw)·Ry(pitch)·Rx(roll).
 #pragma once
 
-#include "sot/model/types.hh"
+#include <sot/model/types.hh>
 
 namespace sot::model {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "sot/model/model.hh"
+#include <sot/model/model.hh>
 
 namespace sot::model {
 

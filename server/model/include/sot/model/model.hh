@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sot/model/types.hh"
+#include <sot/model/types.hh>
 
 namespace sot::model {
 

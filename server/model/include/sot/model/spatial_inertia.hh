@@ -3,7 +3,7 @@
 // [linear; angular]: motions [v_O; ω], forces [f; n_O], both at the world origin.
 #pragma once
 
-#include "sot/model/types.hh"
+#include <sot/model/types.hh>
 
 namespace sot::model {
 

@@ -4,7 +4,7 @@
 // (data.bodyPlacements, not the frames).
 #pragma once
 
-#include "sot/model/data.hh"
+#include <sot/model/data.hh>
 
 namespace sot::model {
 

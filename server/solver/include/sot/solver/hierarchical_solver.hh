@@ -4,8 +4,8 @@
 #include <memory>
 #include <span>
 
-#include "sot/solver/solve_report.hh"
-#include "sot/solver/task_level.hh"
+#include <sot/solver/solve_report.hh>
+#include <sot/solver/task_level.hh>
 
 namespace sot::solver {
 

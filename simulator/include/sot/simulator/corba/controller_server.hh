@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "sot/simulator/controller.hh"
+#include <sot/simulator/controller.hh>
 
 namespace sot::simulator::corba {
 

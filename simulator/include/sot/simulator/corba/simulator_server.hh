@@ -6,8 +6,8 @@
 #include <mutex>
 #include <string>
 
-#include "sot/simulator/controller.hh"
-#include "sot/simulator/simulation.hh"
+#include <sot/simulator/controller.hh>
+#include <sot/simulator/simulation.hh>
 
 namespace sot::simulator::corba {
 

@@ -1,0 +1,293 @@
+#include <sot/pattern_generator/pattern_generator.hh>
+
+#include <sot/graph/engine.hh>
+#include <sot/graph/factory.hh>
+#include <sot/graph/suggest.hh>
+#include <sot/graph/value_text.hh>
+#include <sot/model/load_urdf.hh>
+#include <sot/model/model_path.hh>
+
+#include <cmath>
+#include <functional>
+
+namespace sot::pattern_generator {
+namespace {
+
+// A number of a parsecmd line with its bounds: "<where> :comheight: expected …".
+double boundedNumber(const std::string& where, std::string_view word, double lowest, double highest, bool lowestOpen,
+                     const char* unit) {
+  const double value = parseNumber(word, where);
+  if (value < lowest || (lowestOpen && value == lowest) || value > highest) {
+    throw GraphError(where + ": expected " + (lowestOpen ? "more than " : "at least ") + formatNumber(lowest) +
+                     " and at most " + formatNumber(highest) + " " + unit + ", got '" + std::string(word) + "'");
+  }
+  return value;
+}
+
+Homogeneous transformOf(const AnklePose& pose) { return WalkGenerator::ankleTransform(pose).matrix(); }
+
+}  // namespace
+
+// The parsecmd commands: the help line, the list in the error for an unknown command, its "did you
+// mean" and the dispatch are all derived from this one table.
+struct PatternGenerator::ParsecmdCommand {
+  std::string name;       // ":stepheight"
+  std::string arguments;  // as the help shows them ("M"); empty for none
+  // Runs the command; `at` ("pg.parsecmd :stepheight") prefixes its errors.
+  std::function<void(PatternGenerator&, const std::string& at, std::span<const std::string> args)> run;
+};
+
+const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmdCommands() {
+  using Args = std::span<const std::string>;
+  // A parameter of the walks planned after it: one argument, refused while walking.
+  const auto parameter = [](std::function<void(WalkParameters&, const std::string& at, const std::string& word)> set) {
+    return [set](PatternGenerator& pg, const std::string& at, Args args) {
+      if (args.size() != 1) throw GraphError(at + ": expected 1 argument, got " + std::to_string(args.size()));
+      if (pg.walkingNow()) throw GraphError(at + ": cannot change while walking (it applies to walks planned after)");
+      set(pg.parameters_, at, args[0]);
+    };
+  };
+  // A number within its bounds, stored where `field` says.
+  const auto bounded = [parameter](double& (*field)(WalkParameters&), double lowest, double highest, bool lowestOpen,
+                                   const char* unit) {
+    return parameter([=](WalkParameters& p, const std::string& at, const std::string& word) {
+      field(p) = boundedNumber(at, word, lowest, highest, lowestOpen, unit);
+    });
+  };
+  static const std::vector<ParsecmdCommand> commands{
+      {":samplingperiod", "S",
+       bounded([](WalkParameters& p) -> double& { return p.timing.samplingPeriod; }, 0, 0.1, true, "s")},
+      {":previewcontroltime", "S",
+       bounded([](WalkParameters& p) -> double& { return p.previewTime; }, 0, 5, true, "s")},
+      {":comheight", "M", bounded([](WalkParameters& p) -> double& { return p.comHeight; }, 0, 1.5, true, "m")},
+      {":singlesupporttime", "S",
+       bounded([](WalkParameters& p) -> double& { return p.timing.singleSupport; }, 0, 10, true, "s")},
+      {":doublesupporttime", "S",
+       bounded([](WalkParameters& p) -> double& { return p.timing.doubleSupport; }, 0, 10, true, "s")},
+      {":stepheight", "M",
+       bounded([](WalkParameters& p) -> double& { return p.timing.stepHeight; }, 0, 0.3, false, "m")},
+      {":zmpcorrection", "PASSES", parameter([](WalkParameters& p, const std::string& at, const std::string& word) {
+         const long passes = parseInteger(word, at);
+         if (passes < 0 || passes > 4) {
+           throw GraphError(at + ": expected 0 (off) to 4 correction passes, got '" + word + "'");
+         }
+         p.zmpCorrectionPasses = static_cast<int>(passes);
+       })},
+      {":stepseq", "DX DY DTHETA...",
+       [](PatternGenerator& pg, const std::string& at, Args args) {
+         if (args.empty() || args.size() % 3 != 0) {
+           throw GraphError(at + ": expected triples DX DY DTHETA (the support foot first), got " +
+                            std::to_string(args.size()) + " number" + (args.size() == 1 ? "" : "s"));
+         }
+         if (pg.walkingNow()) throw GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
+         std::vector<RelativeStep> steps;
+         for (std::size_t i = 0; i < args.size(); i += 3) {
+           const std::string which = at + " (step " + std::to_string(i / 3 + 1) + ")";
+           steps.push_back(
+               {parseNumber(args[i], which), parseNumber(args[i + 1], which), parseNumber(args[i + 2], which)});
+         }
+         pg.startWalk(steps);
+       }},
+      {":stop", "",
+       [](PatternGenerator& pg, const std::string& at, Args args) {
+         if (!args.empty()) throw GraphError(at + ": takes no argument, got " + std::to_string(args.size()));
+         if (!pg.walkingNow()) return;
+         const double index = pg.sampleIndex(pg.engine().time());
+         pg.generator_->stop(static_cast<int>(std::floor(index)));
+         pg.invalidateOutputs();
+       }},
+  };
+  return commands;
+}
+
+PatternGenerator::PatternGenerator(const std::string& name) : Entity(name) {
+  comref.computeWith([this](Vector& v, Time t) { v = current(t).com; }).dependsOn(position);
+  dcomref.computeWith([this](Vector& v, Time t) { v = current(t).comVelocity; }).dependsOn(position);
+  zmpref.computeWith([this](Vector& v, Time t) { v = current(t).zmpReference; }).dependsOn(position);
+  leftfootref.computeWith([this](Homogeneous& m, Time t) { m = transformOf(current(t).left); }).dependsOn(position);
+  rightfootref.computeWith([this](Homogeneous& m, Time t) { m = transformOf(current(t).right); }).dependsOn(position);
+  waistattitude.computeWith([this](Vector& v, Time t) { v = current(t).q.segment<3>(3); }).dependsOn(position);
+  waistposition.computeWith([this](Vector& v, Time t) { v = current(t).q.head<3>(); }).dependsOn(position);
+  jointref.computeWith([this](Vector& v, Time t) { v = current(t).q; }).dependsOn(position);
+  zmpplan.computeWith([this](Vector& v, Time t) { v = current(t).zmpPlan; }).dependsOn(position);
+  contactphase.computeWith([this](int& phase, Time t) { phase = static_cast<int>(current(t).phase); })
+      .dependsOn(position);
+  inprocess.computeWith([this](Vector& v, Time t) {
+    v.resize(1);
+    v[0] = walkingAt(t) ? 1.0 : 0.0;
+  });
+
+  std::string parsecmdHelp;
+  for (const ParsecmdCommand& command : parsecmdCommands()) {
+    parsecmdHelp += parsecmdHelp.empty() ? "one walking command: " : ", ";
+    parsecmdHelp += command.name;
+    if (!command.arguments.empty()) parsecmdHelp += " " + command.arguments;
+  }
+  addCommand("parsecmd", {{"COMMAND", ArgKind::Rest}}, parsecmdHelp,
+             [this](const CommandArgs& args) { return parseCommand(args.rest(0)); });
+  addCommand("addStep", {{"DX", ArgKind::Number}, {"DY", ArgKind::Number}, {"DTHETA", ArgKind::Number}},
+             "one more footprint relative to the last one (θ in degrees); starts a walk when standing",
+             [this](const CommandArgs& args) {
+               const RelativeStep step{args.number(0), args.number(1), args.number(2)};
+               addSteps(std::span(&step, 1));
+               return std::string();
+             });
+  addCommand("loadModel", {{"URDF", ArgKind::Text}}, "the robot model for the IK (default: the project's HRP-2)",
+             [this](const CommandArgs& args) {
+               if (generator_ && walkingAt(engine().time())) throw GraphError(args.where() + ": not while walking");
+               auto loaded = std::make_unique<model::Model>(model::loadUrdf(args.text(0)));
+               auto generator = std::make_unique<WalkGenerator>(*loaded);
+               generator_ = std::move(generator);
+               model_ = std::move(loaded);
+               modelPath_ = args.text(0);
+               invalidateOutputs();
+               return std::string();
+             });
+}
+
+PatternGenerator::~PatternGenerator() = default;
+
+WalkGenerator& PatternGenerator::generator() {
+  if (!generator_) {
+    try {
+      const std::string file = modelPath_.empty() ? model::findModel("hrp2") : modelPath_;
+      model_ = std::make_unique<model::Model>(model::loadUrdf(file));
+      generator_ = std::make_unique<WalkGenerator>(*model_);
+    } catch (const std::exception& e) {
+      model_.reset();
+      throw GraphError(name() + ": cannot load the robot model (" + e.what() + "); give one with '" + name() +
+                       ".loadModel URDF'");
+    }
+  }
+  return *generator_;
+}
+
+std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
+  const std::string where = name() + ".parsecmd";
+  if (words.empty()) throw GraphError(where + ": expected a command such as ':stepseq' (see '" + name() + ".help')");
+  const std::string& requested = words[0];
+  std::vector<std::string> names;
+  std::string list;
+  for (const ParsecmdCommand& command : parsecmdCommands()) {
+    if (command.name == requested) {
+      command.run(*this, where + " " + requested, words.subspan(1));
+      return std::string();
+    }
+    names.push_back(command.name);
+    list += (list.empty() ? "" : " ") + command.name;
+  }
+  throw GraphError(where + ": unknown command '" + requested + "'" + didYouMean(requested, names) +
+                   " (commands: " + list + ")");
+}
+
+bool PatternGenerator::walkingNow() const { return generator_ && walkingAt(engine().time()); }
+
+Vector PatternGenerator::readPosition() {
+  const Vector q = position(engine().time());
+  WalkGenerator& g = generator();
+  if (q.size() != g.model().nq) {
+    throw GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
+                     " entries, got " + std::to_string(q.size()));
+  }
+  return q;
+}
+
+void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
+  const Vector q = readPosition();
+  try {
+    generator_->start(q, steps, parameters_);
+  } catch (const std::exception& e) {
+    throw GraphError(name() + ": walk refused: " + e.what());
+  }
+  commandTime_ = engine().time();
+  walkStart_ = commandTime_ + 1;
+  invalidateOutputs();
+}
+
+void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {
+  const Time now = engine().time();
+  if (!generator_ || !walkingAt(now)) {
+    // Standing: a walk of this one step, the other foot supporting.
+    if (steps.size() != 1 || steps[0].dy == 0) {
+      throw GraphError(name() + ".addStep: standing, the step's dy must say which foot moves (positive: left)");
+    }
+    const Vector q = readPosition();
+    Eigen::Isometry3d right, left;
+    generator_->ankles(q, right, left);
+    const Eigen::Isometry3d& support = steps[0].dy > 0 ? right : left;
+    const Eigen::Rotation2Dd waistYaw(q[5]);
+    const Eigen::Vector2d relative = waistYaw.inverse() * (support.translation().head<2>() - q.head<2>());
+    const RelativeStep first{relative.x(), relative.y(), 0};
+    const RelativeStep walk[2] = {first, steps[0]};
+    startWalk(walk);
+    return;
+  }
+  try {
+    generator_->addSteps(static_cast<int>(std::floor(sampleIndex(now))), steps);
+  } catch (const std::exception& e) {
+    throw GraphError(name() + ".addStep: " + e.what());
+  }
+  invalidateOutputs();
+}
+
+void PatternGenerator::invalidateOutputs() {
+  currentValid_ = false;
+  for (SignalBase* s : signals()) {
+    if (!s->isInput()) s->invalidate();
+  }
+}
+
+double PatternGenerator::sampleIndex(Time t) const {
+  return double(t - walkStart_) * engine().dt() / generator_->parameters().timing.samplingPeriod;
+}
+
+bool PatternGenerator::walkingAt(Time t) const {
+  if (!generator_ || !generator_->planned() || t < commandTime_) return false;
+  return sampleIndex(t) < generator_->length() - 1;
+}
+
+const WalkSample& PatternGenerator::current(Time t) {
+  if (currentValid_ && t == currentTime_) return current_;
+  WalkGenerator& g = generator();
+  try {
+    if (!g.planned() || t < walkStart_) {
+      const Vector q = position(t);
+      if (q.size() != g.model().nq) {
+        throw GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
+                         " entries, got " + std::to_string(q.size()));
+      }
+      g.standing(q, current_);
+    } else {
+      const double period = g.parameters().timing.samplingPeriod;
+      const double index = double(t - walkStart_) * engine().dt() / period;
+      const int k = static_cast<int>(std::floor(index));
+      const double fraction = index - k;
+      current_ = g.sample(k);
+      if (fraction > 1e-9 && k + 1 < g.length()) {
+        next_ = g.sample(k + 1);
+        auto blend = [fraction](auto& a, const auto& b) { a += fraction * (b - a); };
+        blend(current_.com, next_.com);
+        blend(current_.comVelocity, next_.comVelocity);
+        blend(current_.zmpReference, next_.zmpReference);
+        blend(current_.zmpPlan, next_.zmpPlan);
+        blend(current_.q, next_.q);
+        blend(current_.right.position, next_.right.position);
+        blend(current_.left.position, next_.left.position);
+        current_.right.yaw += fraction * (next_.right.yaw - current_.right.yaw);
+        current_.left.yaw += fraction * (next_.left.yaw - current_.left.yaw);
+        current_.waistYaw = current_.q[5];
+      }
+    }
+  } catch (const GraphError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw GraphError(name() + ": " + e.what());
+  }
+  currentTime_ = t;
+  currentValid_ = true;
+  return current_;
+}
+
+SOT_ENTITY_CLASS(PatternGenerator, "PatternGenerator");
+
+}  // namespace sot::pattern_generator

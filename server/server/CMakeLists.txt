@@ -1,9 +1,0 @@
-# sot-server: engine, plugins and coshell with a tick loop, no robot.
-if(NOT TARGET sot_coshell)
-  return()
-endif()
-find_package(Boost REQUIRED COMPONENTS program_options)
-add_executable(sot-server main.cc)
-target_link_libraries(sot-server PRIVATE Sot::sot_coshell Boost::program_options)
-sot_target_warnings(sot-server)
-install(TARGETS sot-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
