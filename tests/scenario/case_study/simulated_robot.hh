@@ -62,14 +62,13 @@ inline double horizontalGap(const CsvTable& table, const std::string& frame, con
 inline double largestDisplacement(const CsvTable& table, const std::string& frame, double from, double to) {
   const std::vector<double>& start = rowAt(table, from);
   const std::size_t time = table.column("time");
+  const std::size_t position[3] = {table.column(frame + "_0_3"), table.column(frame + "_1_3"),
+                                   table.column(frame + "_2_3")};
   double largest = 0;
   for (const auto& row : table.rows) {
     if (row[time] < from || row[time] > to) continue;
     double squared = 0;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t c = table.column(frame + "_" + std::to_string(k) + "_3");
-      squared += (row[c] - start[c]) * (row[c] - start[c]);
-    }
+    for (const std::size_t c : position) squared += (row[c] - start[c]) * (row[c] - start[c]);
     largest = std::max(largest, std::sqrt(squared));
   }
   return largest;
