@@ -9,38 +9,38 @@
 
 namespace sot::openhrp {
 
-Device::Device(const std::string& name) : Entity(name) {
+Device::Device(const std::string& name) : graph::Entity(name) {
   addCommand("status", {}, "ticks held, saturated and clamped, and why the last hold happened",
-             [this](const CommandArgs&) { return statusText(); });
+             [this](const graph::CommandArgs&) { return statusText(); });
 }
 
-void Device::configure(int joints, const Vector& lowerLimits, const Vector& upperLimits, const Vector& velocityLimits) {
+void Device::configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits, const graph::Vector& velocityLimits) {
   const int n = 6 + joints;
   if (lowerLimits.size() != n || upperLimits.size() != n || velocityLimits.size() != n) {
-    throw GraphError(name() + ": limits must have " + std::to_string(n) + " entries");
+    throw graph::GraphError(name() + ": limits must have " + std::to_string(n) + " entries");
   }
   joints_ = joints;
-  q_ = Vector::Zero(n);
-  qdot_ = Vector::Zero(n);
+  q_ = graph::Vector::Zero(n);
+  qdot_ = graph::Vector::Zero(n);
   lower_ = lowerLimits;
   upper_ = upperLimits;
   velocityLimits_ = velocityLimits;
-  rotation_ = Matrix::Identity(3, 3);
-  sensors_.encoders = Vector::Zero(joints);
-  sensors_.jointVelocities = Vector::Zero(joints);
-  for (Vector& f : sensors_.forces) f = Vector::Zero(6);
+  rotation_ = graph::Matrix::Identity(3, 3);
+  sensors_.encoders = graph::Vector::Zero(joints);
+  sensors_.jointVelocities = graph::Vector::Zero(joints);
+  for (graph::Vector& f : sensors_.forces) f = graph::Vector::Zero(6);
 }
 
-void Device::resetState(const Vector& q) {
+void Device::resetState(const graph::Vector& q) {
   if (q.size() != q_.size()) {
-    throw GraphError(name() + ": the initial state has " + std::to_string(q.size()) + " entries, expected " +
+    throw graph::GraphError(name() + ": the initial state has " + std::to_string(q.size()) + " entries, expected " +
                      std::to_string(q_.size()));
   }
   q_ = q;
   publishAll(inPool() ? engine().time() : 0);
 }
 
-void Device::publishAll(Time t) {
+void Device::publishAll(graph::Time t) {
   state.publish(q_, t);
   encoders.publish(sensors_.encoders, t);
   velocities.publish(sensors_.jointVelocities, t);
@@ -69,9 +69,9 @@ void Device::hold(const char* reason) {
 
 void Device::hold(const std::string& reason) { hold(reason.c_str()); }
 
-void Device::onTick(Time t) {
+void Device::onTick(graph::Time t) {
   publishAll(t);
-  const Vector* command = nullptr;
+  const graph::Vector* command = nullptr;
   try {
     command = &control(t);
   } catch (const std::exception& error) {

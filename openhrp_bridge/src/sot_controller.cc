@@ -63,7 +63,7 @@ void SotController::initialize() {
   const model::Model robot = model::loadUrdf(io_.modelPath());
   const std::vector<std::string>& joints = io_.jointNames();
   if (robot.jointNames != joints) {
-    throw GraphError("the simulated robot's joints differ from those of " + io_.modelPath());
+    throw graph::GraphError("the simulated robot's joints differ from those of " + io_.modelPath());
   }
   const int n = static_cast<int>(joints.size());
   auto device = std::make_unique<Device>("OpenHRP");
@@ -73,7 +73,7 @@ void SotController::initialize() {
 
   readSensors();
   const simulator::SensorState& s = io_.sensors();
-  Vector q(6 + n);
+  graph::Vector q(6 + n);
   for (int i = 0; i < 6; ++i) q[i] = s.basePose[i];
   for (int i = 0; i < n; ++i) q[6 + i] = s.jointPositions[i];
   device_->resetState(q);
@@ -124,7 +124,7 @@ void SotController::input() {
 void SotController::control() { engine_.tick(); }
 
 void SotController::output() {
-  const Vector& q = device_->integratedState();
+  const graph::Vector& q = device_->integratedState();
   for (std::size_t i = 0; i < references_.size(); ++i) references_[i] = q[6 + static_cast<Eigen::Index>(i)];
   io_.setJointReferences(references_);
   const auto elapsed = std::chrono::steady_clock::now() - periodStart_;

@@ -3,13 +3,13 @@
 
 namespace example {
 
-class Greeter final : public sot::Entity {
+class Greeter final : public sot::graph::Entity {
  public:
-  explicit Greeter(const std::string& name) : sot::Entity(name) {
-    greeting.computeWith([this](std::string& text, sot::Time t) {
+  explicit Greeter(const std::string& name) : sot::graph::Entity(name) {
+    greeting.computeWith([this](std::string& text, sot::graph::Time t) {
       text = "hello " + who(t) + " at tick " + std::to_string(t);
     }).dependsOn(who);
-    addCommand("shout", {{"WORD", sot::ArgKind::Text}}, "print WORD in capitals", [](const sot::CommandArgs& args) {
+    addCommand("shout", {{"WORD", sot::graph::ArgKind::Text}}, "print WORD in capitals", [](const sot::graph::CommandArgs& args) {
       std::string word = args.text(0);
       for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       return word + "\n";
@@ -17,8 +17,8 @@ class Greeter final : public sot::Entity {
   }
 
  private:
-  sot::Input<std::string> who{this, "who", "whom to greet", std::string("world")};
-  sot::Output<std::string> greeting{this, "greeting", "the greeting of this tick"};
+  sot::graph::Input<std::string> who{this, "who", "whom to greet", std::string("world")};
+  sot::graph::Output<std::string> greeting{this, "greeting", "the greeting of this tick"};
 };
 
 SOT_ENTITY_CLASS(Greeter, "Greeter");

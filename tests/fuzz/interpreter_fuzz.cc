@@ -30,13 +30,13 @@ bool reachesOutside(std::string_view text) {
   std::abort();
 }
 
-void checkGraph(sot::Engine& engine) {
-  for (sot::Entity* entity : engine.pool().entities()) {
+void checkGraph(sot::graph::Engine& engine) {
+  for (sot::graph::Entity* entity : engine.pool().entities()) {
     entity->printText();
-    for (sot::SignalBase* s : entity->signals()) {
+    for (sot::graph::SignalBase* s : entity->signals()) {
       if (!s->isInput() || s->source() || !s->hasValue()) continue;
-      const std::string text = sot::formatValue(s->read(engine.time()));
-      const std::string again = sot::formatValue(sot::parseValue(s->type(), text, &engine.pool()));
+      const std::string text = sot::graph::formatValue(s->read(engine.time()));
+      const std::string again = sot::graph::formatValue(sot::graph::parseValue(s->type(), text, &engine.pool()));
       if (again != text) broken(s->path() + ": '" + text + "' reads back as '" + again + "'");
     }
   }
@@ -47,7 +47,7 @@ void checkGraph(sot::Engine& engine) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   if (reachesOutside(text)) return 0;
-  sot::Engine engine;
+  sot::graph::Engine engine;
   sot::script::Interpreter interpreter(engine);
   interpreter.runText(kPrelude, "prelude");
   try {

@@ -25,30 +25,30 @@ std::string errorText(const std::exception& error, const std::string& text) {
   return error.what();
 }
 
-CoshellEntity& coshellEntity(Engine& engine, const std::string& name) {
+CoshellEntity& coshellEntity(graph::Engine& engine, const std::string& name) {
   auto* entity = dynamic_cast<CoshellEntity*>(engine.pool().find(name));
-  if (!entity) throw GraphError("there is no coshell entity '" + name + "' in the pool (was it destroyed?)");
+  if (!entity) throw graph::GraphError("there is no coshell entity '" + name + "' in the pool (was it destroyed?)");
   return *entity;
 }
 
-void copyInto(const Vector& v, CommandServant::DoubleSeq& out) {
+void copyInto(const graph::Vector& v, CommandServant::DoubleSeq& out) {
   out.length(static_cast<CORBA::ULong>(v.size()));
   if (v.size() > 0) std::memcpy(out.get_buffer(), v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
 }
 
 }  // namespace
 
-CommandServant::CommandServant(Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
+CommandServant::CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
                                std::string entityName)
     : engine_(engine), interpreter_(interpreter), wake_(std::move(wake)), entityName_(std::move(entityName)) {}
 
-std::future<std::string> CommandServant::post(Engine::Job job) {
+std::future<std::string> CommandServant::post(graph::Engine::Job job) {
   std::future<std::string> result = engine_.post(std::move(job));
   if (wake_) wake_();
   return result;
 }
 
-std::string CommandServant::onGraph(Engine::Job job, const std::string& commandText) {
+std::string CommandServant::onGraph(graph::Engine::Job job, const std::string& commandText) {
   try {
     return post(std::move(job)).get();
   } catch (const std::exception& error) {
@@ -87,17 +87,17 @@ void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Serv
     std::lock_guard lock(probesMutex_);
     probes = probes_;
   }
-  if (Vector copy; probes && probes->read(name, engine_, copy)) {
+  if (graph::Vector copy; probes && probes->read(name, engine_, copy)) {
     copyInto(copy, result.inout());
     value = result._retn();
     return;
   }
   onGraph([&] {
-    SignalBase& signal = engine_.pool().signal(name);
-    if (signal.type() != SignalType::Vector) {
-      throw GraphError("readVector: " + name + " is a " + std::string(typeName(signal.type())) + ", not a vector");
+    graph::SignalBase& signal = engine_.pool().signal(name);
+    if (signal.type() != graph::SignalType::Vector) {
+      throw graph::GraphError("readVector: " + name + " is a " + std::string(graph::typeName(signal.type())) + ", not a vector");
     }
-    auto& vectorSignal = static_cast<TypedSignal<Vector>&>(signal);
+    auto& vectorSignal = static_cast<graph::TypedSignal<graph::Vector>&>(signal);
     copyInto(vectorSignal.get(engine_.time()), result.inout());
     if (auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_))) {
       entity->watch(vectorSignal);
@@ -139,7 +139,7 @@ void CommandServant::readInputVectorSignal(CORBA::Long signalRank, CorbaServer::
 }
 
 void CommandServant::writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) {
-  const Vector v = Eigen::Map<const Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
+  const graph::Vector v = Eigen::Map<const graph::Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
   onGraph([&] {
     coshellEntity(engine_, entityName_).writeOutputVectorSignal(signalRank, v);
     return std::string();

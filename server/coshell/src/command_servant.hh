@@ -20,7 +20,7 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   using DoubleSeq = CorbaServer::SOT_Server_Command::DoubleSeq;
   using DoubleSeq_var = CorbaServer::SOT_Server_Command::DoubleSeq_var;
 
-  CommandServant(Engine& engine, script::Interpreter& interpreter, std::function<void()> wake, std::string entityName);
+  CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake, std::string entityName);
 
   void run(const CharSeq& cmd) override;
   void runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) override;
@@ -31,11 +31,11 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   void writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) override;
 
  private:
-  std::future<std::string> post(Engine::Job job);
+  std::future<std::string> post(graph::Engine::Job job);
   // Posts, waits, and turns a failure into CommandFailed (located in `commandText` if any).
-  std::string onGraph(Engine::Job job, const std::string& commandText = {});
+  std::string onGraph(graph::Engine::Job job, const std::string& commandText = {});
 
-  Engine& engine_;
+  graph::Engine& engine_;
   script::Interpreter& interpreter_;
   std::mutex probesMutex_;
   std::shared_ptr<VectorProbes> probes_;  // the coshell entity's, once a read found it

@@ -6,7 +6,7 @@
 
 namespace sot::coshell {
 
-bool VectorProbes::read(const std::string& path, const Engine& engine, Vector& out) {
+bool VectorProbes::read(const std::string& path, const graph::Engine& engine, graph::Vector& out) {
   std::lock_guard lock(mutex_);
   for (Probe& probe : probes_) {
     if (probe.path != path) continue;
@@ -23,8 +23,8 @@ bool VectorProbes::read(const std::string& path, const Engine& engine, Vector& o
   return false;
 }
 
-CoshellEntity::CoshellEntity(std::string name) : Entity(std::move(name)) {
-  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick", [this](const CommandArgs&) {
+CoshellEntity::CoshellEntity(std::string name) : graph::Entity(std::move(name)) {
+  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick", [this](const graph::CommandArgs&) {
     std::lock_guard lock(probes_->mutex_);
     std::string text;
     for (const VectorProbes::Probe& probe : probes_->probes_) {
@@ -42,7 +42,7 @@ CoshellEntity::~CoshellEntity() {
   probes_->probes_.clear();
 }
 
-void CoshellEntity::onTick(Time t) {
+void CoshellEntity::onTick(graph::Time t) {
   std::unique_lock lock(probes_->mutex_, std::try_to_lock);
   if (!lock) return;
   const std::uint64_t copiedAt = inPool() ? engine().tickChanges() : 0;
@@ -50,7 +50,7 @@ void CoshellEntity::onTick(Time t) {
     probe.copiedAt = 0;
     if (t - probe.lastRead > VectorProbes::kIdleTicks || probe.input->source() != probe.source) continue;
     try {
-      const Vector& value = (*probe.input)(t);
+      const graph::Vector& value = (*probe.input)(t);
       if (value.size() != probe.value.size()) continue;  // resized by the next read, off the tick
       probe.value = value;
       probe.copiedAt = copiedAt;
@@ -60,10 +60,10 @@ void CoshellEntity::onTick(Time t) {
   }
 }
 
-void CoshellEntity::watch(TypedSignal<Vector>& signal) {
+void CoshellEntity::watch(graph::TypedSignal<graph::Vector>& signal) {
   std::unique_lock lock(probes_->mutex_, std::try_to_lock);
   if (!lock) return;
-  const Time now = inPool() ? engine().time() : 0;
+  const graph::Time now = inPool() ? engine().time() : 0;
   const std::string path = signal.path();
   for (VectorProbes::Probe& probe : probes_->probes_) {
     if (probe.path != path) continue;
@@ -76,48 +76,48 @@ void CoshellEntity::watch(TypedSignal<Vector>& signal) {
   if (probes_->probes_.size() == VectorProbes::kMaxProbes) return;
   std::string name;
   for (std::size_t n = probes_->probes_.size(); name.empty() || findSignal(name); ++n) name = "probe" + std::to_string(n);
-  Input<Vector>& input = addDynamicSignal(
-      std::make_unique<Input<Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
+  graph::Input<graph::Vector>& input = addDynamicSignal(
+      std::make_unique<graph::Input<graph::Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
   input.plug(signal);
   probes_->probes_.push_back(VectorProbes::Probe{path, &input, &signal, signal.get(now), 0, now, 0, 1});
 }
 
 int CoshellEntity::createOutputVectorSignal(const std::string& name) {
-  if (!isValidEntityName(name)) throw GraphError("createOutputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
+  if (!graph::isValidEntityName(name)) throw graph::GraphError("createOutputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
   for (std::size_t i = 0; i < outputs_.size(); ++i) {
     if (outputs_[i].signal->name() == name) return static_cast<int>(i);
   }
-  if (findSignal(name)) throw GraphError("createOutputVectorSignal: " + this->name() + "." + name + " already exists as an input");
+  if (findSignal(name)) throw graph::GraphError("createOutputVectorSignal: " + this->name() + "." + name + " already exists as an input");
   const std::size_t rank = outputs_.size();
-  auto signal = std::make_unique<Output<Vector>>(this, name, "written by a coshell client (writeOutputVectorSignal rank " + std::to_string(rank) + ")");
-  signal->computeWith([this, rank](Vector& v, Time) {
+  auto signal = std::make_unique<graph::Output<graph::Vector>>(this, name, "written by a coshell client (writeOutputVectorSignal rank " + std::to_string(rank) + ")");
+  signal->computeWith([this, rank](graph::Vector& v, graph::Time) {
     const WrittenOutput& slot = outputs_[rank];
-    if (!slot.written) throw GraphError(slot.signal->path() + ": no client wrote it yet (writeOutputVectorSignal " + std::to_string(rank) + ")");
+    if (!slot.written) throw graph::GraphError(slot.signal->path() + ": no client wrote it yet (writeOutputVectorSignal " + std::to_string(rank) + ")");
     v = slot.value;
   });
-  outputs_.push_back(WrittenOutput{&addDynamicSignal(std::move(signal)), Vector(), false});
+  outputs_.push_back(WrittenOutput{&addDynamicSignal(std::move(signal)), graph::Vector(), false});
   return static_cast<int>(rank);
 }
 
 int CoshellEntity::createInputVectorSignal(const std::string& name) {
-  if (!isValidEntityName(name)) throw GraphError("createInputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
+  if (!graph::isValidEntityName(name)) throw graph::GraphError("createInputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
     if (inputs_[i]->name() == name) return static_cast<int>(i);
   }
-  if (findSignal(name)) throw GraphError("createInputVectorSignal: " + this->name() + "." + name + " already exists as an output");
+  if (findSignal(name)) throw graph::GraphError("createInputVectorSignal: " + this->name() + "." + name + " already exists as an output");
   const std::size_t rank = inputs_.size();
-  auto signal = std::make_unique<Input<Vector>>(this, name, "read by a coshell client (readInputVectorSignal rank " + std::to_string(rank) + ")");
+  auto signal = std::make_unique<graph::Input<graph::Vector>>(this, name, "read by a coshell client (readInputVectorSignal rank " + std::to_string(rank) + ")");
   inputs_.push_back(&addDynamicSignal(std::move(signal)));
   return static_cast<int>(rank);
 }
 
 void CoshellEntity::checkRank(int rank, std::size_t count, const char* what) const {
   if (rank < 0 || static_cast<std::size_t>(rank) >= count) {
-    throw GraphError(std::string(what) + ": no signal of rank " + std::to_string(rank) + " on " + name() + " (" + std::to_string(count) + " created)");
+    throw graph::GraphError(std::string(what) + ": no signal of rank " + std::to_string(rank) + " on " + name() + " (" + std::to_string(count) + " created)");
   }
 }
 
-void CoshellEntity::writeOutputVectorSignal(int rank, const Vector& value) {
+void CoshellEntity::writeOutputVectorSignal(int rank, const graph::Vector& value) {
   checkRank(rank, outputs_.size(), "writeOutputVectorSignal");
   WrittenOutput& slot = outputs_[static_cast<std::size_t>(rank)];
   slot.value = value;
@@ -125,7 +125,7 @@ void CoshellEntity::writeOutputVectorSignal(int rank, const Vector& value) {
   slot.signal->invalidate();
 }
 
-const Vector& CoshellEntity::readInputVectorSignal(int rank, Time t) {
+const graph::Vector& CoshellEntity::readInputVectorSignal(int rank, graph::Time t) {
   checkRank(rank, inputs_.size(), "readInputVectorSignal");
   return (*inputs_[static_cast<std::size_t>(rank)])(t);
 }

@@ -11,7 +11,7 @@
 namespace sot::coshell {
 
 struct CoshellServer::Impl {
-  Engine& engine;
+  graph::Engine& engine;
   script::Interpreter& interpreter;
   CoshellServerOptions options;
   CORBA::ORB_var orb;
@@ -28,7 +28,7 @@ struct CoshellServer::Impl {
   }
 };
 
-CoshellServer::CoshellServer(Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options)
+CoshellServer::CoshellServer(graph::Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options)
     : impl_(new Impl{engine, interpreter, std::move(options), {}, {}, {}, {}, false}) {}
 
 CoshellServer::~CoshellServer() {

@@ -10,12 +10,12 @@
 namespace sot::coshell {
 namespace {
 
-class LoopEntity final : public Entity {
+class LoopEntity final : public graph::Entity {
  public:
-  explicit LoopEntity(TickLoop& loop) : Entity("loop") {
+  explicit LoopEntity(TickLoop& loop) : graph::Entity("loop") {
     addCommand("stats", {}, "print the tick periods measured since the last reset (microseconds)",
-               [&loop](const CommandArgs&) { return formatStatistics(loop.statistics()); });
-    addCommand("resetStats", {}, "start a new measurement of the tick periods", [&loop](const CommandArgs&) {
+               [&loop](const graph::CommandArgs&) { return formatStatistics(loop.statistics()); });
+    addCommand("resetStats", {}, "start a new measurement of the tick periods", [&loop](const graph::CommandArgs&) {
       loop.resetStatistics();
       return std::string();
     });
@@ -25,13 +25,13 @@ class LoopEntity final : public Entity {
 }  // namespace
 
 std::string formatStatistics(const TickStatistics& s) {
-  auto us = [](double seconds) { return formatNumber(std::round(seconds * 1e7) / 10); };
+  auto us = [](double seconds) { return graph::formatNumber(std::round(seconds * 1e7) / 10); };
   return "periods " + std::to_string(s.ticks) + "\nmean " + us(s.meanPeriod) + "\np50 " + us(s.p50Period) + "\np99 " +
          us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) +
          "\nrealtime " + (s.realtime ? "yes" : "no") + "\n";
 }
 
-TickLoop::TickLoop(Engine& engine, int realtimePriority)
+TickLoop::TickLoop(graph::Engine& engine, int realtimePriority)
     : engine_(engine), realtimePriority_(realtimePriority), periods_(kPeriods, 0) {
   sem_init(&wakeups_, 0, 0);
   engine_.execute([this] {
@@ -53,7 +53,7 @@ void TickLoop::start() {
   if (thread_.joinable()) return;
   stopping_ = false;
   // Taken here so that jobs posted right after start() already wait for the loop.
-  auto ownership = std::make_unique<Engine::LoopOwnership>(engine_);
+  auto ownership = std::make_unique<graph::Engine::LoopOwnership>(engine_);
   thread_ = std::thread([this, ownership = std::move(ownership)]() mutable {
     run();
     ownership.reset();

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 // The `engine` entity: the clock, seen from scripts.
@@ -157,4 +157,4 @@ Engine::LoopOwnership::~LoopOwnership() {
   engine_.runPending();
 }
 
-}  // namespace sot
+}  // namespace sot::graph

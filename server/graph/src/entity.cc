@@ -8,7 +8,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace sot {
+namespace sot::graph {
 
 std::string Command::usage() const {
   std::string text = name;
@@ -236,4 +236,4 @@ long parseInteger(std::string_view word, std::string_view what) {
   return parseDecimal<long>(word, what, "a whole number", "range");
 }
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -3,7 +3,7 @@
 #include <map>
 #include <mutex>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 struct Registry {
@@ -72,4 +72,4 @@ ClassRegistration::ClassRegistration(const char* name, EntityMaker make) : name_
 
 ClassRegistration::~ClassRegistration() { ClassRegistry::instance().remove(name_); }
 
-}  // namespace sot
+}  // namespace sot::graph

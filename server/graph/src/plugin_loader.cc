@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-namespace sot {
+namespace sot::graph {
 
 namespace fs = std::filesystem;
 
@@ -89,4 +89,4 @@ std::vector<std::string> PluginLoader::loaded() const {
   return names;
 }
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -6,7 +6,7 @@
 #include <cctype>
 #include <fstream>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 // The `pool` entity of the paper: the factory's face in scripts.
@@ -226,4 +226,4 @@ std::string Pool::graphviz() const {
   return dot + "}\n";
 }
 
-}  // namespace sot
+}  // namespace sot::graph

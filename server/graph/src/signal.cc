@@ -6,7 +6,7 @@
 #include <array>
 #include <unordered_set>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 // The chain of outputs being computed on this thread: names a cycle when one closes, and
@@ -170,4 +170,4 @@ void SignalBase::throwNoValue() const {
   throw GraphError(message);
 }
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
@@ -55,4 +55,4 @@ std::string didYouMean(std::string_view wrong, const std::vector<std::string>& c
   return text + "?";
 }
 
-}  // namespace sot
+}  // namespace sot::graph

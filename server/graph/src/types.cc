@@ -1,6 +1,6 @@
 #include <sot/graph/types.hh>
 
-namespace sot {
+namespace sot::graph {
 
 Flags Flags::fromBits(std::string_view bits) {
   if (bits.size() > static_cast<std::size_t>(kMaxBits)) {
@@ -41,4 +41,4 @@ std::string_view typeName(SignalType type) {
   return "unknown";
 }
 
-}  // namespace sot
+}  // namespace sot::graph

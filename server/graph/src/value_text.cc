@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-namespace sot {
+namespace sot::graph {
 namespace {
 
 // Literals echoed in errors are cut around the interesting character and made printable, so a
@@ -339,4 +339,4 @@ Value parseValue(SignalType type, std::string_view text, const Pool* pool) {
   throw GraphError("unknown signal type");
 }
 
-}  // namespace sot
+}  // namespace sot::graph

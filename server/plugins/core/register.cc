@@ -26,7 +26,7 @@ namespace {
 
 // SOT_ENTITY_CLASS pastes its type into a variable name, which a template-id cannot be part of.
 template <class Operation>
-std::unique_ptr<Entity> makeBinaryOperator(const std::string& name) {
+std::unique_ptr<graph::Entity> makeBinaryOperator(const std::string& name) {
   return std::make_unique<BinaryOperator<Operation>>(name);
 }
 
@@ -41,17 +41,17 @@ SOT_ENTITY_CLASS(FeaturePosture, "FeaturePosture");
 SOT_ENTITY_CLASS(Task, "Task");
 SOT_ENTITY_CLASS(GainAdaptive, "GainAdaptive");
 SOT_ENTITY_CLASS(StackOfTasks, "SOT");
-static const ClassRegistration registrationVectorSum{"Add", makeBinaryOperator<VectorSum>};
-static const ClassRegistration registrationVectorDifference{"Substract", makeBinaryOperator<VectorDifference>};
-static const ClassRegistration registrationMatrixVectorProduct{"Multiply_matrix_vector",
+static const graph::ClassRegistration registrationVectorSum{"Add", makeBinaryOperator<VectorSum>};
+static const graph::ClassRegistration registrationVectorDifference{"Substract", makeBinaryOperator<VectorDifference>};
+static const graph::ClassRegistration registrationMatrixVectorProduct{"Multiply_matrix_vector",
                                                                makeBinaryOperator<MatrixVectorProduct>};
-static const ClassRegistration registrationHomogeneousProduct{"Multiply_of_homogeneous",
+static const graph::ClassRegistration registrationHomogeneousProduct{"Multiply_of_homogeneous",
                                                               makeBinaryOperator<HomogeneousProduct>};
 SOT_ENTITY_CLASS(Selec_of_vector, "Selec_of_vector");
 SOT_ENTITY_CLASS(Selec_of_matrix, "Selec_of_matrix");
 SOT_ENTITY_CLASS(Inverse, "Inverse");
 SOT_ENTITY_CLASS(Compose, "Compose");
-static const ClassRegistration registrationVectorStack{"Stack_of_vector", makeBinaryOperator<VectorStack>};
+static const graph::ClassRegistration registrationVectorStack{"Stack_of_vector", makeBinaryOperator<VectorStack>};
 SOT_ENTITY_CLASS(VectorConstant, "VectorConstant");
 SOT_ENTITY_CLASS(MatrixConstant, "MatrixConstant");
 SOT_ENTITY_CLASS(Tracer, "Tracer");

@@ -66,7 +66,7 @@ const BuiltinInfo* findBuiltin(std::string_view name) {
   return nullptr;
 }
 
-LineExecutor::LineExecutor(Engine& engine, RunFile runFile) : engine_(engine), runFile_(std::move(runFile)) {}
+LineExecutor::LineExecutor(graph::Engine& engine, RunFile runFile) : engine_(engine), runFile_(std::move(runFile)) {}
 
 void LineExecutor::execute(const LexedLine& line, const std::filesystem::path& folder, std::string& out) {
   if (line.words.empty()) return;
@@ -79,29 +79,29 @@ void LineExecutor::execute(const LexedLine& line, const std::filesystem::path& f
     runEntityCommand(line, out);
     return;
   }
-  if (!isPlainWord(first)) throw GraphError("unknown command " + quotedWord(first) + " ('help' lists the commands)");
+  if (!isPlainWord(first)) throw graph::GraphError("unknown command " + quotedWord(first) + " ('help' lists the commands)");
   if (engine_.pool().find(first)) {
-    throw GraphError("'" + first + "' is an entity, not a command: write " + first + ".COMMAND ('" + first +
+    throw graph::GraphError("'" + first + "' is an entity, not a command: write " + first + ".COMMAND ('" + first +
                      ".help' lists them)");
   }
-  throw GraphError("unknown command '" + first + "'" + didYouMean(first, builtinNames()) +
+  throw graph::GraphError("unknown command '" + first + "'" + graph::didYouMean(first, builtinNames()) +
                    " ('help' lists the commands)");
 }
 
-Entity& LineExecutor::entityNamed(const std::string& word) const {
-  if (!isPlainWord(word)) throw GraphError("unknown entity " + quotedWord(word));
+graph::Entity& LineExecutor::entityNamed(const std::string& word) const {
+  if (!isPlainWord(word)) throw graph::GraphError("unknown entity " + quotedWord(word));
   return engine_.pool().get(word);
 }
 
-SignalBase& LineExecutor::signalNamed(const std::string& word) const {
+graph::SignalBase& LineExecutor::signalNamed(const std::string& word) const {
   const std::size_t dot = word.find('.');
   if (dot == std::string::npos || dot == 0 || dot + 1 == word.size()) {
-    throw GraphError(quotedWord(word) + " is not a signal: expected ENTITY.SIGNAL");
+    throw graph::GraphError(quotedWord(word) + " is not a signal: expected ENTITY.SIGNAL");
   }
-  Entity& entity = entityNamed(word.substr(0, dot));
+  graph::Entity& entity = entityNamed(word.substr(0, dot));
   const std::string signal = word.substr(dot + 1);
   if (!isPlainWord(signal)) {
-    throw GraphError("unknown signal " + quotedWord(signal) + " of entity '" + entity.name() + "'");
+    throw graph::GraphError("unknown signal " + quotedWord(signal) + " of entity '" + entity.name() + "'");
   }
   return entity.signal(signal);
 }
@@ -110,13 +110,13 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
                               std::string& out) {
   const std::vector<Word>& w = line.words;
   const std::size_t count = w.size() - 1;
-  if (count < builtin.minArgs || count > builtin.maxArgs) throw GraphError(arityError(builtin, count));
+  if (count < builtin.minArgs || count > builtin.maxArgs) throw graph::GraphError(arityError(builtin, count));
   const std::string_view name = builtin.name;
-  Pool& pool = engine_.pool();
+  graph::Pool& pool = engine_.pool();
   if (name == "loadPlugin" || name == "unloadPlugin") {
     constexpr std::size_t kLongestPath = 4096;
     if (!isPlainWord(w[1].text, kLongestPath)) {
-      throw GraphError(std::string(name) + ": no plugin " + quotedWord(w[1].text));
+      throw graph::GraphError(std::string(name) + ": no plugin " + quotedWord(w[1].text));
     }
     if (name == "loadPlugin") {
       engine_.plugins().load(w[1].text);
@@ -124,50 +124,50 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
       engine_.plugins().unload(w[1].text, pool);
     }
   } else if (name == "new") {
-    if (!isPlainWord(w[1].text)) throw GraphError("new: unknown entity class " + quotedWord(w[1].text));
-    if (!isValidEntityName(w[2].text)) {
-      throw GraphError("new: invalid entity name " + quotedWord(w[2].text) +
+    if (!isPlainWord(w[1].text)) throw graph::GraphError("new: unknown entity class " + quotedWord(w[1].text));
+    if (!graph::isValidEntityName(w[2].text)) {
+      throw graph::GraphError("new: invalid entity name " + quotedWord(w[2].text) +
                        ": use a letter or '_' then letters, digits, '_' or '-'");
     }
     pool.create(w[1].text, w[2].text);
   } else if (name == "destroy") {
     pool.destroy(entityNamed(w[1].text).name());
   } else if (name == "plug") {
-    SignalBase& source = signalNamed(w[1].text);
-    SignalBase& target = signalNamed(w[2].text);
+    graph::SignalBase& source = signalNamed(w[1].text);
+    graph::SignalBase& target = signalNamed(w[2].text);
     target.plug(source);
   } else if (name == "unplug") {
     signalNamed(w[1].text).unplug();
   } else if (name == "set") {
-    SignalBase& target = signalNamed(w[1].text);
+    graph::SignalBase& target = signalNamed(w[1].text);
     if (!target.isInput()) {
-      throw GraphError("set: " + target.path() + " is an output signal: it cannot be set (set an input instead)");
+      throw graph::GraphError("set: " + target.path() + " is an output signal: it cannot be set (set an input instead)");
     }
     const std::string_view text = line.restAfter(1);
-    Value value;
+    graph::Value value;
     try {
-      value = parseValue(target.type(), text, &pool);
-    } catch (const GraphError& e) {
-      throw GraphError("set " + target.path() + ": " + e.what());
+      value = graph::parseValue(target.type(), text, &pool);
+    } catch (const graph::GraphError& e) {
+      throw graph::GraphError("set " + target.path() + ": " + e.what());
     }
     target.assign(value);
   } else if (name == "get") {
-    SignalBase& signal = signalNamed(w[1].text);
-    out += formatValue(signal.read(engine_.time())) + "\n";
+    graph::SignalBase& signal = signalNamed(w[1].text);
+    out += graph::formatValue(signal.read(engine_.time())) + "\n";
   } else if (name == "compute") {
-    SignalBase& signal = signalNamed(w[1].text);
-    Time t = engine_.time();
+    graph::SignalBase& signal = signalNamed(w[1].text);
+    graph::Time t = engine_.time();
     if (count == 2) {
       try {
-        t = parseInteger(w[2].text, "");
-      } catch (const GraphError&) {
-        throw GraphError("compute: T must be a tick (a whole number), got " + quotedWord(w[2].text));
+        t = graph::parseInteger(w[2].text, "");
+      } catch (const graph::GraphError&) {
+        throw graph::GraphError("compute: T must be a tick (a whole number), got " + quotedWord(w[2].text));
       }
     }
     signal.recompute(t);
   } else if (name == "run") {
     const std::filesystem::path file(w[1].text);
-    if (w[1].text.empty()) throw GraphError("run: empty file name");
+    if (w[1].text.empty()) throw graph::GraphError("run: empty file name");
     const bool relative = file.is_relative() && !folder.empty();
     const std::filesystem::path path = relative ? (folder / file).lexically_normal() : file;
     runFile_(path, relative ? path.string() : w[1].text, out);
@@ -190,37 +190,37 @@ std::string LineExecutor::help(const std::vector<Word>& words) const {
   }
   const std::size_t dot = topic.find('.');
   if (dot != std::string::npos) {
-    Entity& entity = entityNamed(topic.substr(0, dot));
+    graph::Entity& entity = entityNamed(topic.substr(0, dot));
     const std::string command = topic.substr(dot + 1);
-    if (const Command* c = entity.findCommand(command)) {
+    if (const graph::Command* c = entity.findCommand(command)) {
       return "usage: " + entity.name() + "." + c->usage() + "\n" + c->help + "\n";
     }
-    if (const SignalBase* s = entity.findSignal(command)) {
+    if (const graph::SignalBase* s = entity.findSignal(command)) {
       return std::string(s->isInput() ? "input" : "output") + " signal " + s->path() + " (" +
-             std::string(typeName(s->type())) + "): " + s->help() + "\n";
+             std::string(graph::typeName(s->type())) + "): " + s->help() + "\n";
     }
     std::vector<std::string> names;
-    for (const Command& c : entity.commands()) names.push_back(c.name);
-    for (const SignalBase* s : entity.signals()) names.push_back(s->name());
-    throw GraphError("help: entity '" + entity.name() + "' has no command or signal " + quotedWord(command) +
-                     (isPlainWord(command) ? didYouMean(command, names) : ""));
+    for (const graph::Command& c : entity.commands()) names.push_back(c.name);
+    for (const graph::SignalBase* s : entity.signals()) names.push_back(s->name());
+    throw graph::GraphError("help: entity '" + entity.name() + "' has no command or signal " + quotedWord(command) +
+                     (isPlainWord(command) ? graph::didYouMean(command, names) : ""));
   }
   if (isPlainWord(topic)) {
-    if (Entity* entity = engine_.pool().find(topic)) return entity->helpText();
+    if (graph::Entity* entity = engine_.pool().find(topic)) return entity->helpText();
     std::vector<std::string> names = builtinNames();
     for (const std::string& n : engine_.pool().names()) names.push_back(n);
-    throw GraphError("help: no command or entity '" + topic + "'" + didYouMean(topic, names));
+    throw graph::GraphError("help: no command or entity '" + topic + "'" + graph::didYouMean(topic, names));
   }
-  throw GraphError("help: no command or entity " + quotedWord(topic));
+  throw graph::GraphError("help: no command or entity " + quotedWord(topic));
 }
 
 void LineExecutor::runEntityCommand(const LexedLine& line, std::string& out) {
   const std::string& first = line.words[0].text;
   const std::size_t dot = first.find('.');
-  Entity& entity = entityNamed(first.substr(0, dot));
+  graph::Entity& entity = entityNamed(first.substr(0, dot));
   const std::string command = first.substr(dot + 1);
   if (!isPlainWord(command)) {
-    throw GraphError("unknown command " + quotedWord(command) + " of entity '" + entity.name() + "' ('" +
+    throw graph::GraphError("unknown command " + quotedWord(command) + " of entity '" + entity.name() + "' ('" +
                      entity.name() + ".help' lists them)");
   }
   std::vector<std::string> args;

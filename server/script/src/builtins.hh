@@ -31,7 +31,7 @@ class LineExecutor {
   // Runs the script at `path` (already resolved), shown in messages as `shownName`.
   using RunFile = std::function<void(const std::filesystem::path& path, const std::string& shownName, std::string& out)>;
 
-  LineExecutor(Engine& engine, RunFile runFile);
+  LineExecutor(graph::Engine& engine, RunFile runFile);
   // `folder` resolves a relative `run FILE`; what the line prints is appended to `out`.
   void execute(const LexedLine& line, const std::filesystem::path& folder, std::string& out);
 
@@ -40,10 +40,10 @@ class LineExecutor {
                   std::string& out);
   void runEntityCommand(const LexedLine& line, std::string& out);
   std::string help(const std::vector<Word>& words) const;
-  Entity& entityNamed(const std::string& word) const;
-  SignalBase& signalNamed(const std::string& word) const;
+  graph::Entity& entityNamed(const std::string& word) const;
+  graph::SignalBase& signalNamed(const std::string& word) const;
 
-  Engine& engine_;
+  graph::Engine& engine_;
   RunFile runFile_;
 };
 

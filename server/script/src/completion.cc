@@ -14,28 +14,28 @@ namespace fs = std::filesystem;
 
 enum class SignalKind { Any, Inputs };
 
-void addSignals(const Pool& pool, std::string_view word, SignalKind kind, std::vector<std::string>& out) {
+void addSignals(const graph::Pool& pool, std::string_view word, SignalKind kind, std::vector<std::string>& out) {
   const std::size_t dot = word.find('.');
   if (dot == std::string_view::npos) {
     for (const std::string& name : pool.names()) out.push_back(name + ".");
     return;
   }
-  const Entity* entity = pool.find(word.substr(0, dot));
+  const graph::Entity* entity = pool.find(word.substr(0, dot));
   if (!entity) return;
-  for (const SignalBase* s : entity->signals()) {
+  for (const graph::SignalBase* s : entity->signals()) {
     if (kind == SignalKind::Any || s->isInput()) out.push_back(entity->name() + "." + s->name());
   }
 }
 
-void addCommands(const Pool& pool, std::string_view word, std::vector<std::string>& out) {
+void addCommands(const graph::Pool& pool, std::string_view word, std::vector<std::string>& out) {
   const std::size_t dot = word.find('.');
   if (dot == std::string_view::npos) {
     for (const std::string& name : pool.names()) out.push_back(name + ".");
     return;
   }
-  const Entity* entity = pool.find(word.substr(0, dot));
+  const graph::Entity* entity = pool.find(word.substr(0, dot));
   if (!entity) return;
-  for (const Command& c : entity->commands()) out.push_back(entity->name() + "." + c.name);
+  for (const graph::Command& c : entity->commands()) out.push_back(entity->name() + "." + c.name);
 }
 
 void addFiles(std::string_view word, std::vector<std::string>& out) {
@@ -52,7 +52,7 @@ void addFiles(std::string_view word, std::vector<std::string>& out) {
 }
 
 void addPlugins(std::vector<std::string>& out) {
-  for (const std::string& dir : PluginLoader::searchPath()) {
+  for (const std::string& dir : graph::PluginLoader::searchPath()) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
       if (it->path().extension() == ".so") out.push_back(it->path().stem().string());
@@ -76,7 +76,7 @@ std::vector<std::string> Interpreter::complete(std::string_view line) const {
       before.emplace_back(line.substr(start, pos - start));
     }
   }
-  const Pool& pool = engine_.pool();
+  const graph::Pool& pool = engine_.pool();
   std::vector<std::string> candidates;
   if (before.empty()) {
     candidates = builtins();
@@ -87,9 +87,9 @@ std::vector<std::string> Interpreter::complete(std::string_view line) const {
     if (argument == 1) {
       if (name == "loadPlugin") addPlugins(candidates);
       if (name == "unloadPlugin") candidates = engine_.plugins().loaded();
-      if (name == "new") candidates = ClassRegistry::instance().classNames();
+      if (name == "new") candidates = graph::ClassRegistry::instance().classNames();
       if (name == "destroy") {
-        for (const Entity* e : pool.entities()) {
+        for (const graph::Entity* e : pool.entities()) {
           if (e->name() != "pool" && e->className() != "Engine") candidates.push_back(e->name());
         }
       }

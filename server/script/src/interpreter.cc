@@ -40,14 +40,14 @@ std::string readScript(const fs::path& path, const std::string& shown) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   const std::string cannot = "cannot run '" + shownText(shown) + "': ";
-  if (ec || !fs::exists(status)) throw GraphError(cannot + "no such file");
-  if (!fs::is_regular_file(status)) throw GraphError(cannot + "not a regular file");
+  if (ec || !fs::exists(status)) throw graph::GraphError(cannot + "no such file");
+  if (!fs::is_regular_file(status)) throw graph::GraphError(cannot + "not a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec || size > kMaxScriptBytes) {
-    throw GraphError(cannot + "larger than " + std::to_string(kMaxScriptBytes >> 20) + " MB");
+    throw graph::GraphError(cannot + "larger than " + std::to_string(kMaxScriptBytes >> 20) + " MB");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw GraphError(cannot + "it cannot be read");
+  if (!in) throw graph::GraphError(cannot + "it cannot be read");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -56,7 +56,7 @@ std::string readScript(const fs::path& path, const std::string& shown) {
 }  // namespace
 
 struct Interpreter::Impl {
-  explicit Impl(Engine& engine)
+  explicit Impl(graph::Engine& engine)
       : executor(engine, [this](const fs::path& path, const std::string& shown, std::string& out) {
           runFile(path, shown, out);
         }) {}
@@ -91,10 +91,10 @@ struct Interpreter::Impl {
       std::string cycle;
       const std::size_t first = chain.size() - files.size() + static_cast<std::size_t>(again - files.begin());
       for (std::size_t i = first; i < chain.size(); ++i) cycle += chain[i].file + " -> ";
-      throw GraphError("run: recursive inclusion of '" + shown + "' (" + cycle + shown + ")");
+      throw graph::GraphError("run: recursive inclusion of '" + shown + "' (" + cycle + shown + ")");
     }
     if (files.size() >= kMaxIncludeDepth) {
-      throw GraphError("run: scripts nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
+      throw graph::GraphError("run: scripts nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
     }
     const std::string text = readScript(path, shown);
     PushedFor<fs::path> running(files, identity);
@@ -106,7 +106,7 @@ struct Interpreter::Impl {
   std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
 };
 
-Interpreter::Interpreter(Engine& engine) : engine_(engine), impl_(new Impl(engine)) {}
+Interpreter::Interpreter(graph::Engine& engine) : engine_(engine), impl_(new Impl(engine)) {}
 
 Interpreter::~Interpreter() { delete impl_; }
 

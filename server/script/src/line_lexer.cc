@@ -38,7 +38,7 @@ LexedLine lexLine(std::string_view line) {
     }
     if (c == '"') {
       std::string unquoted;
-      pos += readQuoted(line.substr(pos), unquoted);
+      pos += graph::readQuoted(line.substr(pos), unquoted);
       word.text += unquoted;
     } else {
       word.text += c;

@@ -20,7 +20,7 @@ ScriptError::ScriptError(std::string message, std::vector<SourceLocation> chain)
     : ScriptError(std::move(message), std::move(chain), std::string()) {}
 
 ScriptError::ScriptError(std::string message, std::vector<SourceLocation> chain, std::string printed)
-    : GraphError(describe(message, chain)),
+    : graph::GraphError(describe(message, chain)),
       message_(std::move(message)),
       chain_(std::move(chain)),
       printed_(std::move(printed)) {}

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  sot::Engine engine;
+  sot::graph::Engine engine;
   sot::script::Interpreter interpreter(engine);
   sot::shell::ScriptRunner runner(interpreter);
   bool ranSomething = false;

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  sot::Engine engine;
+  sot::graph::Engine engine;
   sot::script::Interpreter interpreter(engine);
   std::vector<std::string> namePath;
   try {

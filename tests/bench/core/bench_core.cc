@@ -24,18 +24,18 @@
 namespace sot::core::test {
 namespace {
 
-Vector benchState() {
-  Vector q = halfSitting();
+graph::Vector benchState() {
+  graph::Vector q = halfSitting();
   q[6 + 14] = 0.3;   // right shoulder forward, away from the symmetric posture
   q[6 + 17] = -0.8;  // right elbow
   return q;
 }
 
 void controlLaw(benchmark::State& state, StackOfTasks::SolverKind solverKind) {
-  Engine engine;
+  graph::Engine engine;
   Hrp2Stack stack(engine, benchState());
   stack.sot.useSolver(solverKind);
-  const Time t = 1;
+  const graph::Time t = 1;
   stack.sot.control(t);
   if (stack.sot.failure() != "") state.SkipWithError(stack.sot.failure().c_str());
   for (auto _ : state) {
@@ -48,18 +48,18 @@ void BM_ControlLawFast(benchmark::State& state) { controlLaw(state, StackOfTasks
 void BM_ControlLawReference(benchmark::State& state) { controlLaw(state, StackOfTasks::SolverKind::Reference); }
 
 void BM_TickFast(benchmark::State& state) {
-  Engine engine;
+  graph::Engine engine;
   Hrp2Stack stack(engine, benchState());
-  Time t = 0;
+  graph::Time t = 0;
   for (auto _ : state) {
-    const Vector& qdot = stack.sot.control(++t);
+    const graph::Vector& qdot = stack.sot.control(++t);
     benchmark::DoNotOptimize(qdot.data());
   }
 }
 
 template <class Solver>
 void BM_Solver(benchmark::State& state) {
-  Engine engine;
+  graph::Engine engine;
   Hrp2Stack stack(engine, benchState());
   std::vector<solver::TaskLevel> levels;
   for (Task* task : {&stack.taskFeet, &stack.taskCom, &stack.taskWrist, &stack.taskPosture}) {
@@ -74,7 +74,7 @@ constexpr long kTracerRows = 20000;
 constexpr int kTracerValues = 60;
 
 void BM_TracerDump(benchmark::State& state) {
-  Engine engine;
+  graph::Engine engine;
   engine.plugins().load("sot-core");
   engine.pool().create("VectorConstant", "values").runCommand("resize", std::vector<std::string>{std::to_string(kTracerValues)});
   auto& tracer = dynamic_cast<Tracer&>(engine.pool().create("Tracer", "tracer"));
@@ -90,8 +90,8 @@ void BM_TracerDump(benchmark::State& state) {
 }
 
 void BM_TracerCopyOfTheRows(benchmark::State& state) {
-  const Matrix ring = Matrix::Random(kTracerValues + 1, kTracerRows);
-  Matrix copy = Matrix::Zero(kTracerValues + 1, kTracerRows);
+  const graph::Matrix ring = graph::Matrix::Random(kTracerValues + 1, kTracerRows);
+  graph::Matrix copy = graph::Matrix::Zero(kTracerValues + 1, kTracerRows);
   for (auto _ : state) {
     copy = ring;
     benchmark::DoNotOptimize(copy.data());

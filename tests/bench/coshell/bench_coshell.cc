@@ -49,7 +49,7 @@ Command::CharSeq charSeqOf(const std::string& text) {
 int serve(int out) {
   sot::coshell::ShutdownSignals shutdown;
   const auto args = sot::coshell::splitOrbArguments({"bench-server"}, sot::coshell::OrbRole::Server);
-  sot::Engine engine;
+  sot::graph::Engine engine;
   sot::script::Interpreter interpreter(engine);
   std::string vector = "[36](";
   for (int i = 0; i < 36; ++i) vector += (i ? "," : "") + std::to_string(0.5 * i);

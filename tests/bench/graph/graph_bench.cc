@@ -11,21 +11,21 @@ namespace sot {
 namespace {
 
 // y = x + 1 on a small vector: the work is negligible, so the time is the graph's.
-class Stage final : public Entity {
+class Stage final : public graph::Entity {
  public:
-  explicit Stage(const std::string& name) : Entity(name) {
-    out.computeWith([this](Vector& y, Time t) { y.array() = in(t).array() + 1.0; }).dependsOn(in);
+  explicit Stage(const std::string& name) : graph::Entity(name) {
+    out.computeWith([this](graph::Vector& y, graph::Time t) { y.array() = in(t).array() + 1.0; }).dependsOn(in);
   }
-  Input<Vector> in{this, "in", ""};
-  Output<Vector> out{this, "out", ""};
+  graph::Input<graph::Vector> in{this, "in", ""};
+  graph::Output<graph::Vector> out{this, "out", ""};
 };
 
-class Sink final : public Entity {
+class Sink final : public graph::Entity {
  public:
-  explicit Sink(const std::string& name) : Entity(name) {}
+  explicit Sink(const std::string& name) : graph::Entity(name) {}
   int tickPriority() const override { return 0; }
-  void onTick(Time t) override { last = in(t)[0]; }
-  Input<Vector> in{this, "in", ""};
+  void onTick(graph::Time t) override { last = in(t)[0]; }
+  graph::Input<graph::Vector> in{this, "in", ""};
   double last = 0;
 };
 
@@ -37,7 +37,7 @@ struct Chain {
       if (previous) {
         s.in.plug(previous->out);
       } else {
-        s.in.set(Vector::Zero(6));
+        s.in.set(graph::Vector::Zero(6));
       }
       stages.push_back(&s);
       previous = &s;
@@ -45,14 +45,14 @@ struct Chain {
     sink = &static_cast<Sink&>(engine.pool().add(std::make_unique<Sink>("sink"), "Sink"));
     sink->in.plug(previous->out);
   }
-  Engine engine;
+  graph::Engine engine;
   std::vector<Stage*> stages;
   Sink* sink = nullptr;
 };
 
 void BM_CachedRead(benchmark::State& state) {
   Chain chain(1);
-  Output<Vector>& out = chain.stages[0]->out;
+  graph::Output<graph::Vector>& out = chain.stages[0]->out;
   out(1);
   for (auto _ : state) benchmark::DoNotOptimize(out(1).data());
 }
@@ -60,15 +60,15 @@ BENCHMARK(BM_CachedRead);
 
 void BM_RecomputeDispatch(benchmark::State& state) {
   Chain chain(1);
-  Output<Vector>& out = chain.stages[0]->out;
-  Time t = 0;
+  graph::Output<graph::Vector>& out = chain.stages[0]->out;
+  graph::Time t = 0;
   for (auto _ : state) benchmark::DoNotOptimize(out(++t).data());
 }
 BENCHMARK(BM_RecomputeDispatch);
 
 // The same work as one tick of the 40-entity chain, without the graph: the reference.
 void BM_Tick40_Handwritten(benchmark::State& state) {
-  std::vector<Vector> values(41, Vector::Zero(6));
+  std::vector<graph::Vector> values(41, graph::Vector::Zero(6));
   for (auto _ : state) {
     for (int i = 1; i <= 40; ++i) values[i].array() = values[i - 1].array() + 1.0;
     benchmark::DoNotOptimize(values[40].data());

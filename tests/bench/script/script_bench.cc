@@ -14,20 +14,20 @@ constexpr int kLines = 10000;
 std::vector<std::string> vectorLiterals() {
   std::vector<std::string> literals;
   for (int i = 0; i < kLines / 2; ++i) {
-    sot::Vector v(6);
+    sot::graph::Vector v(6);
     for (int j = 0; j < 6; ++j) v[j] = 0.001 * i - 0.37 * j;
-    literals.push_back(sot::formatValue(v));
+    literals.push_back(sot::graph::formatValue(v));
   }
   return literals;
 }
 
-void prepare(sot::Engine& engine) {
+void prepare(sot::graph::Engine& engine) {
   engine.plugins().load("sot-test-entities");
   engine.pool().create("VectorSource", "v");
 }
 
 void ScriptSetGet(benchmark::State& state) {
-  sot::Engine engine;
+  sot::graph::Engine engine;
   prepare(engine);
   sot::script::Interpreter interpreter(engine);
   std::string script;
@@ -43,17 +43,17 @@ void ScriptSetGet(benchmark::State& state) {
 }
 
 void DirectApiSetGet(benchmark::State& state) {
-  sot::Engine engine;
+  sot::graph::Engine engine;
   prepare(engine);
-  sot::SignalBase& value = engine.pool().signal("v.value");
-  sot::SignalBase& out = engine.pool().signal("v.out");
+  sot::graph::SignalBase& value = engine.pool().signal("v.value");
+  sot::graph::SignalBase& out = engine.pool().signal("v.out");
   const std::vector<std::string> literals = vectorLiterals();
   std::size_t printed = 0;
   for (auto _ : state) {
     std::string text;
     for (const std::string& literal : literals) {
-      value.assign(sot::parseValue(value.type(), literal, &engine.pool()));
-      text += sot::formatValue(out.read(engine.time())) + "\n";
+      value.assign(sot::graph::parseValue(value.type(), literal, &engine.pool()));
+      text += sot::graph::formatValue(out.read(engine.time())) + "\n";
     }
     printed += text.size();
     benchmark::DoNotOptimize(text.data());

@@ -12,13 +12,13 @@ namespace sot::coshell {
 namespace {
 
 // out = in * tick number: a value that changes every tick.
-class Ramp final : public Entity {
+class Ramp final : public graph::Entity {
  public:
-  explicit Ramp(const std::string& name) : Entity(name) {
-    out.computeWith([this](Vector& y, Time t) { y = in(t) * static_cast<double>(t); }).dependsOn(in);
+  explicit Ramp(const std::string& name) : graph::Entity(name) {
+    out.computeWith([this](graph::Vector& y, graph::Time t) { y = in(t) * static_cast<double>(t); }).dependsOn(in);
   }
-  Input<Vector> in{this, "in", ""};
-  Output<Vector> out{this, "out", ""};
+  graph::Input<graph::Vector> in{this, "in", ""};
+  graph::Output<graph::Vector> out{this, "out", ""};
 };
 
 class ProbesTest : public ::testing::Test {
@@ -29,32 +29,32 @@ class ProbesTest : public ::testing::Test {
   }
   Ramp& addRamp() {
     auto& ramp = static_cast<Ramp&>(engine.pool().add(std::make_unique<Ramp>("ramp"), "Ramp"));
-    ramp.in.set(Vector::Constant(36, 0.5));
+    ramp.in.set(graph::Vector::Constant(36, 0.5));
     return ramp;
   }
   Ramp& ramp() { return static_cast<Ramp&>(engine.pool().get("ramp")); }
-  bool readCopy(Vector& out) { return shell->probes()->read("ramp.out", engine, out); }
+  bool readCopy(graph::Vector& out) { return shell->probes()->read("ramp.out", engine, out); }
 
-  Engine engine;
+  graph::Engine engine;
   CoshellEntity* shell = nullptr;
 };
 
 TEST_F(ProbesTest, ACopyIsUsedOnlyUntilAJobIsPostedOrATickBegins) {
-  Vector copy;
+  graph::Vector copy;
   EXPECT_FALSE(readCopy(copy)) << "nothing is copied before the first read through the loop";
   engine.tick();
   shell->watch(ramp().out);
   EXPECT_FALSE(readCopy(copy)) << "watched, but not yet copied by a tick";
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
-  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * 2));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 0.5 * 2));
   ASSERT_TRUE(readCopy(copy)) << "still current: nothing happened";
 
   engine.post([] { return std::string(); }).get();  // a job: it could have changed anything
   EXPECT_FALSE(readCopy(copy));
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
-  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * 3));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 0.5 * 3));
 
   const std::string probes = shell->runCommand("probes", {});
   EXPECT_NE(probes.find("ramp.out (probe0): 3 reads answered from the copy, 3 through the loop"), std::string::npos)
@@ -66,23 +66,23 @@ TEST_F(ProbesTest, ACopyIsUsedOnlyUntilAJobIsPostedOrATickBegins) {
 TEST_F(ProbesTest, ACopyTakenByATickInsideAJobIsNotUsed) {
   shell->watch(ramp().out);
   engine.tick();
-  Vector copy;
+  graph::Vector copy;
   ASSERT_TRUE(readCopy(copy));
   engine.post([&] {
     engine.tick();
-    ramp().in.set(Vector::Constant(36, 7.0));
+    ramp().in.set(graph::Vector::Constant(36, 7.0));
     return std::string();
   }).get();
   EXPECT_FALSE(readCopy(copy));
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
-  EXPECT_EQ(copy, Vector::Constant(36, 7.0 * static_cast<double>(engine.time())));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 7.0 * static_cast<double>(engine.time())));
 }
 
 TEST_F(ProbesTest, CopyingInTheTickAllocatesNothing) {
   shell->watch(ramp().out);
   for (int k = 0; k < 3; ++k) engine.tick();
-  Vector copy;
+  graph::Vector copy;
   long allocations = 0;
   for (int k = 0; k < 100; ++k) {
     sot::test::AllocationScope scope;
@@ -91,13 +91,13 @@ TEST_F(ProbesTest, CopyingInTheTickAllocatesNothing) {
     ASSERT_TRUE(readCopy(copy));
   }
   EXPECT_EQ(allocations, 0);
-  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
 }
 
 TEST_F(ProbesTest, AProbeWhoseSignalIsDestroyedIsNotUsedAndAWatchPlugsItAgain) {
   shell->watch(ramp().out);
   engine.tick();
-  Vector copy;
+  graph::Vector copy;
   ASSERT_TRUE(readCopy(copy));
   engine.pool().destroy("ramp");
   engine.tick();
@@ -108,26 +108,26 @@ TEST_F(ProbesTest, AProbeWhoseSignalIsDestroyedIsNotUsedAndAWatchPlugsItAgain) {
   shell->watch(again.out);
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
-  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
 }
 
 TEST_F(ProbesTest, AProbeUnpluggedOrRepluggedByAScriptIsNotUsed) {
   shell->watch(ramp().out);
   engine.tick();
-  Vector copy;
+  graph::Vector copy;
   ASSERT_TRUE(readCopy(copy));
   engine.pool().signal("coshell.probe0").unplug();  // it would hold the value frozen
   engine.tick();
   EXPECT_FALSE(readCopy(copy));
   auto& other = static_cast<Ramp&>(engine.pool().add(std::make_unique<Ramp>("other"), "Ramp"));
-  other.in.set(Vector::Constant(36, -1.0));
+  other.in.set(graph::Vector::Constant(36, -1.0));
   engine.pool().signal("coshell.probe0").plug(other.out);
   engine.tick();
   EXPECT_FALSE(readCopy(copy)) << "not ramp.out any more";
   shell->watch(ramp().out);  // the next read through the loop plugs it back
   engine.tick();
   ASSERT_TRUE(readCopy(copy));
-  EXPECT_EQ(copy, Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
+  EXPECT_EQ(copy, graph::Vector::Constant(36, 0.5 * static_cast<double>(engine.time())));
 }
 
 TEST_F(ProbesTest, AProbeTakesANameNoClientSignalHas) {
@@ -139,8 +139,8 @@ TEST_F(ProbesTest, AProbeTakesANameNoClientSignalHas) {
 
 TEST_F(ProbesTest, AProbeNobodyReadsStopsBeingCopied) {
   shell->watch(ramp().out);
-  for (Time k = 0; k <= VectorProbes::kIdleTicks; ++k) engine.tick();
-  Vector copy;
+  for (graph::Time k = 0; k <= VectorProbes::kIdleTicks; ++k) engine.tick();
+  graph::Vector copy;
   EXPECT_FALSE(readCopy(copy));
   EXPECT_NE(shell->runCommand("probes", {}).find("not copied now"), std::string::npos);
 }

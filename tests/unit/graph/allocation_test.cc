@@ -9,36 +9,36 @@
 namespace sot {
 namespace {
 
-class Stage final : public Entity {
+class Stage final : public graph::Entity {
  public:
-  explicit Stage(const std::string& name) : Entity(name) {
-    out.computeWith([this](Vector& y, Time t) { y.noalias() = gain(t) * in(t); }).dependsOn(in, gain);
+  explicit Stage(const std::string& name) : graph::Entity(name) {
+    out.computeWith([this](graph::Vector& y, graph::Time t) { y.noalias() = gain(t) * in(t); }).dependsOn(in, gain);
   }
-  Input<Vector> in{this, "in", ""};
-  Input<Matrix> gain{this, "gain", ""};
-  Output<Vector> out{this, "out", ""};
+  graph::Input<graph::Vector> in{this, "in", ""};
+  graph::Input<graph::Matrix> gain{this, "gain", ""};
+  graph::Output<graph::Vector> out{this, "out", ""};
 };
 
-class Sink final : public Entity {
+class Sink final : public graph::Entity {
  public:
-  explicit Sink(const std::string& name) : Entity(name) {}
+  explicit Sink(const std::string& name) : graph::Entity(name) {}
   int tickPriority() const override { return 0; }
-  void onTick(Time t) override { total += in(t).sum(); }
-  Input<Vector> in{this, "in", ""};
+  void onTick(graph::Time t) override { total += in(t).sum(); }
+  graph::Input<graph::Vector> in{this, "in", ""};
   double total = 0;
 };
 
 TEST(AllocationTest, SteadyStateTickAllocatesNothing) {
-  Engine engine;
-  Pool& pool = engine.pool();
+  graph::Engine engine;
+  graph::Pool& pool = engine.pool();
   Stage* previous = nullptr;
   for (int i = 0; i < 40; ++i) {
     auto& s = static_cast<Stage&>(pool.add(std::make_unique<Stage>("s" + std::to_string(i)), "Stage"));
-    s.gain.set(Matrix::Identity(36, 36) * 0.999);
+    s.gain.set(graph::Matrix::Identity(36, 36) * 0.999);
     if (previous) {
       s.in.plug(previous->out);
     } else {
-      s.in.set(Vector::Ones(36));
+      s.in.set(graph::Vector::Ones(36));
     }
     previous = &s;
   }

@@ -9,11 +9,11 @@ namespace sot {
 namespace {
 
 // Records the jobs applied, and whether any ran during a tick.
-class Recorder final : public Entity {
+class Recorder final : public graph::Entity {
  public:
-  explicit Recorder(const std::string& name) : Entity(name) {}
+  explicit Recorder(const std::string& name) : graph::Entity(name) {}
   int tickPriority() const override { return 0; }
-  void onTick(Time) override {
+  void onTick(graph::Time) override {
     inTick = true;
     ++ticks;
     inTick = false;
@@ -23,7 +23,7 @@ class Recorder final : public Entity {
 };
 
 TEST(EngineTest, TickAdvancesTimeAndTicksEntitiesInPriorityOrder) {
-  Engine engine;
+  graph::Engine engine;
   auto& r = static_cast<Recorder&>(engine.pool().add(std::make_unique<Recorder>("r"), "Recorder"));
   EXPECT_EQ(engine.time(), 0);
   for (int i = 0; i < 10; ++i) engine.tick();
@@ -35,14 +35,14 @@ TEST(EngineTest, TickAdvancesTimeAndTicksEntitiesInPriorityOrder) {
 }
 
 TEST(EngineTest, PostRunsAtOnceWhenNoLoopOwnsTheEngine) {
-  Engine engine;
+  graph::Engine engine;
   EXPECT_EQ(engine.execute([] { return std::string("done"); }), "done");
-  auto failing = engine.post([]() -> std::string { throw GraphError("broken"); });
-  EXPECT_THROW(failing.get(), GraphError);
+  auto failing = engine.post([]() -> std::string { throw graph::GraphError("broken"); });
+  EXPECT_THROW(failing.get(), graph::GraphError);
 }
 
 TEST(EngineTest, ThreadsPostingWhileTheLoopTicksLoseNothingAndKeepTheirOrder) {
-  Engine engine;
+  graph::Engine engine;
   auto& recorder = static_cast<Recorder&>(engine.pool().add(std::make_unique<Recorder>("r"), "Recorder"));
   constexpr int kThreads = 8;
   constexpr int kPerThread = 500;
@@ -52,7 +52,7 @@ TEST(EngineTest, ThreadsPostingWhileTheLoopTicksLoseNothingAndKeepTheirOrder) {
   std::atomic<int> ready{0};
 
   std::thread loop([&] {
-    Engine::LoopOwnership owner(engine);
+    graph::Engine::LoopOwnership owner(engine);
     ready = 1;
     while (!stop) {
       engine.tick();
@@ -89,8 +89,8 @@ TEST(EngineTest, ThreadsPostingWhileTheLoopTicksLoseNothingAndKeepTheirOrder) {
 }
 
 TEST(EngineTest, EngineEntityTicksAndSetsDt) {
-  Engine engine;
-  Entity& e = engine.pool().get("engine");
+  graph::Engine engine;
+  graph::Entity& e = engine.pool().get("engine");
   const std::vector<std::string> three{"3"};
   e.runCommand("tick", three);
   EXPECT_EQ(engine.time(), 3);
@@ -98,18 +98,18 @@ TEST(EngineTest, EngineEntityTicksAndSetsDt) {
   EXPECT_EQ(e.runCommand("dt", dt), "0.001\n");
   EXPECT_DOUBLE_EQ(engine.dt(), 0.001);
   const std::vector<std::string> bad{"-1"};
-  EXPECT_THROW(e.runCommand("dt", bad), GraphError);
+  EXPECT_THROW(e.runCommand("dt", bad), graph::GraphError);
   EXPECT_DOUBLE_EQ(engine.dt(), 0.001);
 }
 
 TEST(EngineTest, TickErrorsAreCountedNotThrown) {
-  class Failing final : public Entity {
+  class Failing final : public graph::Entity {
    public:
-    using Entity::Entity;
+    using graph::Entity::Entity;
     int tickPriority() const override { return 0; }
-    void onTick(Time) override { throw GraphError("sensor lost"); }
+    void onTick(graph::Time) override { throw graph::GraphError("sensor lost"); }
   };
-  Engine engine;
+  graph::Engine engine;
   engine.pool().add(std::make_unique<Failing>("f"), "Failing");
   engine.tick();
   engine.tick();

@@ -13,7 +13,7 @@ namespace {
 std::string messageOf(const std::function<void()>& f) {
   try {
     f();
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     return e.what();
   }
   return "(no error)";
@@ -22,12 +22,12 @@ std::string messageOf(const std::function<void()>& f) {
 class PoolTest : public ::testing::Test {
  protected:
   void SetUp() override { engine.plugins().load("sot-test-entities"); }
-  Engine engine;
-  Pool& pool = engine.pool();
+  graph::Engine engine;
+  graph::Pool& pool = engine.pool();
 };
 
 TEST_F(PoolTest, CreatesEntitiesOfPluginClasses) {
-  Entity& e = pool.create("VectorSum", "sum");
+  graph::Entity& e = pool.create("VectorSum", "sum");
   EXPECT_EQ(e.className(), "VectorSum");
   EXPECT_EQ(pool.find("sum"), &e);
   EXPECT_NE(e.findSignal("a"), nullptr);
@@ -57,13 +57,13 @@ TEST_F(PoolTest, UnknownEntityAndSignalSuggestNearestNames) {
 }
 
 TEST_F(PoolTest, BuiltInEntitiesCannotBeDestroyed) {
-  EXPECT_THROW(pool.destroy("pool"), GraphError);
-  EXPECT_THROW(pool.destroy("engine"), GraphError);
-  EXPECT_THROW(pool.destroy("nobody"), GraphError);
+  EXPECT_THROW(pool.destroy("pool"), graph::GraphError);
+  EXPECT_THROW(pool.destroy("engine"), graph::GraphError);
+  EXPECT_THROW(pool.destroy("nobody"), graph::GraphError);
 }
 
 TEST_F(PoolTest, CommandsCheckArgumentCountAndKinds) {
-  Entity& e = pool.create("AllTypes", "all");
+  graph::Entity& e = pool.create("AllTypes", "all");
   const std::vector<std::string> none;
   const std::vector<std::string> notNumber{"abc"};
   const std::vector<std::string> tooMany{"1", "2", "3"};
@@ -74,7 +74,7 @@ TEST_F(PoolTest, CommandsCheckArgumentCountAndKinds) {
             "all.scale: argument 1 (FACTOR): expected a number, got 'abc'");
   EXPECT_EQ(messageOf([&] { e.runCommand("scale", tooMany); }),
             "all.scale: expected from 1 to 2 arguments, got 3 (usage: scale FACTOR [TIMES])");
-  auto& in = static_cast<Input<double>&>(e.signal("doubleIn"));
+  auto& in = static_cast<graph::Input<double>&>(e.signal("doubleIn"));
   in.set(1.5);
   e.runCommand("scale", good);
   EXPECT_DOUBLE_EQ(in(0), 1.5 * 8);
@@ -84,15 +84,15 @@ TEST_F(PoolTest, CommandsCheckArgumentCountAndKinds) {
 }
 
 TEST_F(PoolTest, EveryEntityAnswersHelpSignalsAndPrint) {
-  Entity& e = pool.create("VectorSum", "s");
+  graph::Entity& e = pool.create("VectorSum", "s");
   const std::vector<std::string> none;
   const std::string help = e.runCommand("help", none);
   EXPECT_NE(help.find("- computations: number of computations of sum"), std::string::npos) << help;
   const std::string signals = e.runCommand("signals", none);
   EXPECT_NE(signals.find("in  a (vector): first term"), std::string::npos) << signals;
   EXPECT_NE(signals.find("out sum (vector): a + b"), std::string::npos) << signals;
-  static_cast<Input<Vector>&>(e.signal("a")).set(Vector::Ones(2));
-  static_cast<Input<Vector>&>(e.signal("b")).set(Vector::Ones(2));
+  static_cast<graph::Input<graph::Vector>&>(e.signal("a")).set(graph::Vector::Ones(2));
+  static_cast<graph::Input<graph::Vector>&>(e.signal("b")).set(graph::Vector::Ones(2));
   const std::string print = e.runCommand("print", none);
   EXPECT_NE(print.find("sum = [2](2,2)"), std::string::npos) << print;
   EXPECT_NE(pool.get("pool").runCommand("help", none).find("Pool:\n- list"), std::string::npos);
@@ -108,19 +108,19 @@ TEST_F(PoolTest, ListsEntitiesFeaturesAndTasks) {
 }
 
 TEST_F(PoolTest, DestroyClearsEntityReferences) {
-  Entity& holder = pool.create("AllTypes", "holder");
+  graph::Entity& holder = pool.create("AllTypes", "holder");
   pool.create("VectorSum", "target");
   const std::vector<std::string> target{"target"};
   holder.runCommand("point", target);
-  auto& ref = static_cast<Input<EntityRef>&>(holder.signal("ref"));
+  auto& ref = static_cast<graph::Input<graph::EntityRef>&>(holder.signal("ref"));
   EXPECT_EQ(ref(0).entity, pool.find("target"));
   pool.destroy("target");
   EXPECT_EQ(ref(0).entity, nullptr);
 }
 
 TEST_F(PoolTest, WritegraphIsAcceptedByDot) {
-  Entity& a = pool.create("VectorSource", "src");
-  Entity& b = pool.create("VectorSum", "sum");
+  graph::Entity& a = pool.create("VectorSource", "src");
+  graph::Entity& b = pool.create("VectorSum", "sum");
   b.signal("a").plug(a.signal("out"));
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sot-graph-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -148,7 +148,7 @@ TEST_F(PoolTest, UnloadIsRefusedWhileInstancesLiveAndListsThem) {
   pool.destroy("t1");
   engine.plugins().unload("sot-test-entities", pool);
   EXPECT_FALSE(engine.plugins().isLoaded("sot-test-entities"));
-  EXPECT_THROW(pool.create("VectorSum", "s2"), GraphError);
+  EXPECT_THROW(pool.create("VectorSum", "s2"), graph::GraphError);
   // And back again.
   const auto classes = engine.plugins().load("sot-test-entities");
   EXPECT_EQ(classes, (std::vector<std::string>{"AllTypes", "VectorSource", "VectorSum"}));

@@ -6,29 +6,29 @@ namespace sot {
 namespace {
 
 // A node y = f(x) with an input, an output and a compute counter.
-class Node final : public Entity {
+class Node final : public graph::Entity {
  public:
-  explicit Node(const std::string& name, double gain = 1.0) : Entity(name) {
-    out.computeWith([this, gain](Vector& y, Time t) {
+  explicit Node(const std::string& name, double gain = 1.0) : graph::Entity(name) {
+    out.computeWith([this, gain](graph::Vector& y, graph::Time t) {
          ++computations;
          y = gain * in(t);
        })
         .dependsOn(in);
   }
-  Input<Vector> in{this, "in", "x"};
-  Output<Vector> out{this, "out", "gain * x"};
+  graph::Input<graph::Vector> in{this, "in", "x"};
+  graph::Output<graph::Vector> out{this, "out", "gain * x"};
   int computations = 0;
 };
 
 // Two outputs that read each other without declaring it: only evaluation can see the cycle.
-class HiddenCycle final : public Entity {
+class HiddenCycle final : public graph::Entity {
  public:
-  explicit HiddenCycle(const std::string& name) : Entity(name) {
-    a.computeWith([this](double& v, Time t) { v = b(t) + 1; });
-    b.computeWith([this](double& v, Time t) { v = a(t) + 1; });
+  explicit HiddenCycle(const std::string& name) : graph::Entity(name) {
+    a.computeWith([this](double& v, graph::Time t) { v = b(t) + 1; });
+    b.computeWith([this](double& v, graph::Time t) { v = a(t) + 1; });
   }
-  Output<double> a{this, "a", ""};
-  Output<double> b{this, "b", ""};
+  graph::Output<double> a{this, "a", ""};
+  graph::Output<double> b{this, "b", ""};
 };
 
 class SignalTest : public ::testing::Test {
@@ -36,13 +36,13 @@ class SignalTest : public ::testing::Test {
   Node& node(const std::string& name, double gain = 1.0) {
     return static_cast<Node&>(engine.pool().add(std::make_unique<Node>(name, gain), "Node"));
   }
-  Engine engine;
+  graph::Engine engine;
 };
 
 TEST_F(SignalTest, OutputIsComputedOncePerTickHoweverOftenRead) {
   Node& n = node("n");
-  n.in.set(Vector::Constant(3, 2.0));
-  for (Time t = 1; t <= 5; ++t) {
+  n.in.set(graph::Vector::Constant(3, 2.0));
+  for (graph::Time t = 1; t <= 5; ++t) {
     for (int reads = 0; reads < 10; ++reads) EXPECT_DOUBLE_EQ(n.out(t)[1], 2.0);
     EXPECT_EQ(n.computations, t);
   }
@@ -53,15 +53,15 @@ TEST_F(SignalTest, OutputIsComputedOncePerTickHoweverOftenRead) {
 TEST_F(SignalTest, SetAndPlugUpstreamForceRecomputationWithinTheSameTick) {
   Node& a = node("a", 2.0);
   Node& b = node("b", 3.0);
-  a.in.set(Vector::Ones(2));
+  a.in.set(graph::Vector::Ones(2));
   b.in.plug(a.out);
   EXPECT_DOUBLE_EQ(b.out(1)[0], 6.0);
-  a.in.set(Vector::Constant(2, 10.0));
+  a.in.set(graph::Vector::Constant(2, 10.0));
   EXPECT_DOUBLE_EQ(b.out(1)[0], 60.0);
   EXPECT_EQ(b.computations, 2);
 
   Node& c = node("c", 5.0);
-  c.in.set(Vector::Ones(2));
+  c.in.set(graph::Vector::Ones(2));
   b.in.plug(c.out);
   EXPECT_DOUBLE_EQ(b.out(1)[0], 15.0);
   EXPECT_EQ(b.computations, 3);
@@ -71,16 +71,16 @@ TEST_F(SignalTest, DiamondComputesTheSharedNodeOnce) {
   Node& top = node("top");
   Node& left = node("left", 2.0);
   Node& right = node("right", 3.0);
-  top.in.set(Vector::Ones(1));
+  top.in.set(graph::Vector::Ones(1));
   left.in.plug(top.out);
   right.in.plug(top.out);
-  for (Time t = 1; t <= 3; ++t) EXPECT_DOUBLE_EQ(left.out(t)[0] + right.out(t)[0], 5.0);
+  for (graph::Time t = 1; t <= 3; ++t) EXPECT_DOUBLE_EQ(left.out(t)[0] + right.out(t)[0], 5.0);
   EXPECT_EQ(top.computations, 3);
 }
 
 TEST_F(SignalTest, LongChainPropagates) {
   std::vector<Node*> chain{&node("n0", 1.0)};
-  chain[0]->in.set(Vector::Ones(1));
+  chain[0]->in.set(graph::Vector::Ones(1));
   for (int i = 1; i < 100; ++i) {
     chain.push_back(&node("n" + std::to_string(i), 1.01));
     chain[i]->in.plug(chain[i - 1]->out);
@@ -95,7 +95,7 @@ TEST_F(SignalTest, PlugThatClosesACycleIsRefusedAndNamesBothEnds) {
   try {
     a.in.plug(b.out);
     FAIL() << "the plug should have been refused";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("b.out"), std::string::npos) << e.what();
   }
@@ -107,20 +107,20 @@ TEST_F(SignalTest, UndeclaredCycleIsAnErrorNamingTheSignalsNotAStackOverflow) {
   try {
     h.a(1);
     FAIL() << "a cycle must be reported";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_STREQ(e.what(), "dependency cycle: h.a -> h.b -> h.a");
   }
   // The failed evaluation left nothing half-done: the error repeats, identically.
-  EXPECT_THROW(h.b(2), GraphError);
+  EXPECT_THROW(h.b(2), graph::GraphError);
 }
 
 TEST_F(SignalTest, PlugOfAnotherTypeIsRefusedAndPlugsNothing) {
   Node& n = node("n");
-  Output<double> scalar{&n, "scalar", ""};
+  graph::Output<double> scalar{&n, "scalar", ""};
   try {
     n.in.plug(scalar);
     FAIL();
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_NE(std::string(e.what()).find("the types differ"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("n.scalar (double)"), std::string::npos) << e.what();
   }
@@ -133,7 +133,7 @@ TEST_F(SignalTest, ReadingAnUnsetInputSaysSo) {
   try {
     n.out(1);
     FAIL();
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_STREQ(e.what(), "n.in has no value: it is not plugged and was never set");
   }
 }
@@ -141,7 +141,7 @@ TEST_F(SignalTest, ReadingAnUnsetInputSaysSo) {
 TEST_F(SignalTest, DestroyUnplugsEveryInputPluggedToTheEntity) {
   Node& a = node("a");
   Node& b = node("b");
-  a.in.set(Vector::Ones(1));
+  a.in.set(graph::Vector::Ones(1));
   b.in.plug(a.out);
   EXPECT_DOUBLE_EQ(b.out(1)[0], 1.0);
   engine.pool().destroy("a");
@@ -149,33 +149,33 @@ TEST_F(SignalTest, DestroyUnplugsEveryInputPluggedToTheEntity) {
   try {
     b.out(2);
     FAIL();
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_STREQ(e.what(), "b.in has no value: it was plugged into a.out, which no longer exists");
   }
-  b.in.set(Vector::Constant(1, 4.0));
+  b.in.set(graph::Vector::Constant(1, 4.0));
   EXPECT_DOUBLE_EQ(b.out(3)[0], 4.0);
 }
 
 TEST_F(SignalTest, PublishedOutputServesDependentsAndRepublishingInvalidates) {
   Node& n = node("n");
-  Output<Vector> sensor{&n, "sensor", ""};
+  graph::Output<graph::Vector> sensor{&n, "sensor", ""};
   Node& m = node("m", 2.0);
   m.in.plug(sensor);
-  EXPECT_THROW(m.out(1), GraphError);
-  sensor.publish(Vector::Ones(2), 1);
+  EXPECT_THROW(m.out(1), graph::GraphError);
+  sensor.publish(graph::Vector::Ones(2), 1);
   EXPECT_DOUBLE_EQ(m.out(1)[0], 2.0);
-  sensor.publish(Vector::Constant(2, 3.0), 1);
+  sensor.publish(graph::Vector::Constant(2, 3.0), 1);
   EXPECT_DOUBLE_EQ(m.out(1)[0], 6.0);
 }
 
 TEST_F(SignalTest, UnplugKeepsTheValueOfTheCurrentTick) {
   Node& a = node("a", 2.0);
   Node& b = node("b");
-  a.in.set(Vector::Ones(2));
+  a.in.set(graph::Vector::Ones(2));
   b.in.plug(a.out);
   b.in.unplug();
   EXPECT_EQ(b.in.source(), nullptr);
-  a.in.set(Vector::Constant(2, 5.0));
+  a.in.set(graph::Vector::Constant(2, 5.0));
   EXPECT_DOUBLE_EQ(b.out(1)[0], 2.0);  // frozen: a's later change does not reach it
 
   Node& c = node("c");
@@ -187,11 +187,11 @@ TEST_F(SignalTest, UnplugKeepsTheValueOfTheCurrentTick) {
 
 TEST_F(SignalTest, AssignChecksTheType) {
   Node& n = node("n");
-  EXPECT_THROW(n.in.assign(Value(1.0)), GraphError);
+  EXPECT_THROW(n.in.assign(graph::Value(1.0)), graph::GraphError);
   EXPECT_FALSE(n.in.hasValue());
-  n.in.assign(Value(Vector(Vector::Ones(2))));
+  n.in.assign(graph::Value(graph::Vector(graph::Vector::Ones(2))));
   EXPECT_TRUE(n.in.hasValue());
-  EXPECT_THROW(n.out.assign(Value(Vector(Vector::Ones(2)))), GraphError);
+  EXPECT_THROW(n.out.assign(graph::Value(graph::Vector(graph::Vector::Ones(2)))), graph::GraphError);
 }
 
 }  // namespace

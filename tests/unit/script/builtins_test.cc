@@ -17,8 +17,8 @@ class BuiltinsTest : public ScriptTest {
 
 TEST_F(BuiltinsTest, LoadPluginRegistersItsClasses) {
   EXPECT_TRUE(engine.plugins().isLoaded("sot-test-entities"));
-  ClassInfo info;
-  EXPECT_TRUE(ClassRegistry::instance().find("VectorSum", info));
+  graph::ClassInfo info;
+  EXPECT_TRUE(graph::ClassRegistry::instance().find("VectorSum", info));
   run("loadPlugin sot-test-entities");  // loading again is harmless
   EXPECT_EQ(engine.plugins().loaded().size(), 1u);
 }
@@ -30,7 +30,7 @@ TEST(BuiltinsByPathTest, LoadPluginTakesALongPathToASharedLibrary) {
   const std::filesystem::path deep = folder.path() / std::string(150, 'd');
   std::filesystem::create_directories(deep);
   std::filesystem::create_symlink(std::filesystem::path(pluginPath) / "sot-test-entities.so", deep / "tests.so");
-  Engine engine;
+  graph::Engine engine;
   Interpreter interpreter(engine);
   interpreter.runText("loadPlugin " + (deep / "tests.so").string() + "\nnew VectorSum s");
   EXPECT_EQ(engine.pool().get("s").className(), "VectorSum");
@@ -43,8 +43,8 @@ TEST_F(BuiltinsTest, UnloadPluginRefusesWhileEntitiesLiveThenUnloads) {
   EXPECT_TRUE(engine.plugins().isLoaded("sot-test-entities"));
   run("destroy s\nunloadPlugin sot-test-entities");
   EXPECT_FALSE(engine.plugins().isLoaded("sot-test-entities"));
-  ClassInfo info;
-  EXPECT_FALSE(ClassRegistry::instance().find("VectorSum", info));
+  graph::ClassInfo info;
+  EXPECT_FALSE(graph::ClassRegistry::instance().find("VectorSum", info));
 }
 
 TEST_F(BuiltinsTest, NewAndDestroy) {
@@ -61,11 +61,11 @@ TEST_F(BuiltinsTest, PlugSetGetAndUnplug) {
   run("new VectorSource src\nnew VectorSum s\n"
       "set src.value [3](1,2,3)\nplug src.out s.a\nset s.b [3](10, 20, 30)");
   EXPECT_EQ(engine.pool().signal("s.a").source(), &engine.pool().signal("src.out"));
-  const Vector expected = (Vector(3) << 11, 22, 33).finished();
-  EXPECT_EQ(valueOf<Vector>("s.sum"), expected);
+  const graph::Vector expected = (graph::Vector(3) << 11, 22, 33).finished();
+  EXPECT_EQ(valueOf<graph::Vector>("s.sum"), expected);
   EXPECT_EQ(run("get s.sum"), "[3](11,22,33)\n");
   run("set src.value [3](0.5,0,0)");
-  EXPECT_EQ(valueOf<Vector>("s.sum"), (Vector(3) << 10.5, 20, 30).finished());
+  EXPECT_EQ(valueOf<graph::Vector>("s.sum"), (graph::Vector(3) << 10.5, 20, 30).finished());
   run("unplug s.a");
   EXPECT_EQ(engine.pool().signal("s.a").source(), nullptr);
 }
@@ -73,15 +73,15 @@ TEST_F(BuiltinsTest, PlugSetGetAndUnplug) {
 TEST_F(BuiltinsTest, SetUnplugsAPluggedInput) {
   run("new VectorSource src\nnew VectorSum s\nset src.value [1](1)\nplug src.out s.a\nset s.a [1](7)");
   EXPECT_EQ(engine.pool().signal("s.a").source(), nullptr);
-  EXPECT_EQ(valueOf<Vector>("s.a"), (Vector(1) << 7).finished());
+  EXPECT_EQ(valueOf<graph::Vector>("s.a"), (graph::Vector(1) << 7).finished());
 }
 
 TEST_F(BuiltinsTest, ComputeEvaluatesAtTheGivenTick) {
   run("new VectorSource src\nset src.value [1](4)");
-  auto& out = static_cast<Output<Vector>&>(engine.pool().signal("src.out"));
+  auto& out = static_cast<graph::Output<graph::Vector>&>(engine.pool().signal("src.out"));
   run("compute src.out 42");
   EXPECT_EQ(out.lastComputed(), 42);
-  EXPECT_EQ(out.cached(), (Vector(1) << 4).finished());
+  EXPECT_EQ(out.cached(), (graph::Vector(1) << 4).finished());
   run("compute src.out");  // now: the engine's time, 0 here
   EXPECT_EQ(out.lastComputed(), engine.time());
   EXPECT_EQ(run("src.computations"), "2\n");
@@ -90,7 +90,7 @@ TEST_F(BuiltinsTest, ComputeEvaluatesAtTheGivenTick) {
 TEST_F(BuiltinsTest, GetReadsAtTheEngineTime) {
   run("new VectorSource src\nset src.value [1](1)\nengine.tick 5\nget src.out");
   EXPECT_EQ(engine.time(), 5);
-  EXPECT_EQ(static_cast<Output<Vector>&>(engine.pool().signal("src.out")).lastComputed(), 5);
+  EXPECT_EQ(static_cast<graph::Output<graph::Vector>&>(engine.pool().signal("src.out")).lastComputed(), 5);
 }
 
 TEST_F(BuiltinsTest, RunResolvesRelativeToTheIncludingScript) {
@@ -132,7 +132,7 @@ TEST_F(BuiltinsTest, EntityCommandsGetTheirArguments) {
   run("set all.doubleIn 1.5\nall.scale 2 3");
   EXPECT_DOUBLE_EQ(valueOf<double>("all.doubleIn"), 12.0);
   run("new VectorSum target\nall.point target");
-  EXPECT_EQ(valueOf<EntityRef>("all.ref").entity, engine.pool().find("target"));
+  EXPECT_EQ(valueOf<graph::EntityRef>("all.ref").entity, engine.pool().find("target"));
 }
 
 TEST_F(BuiltinsTest, PoolAndEngineCommands) {
@@ -156,7 +156,7 @@ TEST_F(BuiltinsTest, PoolAndEngineCommands) {
 
 TEST_F(BuiltinsTest, CommentsAndBlankLinesAreSkipped) {
   run("# a comment\n\n   \nnew VectorSum s # trailing comment\n\tset s.a [1](1) # [1](2)\r\n");
-  EXPECT_EQ(valueOf<Vector>("s.a"), (Vector(1) << 1).finished());
+  EXPECT_EQ(valueOf<graph::Vector>("s.a"), (graph::Vector(1) << 1).finished());
 }
 
 // The paper's section III-B, with the test plugin's classes standing for FeatureGeneric, Task
@@ -169,17 +169,17 @@ TEST_F(BuiltinsTest, PaperSnippetsRunAsWritten) {
       "set featureComDes.vectorIn [3](0,-0,0.64)\n"
       "set featureCom.ref featureComDes\n"
       "pool.help\n");
-  const Vector com = valueOf<Vector>("featureComDes.vectorIn");
+  const graph::Vector com = valueOf<graph::Vector>("featureComDes.vectorIn");
   ASSERT_EQ(com.size(), 3);
   EXPECT_EQ(com[0], 0.0);
   EXPECT_EQ(com[1], 0.0);
   EXPECT_TRUE(std::signbit(com[1]));
   EXPECT_EQ(com[2], 0.64);
-  EXPECT_EQ(valueOf<EntityRef>("featureCom.ref").entity, engine.pool().find("featureComDes"));
+  EXPECT_EQ(valueOf<graph::EntityRef>("featureCom.ref").entity, engine.pool().find("featureComDes"));
   EXPECT_EQ(engine.pool().signal("featureCom.vectorIn").source(), &engine.pool().signal("dyn.vectorOut"));
   // The value is the rest of the line: blanks inside a literal are allowed.
   run("set featureComDes.vectorIn [3]( 0, -0 , 0.64 )");
-  EXPECT_EQ(valueOf<Vector>("featureComDes.vectorIn"), com);
+  EXPECT_EQ(valueOf<graph::Vector>("featureComDes.vectorIn"), com);
 }
 
 }  // namespace

@@ -88,7 +88,7 @@ TEST_F(FailingLinesTest, TheScriptStopsAtTheFailingLine) {
   const std::string error = failure("set all.doubleIn 1\nset sum.b [2](0,0)\nget all.nope\nset all.doubleIn 99");
   EXPECT_EQ(error.rfind("test.sot:3: unknown signal 'nope' of entity 'all'", 0), 0u) << error;
   EXPECT_EQ(valueOf<double>("all.doubleIn"), 1.0);  // line 1 ran, line 4 did not
-  EXPECT_EQ(valueOf<Vector>("sum.b"), Vector::Zero(2));
+  EXPECT_EQ(valueOf<graph::Vector>("sum.b"), graph::Vector::Zero(2));
 }
 
 TEST_F(FailingLinesTest, WhatRanBeforeTheFailureIsInTheError) {

@@ -66,51 +66,51 @@ TEST_F(LiteralRoundTripTest, IntsAndBools) {
 }
 
 TEST_F(LiteralRoundTripTest, Vectors) {
-  expectRoundTrip("vectorIn", "[3](0,-0,0.64)", Vector((Vector(3) << 0, -0.0, 0.64).finished()));
-  expectRoundTrip("vectorIn", "[0]()", Vector(0));
-  expectRoundTrip("vectorIn", "[ 2 ] ( 1e-310 , -3.25 )", Vector((Vector(2) << 1e-310, -3.25).finished()));
-  Vector big = Vector::LinSpaced(36, -1.0, 1.0) / 3.0;
-  input<Vector>("all.vectorIn").set(big);
+  expectRoundTrip("vectorIn", "[3](0,-0,0.64)", graph::Vector((graph::Vector(3) << 0, -0.0, 0.64).finished()));
+  expectRoundTrip("vectorIn", "[0]()", graph::Vector(0));
+  expectRoundTrip("vectorIn", "[ 2 ] ( 1e-310 , -3.25 )", graph::Vector((graph::Vector(2) << 1e-310, -3.25).finished()));
+  graph::Vector big = graph::Vector::LinSpaced(36, -1.0, 1.0) / 3.0;
+  input<graph::Vector>("all.vectorIn").set(big);
   const std::string printed = run("get all.vectorIn");
-  input<Vector>("all.vectorIn").set(Vector(0));
+  input<graph::Vector>("all.vectorIn").set(graph::Vector(0));
   run("set all.vectorIn " + printed);
-  EXPECT_EQ(valueOf<Vector>("all.vectorIn"), big);
+  EXPECT_EQ(valueOf<graph::Vector>("all.vectorIn"), big);
 }
 
 TEST_F(LiteralRoundTripTest, Matrices) {
-  expectRoundTrip("matrixIn", "[2,3]((1,2,3),(4,5,6))", Matrix((Matrix(2, 3) << 1, 2, 3, 4, 5, 6).finished()));
-  expectRoundTrip("matrixIn", "[1,1]( ( -0.5 ) )", Matrix((Matrix(1, 1) << -0.5).finished()));
-  expectRoundTrip("matrixIn", "[0,4]()", Matrix(0, 4));
-  expectRoundTrip("matrixIn", "[2,0]((),())", Matrix(2, 0));
+  expectRoundTrip("matrixIn", "[2,3]((1,2,3),(4,5,6))", graph::Matrix((graph::Matrix(2, 3) << 1, 2, 3, 4, 5, 6).finished()));
+  expectRoundTrip("matrixIn", "[1,1]( ( -0.5 ) )", graph::Matrix((graph::Matrix(1, 1) << -0.5).finished()));
+  expectRoundTrip("matrixIn", "[0,4]()", graph::Matrix(0, 4));
+  expectRoundTrip("matrixIn", "[2,0]((),())", graph::Matrix(2, 0));
   std::mt19937 random(3);
   std::uniform_real_distribution<double> uniform(-10, 10);
-  Matrix m(6, 36);
+  graph::Matrix m(6, 36);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = uniform(random);
-  input<Matrix>("all.matrixIn").set(m);
+  input<graph::Matrix>("all.matrixIn").set(m);
   const std::string printed = run("get all.matrixIn");
-  input<Matrix>("all.matrixIn").set(Matrix(0, 0));
+  input<graph::Matrix>("all.matrixIn").set(graph::Matrix(0, 0));
   run("set all.matrixIn " + printed);
-  EXPECT_EQ(valueOf<Matrix>("all.matrixIn"), m);
+  EXPECT_EQ(valueOf<graph::Matrix>("all.matrixIn"), m);
 }
 
 TEST_F(LiteralRoundTripTest, HomogeneousMatrices) {
-  Homogeneous h = Homogeneous::Identity();
+  graph::Homogeneous h = graph::Homogeneous::Identity();
   h.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   h.topRightCorner<3, 1>() = Eigen::Vector3d(0.1, -0.2, 0.6487);
-  input<Homogeneous>("all.homogeneousIn").set(h);
+  input<graph::Homogeneous>("all.homogeneousIn").set(h);
   const std::string printed = run("get all.homogeneousIn");
   EXPECT_EQ(printed.substr(0, 7), "[4,4]((");
   expectRoundTrip("homogeneousIn", printed.substr(0, printed.size() - 1), h);
   expectRoundTrip("homogeneousIn", "[4,4]((1,0,0,1),(0,1,0,2),(0,0,1,3),(0,0,0,1))",
-                  Homogeneous((Homogeneous() << 1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1).finished()));
+                  graph::Homogeneous((graph::Homogeneous() << 1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1).finished()));
 }
 
 TEST_F(LiteralRoundTripTest, Flags) {
-  expectRoundTrip("flagsIn", "111000", Flags::fromBits("111000"));
-  expectRoundTrip("flagsIn", "*", Flags::all());
-  expectRoundTrip("flagsIn", "0001", Flags::fromBits("0001"));
+  expectRoundTrip("flagsIn", "111000", graph::Flags::fromBits("111000"));
+  expectRoundTrip("flagsIn", "*", graph::Flags::all());
+  expectRoundTrip("flagsIn", "0001", graph::Flags::fromBits("0001"));
   run("set all.flagsIn 101");
-  const Flags f = valueOf<Flags>("all.flagsIn");
+  const graph::Flags f = valueOf<graph::Flags>("all.flagsIn");
   EXPECT_TRUE(f[0]);
   EXPECT_FALSE(f[1]);
   EXPECT_TRUE(f[2]);
@@ -127,8 +127,8 @@ TEST_F(LiteralRoundTripTest, Strings) {
 }
 
 TEST_F(LiteralRoundTripTest, EntityReferences) {
-  expectRoundTrip("ref", "other", EntityRef{engine.pool().find("other")});
-  expectRoundTrip("ref", "none", EntityRef{});
+  expectRoundTrip("ref", "other", graph::EntityRef{engine.pool().find("other")});
+  expectRoundTrip("ref", "none", graph::EntityRef{});
 }
 
 }  // namespace

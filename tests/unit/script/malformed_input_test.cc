@@ -94,7 +94,7 @@ TEST_F(MalformedInputTest, OneMegabyteLines) {
   std::string vector = "set all.vectorIn [100000](";
   for (int i = 0; i < 100000; ++i) vector += (i ? "," : "") + std::to_string(i);
   run(vector + ")");
-  EXPECT_EQ(valueOf<Vector>("all.vectorIn"), Vector::LinSpaced(100000, 0, 99999));
+  EXPECT_EQ(valueOf<graph::Vector>("all.vectorIn"), graph::Vector::LinSpaced(100000, 0, 99999));
 }
 
 TEST_F(MalformedInputTest, EmptyScriptsRunAndDoNothing) {

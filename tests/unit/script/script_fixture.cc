@@ -32,13 +32,13 @@ std::string ScriptTest::failure(const std::string& text) {
 std::string ScriptTest::graphState() {
   std::string state;
   for (const std::string& plugin : engine.plugins().loaded()) state += "plugin " + plugin + "\n";
-  for (Entity* entity : engine.pool().entities()) {
+  for (graph::Entity* entity : engine.pool().entities()) {
     state += entity->name() + " (" + entity->className() + ")\n";
-    for (SignalBase* s : entity->signals()) {
+    for (graph::SignalBase* s : entity->signals()) {
       state += "  " + s->name() + (s->source() ? " <- " + s->source()->path() : std::string()) + " = ";
       try {
-        state += formatValue(s->read(engine.time()));
-      } catch (const GraphError& e) {
+        state += graph::formatValue(s->read(engine.time()));
+      } catch (const graph::GraphError& e) {
         state += std::string("(") + e.what() + ")";
       }
       state += "\n";

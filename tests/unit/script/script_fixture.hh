@@ -28,13 +28,13 @@ class ScriptTest : public ::testing::Test {
   }
 
   template <class T>
-  Input<T>& input(const std::string& path) {
-    SignalBase& s = engine.pool().signal(path);
-    if (!s.isInput() || s.type() != signalTypeOf<T>()) throw GraphError(path + " is not an input of that type");
-    return static_cast<Input<T>&>(s);
+  graph::Input<T>& input(const std::string& path) {
+    graph::SignalBase& s = engine.pool().signal(path);
+    if (!s.isInput() || s.type() != graph::signalTypeOf<T>()) throw graph::GraphError(path + " is not an input of that type");
+    return static_cast<graph::Input<T>&>(s);
   }
 
-  Engine engine;
+  graph::Engine engine;
   Interpreter interpreter{engine};
 };
 

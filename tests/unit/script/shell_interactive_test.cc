@@ -21,10 +21,10 @@ class TerminalSession {
  public:
   explicit TerminalSession(const std::string& home) {
     const char* binaryDir = std::getenv("SOT_BINARY_DIR");
-    if (!binaryDir) throw GraphError("SOT_BINARY_DIR is not set (run the test through ctest)");
+    if (!binaryDir) throw graph::GraphError("SOT_BINARY_DIR is not set (run the test through ctest)");
     const std::string binary = std::string(binaryDir) + "/bin/sot-shell";
     pid_ = forkpty(&terminal_, nullptr, nullptr, nullptr);
-    if (pid_ < 0) throw GraphError("forkpty failed");
+    if (pid_ < 0) throw graph::GraphError("forkpty failed");
     if (pid_ == 0) {
       setenv("HOME", home.c_str(), 1);
       setenv("TERM", "dumb", 1);

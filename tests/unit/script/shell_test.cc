@@ -21,7 +21,7 @@ class ShellTest : public ::testing::Test {
   // Runs `sot-shell ARGS` with `input` piped into it.
   Outcome shell(const std::string& args, const std::string& input = "") {
     const char* binaryDir = std::getenv("SOT_BINARY_DIR");
-    if (!binaryDir) throw GraphError("SOT_BINARY_DIR is not set (run the test through ctest)");
+    if (!binaryDir) throw graph::GraphError("SOT_BINARY_DIR is not set (run the test through ctest)");
     const std::string binary = std::string(binaryDir) + "/bin/sot-shell";
     const std::string in = folder.write("stdin.txt", input);
     const std::string out = (folder.path() / "stdout.txt").string();

@@ -18,29 +18,29 @@ namespace sot::openhrp {
 // The sensors of one control period, in the device's own buffers (no allocation per tick).
 struct SensorReadings {
   double time = 0;
-  Vector encoders;                      // joint angles
-  Vector jointVelocities;
-  std::array<Vector, 4> forces;         // RLEG, LLEG, RARM, LARM wrenches (fx fy fz tx ty tz)
+  graph::Vector encoders;                      // joint angles
+  graph::Vector jointVelocities;
+  std::array<graph::Vector, 4> forces;         // RLEG, LLEG, RARM, LARM wrenches (fx fy fz tx ty tz)
   Eigen::Vector3d attitude = Eigen::Vector3d::Zero();  // waist roll, pitch, yaw
-  Vector gyrometer = Vector::Zero(3);
-  Vector accelerometer = Vector::Zero(3);
+  graph::Vector gyrometer = graph::Vector::Zero(3);
+  graph::Vector accelerometer = graph::Vector::Zero(3);
 };
 
-class Device final : public Entity {
+class Device final : public graph::Entity {
  public:
   explicit Device(const std::string& name);
   Kind kind() const override { return Kind::Device; }
   // Before the solver's consumers: the device's tick publishes what the graph reads.
   int tickPriority() const override { return 0; }
-  void onTick(Time t) override;
+  void onTick(graph::Time t) override;
 
   // Sizes the device for a robot of `joints` joints, with per-state-coordinate limits (6 + joints).
-  void configure(int joints, const Vector& lowerLimits, const Vector& upperLimits, const Vector& velocityLimits);
+  void configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits, const graph::Vector& velocityLimits);
   // The state the robot starts from; published at the current tick.
-  void resetState(const Vector& q);
+  void resetState(const graph::Vector& q);
   SensorReadings& sensors() { return sensors_; }
   // q after the last tick: what output() sends (its joint part).
-  const Vector& integratedState() const { return q_; }
+  const graph::Vector& integratedState() const { return q_; }
 
   std::uint64_t heldTicks() const { return heldTicks_; }
   std::uint64_t saturatedTicks() const { return saturatedTicks_; }
@@ -48,27 +48,27 @@ class Device final : public Entity {
   const std::string& lastHoldReason() const { return holdReason_; }
   std::string statusText() const;
 
-  Input<Vector> control{this, "control", "q̇: the time derivative of the state (6 free-flyer rates, then joints)"};
-  Output<Vector> state{this, "state", "q: [x y z roll pitch yaw] of the waist, then the joints (integrated)"};
-  Output<Vector> encoders{this, "encoders", "measured joint angles (rad)"};
-  Output<Vector> velocities{this, "velocities", "measured joint velocities (rad/s)"};
-  Output<Vector> forceRLEG{this, "forceRLEG", "right ankle wrench at the sole, sensor frame (fx fy fz tx ty tz)"};
-  Output<Vector> forceLLEG{this, "forceLLEG", "left ankle wrench at the sole, sensor frame"};
-  Output<Vector> forceRARM{this, "forceRARM", "right wrist wrench, sensor frame"};
-  Output<Vector> forceLARM{this, "forceLARM", "left wrist wrench, sensor frame"};
-  Output<Matrix> attitude{this, "attitude", "waist orientation measured by the IMU (3x3 rotation)"};
-  Output<Vector> gyrometer{this, "gyrometer", "waist angular velocity, waist frame (rad/s)"};
-  Output<Vector> accelerometer{this, "accelerometer", "waist specific force, waist frame (m/s^2)"};
-  Output<double> time{this, "time", "robot time (s)"};
+  graph::Input<graph::Vector> control{this, "control", "q̇: the time derivative of the state (6 free-flyer rates, then joints)"};
+  graph::Output<graph::Vector> state{this, "state", "q: [x y z roll pitch yaw] of the waist, then the joints (integrated)"};
+  graph::Output<graph::Vector> encoders{this, "encoders", "measured joint angles (rad)"};
+  graph::Output<graph::Vector> velocities{this, "velocities", "measured joint velocities (rad/s)"};
+  graph::Output<graph::Vector> forceRLEG{this, "forceRLEG", "right ankle wrench at the sole, sensor frame (fx fy fz tx ty tz)"};
+  graph::Output<graph::Vector> forceLLEG{this, "forceLLEG", "left ankle wrench at the sole, sensor frame"};
+  graph::Output<graph::Vector> forceRARM{this, "forceRARM", "right wrist wrench, sensor frame"};
+  graph::Output<graph::Vector> forceLARM{this, "forceLARM", "left wrist wrench, sensor frame"};
+  graph::Output<graph::Matrix> attitude{this, "attitude", "waist orientation measured by the IMU (3x3 rotation)"};
+  graph::Output<graph::Vector> gyrometer{this, "gyrometer", "waist angular velocity, waist frame (rad/s)"};
+  graph::Output<graph::Vector> accelerometer{this, "accelerometer", "waist specific force, waist frame (m/s^2)"};
+  graph::Output<double> time{this, "time", "robot time (s)"};
 
  private:
-  void publishAll(Time t);
+  void publishAll(graph::Time t);
   void hold(const char* reason);
   void hold(const std::string& reason);
 
   int joints_ = 0;
-  Vector q_, qdot_, lower_, upper_, velocityLimits_;
-  Matrix rotation_;
+  graph::Vector q_, qdot_, lower_, upper_, velocityLimits_;
+  graph::Matrix rotation_;
   SensorReadings sensors_;
   std::uint64_t heldTicks_ = 0;
   std::uint64_t saturatedTicks_ = 0;

@@ -50,7 +50,7 @@ class SotController final : public simulator::Controller {
   void output() override;
   void stop() override;
 
-  Engine& engine() { return engine_; }
+  graph::Engine& engine() { return engine_; }
   script::Interpreter& interpreter() { return interpreter_; }
   Device& device() { return *device_; }
   const PeriodTimes& periodTimes() const { return times_; }
@@ -59,11 +59,11 @@ class SotController final : public simulator::Controller {
   void readSensors();
 
   simulator::RobotIo& io_;
-  Engine engine_;
+  graph::Engine engine_;
   script::Interpreter interpreter_{engine_};
   Device* device_ = nullptr;
   std::unique_ptr<coshell::CoshellServer> coshell_;
-  std::optional<Engine::LoopOwnership> loop_;
+  std::optional<graph::Engine::LoopOwnership> loop_;
   std::string modelName_ = "HRP2";
   std::vector<double> references_;
   PeriodTimes times_;

@@ -49,76 +49,76 @@ std::string formatMass(double kilograms) {
 
 }  // namespace
 
-Dynamic::Dynamic(const std::string& name) : Entity(name) {
+Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
   kinematics
-      .computeWith([this](int& passes, Time t) {
-        const Vector& q = state(position, t);
+      .computeWith([this](int& passes, graph::Time t) {
+        const graph::Vector& q = state(position, t);
         model::forwardKinematics(robot_->model, robot_->kinematics, q);
         passes = static_cast<int>(++computations_.kinematics);
       })
       .dependsOn(position);
-  com.computeWith([this](Vector& c, Time t) {
+  com.computeWith([this](graph::Vector& c, graph::Time t) {
        kinematics(t);
        c = model::centerOfMass(robot_->model, robot_->kinematics);
        ++computations_.com;
      })
       .dependsOn(kinematics);
-  Jcom.computeWith([this](Matrix& J, Time t) {
+  Jcom.computeWith([this](graph::Matrix& J, graph::Time t) {
         kinematics(t);
         J = model::centerOfMassJacobian(robot_->model, robot_->kinematics);
         ++computations_.Jcom;
       })
       .dependsOn(kinematics);
-  zmp.computeWith([this](Vector& p, Time t) {
-       const Vector& q = state(position, t);
-       const Vector& v = state(velocity, t);
-       const Vector& a = state(acceleration, t);
+  zmp.computeWith([this](graph::Vector& p, graph::Time t) {
+       const graph::Vector& q = state(position, t);
+       const graph::Vector& v = state(velocity, t);
+       const graph::Vector& a = state(acceleration, t);
        try {
          p = model::zmp(robot_->model, robot_->dynamics, q, v, a);
        } catch (const model::ModelError& e) {
-         throw GraphError(zmp.path() + ": " + e.what());
+         throw graph::GraphError(zmp.path() + ": " + e.what());
        }
        ++computations_.zmp;
      })
       .dependsOn(position, velocity, acceleration);
   inertia
-      .computeWith([this](Matrix& A, Time t) {
+      .computeWith([this](graph::Matrix& A, graph::Time t) {
         A = model::jointSpaceInertia(robot_->model, robot_->dynamics, state(position, t));
         ++computations_.inertia;
       })
       .dependsOn(position);
   gravity
-      .computeWith([this](Vector& g, Time t) {
+      .computeWith([this](graph::Vector& g, graph::Time t) {
         g = model::gravityTorques(robot_->model, robot_->dynamics, state(position, t));
         ++computations_.gravity;
       })
       .dependsOn(position);
 
-  lowerJl.computeWith([this](Vector& limits, Time) { limits = robot().model.lowerPositionLimits; });
-  upperJl.computeWith([this](Vector& limits, Time) { limits = robot().model.upperPositionLimits; });
+  lowerJl.computeWith([this](graph::Vector& limits, graph::Time) { limits = robot().model.lowerPositionLimits; });
+  upperJl.computeWith([this](graph::Vector& limits, graph::Time) { limits = robot().model.upperPositionLimits; });
 
   addCommand("load", {{"FILE|MODEL"}},
              "load a URDF file, or a model by name (hrp2: MODEL/MODEL.urdf in $SOT_MODEL_PATH, the source "
              "tree, then the install prefix); op points are kept, a failing load keeps the previous model",
-             [this](const CommandArgs& args) { return load(args.text(0)); });
+             [this](const graph::CommandArgs& args) { return load(args.text(0)); });
   addCommand("createOpPoint", {{"NAME"}, {"RANK|JOINT|FRAME"}},
              "make signals NAME (4x4 world placement) and JNAME (6 x nv Jacobian in NAME's own frame) of the body "
              "moved by joint RANK (free-flyer = 0; HRP-2: 6, 12 = ankles) or JOINT, or of the model's FRAME",
-             [this](const CommandArgs& args) {
+             [this](const graph::CommandArgs& args) {
                createOpPoint(args.text(0), args.text(1));
                return std::string();
              });
   addCommand("destroyOpPoint", {{"NAME"}}, "remove signals NAME and JNAME (inputs plugged into them are unplugged)",
-             [this](const CommandArgs& args) {
+             [this](const graph::CommandArgs& args) {
                destroyOpPoint(args.text(0));
                return std::string();
              });
   addCommand("opPoints", {}, "list the op points: name, what was asked, frame",
-             [this](const CommandArgs&) { return listOpPoints(); });
+             [this](const graph::CommandArgs&) { return listOpPoints(); });
   addCommand("model", {}, "describe the loaded model: file, state size, joints, frames, mass",
-             [this](const CommandArgs&) { return describeModel(); });
+             [this](const graph::CommandArgs&) { return describeModel(); });
   addCommand("computations", {}, "how many times each output was computed (forward kinematics included)",
-             [this](const CommandArgs&) { return computationCounts(); });
+             [this](const graph::CommandArgs&) { return computationCounts(); });
 }
 
 Dynamic::~Dynamic() {
@@ -129,7 +129,7 @@ Dynamic::~Dynamic() {
 }
 
 std::string Dynamic::helpText() const {
-  return Entity::helpText() +
+  return graph::Entity::helpText() +
          "Frames: com and zmp are in world coordinates, Jcom gives d(com)/dt in world coordinates. Each op point\n"
          "NAME is the world placement of its frame; JNAME is expressed in the op point's OWN (local) frame:\n"
          "rows 1-3 the velocity of its origin, rows 4-6 its angular velocity, both in its own axes, = JNAME.dq.\n"
@@ -138,26 +138,26 @@ std::string Dynamic::helpText() const {
 
 const Dynamic::Robot& Dynamic::robot() const {
   if (!robot_) {
-    throw GraphError("entity '" + name() + "' has no model: load one with '" + name() + ".load FILE.urdf' or '" +
+    throw graph::GraphError("entity '" + name() + "' has no model: load one with '" + name() + ".load FILE.urdf' or '" +
                      name() + ".load hrp2'");
   }
   return *robot_;
 }
 
-const Vector& Dynamic::state(Input<Vector>& input, Time t) const {
+const graph::Vector& Dynamic::state(graph::Input<graph::Vector>& input, graph::Time t) const {
   const model::Model& model = robot().model;
-  const Vector& value = input(t);
+  const graph::Vector& value = input(t);
   if (value.size() != model.nq) {
     try {
       model.checkStateSize(value.size(), input.path().c_str());
     } catch (const model::ModelError& e) {
-      throw GraphError(e.what());
+      throw graph::GraphError(e.what());
     }
   }
   if (!value.allFinite()) {
     Eigen::Index i = 0;
     while (std::isfinite(value[i])) ++i;
-    throw GraphError(input.path() + "[" + std::to_string(i) + "] (" + coordinateName(model, i) + ") is " +
+    throw graph::GraphError(input.path() + "[" + std::to_string(i) + "] (" + coordinateName(model, i) + ") is " +
                      describeNonFinite(value[i]) + ": every entry of the state must be finite");
   }
   return value;
@@ -170,14 +170,14 @@ std::string Dynamic::load(const std::string& fileOrModel) {
     const std::string file = model::isModelName(fileOrModel) ? model::findModel(fileOrModel) : fileOrModel;
     loaded = std::make_unique<Robot>(model::loadUrdf(file));
   } catch (const std::exception& e) {
-    throw GraphError(where + e.what() + (robot_ ? "; the previous model is kept" : ""));
+    throw graph::GraphError(where + e.what() + (robot_ ? "; the previous model is kept" : ""));
   }
   std::vector<int> frames;
   for (const auto& point : opPoints_) {
     try {
       frames.push_back(resolveOperationalPoint(loaded->model, point->target));
-    } catch (const GraphError& e) {
-      throw GraphError(where + "op point '" + point->name + "' (" + point->target +
+    } catch (const graph::GraphError& e) {
+      throw graph::GraphError(where + "op point '" + point->name + "' (" + point->target +
                        ") has no place in the new model: " + e.what() +
                        (robot_ ? "; the previous model is kept" : ""));
     }
@@ -188,9 +188,9 @@ std::string Dynamic::load(const std::string& fileOrModel) {
     opPoints_[i]->frame = frames[i];
     opPoints_[i]->jacobianBuffer.setZero(6, nv);
   }
-  for (Input<Vector>* input : {&velocity, &acceleration}) {
+  for (graph::Input<graph::Vector>* input : {&velocity, &acceleration}) {
     if (!input->isPlugged() && (!input->hasValue() || (*input)(0).size() != robot_->model.nq)) {
-      input->set(Vector::Zero(robot_->model.nq));
+      input->set(graph::Vector::Zero(robot_->model.nq));
     }
   }
   position.invalidate();
@@ -202,22 +202,22 @@ std::string Dynamic::load(const std::string& fileOrModel) {
 void Dynamic::createOpPoint(const std::string& pointName, const std::string& target) {
   const std::string where = name() + ".createOpPoint: ";
   const std::string jacobianName = "J" + pointName;
-  if (!isValidEntityName(pointName)) {
-    throw GraphError(where + "invalid op point name '" + pointName +
+  if (!graph::isValidEntityName(pointName)) {
+    throw graph::GraphError(where + "invalid op point name '" + pointName +
                      "' (a letter or '_', then letters, digits, '_' or '-')");
   }
   if (const auto existing = findOpPoint(pointName); existing != opPoints_.end()) {
-    throw GraphError(where + "op point '" + pointName + "' already exists (" + (*existing)->target +
+    throw graph::GraphError(where + "op point '" + pointName + "' already exists (" + (*existing)->target +
                      "); destroyOpPoint it first");
   }
   for (const std::string& signalName : {pointName, jacobianName}) {
-    if (findSignal(signalName)) throw GraphError(where + "'" + name() + "' already has a signal '" + signalName + "'");
+    if (findSignal(signalName)) throw graph::GraphError(where + "'" + name() + "' already has a signal '" + signalName + "'");
   }
   int frame = 0;
   try {
     frame = resolveOperationalPoint(robot().model, target);
-  } catch (const GraphError& e) {
-    throw GraphError(where + e.what());
+  } catch (const graph::GraphError& e) {
+    throw graph::GraphError(where + e.what());
   }
 
   auto point = std::make_unique<OperationalPoint>();
@@ -226,25 +226,25 @@ void Dynamic::createOpPoint(const std::string& pointName, const std::string& tar
   p.target = target;
   p.frame = frame;
   p.jacobianBuffer.setZero(6, robot_->model.nv);
-  p.placement = &addDynamicSignal(std::make_unique<Output<Homogeneous>>(
+  p.placement = &addDynamicSignal(std::make_unique<graph::Output<graph::Homogeneous>>(
       this, pointName, "world placement (4x4) of op point " + pointName + " (" + target + ")"));
-  p.jacobian = &addDynamicSignal(std::make_unique<Output<Matrix>>(
+  p.jacobian = &addDynamicSignal(std::make_unique<graph::Output<graph::Matrix>>(
       this, jacobianName,
       "6 x nv Jacobian of " + pointName + " in its OWN frame: [v of its origin; angular velocity], both in " +
           pointName + "'s axes, = " + jacobianName + ".dq"));
-  p.placement->computeWith([this, &p](Homogeneous& T, Time t) { computeOpPointPlacement(p, T, t); })
+  p.placement->computeWith([this, &p](graph::Homogeneous& T, graph::Time t) { computeOpPointPlacement(p, T, t); })
       .dependsOn(kinematics);
-  p.jacobian->computeWith([this, &p](Matrix& J, Time t) { computeOpPointJacobian(p, J, t); }).dependsOn(kinematics);
+  p.jacobian->computeWith([this, &p](graph::Matrix& J, graph::Time t) { computeOpPointJacobian(p, J, t); }).dependsOn(kinematics);
   opPoints_.push_back(std::move(point));
 }
 
-void Dynamic::computeOpPointPlacement(OperationalPoint& point, Homogeneous& placement, Time t) {
+void Dynamic::computeOpPointPlacement(OperationalPoint& point, graph::Homogeneous& placement, graph::Time t) {
   kinematics(t);
   placement = robot_->kinematics.framePlacements[static_cast<std::size_t>(point.frame)].matrix();
   ++point.placementComputations;
 }
 
-void Dynamic::computeOpPointJacobian(OperationalPoint& point, Matrix& jacobian, Time t) {
+void Dynamic::computeOpPointJacobian(OperationalPoint& point, graph::Matrix& jacobian, graph::Time t) {
   kinematics(t);
   model::frameJacobian(robot_->model, robot_->kinematics, point.frame, model::ReferenceFrame::Local,
                        point.jacobianBuffer);
@@ -261,7 +261,7 @@ void Dynamic::destroyOpPoint(const std::string& pointName) {
   if (it == opPoints_.end()) {
     std::vector<std::string> names;
     for (const auto& p : opPoints_) names.push_back(p->name);
-    throw GraphError(name() + ".destroyOpPoint: no op point '" + pointName + "'" + didYouMean(pointName, names) +
+    throw graph::GraphError(name() + ".destroyOpPoint: no op point '" + pointName + "'" + graph::didYouMean(pointName, names) +
                      (names.empty() ? " (there is none)" : ""));
   }
   removeDynamicSignal("J" + pointName);

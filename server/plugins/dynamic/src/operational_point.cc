@@ -30,11 +30,11 @@ int resolveOperationalPoint(const model::Model& model, const std::string& target
     }
     if (isFrameName(model, target)) return model.frameIndex(target);
   } catch (const model::ModelError& e) {
-    throw GraphError(e.what());
+    throw graph::GraphError(e.what());
   }
   std::vector<std::string> names = model.jointNames;
   for (const model::Frame& f : model.frames) names.push_back(f.name);
-  throw GraphError("unknown joint or frame '" + target + "' in " + model.source + didYouMean(target, names) +
+  throw graph::GraphError("unknown joint or frame '" + target + "' in " + model.source + graph::didYouMean(target, names) +
                    " (give a joint rank from 0 to " + std::to_string(model.jointNames.size()) +
                    ", a joint name or a frame name)");
 }

@@ -9,7 +9,7 @@
 namespace sot::force {
 namespace {
 
-constexpr Time kNever = std::numeric_limits<Time>::min();
+constexpr graph::Time kNever = std::numeric_limits<graph::Time>::min();
 
 std::string format(const char* pattern, double a, double b = 0, double c = 0) {
   char text[160];
@@ -22,7 +22,7 @@ std::string format(const char* pattern, double a, double b = 0, double c = 0) {
 TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
   // Every output records its failure before passing it on, so that `status` can tell why.
   auto guarded = [this](auto compute) {
-    return [this, compute](auto& value, Time t) {
+    return [this, compute](auto& value, graph::Time t) {
       try {
         (this->*compute)(value, t);
       } catch (const std::exception& e) {
@@ -37,35 +37,35 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
       .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity);
 
   addCommand(
-      "add", {{"FEATURE", ArgKind::Entity}}, "refused: a TaskForce has no features",
-      [this](const CommandArgs&) -> std::string {
-        throw GraphError(this->name() + ".add: a TaskForce has no features; plug force, position, Jq and inertia");
+      "add", {{"FEATURE", graph::ArgKind::Entity}}, "refused: a TaskForce has no features",
+      [this](const graph::CommandArgs&) -> std::string {
+        throw graph::GraphError(this->name() + ".add: a TaskForce has no features; plug force, position, Jq and inertia");
       });
-  addCommand("frame", {{"local|world", ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
-             [this](const CommandArgs& args) {
+  addCommand("frame", {{"local|world", graph::ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
+             [this](const graph::CommandArgs& args) {
                if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
                return core::jacobianFrameText(frame_);
              });
-  addCommand("calibrate", {{"add", ArgKind::Text, true}},
+  addCommand("calibrate", {{"add", graph::ArgKind::Text, true}},
              "take the wrench read now, nothing touching the hand, as the hand's own; with add, as one more sample "
              "(three orientations make its torque exact at every orientation)",
-             [this](const CommandArgs& args) {
+             [this](const graph::CommandArgs& args) {
                if (args.has(0) && args.text(0) != "add") {
-                 throw GraphError(args.where() + ": expected add or nothing, got '" + args.text(0) + "'");
+                 throw graph::GraphError(args.where() + ": expected add or nothing, got '" + args.text(0) + "'");
                }
                calibrate(args.has(0));
                return statusText();
              });
-  addCommand("clearCalibration", {}, "forget the hand's wrench", [this](const CommandArgs&) {
+  addCommand("clearCalibration", {}, "forget the hand's wrench", [this](const graph::CommandArgs&) {
     clearCalibration();
     return std::string();
   });
-  addCommand("reset", {}, "set the reference velocity back to 0", [this](const CommandArgs&) {
+  addCommand("reset", {}, "set the reference velocity back to 0", [this](const graph::CommandArgs&) {
     reset();
     return std::string();
   });
   addCommand("status", {}, "wrench, velocity, saturation, calibration, or why the last tick failed",
-             [this](const CommandArgs&) { return statusText(); });
+             [this](const graph::CommandArgs&) { return statusText(); });
 }
 
 void TaskForce::setJacobianFrame(JacobianFrame frame) {
@@ -73,19 +73,19 @@ void TaskForce::setJacobianFrame(JacobianFrame frame) {
   jacobian.invalidate();
 }
 
-Eigen::Matrix3d TaskForce::sensorRotation(Time t) {
+Eigen::Matrix3d TaskForce::sensorRotation(graph::Time t) {
   return position(t).topLeftCorner<3, 3>() * sensorPlacement(t).topLeftCorner<3, 3>();
 }
 
 void TaskForce::calibrate(bool addSample) {
-  const Time now = engine().time();
-  const Vector& wrench = force(now);
+  const graph::Time now = engine().time();
+  const graph::Vector& wrench = force(now);
   if (wrench.size() != 6 || !wrench.allFinite()) {
-    throw GraphError(name() + ".calibrate: " + force.path() + " must be 6 finite numbers, got " +
+    throw graph::GraphError(name() + ".calibrate: " + force.path() + " must be 6 finite numbers, got " +
                      std::to_string(wrench.size()) + (wrench.allFinite() ? " entries" : " entries with a NaN"));
   }
   const Eigen::Matrix3d rotation = sensorRotation(now);
-  if (!rotation.allFinite()) throw GraphError(name() + ".calibrate: the sensor's orientation is not finite");
+  if (!rotation.allFinite()) throw graph::GraphError(name() + ".calibrate: the sensor's orientation is not finite");
   if (!addSample) bias_.clear();
   bias_.addSample(wrench, rotation);
   error.invalidate();
@@ -103,30 +103,30 @@ void TaskForce::reset() {
   task.invalidate();
 }
 
-void TaskForce::fail(const std::string& what, Time t) {
+void TaskForce::fail(const std::string& what, graph::Time t) {
   if (failedTicks_ == 0 || failureTime_ != t) ++failedTicks_;  // once per tick, whichever output saw it
   failure_ = what;
   failureTime_ = t;
   velocity_.setZero();
   previous_.setZero();
   stepTime_ = kNever;
-  throw GraphError(what);
+  throw graph::GraphError(what);
 }
 
-void TaskForce::computeWrench(Vector& wrench, Time t) {
-  const Vector& measured = force(t);
+void TaskForce::computeWrench(graph::Vector& wrench, graph::Time t) {
+  const graph::Vector& measured = force(t);
   if (measured.size() != 6) {
-    throw GraphError(force.path() + ": expected 6 entries [f; τ], got " + std::to_string(measured.size()));
+    throw graph::GraphError(force.path() + ": expected 6 entries [f; τ], got " + std::to_string(measured.size()));
   }
-  if (!measured.allFinite()) throw GraphError(force.path() + ": the wrench has a NaN or infinite entry");
-  const Homogeneous& contact = position(t);
-  const Homogeneous& sensor = sensorPlacement(t);
-  if (!contact.allFinite()) throw GraphError(position.path() + ": has a NaN or infinite entry");
-  if (!sensor.allFinite()) throw GraphError(sensorPlacement.path() + ": has a NaN or infinite entry");
+  if (!measured.allFinite()) throw graph::GraphError(force.path() + ": the wrench has a NaN or infinite entry");
+  const graph::Homogeneous& contact = position(t);
+  const graph::Homogeneous& sensor = sensorPlacement(t);
+  if (!contact.allFinite()) throw graph::GraphError(position.path() + ": has a NaN or infinite entry");
+  if (!sensor.allFinite()) throw graph::GraphError(sensorPlacement.path() + ": has a NaN or infinite entry");
   const double forceBand = forceDeadband(t);
   const double torqueBand = torqueDeadband(t);
   if (!(forceBand >= 0) || !(torqueBand >= 0) || !std::isfinite(forceBand + torqueBand)) {
-    throw GraphError(name() + ": forceDeadband and torqueDeadband must be finite and >= 0");
+    throw graph::GraphError(name() + ": forceDeadband and torqueDeadband must be finite and >= 0");
   }
   const Eigen::Matrix3d contactRotation = contact.topLeftCorner<3, 3>();
   const Eigen::Matrix3d sensorRotation = sensor.topLeftCorner<3, 3>();
@@ -137,67 +137,67 @@ void TaskForce::computeWrench(Vector& wrench, Time t) {
   wrench = contactWrench(compensated, contactRotation, sensorRotation, sensor.topRightCorner<3, 1>());
 }
 
-void TaskForce::computeJacobian(Matrix& J, Time t) {
-  const Matrix& given = Jq(t);
-  if (given.rows() != 6) throw GraphError(Jq.path() + ": expected 6 rows [v; ω], got " + std::to_string(given.rows()));
-  if (!given.allFinite()) throw GraphError(Jq.path() + ": has a NaN or infinite entry");
+void TaskForce::computeJacobian(graph::Matrix& J, graph::Time t) {
+  const graph::Matrix& given = Jq(t);
+  if (given.rows() != 6) throw graph::GraphError(Jq.path() + ": expected 6 rows [v; ω], got " + std::to_string(given.rows()));
+  if (!given.allFinite()) throw graph::GraphError(Jq.path() + ": has a NaN or infinite entry");
   if (frame_ == JacobianFrame::World) {
     J = given;
     return;
   }
-  const Homogeneous& contact = position(t);
-  if (!contact.allFinite()) throw GraphError(position.path() + ": has a NaN or infinite entry");
+  const graph::Homogeneous& contact = position(t);
+  if (!contact.allFinite()) throw graph::GraphError(position.path() + ": has a NaN or infinite entry");
   const Eigen::Matrix3d rotation = contact.topLeftCorner<3, 3>();
   J.resize(6, given.cols());
   J.topRows<3>().noalias() = rotation * given.topRows<3>();
   J.bottomRows<3>().noalias() = rotation * given.bottomRows<3>();
 }
 
-const Matrix6& TaskForce::inverseApparentInertia(const Matrix& J, Time t) {
-  const Matrix& A = inertia(t);
+const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::Time t) {
+  const graph::Matrix& A = inertia(t);
   if (A.rows() != J.cols() || A.cols() != J.cols()) {
-    throw GraphError(inertia.path() + ": expected " + std::to_string(J.cols()) + "x" + std::to_string(J.cols()) +
+    throw graph::GraphError(inertia.path() + ": expected " + std::to_string(J.cols()) + "x" + std::to_string(J.cols()) +
                      " (the Jacobian's width), got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
   }
-  if (!A.allFinite()) throw GraphError(inertia.path() + ": has a NaN or infinite entry");
+  if (!A.allFinite()) throw graph::GraphError(inertia.path() + ": has a NaN or infinite entry");
   inertiaFactor_.compute(A);
-  if (inertiaFactor_.info() != Eigen::Success) throw GraphError(inertia.path() + ": A is not positive definite");
+  if (inertiaFactor_.info() != Eigen::Success) throw graph::GraphError(inertia.path() + ": A is not positive definite");
   inverseInertiaJt_ = J.transpose();
   inertiaFactor_.solveInPlace(inverseInertiaJt_);
   inverseLambda_.noalias() = J * inverseInertiaJt_;
   const double ratio = eigenvalueRatio(inverseLambda_);
   if (ratio < kSingularEigenvalueRatio) {
-    throw GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
+    throw graph::GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
                      "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
   }
   return inverseLambda_;
 }
 
-const Matrix6& TaskForce::checkedDamping(Time t) {
-  const Matrix& B = damping(t);
+const Matrix6& TaskForce::checkedDamping(graph::Time t) {
+  const graph::Matrix& B = damping(t);
   if (B.rows() != 6 || B.cols() != 6) {
-    throw GraphError(damping.path() + ": expected 6x6, got " + std::to_string(B.rows()) + "x" +
+    throw graph::GraphError(damping.path() + ": expected 6x6, got " + std::to_string(B.rows()) + "x" +
                      std::to_string(B.cols()));
   }
   damping_ = B;
-  if (!damping_.allFinite()) throw GraphError(damping.path() + ": has a NaN or infinite entry");
+  if (!damping_.allFinite()) throw graph::GraphError(damping.path() + ": has a NaN or infinite entry");
   // A positive definite symmetric part is what makes the admittance dissipate energy.
   const Matrix6 symmetric = 0.5 * (damping_ + damping_.transpose());
-  if (symmetric.llt().info() != Eigen::Success) throw GraphError(damping.path() + ": B is not positive definite");
+  if (symmetric.llt().info() != Eigen::Success) throw graph::GraphError(damping.path() + ": B is not positive definite");
   return damping_;
 }
 
-double TaskForce::checkedLimit(Input<double>& limit, Time t) {
+double TaskForce::checkedLimit(graph::Input<double>& limit, graph::Time t) {
   const double value = limit(t);
   if (!(value > 0) || !std::isfinite(value)) {
-    throw GraphError(limit.path() + ": must be finite and > 0, got " + format("%g", value));
+    throw graph::GraphError(limit.path() + ": must be finite and > 0, got " + format("%g", value));
   }
   return value;
 }
 
-void TaskForce::computeVelocity(Vector& velocity, Time t) {
+void TaskForce::computeVelocity(graph::Vector& velocity, graph::Time t) {
   const Vector6 wrench = error(t);
-  const Matrix& J = jacobian(t);
+  const graph::Matrix& J = jacobian(t);
   const Matrix6& inverseLambda = inverseApparentInertia(J, t);
   const Matrix6& B = checkedDamping(t);
   const double maxLinear = checkedLimit(maxVelocity, t);
@@ -225,7 +225,7 @@ std::string TaskForce::statusText() const {
     text = "failed at tick " + std::to_string(failureTime_) +
            ", the reference velocity is reset to 0 and the SOT gives control = 0: " + failure_ + "\n";
   } else {
-    const Vector& f = error.cached();
+    const graph::Vector& f = error.cached();
     text = "ok at tick " + std::to_string(task.lastComputed()) + ": " +
            format("|f| = %.4g N, |τ| = %.4g N·m", f.head<3>().norm(), f.tail<3>().norm()) +
            format(", |v*| = %.4g m/s, |ω*| = %.4g rad/s", velocity_.head<3>().norm(), velocity_.tail<3>().norm()) +
@@ -245,7 +245,7 @@ std::string TaskForce::statusText() const {
 }
 
 std::string TaskForce::helpText() const {
-  return Entity::helpText() +
+  return graph::Entity::helpText() +
          "Admittance of the contact point r (paper eq. 11-14), for a SOT whose weight is A:\n"
          "  (I + dt·Λ⁻¹B) ṙ*(k+1) = ṙ*(k) + dt·Λ⁻¹f,  Λ⁻¹ = J A⁻¹ Jᵀ,  ṙ* saturated by maxVelocity/maxAngularVelocity\n"
          "Frames: force is [f; τ] in the sensor frame about its origin; sensorPlacement puts the sensor in r's frame\n"

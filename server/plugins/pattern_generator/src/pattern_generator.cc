@@ -16,15 +16,15 @@ namespace {
 // A number of a parsecmd line with its bounds: "<where> :comheight: expected …".
 double boundedNumber(const std::string& where, std::string_view word, double lowest, double highest, bool lowestOpen,
                      const char* unit) {
-  const double value = parseNumber(word, where);
+  const double value = graph::parseNumber(word, where);
   if (value < lowest || (lowestOpen && value == lowest) || value > highest) {
-    throw GraphError(where + ": expected " + (lowestOpen ? "more than " : "at least ") + formatNumber(lowest) +
-                     " and at most " + formatNumber(highest) + " " + unit + ", got '" + std::string(word) + "'");
+    throw graph::GraphError(where + ": expected " + (lowestOpen ? "more than " : "at least ") + graph::formatNumber(lowest) +
+                     " and at most " + graph::formatNumber(highest) + " " + unit + ", got '" + std::string(word) + "'");
   }
   return value;
 }
 
-Homogeneous transformOf(const AnklePose& pose) { return WalkGenerator::ankleTransform(pose).matrix(); }
+graph::Homogeneous transformOf(const AnklePose& pose) { return WalkGenerator::ankleTransform(pose).matrix(); }
 
 }  // namespace
 
@@ -42,8 +42,8 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
   // A parameter of the walks planned after it: one argument, refused while walking.
   const auto parameter = [](std::function<void(WalkParameters&, const std::string& at, const std::string& word)> set) {
     return [set](PatternGenerator& pg, const std::string& at, Args args) {
-      if (args.size() != 1) throw GraphError(at + ": expected 1 argument, got " + std::to_string(args.size()));
-      if (pg.walkingNow()) throw GraphError(at + ": cannot change while walking (it applies to walks planned after)");
+      if (args.size() != 1) throw graph::GraphError(at + ": expected 1 argument, got " + std::to_string(args.size()));
+      if (pg.walkingNow()) throw graph::GraphError(at + ": cannot change while walking (it applies to walks planned after)");
       set(pg.parameters_, at, args[0]);
     };
   };
@@ -67,30 +67,30 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
       {":stepheight", "M",
        bounded([](WalkParameters& p) -> double& { return p.timing.stepHeight; }, 0, 0.3, false, "m")},
       {":zmpcorrection", "PASSES", parameter([](WalkParameters& p, const std::string& at, const std::string& word) {
-         const long passes = parseInteger(word, at);
+         const long passes = graph::parseInteger(word, at);
          if (passes < 0 || passes > 4) {
-           throw GraphError(at + ": expected 0 (off) to 4 correction passes, got '" + word + "'");
+           throw graph::GraphError(at + ": expected 0 (off) to 4 correction passes, got '" + word + "'");
          }
          p.zmpCorrectionPasses = static_cast<int>(passes);
        })},
       {":stepseq", "DX DY DTHETA...",
        [](PatternGenerator& pg, const std::string& at, Args args) {
          if (args.empty() || args.size() % 3 != 0) {
-           throw GraphError(at + ": expected triples DX DY DTHETA (the support foot first), got " +
+           throw graph::GraphError(at + ": expected triples DX DY DTHETA (the support foot first), got " +
                             std::to_string(args.size()) + " number" + (args.size() == 1 ? "" : "s"));
          }
-         if (pg.walkingNow()) throw GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
+         if (pg.walkingNow()) throw graph::GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
          std::vector<RelativeStep> steps;
          for (std::size_t i = 0; i < args.size(); i += 3) {
            const std::string which = at + " (step " + std::to_string(i / 3 + 1) + ")";
            steps.push_back(
-               {parseNumber(args[i], which), parseNumber(args[i + 1], which), parseNumber(args[i + 2], which)});
+               {graph::parseNumber(args[i], which), graph::parseNumber(args[i + 1], which), graph::parseNumber(args[i + 2], which)});
          }
          pg.startWalk(steps);
        }},
       {":stop", "",
        [](PatternGenerator& pg, const std::string& at, Args args) {
-         if (!args.empty()) throw GraphError(at + ": takes no argument, got " + std::to_string(args.size()));
+         if (!args.empty()) throw graph::GraphError(at + ": takes no argument, got " + std::to_string(args.size()));
          if (!pg.walkingNow()) return;
          const double index = pg.sampleIndex(pg.engine().time());
          pg.generator_->stop(static_cast<int>(std::floor(index)));
@@ -100,19 +100,19 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
   return commands;
 }
 
-PatternGenerator::PatternGenerator(const std::string& name) : Entity(name) {
-  comref.computeWith([this](Vector& v, Time t) { v = current(t).com; }).dependsOn(position);
-  dcomref.computeWith([this](Vector& v, Time t) { v = current(t).comVelocity; }).dependsOn(position);
-  zmpref.computeWith([this](Vector& v, Time t) { v = current(t).zmpReference; }).dependsOn(position);
-  leftfootref.computeWith([this](Homogeneous& m, Time t) { m = transformOf(current(t).left); }).dependsOn(position);
-  rightfootref.computeWith([this](Homogeneous& m, Time t) { m = transformOf(current(t).right); }).dependsOn(position);
-  waistattitude.computeWith([this](Vector& v, Time t) { v = current(t).q.segment<3>(3); }).dependsOn(position);
-  waistposition.computeWith([this](Vector& v, Time t) { v = current(t).q.head<3>(); }).dependsOn(position);
-  jointref.computeWith([this](Vector& v, Time t) { v = current(t).q; }).dependsOn(position);
-  zmpplan.computeWith([this](Vector& v, Time t) { v = current(t).zmpPlan; }).dependsOn(position);
-  contactphase.computeWith([this](int& phase, Time t) { phase = static_cast<int>(current(t).phase); })
+PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name) {
+  comref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).com; }).dependsOn(position);
+  dcomref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).comVelocity; }).dependsOn(position);
+  zmpref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).zmpReference; }).dependsOn(position);
+  leftfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).left); }).dependsOn(position);
+  rightfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).right); }).dependsOn(position);
+  waistattitude.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.segment<3>(3); }).dependsOn(position);
+  waistposition.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.head<3>(); }).dependsOn(position);
+  jointref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q; }).dependsOn(position);
+  zmpplan.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).zmpPlan; }).dependsOn(position);
+  contactphase.computeWith([this](int& phase, graph::Time t) { phase = static_cast<int>(current(t).phase); })
       .dependsOn(position);
-  inprocess.computeWith([this](Vector& v, Time t) {
+  inprocess.computeWith([this](graph::Vector& v, graph::Time t) {
     v.resize(1);
     v[0] = walkingAt(t) ? 1.0 : 0.0;
   });
@@ -123,18 +123,18 @@ PatternGenerator::PatternGenerator(const std::string& name) : Entity(name) {
     parsecmdHelp += command.name;
     if (!command.arguments.empty()) parsecmdHelp += " " + command.arguments;
   }
-  addCommand("parsecmd", {{"COMMAND", ArgKind::Rest}}, parsecmdHelp,
-             [this](const CommandArgs& args) { return parseCommand(args.rest(0)); });
-  addCommand("addStep", {{"DX", ArgKind::Number}, {"DY", ArgKind::Number}, {"DTHETA", ArgKind::Number}},
+  addCommand("parsecmd", {{"COMMAND", graph::ArgKind::Rest}}, parsecmdHelp,
+             [this](const graph::CommandArgs& args) { return parseCommand(args.rest(0)); });
+  addCommand("addStep", {{"DX", graph::ArgKind::Number}, {"DY", graph::ArgKind::Number}, {"DTHETA", graph::ArgKind::Number}},
              "one more footprint relative to the last one (θ in degrees); starts a walk when standing",
-             [this](const CommandArgs& args) {
+             [this](const graph::CommandArgs& args) {
                const RelativeStep step{args.number(0), args.number(1), args.number(2)};
                addSteps(std::span(&step, 1));
                return std::string();
              });
-  addCommand("loadModel", {{"URDF", ArgKind::Text}}, "the robot model for the IK (default: the project's HRP-2)",
-             [this](const CommandArgs& args) {
-               if (generator_ && walkingAt(engine().time())) throw GraphError(args.where() + ": not while walking");
+  addCommand("loadModel", {{"URDF", graph::ArgKind::Text}}, "the robot model for the IK (default: the project's HRP-2)",
+             [this](const graph::CommandArgs& args) {
+               if (generator_ && walkingAt(engine().time())) throw graph::GraphError(args.where() + ": not while walking");
                auto loaded = std::make_unique<model::Model>(model::loadUrdf(args.text(0)));
                auto generator = std::make_unique<WalkGenerator>(*loaded);
                generator_ = std::move(generator);
@@ -155,7 +155,7 @@ WalkGenerator& PatternGenerator::generator() {
       generator_ = std::make_unique<WalkGenerator>(*model_);
     } catch (const std::exception& e) {
       model_.reset();
-      throw GraphError(name() + ": cannot load the robot model (" + e.what() + "); give one with '" + name() +
+      throw graph::GraphError(name() + ": cannot load the robot model (" + e.what() + "); give one with '" + name() +
                        ".loadModel URDF'");
     }
   }
@@ -164,7 +164,7 @@ WalkGenerator& PatternGenerator::generator() {
 
 std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
   const std::string where = name() + ".parsecmd";
-  if (words.empty()) throw GraphError(where + ": expected a command such as ':stepseq' (see '" + name() + ".help')");
+  if (words.empty()) throw graph::GraphError(where + ": expected a command such as ':stepseq' (see '" + name() + ".help')");
   const std::string& requested = words[0];
   std::vector<std::string> names;
   std::string list;
@@ -176,28 +176,28 @@ std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
     names.push_back(command.name);
     list += (list.empty() ? "" : " ") + command.name;
   }
-  throw GraphError(where + ": unknown command '" + requested + "'" + didYouMean(requested, names) +
+  throw graph::GraphError(where + ": unknown command '" + requested + "'" + graph::didYouMean(requested, names) +
                    " (commands: " + list + ")");
 }
 
 bool PatternGenerator::walkingNow() const { return generator_ && walkingAt(engine().time()); }
 
-Vector PatternGenerator::readPosition() {
-  const Vector q = position(engine().time());
+graph::Vector PatternGenerator::readPosition() {
+  const graph::Vector q = position(engine().time());
   WalkGenerator& g = generator();
   if (q.size() != g.model().nq) {
-    throw GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
+    throw graph::GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
                      " entries, got " + std::to_string(q.size()));
   }
   return q;
 }
 
 void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
-  const Vector q = readPosition();
+  const graph::Vector q = readPosition();
   try {
     generator_->start(q, steps, parameters_);
   } catch (const std::exception& e) {
-    throw GraphError(name() + ": walk refused: " + e.what());
+    throw graph::GraphError(name() + ": walk refused: " + e.what());
   }
   commandTime_ = engine().time();
   walkStart_ = commandTime_ + 1;
@@ -205,13 +205,13 @@ void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
 }
 
 void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {
-  const Time now = engine().time();
+  const graph::Time now = engine().time();
   if (!generator_ || !walkingAt(now)) {
     // Standing: a walk of this one step, the other foot supporting.
     if (steps.size() != 1 || steps[0].dy == 0) {
-      throw GraphError(name() + ".addStep: standing, the step's dy must say which foot moves (positive: left)");
+      throw graph::GraphError(name() + ".addStep: standing, the step's dy must say which foot moves (positive: left)");
     }
-    const Vector q = readPosition();
+    const graph::Vector q = readPosition();
     Eigen::Isometry3d right, left;
     generator_->ankles(q, right, left);
     const Eigen::Isometry3d& support = steps[0].dy > 0 ? right : left;
@@ -225,35 +225,35 @@ void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {
   try {
     generator_->addSteps(static_cast<int>(std::floor(sampleIndex(now))), steps);
   } catch (const std::exception& e) {
-    throw GraphError(name() + ".addStep: " + e.what());
+    throw graph::GraphError(name() + ".addStep: " + e.what());
   }
   invalidateOutputs();
 }
 
 void PatternGenerator::invalidateOutputs() {
   currentValid_ = false;
-  for (SignalBase* s : signals()) {
+  for (graph::SignalBase* s : signals()) {
     if (!s->isInput()) s->invalidate();
   }
 }
 
-double PatternGenerator::sampleIndex(Time t) const {
+double PatternGenerator::sampleIndex(graph::Time t) const {
   return double(t - walkStart_) * engine().dt() / generator_->parameters().timing.samplingPeriod;
 }
 
-bool PatternGenerator::walkingAt(Time t) const {
+bool PatternGenerator::walkingAt(graph::Time t) const {
   if (!generator_ || !generator_->planned() || t < commandTime_) return false;
   return sampleIndex(t) < generator_->length() - 1;
 }
 
-const WalkSample& PatternGenerator::current(Time t) {
+const WalkSample& PatternGenerator::current(graph::Time t) {
   if (currentValid_ && t == currentTime_) return current_;
   WalkGenerator& g = generator();
   try {
     if (!g.planned() || t < walkStart_) {
-      const Vector q = position(t);
+      const graph::Vector q = position(t);
       if (q.size() != g.model().nq) {
-        throw GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
+        throw graph::GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
                          " entries, got " + std::to_string(q.size()));
       }
       g.standing(q, current_);
@@ -278,10 +278,10 @@ const WalkSample& PatternGenerator::current(Time t) {
         current_.waistYaw = current_.q[5];
       }
     }
-  } catch (const GraphError&) {
+  } catch (const graph::GraphError&) {
     throw;
   } catch (const std::exception& e) {
-    throw GraphError(name() + ": " + e.what());
+    throw graph::GraphError(name() + ": " + e.what());
   }
   currentTime_ = t;
   currentValid_ = true;

@@ -12,7 +12,7 @@ namespace sot::core::test {
 namespace {
 
 TEST(CoreAllocation, SteadyStateControlAndTracingAllocateNothing) {
-  Engine engine;
+  graph::Engine engine;
   Hrp2Stack stack(engine, halfSitting());
   auto& tracer = dynamic_cast<Tracer&>(engine.pool().create("Tracer", "tracer"));
   tracer.runCommand("add", std::vector<std::string>{"sot.control", "qdot"});
@@ -20,13 +20,13 @@ TEST(CoreAllocation, SteadyStateControlAndTracingAllocateNothing) {
   tracer.runCommand("add", std::vector<std::string>{"taskFeet.jacobian", "Jfeet"});
   tracer.runCommand("start", {});
   // Warm-up ticks size every buffer.
-  for (Time t = 1; t <= 3; ++t) {
+  for (graph::Time t = 1; t <= 3; ++t) {
     stack.sot.control(t);
     tracer.onTick(t);
   }
   ASSERT_EQ(stack.sot.failure(), "");
   long allocations = 0;
-  for (Time t = 4; t <= 50; ++t) {
+  for (graph::Time t = 4; t <= 50; ++t) {
     sot::test::AllocationScope scope;
     stack.sot.control(t);  // every feature and task is recomputed at a new tick
     tracer.onTick(t);
@@ -36,7 +36,7 @@ TEST(CoreAllocation, SteadyStateControlAndTracingAllocateNothing) {
   EXPECT_EQ(tracer.rowCount(), 50);
 
   // On this stack the entity's fast solver and its reference solver agree.
-  const Vector fast = stack.sot.control(51);
+  const graph::Vector fast = stack.sot.control(51);
   stack.sot.useSolver(StackOfTasks::SolverKind::Reference);
   EXPECT_LT((stack.sot.control(51) - fast).norm(), 1e-8);
 }

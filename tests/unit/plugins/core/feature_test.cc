@@ -19,16 +19,16 @@
 namespace sot::core::test {
 namespace {
 
-Vector randomVector(int n, unsigned seed, double scale) {
+graph::Vector randomVector(int n, unsigned seed, double scale) {
   std::mt19937 generator(seed);
   std::uniform_real_distribution<double> uniform(-scale, scale);
-  Vector v(n);
+  graph::Vector v(n);
   for (int i = 0; i < n; ++i) v[i] = uniform(generator);
   return v;
 }
 
-Vector testState(unsigned seed) {
-  Vector q = halfSitting() + randomVector(36, seed, 0.3);
+graph::Vector testState(unsigned seed) {
+  graph::Vector q = halfSitting() + randomVector(36, seed, 0.3);
   return q;
 }
 
@@ -36,23 +36,23 @@ Vector testState(unsigned seed) {
 // Each evaluation uses a new time so that nothing cached is reused.
 struct FeatureProbe {
   Feature& feature;
-  std::function<void(const Vector&)> setInputs;
-  Time time = 0;
+  std::function<void(const graph::Vector&)> setInputs;
+  graph::Time time = 0;
 
-  Vector error(const Vector& q) {
+  graph::Vector error(const graph::Vector& q) {
     setInputs(q);
     return feature.error(++time);
   }
-  Matrix jacobian(const Vector& q) {
+  graph::Matrix jacobian(const graph::Vector& q) {
     setInputs(q);
     return feature.jacobian(++time);
   }
   // Central differences of the error, column by column.
-  Matrix numericJacobian(const Vector& q, double h = 1e-6) {
-    const Vector e0 = error(q);
-    Matrix J(e0.size(), q.size());
+  graph::Matrix numericJacobian(const graph::Vector& q, double h = 1e-6) {
+    const graph::Vector e0 = error(q);
+    graph::Matrix J(e0.size(), q.size());
     for (int i = 0; i < q.size(); ++i) {
-      Vector plus = q, minus = q;
+      graph::Vector plus = q, minus = q;
       plus[i] += h;
       minus[i] -= h;
       J.col(i) = (error(plus) - error(minus)) / (2 * h);
@@ -61,9 +61,9 @@ struct FeatureProbe {
   }
 };
 
-void expectJacobianMatchesFiniteDifferences(FeatureProbe& probe, const Vector& q, double tolerance = 1e-6) {
-  const Matrix analytic = probe.jacobian(q);
-  const Matrix numeric = probe.numericJacobian(q);
+void expectJacobianMatchesFiniteDifferences(FeatureProbe& probe, const graph::Vector& q, double tolerance = 1e-6) {
+  const graph::Matrix analytic = probe.jacobian(q);
+  const graph::Matrix numeric = probe.numericJacobian(q);
   ASSERT_EQ(analytic.rows(), numeric.rows());
   ASSERT_EQ(analytic.cols(), numeric.cols());
   EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), tolerance) << "analytic:\n"
@@ -71,8 +71,8 @@ void expectJacobianMatchesFiniteDifferences(FeatureProbe& probe, const Vector& q
                                                                     << numeric;
 }
 
-Homogeneous offsetPose(const Homogeneous& pose, const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation) {
-  Homogeneous M = pose;
+graph::Homogeneous offsetPose(const graph::Homogeneous& pose, const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation) {
+  graph::Homogeneous M = pose;
   M.topRightCorner<3, 1>() += translation;
   M.topLeftCorner<3, 3>() = pose.topLeftCorner<3, 3>() * Eigen::AngleAxisd(rotation.norm(), rotation.normalized()).toRotationMatrix();
   return M;
@@ -99,40 +99,40 @@ TEST(FeatureGeneric, ErrorIsValueMinusDesiredAndJacobianPassesThrough) {
   Hrp2Kinematics kin;
   FeatureGeneric com("featureCom");
   FeatureGeneric comDes("featureComDes");
-  const Vector target = (Vector(3) << 0.03, 0, 0.7).finished();
+  const graph::Vector target = (graph::Vector(3) << 0.03, 0, 0.7).finished();
   comDes.errorIN.set(target);
-  com.sdes.set(EntityRef{&comDes});
-  FeatureProbe probe{com, [&](const Vector& q) {
+  com.sdes.set(graph::EntityRef{&comDes});
+  FeatureProbe probe{com, [&](const graph::Vector& q) {
                        kin.update(q);
                        com.errorIN.set(kin.com());
                        com.jacobianIN.set(kin.comJacobian());
                      }};
-  const Vector q = testState(1);
+  const graph::Vector q = testState(1);
   kin.update(q);
   EXPECT_LT((probe.error(q) - (kin.com() - target)).norm(), 1e-15);
   expectJacobianMatchesFiniteDifferences(probe, q);
 
   // Changing the desired value is seen at the same tick: the desired feature is a dependency.
-  const Time t = probe.time;
-  const Vector before = com.error(t);
-  comDes.errorIN.set(target + Vector::Ones(3));
-  EXPECT_LT((com.error(t) - (before - Vector::Ones(3))).norm(), 1e-15);
+  const graph::Time t = probe.time;
+  const graph::Vector before = com.error(t);
+  comDes.errorIN.set(target + graph::Vector::Ones(3));
+  EXPECT_LT((com.error(t) - (before - graph::Vector::Ones(3))).norm(), 1e-15);
 
   // Without a desired feature, s* = 0.
-  com.sdes.set(EntityRef{});
+  com.sdes.set(graph::EntityRef{});
   EXPECT_LT((com.error(t) - com.errorIN(t)).norm(), 1e-15);
 }
 
 TEST(FeatureGeneric, SelectionKeepsTheChosenRows) {
   FeatureGeneric f("f");
-  f.errorIN.set((Vector(4) << 1, 2, 3, 4).finished());
-  f.jacobianIN.set(Matrix::Identity(4, 5));
-  f.selec.set(Flags::fromBits("1010"));
-  const Vector& e = f.error(0);
+  f.errorIN.set((graph::Vector(4) << 1, 2, 3, 4).finished());
+  f.jacobianIN.set(graph::Matrix::Identity(4, 5));
+  f.selec.set(graph::Flags::fromBits("1010"));
+  const graph::Vector& e = f.error(0);
   ASSERT_EQ(e.size(), 2);
   EXPECT_EQ(e[0], 1);
   EXPECT_EQ(e[1], 3);
-  const Matrix& J = f.jacobian(0);
+  const graph::Matrix& J = f.jacobian(0);
   ASSERT_EQ(J.rows(), 2);
   EXPECT_EQ(J(0, 0), 1);
   EXPECT_EQ(J(1, 2), 1);
@@ -142,13 +142,13 @@ TEST(FeatureGeneric, SelectionKeepsTheChosenRows) {
 TEST(FeatureGeneric, DesiredOfAnotherSizeIsAnErrorNamingBoth) {
   FeatureGeneric f("f");
   FeatureGeneric d("fDes");
-  f.errorIN.set(Vector::Zero(3));
-  d.errorIN.set(Vector::Zero(2));
-  f.sdes.set(EntityRef{&d});
+  f.errorIN.set(graph::Vector::Zero(3));
+  d.errorIN.set(graph::Vector::Zero(2));
+  f.sdes.set(graph::EntityRef{&d});
   try {
     f.error(0);
     FAIL() << "expected an error";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_NE(std::string(e.what()).find("fDes"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("3"), std::string::npos) << e.what();
   }
@@ -162,18 +162,18 @@ TEST_P(Point6dTest, ErrorIsTranslationAndRotationVectorAndJacobianMatchesFiniteD
   FeaturePoint6d wrist("featureWrist");
   FeaturePoint6d wristDes("featureWristDes");
   if (frame == model::ReferenceFrame::World) wrist.setJacobianFrame(FeaturePoint6d::JacobianFrame::World);
-  const Vector q = testState(2);
+  const graph::Vector q = testState(2);
   kin.update(q);
-  const Homogeneous target = offsetPose(kin.pose("RARM_LINK6"), {0.2, -0.05, 0.1}, {0.4, -0.3, 0.5});
+  const graph::Homogeneous target = offsetPose(kin.pose("RARM_LINK6"), {0.2, -0.05, 0.1}, {0.4, -0.3, 0.5});
   wristDes.position.set(target);
-  wrist.sdes.set(EntityRef{&wristDes});
-  FeatureProbe probe{wrist, [&](const Vector& x) {
+  wrist.sdes.set(graph::EntityRef{&wristDes});
+  FeatureProbe probe{wrist, [&](const graph::Vector& x) {
                        kin.update(x);
                        wrist.position.set(kin.pose("RARM_LINK6"));
                        wrist.Jq.set(kin.jacobian("RARM_LINK6", frame));
                      }};
-  const Vector e = probe.error(q);
-  const Homogeneous M = kin.pose("RARM_LINK6");
+  const graph::Vector e = probe.error(q);
+  const graph::Homogeneous M = kin.pose("RARM_LINK6");
   EXPECT_LT((e.head<3>() - (M.topRightCorner<3, 1>() - target.topRightCorner<3, 1>())).norm(), 1e-14);
   // exp([φ]×) takes the desired orientation to the current one: R = R*·exp([φ]×).
   const Eigen::Vector3d phi = e.tail<3>();
@@ -187,14 +187,14 @@ INSTANTIATE_TEST_SUITE_P(JacobianFrames, Point6dTest,
 
 TEST(FeaturePoint6d, NoDesiredMeansTheIdentityAndSelectionKeepsTranslation) {
   FeaturePoint6d f("f");
-  Homogeneous M = Homogeneous::Identity();
+  graph::Homogeneous M = graph::Homogeneous::Identity();
   M.topRightCorner<3, 1>() << 1, 2, 3;
   f.position.set(M);
-  f.Jq.set(Matrix::Identity(6, 8));
-  f.selec.set(Flags::fromBits("111000"));
-  const Vector& e = f.error(0);
+  f.Jq.set(graph::Matrix::Identity(6, 8));
+  f.selec.set(graph::Flags::fromBits("111000"));
+  const graph::Vector& e = f.error(0);
   ASSERT_EQ(e.size(), 3);
-  EXPECT_EQ(e, (Vector(3) << 1, 2, 3).finished());
+  EXPECT_EQ(e, (graph::Vector(3) << 1, 2, 3).finished());
   EXPECT_EQ(f.jacobian(0).rows(), 3);
 }
 
@@ -206,21 +206,21 @@ TEST_P(Point6dRelativeTest, JacobianMatchesFiniteDifferences) {
   FeaturePoint6dRelative twoFeet("featureTwofeet");
   FeaturePoint6dRelative twoFeetDes("featureTwofeetDes");
   if (frame == model::ReferenceFrame::World) twoFeet.setJacobianFrame(FeaturePoint6d::JacobianFrame::World);
-  const Vector q = testState(3);
+  const graph::Vector q = testState(3);
   kin.update(q);
   // The desired relative pose: the left foot (reference) 0.3 m to the left of the right one, turned.
-  twoFeetDes.position.set(offsetPose(Homogeneous::Identity(), {0.05, -0.3, 0.02}, {0.1, 0.2, -0.3}));
-  twoFeetDes.positionRef.set(Homogeneous::Identity());
-  twoFeet.sdes.set(EntityRef{&twoFeetDes});
-  FeatureProbe probe{twoFeet, [&](const Vector& x) {
+  twoFeetDes.position.set(offsetPose(graph::Homogeneous::Identity(), {0.05, -0.3, 0.02}, {0.1, 0.2, -0.3}));
+  twoFeetDes.positionRef.set(graph::Homogeneous::Identity());
+  twoFeet.sdes.set(graph::EntityRef{&twoFeetDes});
+  FeatureProbe probe{twoFeet, [&](const graph::Vector& x) {
                        kin.update(x);
                        twoFeet.position.set(kin.pose("RLEG_LINK5"));
                        twoFeet.positionRef.set(kin.pose("LLEG_LINK5"));
                        twoFeet.Jq.set(kin.jacobian("RLEG_LINK5", frame));
                        twoFeet.JqRef.set(kin.jacobian("LLEG_LINK5", frame));
                      }};
-  const Vector e = probe.error(q);
-  const Homogeneous relative = kin.pose("LLEG_LINK5").inverse() * kin.pose("RLEG_LINK5");
+  const graph::Vector e = probe.error(q);
+  const graph::Homogeneous relative = kin.pose("LLEG_LINK5").inverse() * kin.pose("RLEG_LINK5");
   EXPECT_LT((e.head<3>() - (relative.topRightCorner<3, 1>() - Eigen::Vector3d(0.05, -0.3, 0.02))).norm(), 1e-12);
   expectJacobianMatchesFiniteDifferences(probe, q);
 }
@@ -232,24 +232,24 @@ TEST(FeatureVisualPoint, InteractionMatrixMatchesFiniteDifferencesOfTheProjectio
   Hrp2Kinematics kin;
   FeatureVisualPoint point("featurePoint");
   FeatureVisualPoint pointDes("featurePointDes");
-  pointDes.xy.set((Vector(2) << 0.05, -0.02).finished());
-  point.sdes.set(EntityRef{&pointDes});
-  const Vector q = testState(4);
+  pointDes.xy.set((graph::Vector(2) << 0.05, -0.02).finished());
+  point.sdes.set(graph::EntityRef{&pointDes});
+  const graph::Vector q = testState(4);
   kin.update(q);
-  const Homogeneous camera0 = kin.pose("GAZE");
+  const graph::Homogeneous camera0 = kin.pose("GAZE");
   // A point fixed in the world, about 1 m in front of the camera's z axis.
   const Eigen::Vector3d world = camera0.topLeftCorner<3, 3>() * Eigen::Vector3d(0.1, -0.05, 1.0) +
                                 camera0.topRightCorner<3, 1>();
-  FeatureProbe probe{point, [&](const Vector& x) {
+  FeatureProbe probe{point, [&](const graph::Vector& x) {
                        kin.update(x);
-                       const Homogeneous camera = kin.pose("GAZE");
+                       const graph::Homogeneous camera = kin.pose("GAZE");
                        const Eigen::Vector3d P =
                            camera.topLeftCorner<3, 3>().transpose() * (world - camera.topRightCorner<3, 1>());
-                       point.xy.set((Vector(2) << P.x() / P.z(), P.y() / P.z()).finished());
+                       point.xy.set((graph::Vector(2) << P.x() / P.z(), P.y() / P.z()).finished());
                        point.Z.set(P.z());
                        point.Jq.set(kin.jacobian("GAZE", model::ReferenceFrame::Local));
                      }};
-  const Vector e = probe.error(q);
+  const graph::Vector e = probe.error(q);
   EXPECT_NEAR(e[0], 0.1 - 0.05, 1e-12);
   EXPECT_NEAR(e[1], -0.05 + 0.02, 1e-12);
   expectJacobianMatchesFiniteDifferences(probe, q);
@@ -257,13 +257,13 @@ TEST(FeatureVisualPoint, InteractionMatrixMatchesFiniteDifferencesOfTheProjectio
 
 TEST(FeaturePosture, ErrorIsStateMinusPostureOnSelectedJoints) {
   FeaturePosture posture("featurePosture");
-  const Vector reference = halfSitting();
+  const graph::Vector reference = halfSitting();
   posture.posture.set(reference);
   // The legs only (joints of rank 1 to 12: entries 6 to 17).
-  posture.selec.set(Flags::fromBits("000000111111111111000000000000000000"));
-  FeatureProbe probe{posture, [&](const Vector& x) { posture.state.set(x); }};
-  const Vector q = testState(5);
-  const Vector e = probe.error(q);
+  posture.selec.set(graph::Flags::fromBits("000000111111111111000000000000000000"));
+  FeatureProbe probe{posture, [&](const graph::Vector& x) { posture.state.set(x); }};
+  const graph::Vector q = testState(5);
+  const graph::Vector e = probe.error(q);
   ASSERT_EQ(e.size(), 12);
   EXPECT_LT((e - (q - reference).segment(6, 12)).norm(), 1e-15);
   expectJacobianMatchesFiniteDifferences(probe, q);
@@ -271,17 +271,17 @@ TEST(FeaturePosture, ErrorIsStateMinusPostureOnSelectedJoints) {
 
 TEST(FeatureJointLimits, OnlyJointsPastTheSafeBandAreActive) {
   FeatureJointLimits limits("featureJl");
-  limits.lowerJl.set((Vector(3) << -1, -1, -1).finished());
-  limits.upperJl.set((Vector(3) << 1, 1, 1).finished());
+  limits.lowerJl.set((graph::Vector(3) << -1, -1, -1).finished());
+  limits.upperJl.set((graph::Vector(3) << 1, 1, 1).finished());
   limits.setMargin(0.1);  // safe band [-0.8, 0.8]
-  FeatureProbe probe{limits, [&](const Vector& x) { limits.joint.set(x); }};
-  const Vector q = (Vector(3) << 0.9, 0.1, -0.95).finished();
-  const Vector e = probe.error(q);
+  FeatureProbe probe{limits, [&](const graph::Vector& x) { limits.joint.set(x); }};
+  const graph::Vector q = (graph::Vector(3) << 0.9, 0.1, -0.95).finished();
+  const graph::Vector e = probe.error(q);
   EXPECT_NEAR(e[0], 0.1, 1e-15);
   EXPECT_EQ(e[1], 0);
   EXPECT_NEAR(e[2], -0.15, 1e-15);
   expectJacobianMatchesFiniteDifferences(probe, q);
-  EXPECT_THROW(limits.setMargin(0.5), GraphError);
+  EXPECT_THROW(limits.setMargin(0.5), graph::GraphError);
 }
 
 }  // namespace

@@ -11,23 +11,23 @@
 namespace sot::core::test {
 namespace {
 
-double translationDrift(const Homogeneous& a, const Homogeneous& b) {
+double translationDrift(const graph::Homogeneous& a, const graph::Homogeneous& b) {
   return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
 }
 
 TEST(Hrp2ClosedLoop, FeetStayCoMAndWristConvergeAtTheirGainsWithinJointLimits) {
-  Engine engine;
-  const Vector q0 = halfSitting();
+  graph::Engine engine;
+  const graph::Vector q0 = halfSitting();
   Hrp2StackGains gains;
   Hrp2Stack stack(engine, q0, gains);
   const double dt = engine.dt();
   const int steps = static_cast<int>(std::lround(3.0 / dt));
   const model::Model& robot = hrp2();
 
-  Vector q = q0;
+  graph::Vector q = q0;
   stack.setState(q);
-  const Vector comError0 = stack.com.error(0);
-  const Vector wristError0 = stack.wrist.error(0);
+  const graph::Vector comError0 = stack.com.error(0);
+  const graph::Vector wristError0 = stack.wrist.error(0);
   ASSERT_NEAR(comError0.norm(), 0.03, 1e-12);
   ASSERT_NEAR(wristError0.norm(), 0.2, 1e-12);
 
@@ -36,7 +36,7 @@ TEST(Hrp2ClosedLoop, FeetStayCoMAndWristConvergeAtTheirGainsWithinJointLimits) {
   double worstComRatio = 0;
   double worstWristRatio = 0;
   for (int k = 1; k <= steps; ++k) {
-    const Vector& qdot = stack.sot.control(k);
+    const graph::Vector& qdot = stack.sot.control(k);
     ASSERT_EQ(stack.sot.failure(), "") << "tick " << k;
     ASSERT_EQ(qdot.size(), 36);
     q += qdot * dt;
@@ -49,10 +49,10 @@ TEST(Hrp2ClosedLoop, FeetStayCoMAndWristConvergeAtTheirGainsWithinJointLimits) {
                           translationDrift(stack.kin.pose(Hrp2Stack::kLeftAnkle), stack.lleg0)});
     feetRotationDrift = std::max(feetRotationDrift, stack.taskFeet.error(k).norm());
     // Relative gap to the Euler-integrated exponential, as a fraction of the initial error.
-    const Vector comError = stack.com.error(k);
-    const Vector wristError = stack.wrist.error(k);
-    const Vector comExpected = comError0 * std::pow(1 - gains.com * dt, k);
-    const Vector wristExpected = wristError0 * std::pow(1 - gains.wrist * dt, k);
+    const graph::Vector comError = stack.com.error(k);
+    const graph::Vector wristError = stack.wrist.error(k);
+    const graph::Vector comExpected = comError0 * std::pow(1 - gains.com * dt, k);
+    const graph::Vector wristExpected = wristError0 * std::pow(1 - gains.wrist * dt, k);
     worstComRatio = std::max(worstComRatio, (comError - comExpected).norm() / comError0.norm());
     worstWristRatio = std::max(worstWristRatio, (wristError - wristExpected).norm() / wristError0.norm());
   }

@@ -26,20 +26,20 @@ using sot::test::halfSitting;
 class Hrp2Kinematics {
  public:
   Hrp2Kinematics() : data_(hrp2()) {}
-  void update(const Vector& q) { model::forwardKinematics(hrp2(), data_, q); }
-  Homogeneous pose(const std::string& frame) const {
+  void update(const graph::Vector& q) { model::forwardKinematics(hrp2(), data_, q); }
+  graph::Homogeneous pose(const std::string& frame) const {
     return data_.framePlacements[static_cast<std::size_t>(hrp2().frameIndex(frame))].matrix();
   }
-  Matrix jacobian(const std::string& frame, model::ReferenceFrame reference) const {
+  graph::Matrix jacobian(const std::string& frame, model::ReferenceFrame reference) const {
     model::Matrix6X J(6, hrp2().nv);
     model::frameJacobian(hrp2(), data_, hrp2().frameIndex(frame), reference, J);
     return J;
   }
-  Vector com() {
+  graph::Vector com() {
     model::centerOfMass(hrp2(), data_);
     return data_.com;
   }
-  Matrix comJacobian() { return model::centerOfMassJacobian(hrp2(), data_); }
+  graph::Matrix comJacobian() { return model::centerOfMassJacobian(hrp2(), data_); }
 
  private:
   model::Data data_;

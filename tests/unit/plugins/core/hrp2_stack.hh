@@ -18,26 +18,26 @@ class Hrp2Stack : public Hrp2StandingTasks {
  public:
   static constexpr const char* kRightWrist = "RARM_LINK6";
 
-  Hrp2Stack(Engine& engine, const Vector& q0, Hrp2StackGains gains = {})
+  Hrp2Stack(graph::Engine& engine, const graph::Vector& q0, Hrp2StackGains gains = {})
       : Hrp2StandingTasks(engine, {"sot-core"}, q0, Eigen::Vector3d(0.03, 0, 0), gains) {
     wristTarget = kin.pose(kRightWrist);
     wristTarget(0, 3) += 0.2;
     auto& wristDes = make<FeaturePoint6d>("FeaturePoint6d", "featureWristDes");
     wristDes.position.set(wristTarget);
-    wrist.sdes.set(EntityRef{&wristDes});
+    wrist.sdes.set(graph::EntityRef{&wristDes});
     taskWrist.addFeature(wrist);
     taskWrist.controlGain.set(gains.wrist);
     setState(q0);
     for (Task* task : {&taskFeet, &taskCom, &taskWrist, &taskPosture}) sot.push(*task);
   }
 
-  void setState(const Vector& q) {
+  void setState(const graph::Vector& q) {
     setStandingState(q);
     wrist.position.set(kin.pose(kRightWrist));
     wrist.Jq.set(kin.jacobian(kRightWrist, model::ReferenceFrame::Local));
   }
 
-  Homogeneous wristTarget;
+  graph::Homogeneous wristTarget;
   FeaturePoint6d& wrist = make<FeaturePoint6d>("FeaturePoint6d", "featureWrist");
   Task& taskWrist = make<Task>("Task", "taskWrist");
 };

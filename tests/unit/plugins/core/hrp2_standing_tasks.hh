@@ -28,14 +28,14 @@ struct StandingGains {
 
 class Hrp2StandingTasks {
   // First member: the plugins are loaded before the entities below are created.
-  Engine& engine_;
+  graph::Engine& engine_;
 
  public:
   static constexpr const char* kRightAnkle = "RLEG_LINK5";
   static constexpr const char* kLeftAnkle = "LLEG_LINK5";
 
   // `plugins`: loaded before any entity is made (sot-core, and those a derived stack needs).
-  Hrp2StandingTasks(Engine& engine, const std::vector<std::string>& plugins, const Vector& q0,
+  Hrp2StandingTasks(graph::Engine& engine, const std::vector<std::string>& plugins, const graph::Vector& q0,
                     const Eigen::Vector3d& comOffset, StandingGains gains)
       : engine_(withPlugins(engine, plugins)) {
     kin.update(q0);
@@ -47,26 +47,26 @@ class Hrp2StandingTasks {
     auto& llegDes = make<FeaturePoint6d>("FeaturePoint6d", "featureLlegDes");
     rlegDes.position.set(rleg0);
     llegDes.position.set(lleg0);
-    rleg.sdes.set(EntityRef{&rlegDes});
-    lleg.sdes.set(EntityRef{&llegDes});
+    rleg.sdes.set(graph::EntityRef{&rlegDes});
+    lleg.sdes.set(graph::EntityRef{&llegDes});
     taskFeet.addFeature(rleg);
     taskFeet.addFeature(lleg);
     taskFeet.controlGain.set(gains.feet);
 
     auto& comDes = make<FeatureGeneric>("FeatureGeneric", "featureComDes");
     comDes.errorIN.set(comTarget);
-    com.sdes.set(EntityRef{&comDes});
+    com.sdes.set(graph::EntityRef{&comDes});
     taskCom.addFeature(com);
     taskCom.controlGain.set(gains.com);
 
     posture.posture.set(halfSitting());
-    posture.selec.set(Flags::fromBits("000000" + std::string(30, '1')));
+    posture.selec.set(graph::Flags::fromBits("000000" + std::string(30, '1')));
     taskPosture.addFeature(posture);
     taskPosture.controlGain.set(gains.posture);
     setStandingState(q0);
   }
 
-  void setStandingState(const Vector& q) {
+  void setStandingState(const graph::Vector& q) {
     kin.update(q);
     rleg.position.set(kin.pose(kRightAnkle));
     rleg.Jq.set(kin.jacobian(kRightAnkle, model::ReferenceFrame::Local));
@@ -78,8 +78,8 @@ class Hrp2StandingTasks {
   }
 
   Hrp2Kinematics kin;
-  Homogeneous rleg0, lleg0;
-  Vector comTarget;
+  graph::Homogeneous rleg0, lleg0;
+  graph::Vector comTarget;
 
  protected:
   template <class T>
@@ -88,7 +88,7 @@ class Hrp2StandingTasks {
   }
 
  private:
-  static Engine& withPlugins(Engine& engine, const std::vector<std::string>& plugins) {
+  static graph::Engine& withPlugins(graph::Engine& engine, const std::vector<std::string>& plugins) {
     for (const std::string& plugin : plugins) engine.plugins().load(plugin);
     return engine;
   }

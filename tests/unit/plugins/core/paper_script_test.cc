@@ -25,13 +25,13 @@
 namespace sot::core::test {
 namespace {
 
-class StandInPGselec final : public Entity {
+class StandInPGselec final : public graph::Entity {
  public:
-  explicit StandInPGselec(const std::string& name) : Entity(name) {
-    scomref.computeWith([this](Vector& v, Time t) { v = sin(t); }).dependsOn(sin);
+  explicit StandInPGselec(const std::string& name) : graph::Entity(name) {
+    scomref.computeWith([this](graph::Vector& v, graph::Time t) { v = sin(t); }).dependsOn(sin);
   }
-  Input<Vector> sin{this, "sin", "pg's CoM reference"};
-  Output<Vector> scomref{this, "scomref", "the CoM reference of the pattern generator, as the paper names it"};
+  graph::Input<graph::Vector> sin{this, "sin", "pg's CoM reference"};
+  graph::Output<graph::Vector> scomref{this, "scomref", "the CoM reference of the pattern generator, as the paper names it"};
 };
 
 class PaperScriptTest : public ::testing::Test {
@@ -44,7 +44,7 @@ class PaperScriptTest : public ::testing::Test {
 loadPlugin sot-dynamic
 loadPlugin sot-pattern-generator
 new VectorConstant state
-state.set )" + formatValue(sot::test::halfSitting()) + R"(
+state.set )" + graph::formatValue(sot::test::halfSitting()) + R"(
 new Dynamic dyn
 dyn.load hrp2
 plug state.sout dyn.position
@@ -67,7 +67,7 @@ new SOT sot
     return std::get<T>(engine.pool().signal(signal).read(engine.time()));
   }
 
-  Engine engine;
+  graph::Engine engine;
   script::Interpreter interpreter{engine};
 };
 
@@ -93,16 +93,16 @@ set featureCom.sdes featureComDes
   model::Data data(hrp2);
   model::forwardKinematics(hrp2, data, sot::test::halfSitting());
   const Eigen::Vector3d com = model::centerOfMass(hrp2, data);
-  const Vector dynCom = read<Vector>("dyn.com");
+  const graph::Vector dynCom = read<graph::Vector>("dyn.com");
   EXPECT_LT((dynCom - com).norm(), 1e-12) << dynCom.transpose();
   EXPECT_NEAR(dynCom.x(), 0.01289, 1e-4);
   EXPECT_NEAR(dynCom.y(), 0.00157, 1e-4);
   EXPECT_NEAR(dynCom.z(), 0.80850, 1e-4);
   const Eigen::Vector3d betweenAnkles =
-      0.5 * (read<Homogeneous>("dyn.rleg").topRightCorner<3, 1>() + read<Homogeneous>("dyn.lleg").topRightCorner<3, 1>());
+      0.5 * (read<graph::Homogeneous>("dyn.rleg").topRightCorner<3, 1>() + read<graph::Homogeneous>("dyn.lleg").topRightCorner<3, 1>());
   EXPECT_LT((dynCom.head<2>() - betweenAnkles.head<2>()).norm(), 0.004);
-  EXPECT_LT((read<Vector>("featureCom.error") - (dynCom - Eigen::Vector3d(0, 0, 0.64))).norm(), 1e-15);
-  EXPECT_EQ(read<Matrix>("featureCom.jacobian"), read<Matrix>("dyn.Jcom"));
+  EXPECT_LT((read<graph::Vector>("featureCom.error") - (dynCom - Eigen::Vector3d(0, 0, 0.64))).norm(), 1e-15);
+  EXPECT_EQ(read<graph::Matrix>("featureCom.jacobian"), read<graph::Matrix>("dyn.Jcom"));
 
   interpreter.runText(R"(plug PGselec.scomref featureComDes.errorIN
 new Task taskCom
@@ -119,37 +119,37 @@ pg.parsecmd :singlesupporttime 0.780
 )",
                       "paper");
   // Standing, pg's CoM reference is where dyn's CoM is: the CoM task has nothing to do.
-  EXPECT_LT(read<Vector>("featureCom.error").norm(), 1e-12) << read<Vector>("featureCom.error").transpose();
+  EXPECT_LT(read<graph::Vector>("featureCom.error").norm(), 1e-12) << read<graph::Vector>("featureCom.error").transpose();
   // featureTwofeet: the right ankle seen from the left one, 0.19 m to its right, both flat.
-  const Vector twoFeet = read<Vector>("featureTwofeet.error");
+  const graph::Vector twoFeet = read<graph::Vector>("featureTwofeet.error");
   ASSERT_EQ(twoFeet.size(), 6);
-  EXPECT_LT((twoFeet - (Vector(6) << 0, -0.19, 0, 0, 0, 0).finished()).norm(), 1e-9) << twoFeet.transpose();
+  EXPECT_LT((twoFeet - (graph::Vector(6) << 0, -0.19, 0, 0, 0, 0).finished()).norm(), 1e-9) << twoFeet.transpose();
   // The same right ankle from dyn2, which made its own op points in the same model.
-  EXPECT_TRUE(read<Homogeneous>("dyn2.rleg").isApprox(read<Homogeneous>("dyn.rleg"), 1e-15));
+  EXPECT_TRUE(read<graph::Homogeneous>("dyn2.rleg").isApprox(read<graph::Homogeneous>("dyn.rleg"), 1e-15));
 
   // A walk with the paper's timing: pg's CoM reference leaves dyn's CoM, and the SOT (taskCom
   // alone, gain 1, no damping) answers with the least-norm q̇ that cancels the error: Jcom·q̇ = −e.
   interpreter.runText("pg.parsecmd :stepseq 0 -0.095 0 0.2 0.19 0\n", "walk");
   auto& sot = dynamic_cast<StackOfTasks&>(engine.pool().get("sot"));
   int singleSupportTicks = 0;
-  for (int tick = 0; tick < 2000 && read<Vector>("pg.inprocess")[0] == 1.0; ++tick) {
+  for (int tick = 0; tick < 2000 && read<graph::Vector>("pg.inprocess")[0] == 1.0; ++tick) {
     engine.tick();
     if (read<int>("pg.contactphase") != 0) ++singleSupportTicks;
-    const Vector error = read<Vector>("featureCom.error");
-    EXPECT_LT((error - (read<Vector>("dyn.com") - read<Vector>("pg.comref"))).norm(), 1e-15) << "tick " << tick;
+    const graph::Vector error = read<graph::Vector>("featureCom.error");
+    EXPECT_LT((error - (read<graph::Vector>("dyn.com") - read<graph::Vector>("pg.comref"))).norm(), 1e-15) << "tick " << tick;
     if (tick % 100 != 0) continue;
-    const Vector qdot = sot.control(engine.time());
+    const graph::Vector qdot = sot.control(engine.time());
     ASSERT_EQ(sot.failure(), "") << "tick " << tick;
     ASSERT_EQ(qdot.size(), 36);
-    const Matrix Jcom = read<Matrix>("dyn.Jcom");
+    const graph::Matrix Jcom = read<graph::Matrix>("dyn.Jcom");
     EXPECT_LT((Jcom * qdot + error).norm(), 1e-9 * (1 + error.norm())) << "tick " << tick;
     EXPECT_LT((qdot + Jcom.completeOrthogonalDecomposition().pseudoInverse() * error).norm(), 1e-9) << "tick " << tick;
   }
-  EXPECT_EQ(read<Vector>("pg.inprocess")[0], 0.0) << "the walk ends";
+  EXPECT_EQ(read<graph::Vector>("pg.inprocess")[0], 0.0) << "the walk ends";
   // The one step and the closing one, 0.780 s each: the paper's line replaced the 0.7 s before it.
   EXPECT_EQ(singleSupportTicks, 2 * 156);
   // pg's CoM reference ends between the feet, 0.2 m ahead; dyn's stayed (nothing moves the robot here).
-  EXPECT_NEAR(read<Vector>("featureCom.error").x(), dynCom.x() - (0.00949046 + 0.2), 2e-3);
+  EXPECT_NEAR(read<graph::Vector>("featureCom.error").x(), dynCom.x() - (0.00949046 + 0.2), 2e-3);
 
   EXPECT_EQ(interpreter.runText("pool.listFeature\n"), "featureCom\nfeatureComDes\nfeatureTwofeet\n");
   EXPECT_EQ(interpreter.runText("pool.listTask\n"), "taskCom\n");

@@ -19,13 +19,13 @@ namespace sot::core::test {
 namespace {
 
 TEST(ScriptClosedLoop, Hrp2StackBuiltByScriptOnTheDynamicEntity) {
-  Engine engine;
+  graph::Engine engine;
   script::Interpreter interpreter(engine);
-  const Vector q0 = halfSitting();
+  const graph::Vector q0 = halfSitting();
   interpreter.runText(R"(loadPlugin sot-core
 loadPlugin sot-dynamic
 new VectorConstant state
-state.set )" + formatValue(q0) + R"(
+state.set )" + graph::formatValue(q0) + R"(
 new Dynamic dyn
 dyn.load hrp2
 plug state.sout dyn.position
@@ -34,20 +34,20 @@ dyn.createOpPoint lleg 12
 dyn.createOpPoint rwrist RARM_JOINT6
 )",
                       "robot.sot");
-  Pool& pool = engine.pool();
+  graph::Pool& pool = engine.pool();
   auto value = [&](const std::string& signal) { return pool.signal(signal).read(engine.time()); };
-  Homogeneous wristTarget = std::get<Homogeneous>(value("dyn.rwrist"));
+  graph::Homogeneous wristTarget = std::get<graph::Homogeneous>(value("dyn.rwrist"));
   wristTarget(0, 3) += 0.2;
-  const Vector comTarget = std::get<Vector>(value("dyn.com")) + Eigen::Vector3d(0.03, 0, 0);
+  const graph::Vector comTarget = std::get<graph::Vector>(value("dyn.com")) + Eigen::Vector3d(0.03, 0, 0);
 
   interpreter.runFile(sot::test::sourceTreePath("tests/unit/plugins/standing-tasks.sot"));
-  interpreter.runText("set featureComDes.errorIN " + formatValue(comTarget) + R"(
+  interpreter.runText("set featureComDes.errorIN " + graph::formatValue(comTarget) + R"(
 
 new FeaturePoint6d featureWrist
 plug dyn.rwrist featureWrist.position
 plug dyn.Jrwrist featureWrist.Jq
 new FeaturePoint6d featureWristDes
-set featureWristDes.position )" + formatValue(wristTarget) + R"(
+set featureWristDes.position )" + graph::formatValue(wristTarget) + R"(
 set featureWrist.sdes featureWristDes
 new Task taskWrist
 taskWrist.add featureWrist
@@ -55,7 +55,7 @@ set taskWrist.controlGain 2
 
 new FeaturePosture featurePosture
 plug state.sout featurePosture.state
-set featurePosture.posture )" + formatValue(q0) + R"(
+set featurePosture.posture )" + graph::formatValue(q0) + R"(
 set featurePosture.selec 000000111111111111111111111111111111
 new Task taskPosture
 taskPosture.add featurePosture
@@ -71,21 +71,21 @@ sot.push taskPosture
 
   auto& state = dynamic_cast<VectorConstant&>(pool.get("state"));
   auto& sot = dynamic_cast<StackOfTasks&>(pool.get("sot"));
-  const Homogeneous rleg0 = std::get<Homogeneous>(value("dyn.rleg"));
-  const Homogeneous lleg0 = std::get<Homogeneous>(value("dyn.lleg"));
-  const double comError0 = std::get<Vector>(value("featureCom.error")).norm();
-  const double wristError0 = std::get<Vector>(value("featureWrist.error")).norm();
+  const graph::Homogeneous rleg0 = std::get<graph::Homogeneous>(value("dyn.rleg"));
+  const graph::Homogeneous lleg0 = std::get<graph::Homogeneous>(value("dyn.lleg"));
+  const double comError0 = std::get<graph::Vector>(value("featureCom.error")).norm();
+  const double wristError0 = std::get<graph::Vector>(value("featureWrist.error")).norm();
   ASSERT_NEAR(comError0, 0.03, 1e-12);
   ASSERT_NEAR(wristError0, 0.2, 1e-12);
 
   const model::Model& robot = hrp2();
   const double dt = engine.dt();
   const int steps = static_cast<int>(std::lround(3.0 / dt));
-  Vector q = q0;
+  graph::Vector q = q0;
   double feetDrift = 0;
   for (int k = 1; k <= steps; ++k) {
     engine.tick();
-    const Vector qdot = sot.control(engine.time());
+    const graph::Vector qdot = sot.control(engine.time());
     ASSERT_EQ(sot.failure(), "") << "tick " << k;
     q += qdot * dt;
     state.setValue(q);
@@ -94,11 +94,11 @@ sot.push taskPosture
       ASSERT_LE(q[i], robot.upperPositionLimits[i]) << robot.jointNames[i - 6];
     }
     for (const auto& [signal, start] : {std::pair{"dyn.rleg", rleg0}, std::pair{"dyn.lleg", lleg0}}) {
-      const Homogeneous M = std::get<Homogeneous>(value(signal));
+      const graph::Homogeneous M = std::get<graph::Homogeneous>(value(signal));
       feetDrift = std::max(feetDrift, (M.topRightCorner<3, 1>() - start.topRightCorner<3, 1>()).norm());
     }
-    const double comError = std::get<Vector>(value("featureCom.error")).norm();
-    const double wristError = std::get<Vector>(value("featureWrist.error")).norm();
+    const double comError = std::get<graph::Vector>(value("featureCom.error")).norm();
+    const double wristError = std::get<graph::Vector>(value("featureWrist.error")).norm();
     EXPECT_NEAR(comError, comError0 * std::pow(1 - 2 * dt, k), 0.01 * comError0) << "tick " << k;
     EXPECT_NEAR(wristError, wristError0 * std::pow(1 - 2 * dt, k), 0.01 * wristError0) << "tick " << k;
   }

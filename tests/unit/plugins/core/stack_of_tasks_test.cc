@@ -17,14 +17,14 @@
 namespace sot::core::test {
 namespace {
 
-Matrix randomMatrix(int rows, int cols, std::mt19937& generator) {
+graph::Matrix randomMatrix(int rows, int cols, std::mt19937& generator) {
   std::uniform_real_distribution<double> uniform(-1, 1);
-  Matrix m(rows, cols);
+  graph::Matrix m(rows, cols);
   for (int i = 0; i < m.size(); ++i) m.data()[i] = uniform(generator);
   return m;
 }
 
-std::string run(Entity& e, const std::string& command, std::vector<std::string> args = {}) {
+std::string run(graph::Entity& e, const std::string& command, std::vector<std::string> args = {}) {
   return e.runCommand(command, args);
 }
 
@@ -40,7 +40,7 @@ class StackOfTasksTest : public ::testing::Test {
   }
 
   // A task of one FeatureGeneric with error e and Jacobian J.
-  Task& makeTask(const std::string& name, const Vector& e, const Matrix& J, double gain) {
+  Task& makeTask(const std::string& name, const graph::Vector& e, const graph::Matrix& J, double gain) {
     auto& feature = make<FeatureGeneric>("FeatureGeneric", "f_" + name);
     feature.errorIN.set(e);
     feature.jacobianIN.set(J);
@@ -56,7 +56,7 @@ class StackOfTasksTest : public ::testing::Test {
     return names;
   }
 
-  Engine engine;
+  graph::Engine engine;
 };
 
 TEST_F(StackOfTasksTest, ControlEqualsTheReferenceSolverOnTheSameStack) {
@@ -64,8 +64,8 @@ TEST_F(StackOfTasksTest, ControlEqualsTheReferenceSolverOnTheSameStack) {
   const int n = 20;
   auto& sot = make<StackOfTasks>("SOT", "sot");
   struct Level {
-    Matrix J;
-    Vector e;
+    graph::Matrix J;
+    graph::Vector e;
     double gain;
   };
   const std::vector<Level> levels{{randomMatrix(6, n, generator), randomMatrix(6, 1, generator).col(0), 2.0},
@@ -74,7 +74,7 @@ TEST_F(StackOfTasksTest, ControlEqualsTheReferenceSolverOnTheSameStack) {
   for (std::size_t i = 0; i < levels.size(); ++i) {
     run(sot, "push", {makeTask("task" + std::to_string(i), levels[i].e, levels[i].J, levels[i].gain).name()});
   }
-  std::vector<Vector> rates;
+  std::vector<graph::Vector> rates;
   for (const Level& l : levels) rates.push_back(-l.gain * l.e);
   std::vector<solver::TaskLevel> reference;
   for (std::size_t i = 0; i < levels.size(); ++i) reference.push_back(solver::TaskLevel{levels[i].J, rates[i]});
@@ -83,20 +83,20 @@ TEST_F(StackOfTasksTest, ControlEqualsTheReferenceSolverOnTheSameStack) {
     sot.damping.set(damping);
     solver::ReferenceSolver straight;
     straight.reserve(n, 8, 3);
-    const Vector expected = straight.solve(reference, damping);
-    const Vector control = sot.control(engine.time());
+    const graph::Vector expected = straight.solve(reference, damping);
+    const graph::Vector control = sot.control(engine.time());
     ASSERT_EQ(control.size(), n);
     EXPECT_LT((control - expected).norm(), 1e-8) << "damping " << damping;
     EXPECT_EQ(sot.failure(), "");
   }
   // Weighted (eq. 12).
-  Matrix A = randomMatrix(n, n, generator);
-  const Matrix W = A * A.transpose() + Matrix::Identity(n, n);
+  graph::Matrix A = randomMatrix(n, n, generator);
+  const graph::Matrix W = A * A.transpose() + graph::Matrix::Identity(n, n);
   sot.damping.set(0.0);
   sot.weight.set(W);
   solver::ReferenceSolver straight;
   straight.reserve(n, 8, 3);
-  const Vector expected = straight.solve(reference, 0.0, &W);
+  const graph::Vector expected = straight.solve(reference, 0.0, &W);
   EXPECT_LT((sot.control(engine.time()) - expected).norm(), 1e-8);
   // The reference solver inside the entity gives the same.
   run(sot, "solver", {"reference"});
@@ -106,21 +106,21 @@ TEST_F(StackOfTasksTest, ControlEqualsTheReferenceSolverOnTheSameStack) {
 TEST_F(StackOfTasksTest, TaskStacksItsFeaturesAndAppliesTheGain) {
   auto& a = make<FeatureGeneric>("FeatureGeneric", "a");
   auto& b = make<FeatureGeneric>("FeatureGeneric", "b");
-  a.errorIN.set((Vector(2) << 1, 2).finished());
-  a.jacobianIN.set(Matrix::Constant(2, 4, 1.0));
-  b.errorIN.set((Vector(1) << 3).finished());
-  b.jacobianIN.set(Matrix::Constant(1, 4, 2.0));
+  a.errorIN.set((graph::Vector(2) << 1, 2).finished());
+  a.jacobianIN.set(graph::Matrix::Constant(2, 4, 1.0));
+  b.errorIN.set((graph::Vector(1) << 3).finished());
+  b.jacobianIN.set(graph::Matrix::Constant(1, 4, 2.0));
   auto& task = make<Task>("Task", "task");
   run(task, "add", {"a"});
   run(task, "add", {"b"});
-  EXPECT_THROW(run(task, "add", {"a"}), GraphError);
+  EXPECT_THROW(run(task, "add", {"a"}), graph::GraphError);
   task.controlGain.set(3);
-  const Time t = engine.time();
-  EXPECT_EQ(task.error(t), (Vector(3) << 1, 2, 3).finished());
-  EXPECT_EQ(task.task(t), (Vector(3) << -3, -6, -9).finished());
-  const Matrix& J = task.jacobian(t);
+  const graph::Time t = engine.time();
+  EXPECT_EQ(task.error(t), (graph::Vector(3) << 1, 2, 3).finished());
+  EXPECT_EQ(task.task(t), (graph::Vector(3) << -3, -6, -9).finished());
+  const graph::Matrix& J = task.jacobian(t);
   ASSERT_EQ(J.rows(), 3);
-  EXPECT_EQ(J.row(2), Matrix::Constant(1, 4, 2.0));
+  EXPECT_EQ(J.row(2), graph::Matrix::Constant(1, 4, 2.0));
 
   // GainAdaptive in controlGain: λ(e) = (λ0 − λ∞)·exp(−slope·‖e‖) + λ∞.
   auto& gain = make<GainAdaptive>("GainAdaptive", "gain");
@@ -133,7 +133,7 @@ TEST_F(StackOfTasksTest, TaskStacksItsFeaturesAndAppliesTheGain) {
 
   run(task, "remove", {"a"});
   EXPECT_EQ(task.error(t).size(), 1);
-  EXPECT_THROW(run(task, "remove", {"a"}), GraphError);
+  EXPECT_THROW(run(task, "remove", {"a"}), graph::GraphError);
   run(task, "clear");
   EXPECT_EQ(task.error(t).size(), 0);
 }
@@ -142,42 +142,42 @@ TEST_F(StackOfTasksTest, DestroyingAFeatureDropsItFromItsTaskAndFromTheFeaturesA
   auto& com = make<FeatureGeneric>("FeatureGeneric", "featureCom");
   auto& comDes = make<FeatureGeneric>("FeatureGeneric", "featureComDes");
   auto& other = make<FeatureGeneric>("FeatureGeneric", "other");
-  com.errorIN.set((Vector(2) << 1, 2).finished());
-  com.jacobianIN.set(Matrix::Identity(2, 3));
-  comDes.errorIN.set((Vector(2) << 1, 1).finished());
-  other.errorIN.set((Vector(1) << 5).finished());
-  other.jacobianIN.set(Matrix::Ones(1, 3));
-  com.sdes.set(EntityRef{&comDes});
+  com.errorIN.set((graph::Vector(2) << 1, 2).finished());
+  com.jacobianIN.set(graph::Matrix::Identity(2, 3));
+  comDes.errorIN.set((graph::Vector(2) << 1, 1).finished());
+  other.errorIN.set((graph::Vector(1) << 5).finished());
+  other.jacobianIN.set(graph::Matrix::Ones(1, 3));
+  com.sdes.set(graph::EntityRef{&comDes});
   auto& task = make<Task>("Task", "task");
   run(task, "add", {"featureCom"});
   run(task, "add", {"other"});
-  EXPECT_EQ(task.error(1), (Vector(3) << 0, 1, 5).finished());
+  EXPECT_EQ(task.error(1), (graph::Vector(3) << 0, 1, 5).finished());
   engine.pool().destroy("featureComDes");
-  EXPECT_EQ(task.error(1), (Vector(3) << 1, 2, 5).finished());  // s* = 0 now, seen at the same tick
+  EXPECT_EQ(task.error(1), (graph::Vector(3) << 1, 2, 5).finished());  // s* = 0 now, seen at the same tick
   engine.pool().destroy("other");
   EXPECT_EQ(task.features().size(), 1u);
-  EXPECT_EQ(task.error(1), (Vector(2) << 1, 2).finished());
+  EXPECT_EQ(task.error(1), (graph::Vector(2) << 1, 2).finished());
   EXPECT_EQ(task.jacobian(1).rows(), 2);
 }
 
 TEST_F(StackOfTasksTest, GainAdaptiveRefusesNegativeParameters) {
   auto& gain = make<GainAdaptive>("GainAdaptive", "gain");
-  EXPECT_THROW(run(gain, "set", {"-1", "1", "1"}), GraphError);
+  EXPECT_THROW(run(gain, "set", {"-1", "1", "1"}), graph::GraphError);
   EXPECT_EQ(run(gain, "params"), "1 1 0\n");
 }
 
 TEST_F(StackOfTasksTest, PushPopRmUpDownClearAndDisplay) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
-  const Matrix J = Matrix::Identity(2, 5);
-  const Vector e = Vector::Ones(2);
+  const graph::Matrix J = graph::Matrix::Identity(2, 5);
+  const graph::Vector e = graph::Vector::Ones(2);
   for (const char* name : {"t1", "t2", "t3"}) run(sot, "push", {makeTask(name, e, J, 1).name()});
   EXPECT_EQ(order(sot), (std::vector<std::string>{"t1", "t2", "t3"}));
   run(sot, "up", {"t3"});
   EXPECT_EQ(order(sot), (std::vector<std::string>{"t1", "t3", "t2"}));
   run(sot, "down", {"t1"});
   EXPECT_EQ(order(sot), (std::vector<std::string>{"t3", "t1", "t2"}));
-  EXPECT_THROW(run(sot, "up", {"t3"}), GraphError);
-  EXPECT_THROW(run(sot, "down", {"t2"}), GraphError);
+  EXPECT_THROW(run(sot, "up", {"t3"}), graph::GraphError);
+  EXPECT_THROW(run(sot, "down", {"t2"}), graph::GraphError);
   run(sot, "pop");
   EXPECT_EQ(order(sot), (std::vector<std::string>{"t3", "t1"}));
   run(sot, "rm", {"t3"});
@@ -188,9 +188,9 @@ TEST_F(StackOfTasksTest, PushPopRmUpDownClearAndDisplay) {
   EXPECT_EQ(sot.stackedTasks().size(), 1u);
   run(sot, "clear");
   EXPECT_TRUE(sot.tasks().empty());
-  EXPECT_THROW(run(sot, "pop"), GraphError);
+  EXPECT_THROW(run(sot, "pop"), graph::GraphError);
   // An empty stack gives q̇ = 0 of the known size.
-  EXPECT_EQ(sot.control(engine.time()), Vector::Zero(5));
+  EXPECT_EQ(sot.control(engine.time()), graph::Vector::Zero(5));
 
   // Destroying a task in the stack removes it.
   run(sot, "push", {"t2"});
@@ -200,13 +200,13 @@ TEST_F(StackOfTasksTest, PushPopRmUpDownClearAndDisplay) {
 
 TEST_F(StackOfTasksTest, BadCommandsFailAndLeaveTheStackUnchanged) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
-  run(sot, "push", {makeTask("t1", Vector::Ones(2), Matrix::Identity(2, 5), 1).name()});
-  makeTask("wide", Vector::Ones(2), Matrix::Identity(2, 7), 1);
+  run(sot, "push", {makeTask("t1", graph::Vector::Ones(2), graph::Matrix::Identity(2, 5), 1).name()});
+  makeTask("wide", graph::Vector::Ones(2), graph::Matrix::Identity(2, 7), 1);
   auto expectFailure = [&](const std::string& command, std::vector<std::string> args, const std::string& words) {
     try {
       run(sot, command, args);
       ADD_FAILURE() << command << " should fail";
-    } catch (const GraphError& e) {
+    } catch (const graph::GraphError& e) {
       for (std::size_t from = 0, to; from < words.size(); from = to + 1) {
         to = words.find('|', from);
         if (to == std::string::npos) to = words.size();
@@ -227,47 +227,47 @@ TEST_F(StackOfTasksTest, BadCommandsFailAndLeaveTheStackUnchanged) {
 TEST_F(StackOfTasksTest, ResizeFixesTheJointCountAndNegativeDampingIsReported) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
   run(sot, "resize", {"4"});
-  makeTask("wide", Vector::Ones(2), Matrix::Identity(2, 7), 1);
+  makeTask("wide", graph::Vector::Ones(2), graph::Matrix::Identity(2, 7), 1);
   try {
     run(sot, "push", {"wide"});
     ADD_FAILURE() << "push should fail";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_NE(std::string(e.what()).find("7 columns"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("4 joints"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(sot.tasks().empty());
-  EXPECT_EQ(sot.control(1), Vector::Zero(4));
+  EXPECT_EQ(sot.control(1), graph::Vector::Zero(4));
   EXPECT_NE(run(sot, "display").find("0 tasks"), std::string::npos);
 
-  run(sot, "push", {makeTask("fits", Vector::Ones(2), Matrix::Identity(2, 4), 1).name()});
+  run(sot, "push", {makeTask("fits", graph::Vector::Ones(2), graph::Matrix::Identity(2, 4), 1).name()});
   EXPECT_NE(run(sot, "display").find("1. fits: not computed yet"), std::string::npos) << run(sot, "display");
   sot.damping.set(-1.0);
-  EXPECT_EQ(sot.control(2), Vector::Zero(4));
+  EXPECT_EQ(sot.control(2), graph::Vector::Zero(4));
   EXPECT_NE(sot.failure().find("damping"), std::string::npos) << sot.failure();
   sot.damping.set(0.0);
-  EXPECT_EQ(sot.control(3), (Vector(4) << -1, -1, 0, 0).finished());
+  EXPECT_EQ(sot.control(3), (graph::Vector(4) << -1, -1, 0, 0).finished());
 }
 
 TEST_F(StackOfTasksTest, NaNOrAWrongSizeAtTickTimeGivesZeroControlAndNamesTheTask) {
   auto& sot = make<StackOfTasks>("SOT", "sot");
   const int n = 6;
-  run(sot, "push", {makeTask("good", Vector::Ones(2), Matrix::Identity(2, n), 1).name()});
-  run(sot, "push", {makeTask("bad", Vector::Ones(3), Matrix::Identity(3, n), 1).name()});
+  run(sot, "push", {makeTask("good", graph::Vector::Ones(2), graph::Matrix::Identity(2, n), 1).name()});
+  run(sot, "push", {makeTask("bad", graph::Vector::Ones(3), graph::Matrix::Identity(3, n), 1).name()});
   auto& badFeature = dynamic_cast<FeatureGeneric&>(engine.pool().get("f_bad"));
-  Time t = 1;
+  graph::Time t = 1;
   EXPECT_GT(sot.control(t).norm(), 0);
   EXPECT_EQ(sot.failure(), "");
 
-  Vector withNaN = Vector::Ones(3);
+  graph::Vector withNaN = graph::Vector::Ones(3);
   withNaN[1] = std::numeric_limits<double>::quiet_NaN();
   badFeature.errorIN.set(withNaN);
-  EXPECT_EQ(sot.control(++t), Vector::Zero(n));
+  EXPECT_EQ(sot.control(++t), graph::Vector::Zero(n));
   EXPECT_NE(sot.failure().find("'bad'"), std::string::npos) << sot.failure();
   EXPECT_NE(run(sot, "status").find("bad"), std::string::npos);
 
-  badFeature.errorIN.set(Vector::Ones(3));
-  badFeature.jacobianIN.set(Matrix::Identity(3, n + 2));
-  EXPECT_EQ(sot.control(++t), Vector::Zero(n));
+  badFeature.errorIN.set(graph::Vector::Ones(3));
+  badFeature.jacobianIN.set(graph::Matrix::Identity(3, n + 2));
+  EXPECT_EQ(sot.control(++t), graph::Vector::Zero(n));
   EXPECT_NE(sot.failure().find("'bad'"), std::string::npos) << sot.failure();
   EXPECT_NE(sot.failure().find(std::to_string(n + 2)), std::string::npos) << sot.failure();
 
@@ -277,12 +277,12 @@ TEST_F(StackOfTasksTest, NaNOrAWrongSizeAtTickTimeGivesZeroControlAndNamesTheTas
   run(lonelyTask, "add", {"lonely"});
   run(sot, "rm", {"bad"});
   run(sot, "push", {"lonelyTask"});
-  EXPECT_EQ(sot.control(++t), Vector::Zero(n));
+  EXPECT_EQ(sot.control(++t), graph::Vector::Zero(n));
   EXPECT_NE(sot.failure().find("lonelyTask"), std::string::npos) << sot.failure();
 
   // Once the input is good again, so is the control.
-  lonely.errorIN.set(Vector::Ones(1));
-  lonely.jacobianIN.set(Matrix::Ones(1, n));
+  lonely.errorIN.set(graph::Vector::Ones(1));
+  lonely.jacobianIN.set(graph::Matrix::Ones(1, n));
   EXPECT_GT(sot.control(++t).norm(), 0);
   EXPECT_EQ(sot.failure(), "");
   EXPECT_NE(run(sot, "status").find("ok"), std::string::npos);

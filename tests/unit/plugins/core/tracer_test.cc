@@ -49,8 +49,8 @@ class TracerDumpTest : public ::testing::Test {
   void SetUp() override {
     engine.plugins().load("sot-core");
     engine.pool().create("Add", "v");
-    engine.pool().signal("v.sin1").assign(Value(Vector(Vector::Zero(4))));
-    engine.pool().signal("v.sin2").assign(Value(Vector(Vector::Zero(4))));
+    engine.pool().signal("v.sin1").assign(graph::Value(graph::Vector(graph::Vector::Zero(4))));
+    engine.pool().signal("v.sin2").assign(graph::Value(graph::Vector(graph::Vector::Zero(4))));
     tracer = &dynamic_cast<Tracer&>(engine.pool().create("Tracer", "tracer"));
     tracer->runCommand("add", std::vector<std::string>{"v.sout", "v"});
     directory = std::filesystem::temp_directory_path() / ("sot_tracer_test_" + std::to_string(::getpid()));
@@ -61,7 +61,7 @@ class TracerDumpTest : public ::testing::Test {
   // One tick with v = (k, -k, 2k, 3k) for the tick's number k, so that a row can be checked alone.
   void tick() {
     const long k = static_cast<long>(engine.time()) + 1;
-    engine.pool().signal("v.sin1").assign(Value(Vector((Vector(4) << k, -k, 2 * k, 3 * k).finished())));
+    engine.pool().signal("v.sin1").assign(graph::Value(graph::Vector((graph::Vector(4) << k, -k, 2 * k, 3 * k).finished())));
     engine.tick();
   }
   // A row as tick() recorded it: time k·dt and v of tick k.
@@ -75,7 +75,7 @@ class TracerDumpTest : public ::testing::Test {
   }
   std::string path(const std::string& name) const { return (directory / name).string(); }
 
-  Engine engine;
+  graph::Engine engine;
   Tracer* tracer = nullptr;
   std::filesystem::path directory;
 };

@@ -149,7 +149,7 @@ TEST_F(TracerWriterTest, AFailedDumpIsReportedWithTheOthers) {
   try {
     writer.wait();
     FAIL() << "wait did not report the failed dump";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_EQ(std::string(e.what()),
               "tracer.dump: writing '/dev/full' failed\n3 rows written to " + path("after.csv") + "\n");
   }
@@ -161,7 +161,7 @@ TEST_F(TracerWriterTest, AFileThatCannotBeOpenedIsAnErrorOfQueue) {
   try {
     writer.queue("/nonexistent-folder/t.csv", "time", nullptr);
     FAIL() << "queue did not throw";
-  } catch (const GraphError& e) {
+  } catch (const graph::GraphError& e) {
     EXPECT_EQ(std::string(e.what()), "tracer.dump: cannot write '/nonexistent-folder/t.csv'");
   }
   EXPECT_EQ(writer.wait(), "no dump under way\n");

@@ -67,21 +67,21 @@ TEST_F(DynamicTest, DuplicateOpPointAndClashingSignalNamesAreRefused) {
 }
 
 TEST_F(DynamicTest, WrongStateSizeNamesTheSignalAndBothSizes) {
-  input("position").set(Vector::Zero(35));
-  const std::string message = errorOf([&] { output<Vector>("com")(1); });
+  input("position").set(graph::Vector::Zero(35));
+  const std::string message = errorOf([&] { output<graph::Vector>("com")(1); });
   EXPECT_TRUE(contains(message, "dyn.position has 35 entries")) << message;
   EXPECT_TRUE(contains(message, "expects 36")) << message;
   EXPECT_TRUE(contains(message, "hrp2.urdf")) << message;
   input("position").set(halfSitting());
-  input("velocity").set(Vector::Zero(7));
-  const std::string zmpMessage = errorOf([&] { output<Vector>("zmp")(1); });
+  input("velocity").set(graph::Vector::Zero(7));
+  const std::string zmpMessage = errorOf([&] { output<graph::Vector>("zmp")(1); });
   EXPECT_TRUE(contains(zmpMessage, "dyn.velocity has 7 entries")) << zmpMessage;
-  EXPECT_NO_THROW(output<Vector>("com")(1));
+  EXPECT_NO_THROW(output<graph::Vector>("com")(1));
 }
 
 TEST_F(DynamicTest, NonFiniteStateIsAnErrorAndTheEntitySurvivesIt) {
   command("createOpPoint", {"rleg", "6"});
-  Vector q = halfSitting();
+  graph::Vector q = halfSitting();
   q[9] = std::nan("");
   input("position").set(q);
   for (const char* signal : {"com", "Jcom", "zmp", "inertia", "gravity", "rleg", "Jrleg"}) {
@@ -89,14 +89,14 @@ TEST_F(DynamicTest, NonFiniteStateIsAnErrorAndTheEntitySurvivesIt) {
     EXPECT_EQ(message, "dyn.position[9] (RLEG_JOINT3) is NaN: every entry of the state must be finite") << signal;
   }
   input("position").set(halfSitting());
-  EXPECT_NEAR(output<Homogeneous>("rleg")(1)(2, 3), 0.105, 1e-3);
-  EXPECT_EQ(output<Vector>("com")(1).size(), 3);
+  EXPECT_NEAR(output<graph::Homogeneous>("rleg")(1)(2, 3), 0.105, 1e-3);
+  EXPECT_EQ(output<graph::Vector>("com")(1).size(), 3);
 }
 
 TEST_F(DynamicTest, MissingPositionAndMissingModelAreClearErrors) {
-  EXPECT_TRUE(contains(errorOf([&] { output<Vector>("com")(1); }), "dyn.position has no value"));
-  Entity& empty = engine.pool().create("Dynamic", "empty");
-  dynamic_cast<Input<Vector>&>(empty.signal("position")).set(halfSitting());
+  EXPECT_TRUE(contains(errorOf([&] { output<graph::Vector>("com")(1); }), "dyn.position has no value"));
+  graph::Entity& empty = engine.pool().create("Dynamic", "empty");
+  dynamic_cast<graph::Input<graph::Vector>&>(empty.signal("position")).set(halfSitting());
   EXPECT_EQ(errorOf([&] { empty.signal("com").read(1); }),
             "entity 'empty' has no model: load one with 'empty.load FILE.urdf' or 'empty.load hrp2'");
   const std::vector<std::string> args{"rleg", "6"};
@@ -108,7 +108,7 @@ TEST_F(DynamicTest, FailingLoadKeepsThePreviousModelAndItsOpPoints) {
   const ModelFolder folder;
   command("createOpPoint", {"rleg", "6"});
   input("position").set(halfSitting());
-  const Homogeneous before = output<Homogeneous>("rleg")(1);
+  const graph::Homogeneous before = output<graph::Homogeneous>("rleg")(1);
   const std::string missing = errorOf([&] { command("load", {"/nonexistent/robot.urdf"}); });
   EXPECT_TRUE(contains(missing, "dyn.load: ")) << missing;
   EXPECT_TRUE(contains(missing, "/nonexistent/robot.urdf")) << missing;
@@ -121,7 +121,7 @@ TEST_F(DynamicTest, FailingLoadKeepsThePreviousModelAndItsOpPoints) {
   ::unsetenv("SOT_MODEL_PATH");
   EXPECT_TRUE(contains(noPlace, "op point 'rleg' (6) has no place in the new model")) << noPlace;
   EXPECT_TRUE(contains(command("model"), "hrp2.urdf: state 36"));
-  EXPECT_EQ(output<Homogeneous>("rleg")(2), before);
+  EXPECT_EQ(output<graph::Homogeneous>("rleg")(2), before);
 }
 
 TEST_F(DynamicTest, ModelNamesAreSearchedInSotModelPathFirst) {
@@ -140,24 +140,24 @@ TEST_F(DynamicTest, ModelNamesAreSearchedInSotModelPathFirst) {
   EXPECT_EQ(input("velocity")(0).size(), 8);
   EXPECT_TRUE(input("velocity")(0).isZero());
   EXPECT_TRUE(contains(command("opPoints"), "waist (0): frame base"));
-  Vector q = Vector::Zero(8);
+  graph::Vector q = graph::Vector::Zero(8);
   q[2] = 1.0;
   input("position").set(q);
-  const Homogeneous tip = output<Homogeneous>("hand")(1);
+  const graph::Homogeneous tip = output<graph::Homogeneous>("hand")(1);
   EXPECT_NEAR(tip(2, 3), 3.0, 1e-12);  // base at z = 1, two 1 m links straight up
-  EXPECT_EQ(output<Matrix>("Jhand")(1).cols(), 8);
-  EXPECT_EQ(output<Vector>("com")(1).size(), 3);
-  EXPECT_NEAR(output<Vector>("com")(1)[2], (2 * 1.0 + 1 * 1.5 + 1 * 2.5) / 4, 1e-12);
+  EXPECT_EQ(output<graph::Matrix>("Jhand")(1).cols(), 8);
+  EXPECT_EQ(output<graph::Vector>("com")(1).size(), 3);
+  EXPECT_NEAR(output<graph::Vector>("com")(1)[2], (2 * 1.0 + 1 * 1.5 + 1 * 2.5) / 4, 1e-12);
 }
 
 TEST_F(DynamicTest, DestroyOpPointUnplugsWhatReadsIt) {
   engine.plugins().load("sot-test-entities");
-  Entity& user = engine.pool().create("AllTypes", "user");
+  graph::Entity& user = engine.pool().create("AllTypes", "user");
   command("createOpPoint", {"rleg", "6"});
   input("position").set(halfSitting());
   user.signal("homogeneousIn").plug(dyn->signal("rleg"));
   user.signal("matrixIn").plug(dyn->signal("Jrleg"));
-  EXPECT_EQ(std::get<Matrix>(user.signal("matrixOut").read(1)), output<Matrix>("Jrleg")(1));
+  EXPECT_EQ(std::get<graph::Matrix>(user.signal("matrixOut").read(1)), output<graph::Matrix>("Jrleg")(1));
   command("destroyOpPoint", {"rleg"});
   EXPECT_EQ(dyn->findSignal("rleg"), nullptr);
   EXPECT_EQ(dyn->findSignal("Jrleg"), nullptr);
@@ -170,7 +170,7 @@ TEST_F(DynamicTest, DestroyOpPointUnplugsWhatReadsIt) {
 
 TEST_F(DynamicTest, DestroyingTheEntityUnplugsItsOpPointReaders) {
   engine.plugins().load("sot-test-entities");
-  Entity& user = engine.pool().create("AllTypes", "user");
+  graph::Entity& user = engine.pool().create("AllTypes", "user");
   command("createOpPoint", {"rleg", "6"});
   user.signal("matrixIn").plug(dyn->signal("Jrleg"));
   engine.pool().destroy("dyn");
@@ -179,7 +179,7 @@ TEST_F(DynamicTest, DestroyingTheEntityUnplugsItsOpPointReaders) {
 
 TEST_F(DynamicTest, HelpListsEveryCommandAndTheJacobianFrame) {
   const std::string help = command("help");
-  for (const Command& c : dyn->commands()) {
+  for (const graph::Command& c : dyn->commands()) {
     EXPECT_TRUE(contains(help, "- " + c.usage() + ": " + c.help + "\n")) << c.name;
     EXPECT_FALSE(c.help.empty()) << c.name;
     EXPECT_EQ(c.help.find('\n'), std::string::npos) << c.name;

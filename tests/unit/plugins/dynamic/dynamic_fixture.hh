@@ -22,17 +22,17 @@ inline std::string hrp2Urdf() { return sot::test::hrp2UrdfPath(); }
 
 using sot::test::halfSitting;
 
-inline Vector randomVector(int size, unsigned seed, double scale) {
+inline graph::Vector randomVector(int size, unsigned seed, double scale) {
   std::mt19937 generator(seed);
   std::uniform_real_distribution<double> uniform(-scale, scale);
-  Vector v(size);
+  graph::Vector v(size);
   for (int i = 0; i < size; ++i) v[i] = uniform(generator);
   return v;
 }
 
 // Away from half-sitting's symmetries, pitch kept far from ±π/2.
-inline Vector randomState(unsigned seed) {
-  Vector q = halfSitting() + randomVector(36, seed, 0.4);
+inline graph::Vector randomState(unsigned seed) {
+  graph::Vector q = halfSitting() + randomVector(36, seed, 0.4);
   q[4] *= 0.3;
   return q;
 }
@@ -58,10 +58,10 @@ class DynamicTest : public ::testing::Test {
     return dyn->runCommand(name, args);
   }
   template <class T>
-  Output<T>& output(const std::string& name) {
-    return dynamic_cast<Output<T>&>(dyn->signal(name));
+  graph::Output<T>& output(const std::string& name) {
+    return dynamic_cast<graph::Output<T>&>(dyn->signal(name));
   }
-  Input<Vector>& input(const std::string& name) { return dynamic_cast<Input<Vector>&>(dyn->signal(name)); }
+  graph::Input<graph::Vector>& input(const std::string& name) { return dynamic_cast<graph::Input<graph::Vector>&>(dyn->signal(name)); }
   // How many times `what` was computed, from the entity's `computations` command.
   long computations(const std::string& what) {
     const std::string text = "\n" + command("computations");
@@ -70,8 +70,8 @@ class DynamicTest : public ::testing::Test {
     return std::stol(text.substr(at + what.size() + 2));
   }
 
-  Engine engine;
-  Entity* dyn = nullptr;
+  graph::Engine engine;
+  graph::Entity* dyn = nullptr;
   const model::Model reference = model::loadUrdf(hrp2Urdf());
 };
 

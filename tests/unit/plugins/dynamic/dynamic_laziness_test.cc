@@ -10,24 +10,24 @@
 namespace sot::dynamic::test {
 namespace {
 
-constexpr Time kNever = std::numeric_limits<Time>::min();
+constexpr graph::Time kNever = std::numeric_limits<graph::Time>::min();
 
 TEST_F(DynamicTest, ReadingComComputesNeitherInertiaNorGravityNorZmp) {
   input("position").set(halfSitting());
-  output<Vector>("com")(1);
+  output<graph::Vector>("com")(1);
   EXPECT_EQ(computations("com"), 1);
   EXPECT_EQ(computations("kinematics"), 1);
   EXPECT_EQ(computations("Jcom"), 0);
   EXPECT_EQ(computations("inertia"), 0);
   EXPECT_EQ(computations("gravity"), 0);
   EXPECT_EQ(computations("zmp"), 0);
-  EXPECT_EQ(output<Matrix>("inertia").lastComputed(), kNever);
-  EXPECT_EQ(output<Vector>("zmp").lastComputed(), kNever);
+  EXPECT_EQ(output<graph::Matrix>("inertia").lastComputed(), kNever);
+  EXPECT_EQ(output<graph::Vector>("zmp").lastComputed(), kNever);
 }
 
 TEST_F(DynamicTest, ReadingInertiaDoesNotRunTheSharedKinematics) {
   input("position").set(halfSitting());
-  output<Matrix>("inertia")(1);
+  output<graph::Matrix>("inertia")(1);
   EXPECT_EQ(computations("inertia"), 1);
   EXPECT_EQ(computations("kinematics"), 0);
   EXPECT_EQ(computations("com"), 0);
@@ -37,14 +37,14 @@ TEST_F(DynamicTest, ForwardKinematicsRunsOncePerTickForEveryKinematicOutput) {
   command("createOpPoint", {"rleg", "6"});
   command("createOpPoint", {"lleg", "12"});
   input("position").set(halfSitting());
-  for (Time t = 1; t <= 3; ++t) {
+  for (graph::Time t = 1; t <= 3; ++t) {
     for (int repeat = 0; repeat < 2; ++repeat) {
-      output<Vector>("com")(t);
-      output<Matrix>("Jcom")(t);
-      output<Homogeneous>("rleg")(t);
-      output<Matrix>("Jrleg")(t);
-      output<Homogeneous>("lleg")(t);
-      output<Matrix>("Jlleg")(t);
+      output<graph::Vector>("com")(t);
+      output<graph::Matrix>("Jcom")(t);
+      output<graph::Homogeneous>("rleg")(t);
+      output<graph::Matrix>("Jrleg")(t);
+      output<graph::Homogeneous>("lleg")(t);
+      output<graph::Matrix>("Jlleg")(t);
     }
     EXPECT_EQ(computations("kinematics"), t);
     EXPECT_EQ(output<int>("kinematics")(t), t);
@@ -56,30 +56,30 @@ TEST_F(DynamicTest, ForwardKinematicsRunsOncePerTickForEveryKinematicOutput) {
 TEST_F(DynamicTest, SettingThePositionRecomputesWithinTheSameTick) {
   command("createOpPoint", {"rleg", "6"});
   input("position").set(halfSitting());
-  const Homogeneous before = output<Homogeneous>("rleg")(1);
-  Vector q = halfSitting();
+  const graph::Homogeneous before = output<graph::Homogeneous>("rleg")(1);
+  graph::Vector q = halfSitting();
   q[2] += 0.1;
   input("position").set(q);
-  EXPECT_NEAR(output<Homogeneous>("rleg")(1)(2, 3) - before(2, 3), 0.1, 1e-12);
+  EXPECT_NEAR(output<graph::Homogeneous>("rleg")(1)(2, 3) - before(2, 3), 0.1, 1e-12);
   EXPECT_EQ(computations("kinematics"), 2);
 }
 
 // Reads every output each tick, as a controller would.
-class Reader final : public Entity {
+class Reader final : public graph::Entity {
  public:
-  explicit Reader(const std::string& name) : Entity(name) {}
+  explicit Reader(const std::string& name) : graph::Entity(name) {}
   int tickPriority() const override { return 0; }
-  void onTick(Time t) override {
+  void onTick(graph::Time t) override {
     total = com(t).sum() + Jcom(t).sum() + zmp(t).sum() + inertia(t).sum() + gravity(t).sum() + rleg(t).sum() +
             Jrleg(t).sum();
   }
-  Input<Vector> com{this, "com", ""};
-  Input<Matrix> Jcom{this, "Jcom", ""};
-  Input<Vector> zmp{this, "zmp", ""};
-  Input<Matrix> inertia{this, "inertia", ""};
-  Input<Vector> gravity{this, "gravity", ""};
-  Input<Homogeneous> rleg{this, "rleg", ""};
-  Input<Matrix> Jrleg{this, "Jrleg", ""};
+  graph::Input<graph::Vector> com{this, "com", ""};
+  graph::Input<graph::Matrix> Jcom{this, "Jcom", ""};
+  graph::Input<graph::Vector> zmp{this, "zmp", ""};
+  graph::Input<graph::Matrix> inertia{this, "inertia", ""};
+  graph::Input<graph::Vector> gravity{this, "gravity", ""};
+  graph::Input<graph::Homogeneous> rleg{this, "rleg", ""};
+  graph::Input<graph::Matrix> Jrleg{this, "Jrleg", ""};
   double total = 0;
 };
 

@@ -18,17 +18,17 @@ class DynamicOutputsTest : public DynamicTest {
  protected:
   // Central differences of `f` over each state coordinate at q, read through the entity.
   template <class F>
-  Matrix differentiate(const Vector& q, int rows, F f) {
+  graph::Matrix differentiate(const graph::Vector& q, int rows, F f) {
     const double h = 1e-6;
-    Matrix J(rows, 36);
+    graph::Matrix J(rows, 36);
     for (int k = 0; k < 36; ++k) {
-      Vector plus = q, minus = q;
+      graph::Vector plus = q, minus = q;
       plus[k] += h;
       minus[k] -= h;
       input("position").set(plus);
-      const Vector fPlus = f();
+      const graph::Vector fPlus = f();
       input("position").set(minus);
-      const Vector fMinus = f();
+      const graph::Vector fMinus = f();
       J.col(k) = (fPlus - fMinus) / (2 * h);
     }
     input("position").set(q);
@@ -37,14 +37,14 @@ class DynamicOutputsTest : public DynamicTest {
 
   // Local-frame velocity of an op point from finite differences of its placement signal:
   // v = Rᵀ·dp/dq, [ω]× = Rᵀ·dR/dq.
-  Matrix localJacobianByDifferences(const std::string& point, const Vector& q) {
+  graph::Matrix localJacobianByDifferences(const std::string& point, const graph::Vector& q) {
     input("position").set(q);
-    const Homogeneous T = output<Homogeneous>(point)(0);
+    const graph::Homogeneous T = output<graph::Homogeneous>(point)(0);
     const Eigen::Matrix3d Rt = T.topLeftCorner<3, 3>().transpose();
-    Matrix J(6, 36);
-    const Matrix placements = differentiate(q, 12, [&] {
-      const Homogeneous M = output<Homogeneous>(point)(0);
-      Vector flat(12);
+    graph::Matrix J(6, 36);
+    const graph::Matrix placements = differentiate(q, 12, [&] {
+      const graph::Homogeneous M = output<graph::Homogeneous>(point)(0);
+      graph::Vector flat(12);
       flat << M.topRightCorner<3, 1>(), Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
                                             Eigen::Matrix3d(M.topLeftCorner<3, 3>()).data());
       return flat;
@@ -63,19 +63,19 @@ TEST_F(DynamicOutputsTest, KinematicOutputsEqualTheModelLibrary) {
   command("createOpPoint", {"gaze", "GAZE"});
   model::Data data(reference);
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const Vector q = randomState(seed);
+    const graph::Vector q = randomState(seed);
     input("position").set(q);
     model::forwardKinematics(reference, data, q);
     const Eigen::Vector3d c = model::centerOfMass(reference, data);
-    EXPECT_LT((output<Vector>("com")(seed) - c).norm(), 1e-12);
-    EXPECT_LT((output<Matrix>("Jcom")(seed) - model::centerOfMassJacobian(reference, data)).norm(), 1e-12);
+    EXPECT_LT((output<graph::Vector>("com")(seed) - c).norm(), 1e-12);
+    EXPECT_LT((output<graph::Matrix>("Jcom")(seed) - model::centerOfMassJacobian(reference, data)).norm(), 1e-12);
     for (const auto& [point, frame] : {std::pair{"rleg", "RLEG_LINK5"}, std::pair{"gaze", "GAZE"}}) {
       const int f = reference.frameIndex(frame);
       model::Matrix6X J;
       model::frameJacobian(reference, data, f, model::ReferenceFrame::Local, J);
-      const Homogeneous expected = data.framePlacements[static_cast<std::size_t>(f)].matrix();
-      EXPECT_LT((output<Homogeneous>(point)(seed) - expected).norm(), 1e-12) << point;
-      EXPECT_LT((output<Matrix>(std::string("J") + point)(seed) - J).norm(), 1e-12) << point;
+      const graph::Homogeneous expected = data.framePlacements[static_cast<std::size_t>(f)].matrix();
+      EXPECT_LT((output<graph::Homogeneous>(point)(seed) - expected).norm(), 1e-12) << point;
+      EXPECT_LT((output<graph::Matrix>(std::string("J") + point)(seed) - J).norm(), 1e-12) << point;
     }
   }
 }
@@ -83,15 +83,15 @@ TEST_F(DynamicOutputsTest, KinematicOutputsEqualTheModelLibrary) {
 TEST_F(DynamicOutputsTest, DynamicOutputsEqualTheModelLibrary) {
   model::Data data(reference);
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const Vector q = randomState(seed);
-    const Vector v = randomVector(36, seed + 100, 0.5);
-    const Vector a = randomVector(36, seed + 200, 0.5);
+    const graph::Vector q = randomState(seed);
+    const graph::Vector v = randomVector(36, seed + 100, 0.5);
+    const graph::Vector a = randomVector(36, seed + 200, 0.5);
     input("position").set(q);
     input("velocity").set(v);
     input("acceleration").set(a);
-    EXPECT_LT((output<Matrix>("inertia")(seed) - model::jointSpaceInertia(reference, data, q)).norm(), 1e-9);
-    EXPECT_LT((output<Vector>("gravity")(seed) - model::gravityTorques(reference, data, q)).norm(), 1e-9);
-    EXPECT_LT((output<Vector>("zmp")(seed) - model::zmp(reference, data, q, v, a)).norm(), 1e-12);
+    EXPECT_LT((output<graph::Matrix>("inertia")(seed) - model::jointSpaceInertia(reference, data, q)).norm(), 1e-9);
+    EXPECT_LT((output<graph::Vector>("gravity")(seed) - model::gravityTorques(reference, data, q)).norm(), 1e-9);
+    EXPECT_LT((output<graph::Vector>("zmp")(seed) - model::zmp(reference, data, q, v, a)).norm(), 1e-12);
   }
 }
 
@@ -102,10 +102,10 @@ TEST_F(DynamicOutputsTest, OpPointJacobiansAreLocalFrameDerivativesOfTheirPlacem
   command("createOpPoint", {"waist", "0"});
   for (const char* point : {"rleg", "lleg", "rwrist", "waist"}) {
     for (unsigned seed = 7; seed <= 8; ++seed) {
-      const Vector q = randomState(seed);
-      const Matrix byDifferences = localJacobianByDifferences(point, q);
+      const graph::Vector q = randomState(seed);
+      const graph::Matrix byDifferences = localJacobianByDifferences(point, q);
       input("position").set(q);
-      const Matrix& J = output<Matrix>(std::string("J") + point)(0);
+      const graph::Matrix& J = output<graph::Matrix>(std::string("J") + point)(0);
       ASSERT_EQ(J.rows(), 6);
       ASSERT_EQ(J.cols(), 36);
       EXPECT_LT((J - byDifferences).cwiseAbs().maxCoeff(), 1e-6) << point << " seed " << seed;
@@ -114,32 +114,32 @@ TEST_F(DynamicOutputsTest, OpPointJacobiansAreLocalFrameDerivativesOfTheirPlacem
 }
 
 TEST_F(DynamicOutputsTest, JcomIsTheDerivativeOfCom) {
-  const Vector q = randomState(3);
-  const Matrix byDifferences = differentiate(q, 3, [&] { return output<Vector>("com")(0); });
-  EXPECT_LT((output<Matrix>("Jcom")(0) - byDifferences).cwiseAbs().maxCoeff(), 1e-6);
+  const graph::Vector q = randomState(3);
+  const graph::Matrix byDifferences = differentiate(q, 3, [&] { return output<graph::Vector>("com")(0); });
+  EXPECT_LT((output<graph::Matrix>("Jcom")(0) - byDifferences).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 TEST_F(DynamicOutputsTest, GravityTorquesAreTheGradientOfThePotentialEnergy) {
   // V = M·9.81·com_z, so g(q) = ∂V/∂q = M·9.81·(row z of Jcom)ᵀ.
-  const Vector q = randomState(4);
+  const graph::Vector q = randomState(4);
   input("position").set(q);
-  const Vector expected = reference.totalMass * 9.81 * output<Matrix>("Jcom")(0).row(2).transpose();
-  EXPECT_LT((output<Vector>("gravity")(0) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  const graph::Vector expected = reference.totalMass * 9.81 * output<graph::Matrix>("Jcom")(0).row(2).transpose();
+  EXPECT_LT((output<graph::Vector>("gravity")(0) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST_F(DynamicOutputsTest, InertiaIsSymmetricPositiveDefinite) {
   input("position").set(randomState(5));
-  const Matrix& A = output<Matrix>("inertia")(0);
+  const graph::Matrix& A = output<graph::Matrix>("inertia")(0);
   ASSERT_EQ(A.rows(), 36);
   EXPECT_LT((A - A.transpose()).norm(), 1e-12);
-  EXPECT_EQ(Eigen::LLT<Matrix>(A).info(), Eigen::Success);
+  EXPECT_EQ(Eigen::LLT<graph::Matrix>(A).info(), Eigen::Success);
 }
 
 TEST_F(DynamicOutputsTest, StaticZmpIsTheGroundProjectionOfTheCom) {
   // Velocity and acceleration default to zeros after load.
   input("position").set(randomState(6));
-  const Vector& c = output<Vector>("com")(0);
-  const Vector& p = output<Vector>("zmp")(0);
+  const graph::Vector& c = output<graph::Vector>("com")(0);
+  const graph::Vector& p = output<graph::Vector>("zmp")(0);
   ASSERT_EQ(p.size(), 3);
   EXPECT_NEAR(p[0], c[0], 1e-9);
   EXPECT_NEAR(p[1], c[1], 1e-9);
@@ -153,16 +153,16 @@ TEST_F(DynamicOutputsTest, PaperRanksAreTheAnklesAtHalfSittingHeight) {
   command("createOpPoint", {"lsole", "LLEG_SOLE"});
   command("createOpPoint", {"rankle", "RLEG_JOINT5"});
   input("position").set(halfSitting());
-  const Homogeneous rleg = output<Homogeneous>("rleg")(0);
-  const Homogeneous lleg = output<Homogeneous>("lleg")(0);
-  EXPECT_EQ(rleg, output<Homogeneous>("rankle")(0));
+  const graph::Homogeneous rleg = output<graph::Homogeneous>("rleg")(0);
+  const graph::Homogeneous lleg = output<graph::Homogeneous>("lleg")(0);
+  EXPECT_EQ(rleg, output<graph::Homogeneous>("rankle")(0));
   EXPECT_NEAR(rleg(2, 3), 0.105, 1e-3);
   EXPECT_NEAR(lleg(2, 3), 0.105, 1e-3);
-  EXPECT_NEAR(output<Homogeneous>("rsole")(0)(2, 3), 0.0, 1e-3);
-  EXPECT_NEAR(output<Homogeneous>("lsole")(0)(2, 3), 0.0, 1e-3);
+  EXPECT_NEAR(output<graph::Homogeneous>("rsole")(0)(2, 3), 0.0, 1e-3);
+  EXPECT_NEAR(output<graph::Homogeneous>("lsole")(0)(2, 3), 0.0, 1e-3);
   const Eigen::Vector3d ankleAboveSole(0, 0, 0.105);
   const auto origin = [&](const char* point) -> Eigen::Vector3d {
-    return output<Homogeneous>(point)(0).topRightCorner<3, 1>();
+    return output<graph::Homogeneous>(point)(0).topRightCorner<3, 1>();
   };
   EXPECT_LT((origin("rleg") - origin("rsole") - ankleAboveSole).norm(), 1e-9);
   EXPECT_LT((origin("lleg") - origin("lsole") - ankleAboveSole).norm(), 1e-9);

@@ -8,7 +8,7 @@ namespace sot::dynamic::test {
 namespace {
 
 TEST(DynamicScriptTest, PaperScriptGivesTheAnklesAndReadsBackThroughGet) {
-  Engine engine;
+  graph::Engine engine;
   script::Interpreter interpreter(engine);
   interpreter.runText(
       "loadPlugin sot-dynamic\n"
@@ -20,9 +20,9 @@ TEST(DynamicScriptTest, PaperScriptGivesTheAnklesAndReadsBackThroughGet) {
       "0,0,-0.453786,0.872665,-0.418879,0, 0,0,0,0, 0.261799,-0.17453,0,-0.523599,0,0,0.1, "
       "0.261799,0.17453,0,-0.523599,0,0,0.1)\n",
       "paper.sot");
-  Entity& dyn = engine.pool().get("dyn2");
-  const auto rleg = std::get<Homogeneous>(dyn.signal("rleg").read(engine.time()));
-  const auto lleg = std::get<Homogeneous>(dyn.signal("lleg").read(engine.time()));
+  graph::Entity& dyn = engine.pool().get("dyn2");
+  const auto rleg = std::get<graph::Homogeneous>(dyn.signal("rleg").read(engine.time()));
+  const auto lleg = std::get<graph::Homogeneous>(dyn.signal("lleg").read(engine.time()));
   EXPECT_NEAR(rleg(2, 3), 0.105, 1e-3);
   EXPECT_NEAR(lleg(2, 3), 0.105, 1e-3);
   EXPECT_NEAR(rleg(1, 3), -lleg(1, 3), 1e-9);
@@ -30,12 +30,12 @@ TEST(DynamicScriptTest, PaperScriptGivesTheAnklesAndReadsBackThroughGet) {
   // `get` prints the literal syntax that `set` reads back.
   std::string printed = interpreter.runText("get dyn2.com\n");
   while (!printed.empty() && printed.back() == '\n') printed.pop_back();
-  const auto com = std::get<Vector>(dyn.signal("com").read(engine.time()));
-  EXPECT_EQ(std::get<Vector>(parseValue(SignalType::Vector, printed, &engine.pool())), com) << printed;
+  const auto com = std::get<graph::Vector>(dyn.signal("com").read(engine.time()));
+  EXPECT_EQ(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, printed, &engine.pool())), com) << printed;
 }
 
 TEST(DynamicScriptTest, ErrorsCarryTheLineAndLeaveTheGraphUsable) {
-  Engine engine;
+  graph::Engine engine;
   script::Interpreter interpreter(engine);
   interpreter.runText("loadPlugin sot-dynamic\nnew Dynamic dyn\ndyn.load hrp2\n", "init.sot");
   std::string message;

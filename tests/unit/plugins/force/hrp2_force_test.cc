@@ -32,7 +32,7 @@ constexpr const char* kSensor = "RARM_FORCE_SENSOR";
 // SOT weighted by A(q).
 class Hrp2ForceStack : public Hrp2StandingTasks {
  public:
-  explicit Hrp2ForceStack(Engine& engine, const Vector& q0)
+  explicit Hrp2ForceStack(graph::Engine& engine, const graph::Vector& q0)
       : Hrp2StandingTasks(engine, {"sot-core", "sot-force"}, q0, Eigen::Vector3d::Zero(), {}), data(hrp2()) {
     com0 = comTarget;
     setState(q0);
@@ -42,18 +42,18 @@ class Hrp2ForceStack : public Hrp2StandingTasks {
   }
 
   // What dyn and the device would give at state q.
-  void setState(const Vector& q) {
+  void setState(const graph::Vector& q) {
     setStandingState(q);
     taskForce.position.set(kin.pose(kSensor));
     taskForce.Jq.set(kin.jacobian(kSensor, model::ReferenceFrame::Local));
-    const Matrix& A = model::jointSpaceInertia(hrp2(), data, q);
+    const graph::Matrix& A = model::jointSpaceInertia(hrp2(), data, q);
     taskForce.inertia.set(A);
     sot.weight.set(A);
   }
 
   // A force on the sensor's origin, given in the world, as the sensor reads it.
   void push(const Eigen::Vector3d& worldForce) {
-    Vector wrench = Vector::Zero(6);
+    graph::Vector wrench = graph::Vector::Zero(6);
     wrench.head<3>() = kin.pose(kSensor).topLeftCorner<3, 3>().transpose() * worldForce;
     taskForce.force.set(wrench);
   }
@@ -61,17 +61,17 @@ class Hrp2ForceStack : public Hrp2StandingTasks {
   Eigen::Vector3d wrist() const { return kin.pose(kSensor).topRightCorner<3, 1>(); }
 
   model::Data data;
-  Vector com0;
+  graph::Vector com0;
   TaskForce& taskForce = make<TaskForce>("TaskForce", "taskForce");
 };
 
-double drift(const Homogeneous& a, const Homogeneous& b) {
+double drift(const graph::Homogeneous& a, const graph::Homogeneous& b) {
   return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
 }
 
 TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
-  Engine engine;
-  Vector q = halfSitting();
+  graph::Engine engine;
+  graph::Vector q = halfSitting();
   Hrp2ForceStack stack(engine, q);
   const double dt = engine.dt();
   const double linearDamping = 100;  // the default B: 100 N·s/m, 2 N·m·s/rad
@@ -88,7 +88,7 @@ TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
   for (int k = 1; k <= 2 * pushTicks; ++k) {
     stack.push(k <= pushTicks ? f : Eigen::Vector3d::Zero());
     const Eigen::Vector3d before = stack.wrist();
-    const Vector& qdot = stack.sot.control(k);
+    const graph::Vector& qdot = stack.sot.control(k);
     ASSERT_EQ(stack.sot.failure(), "") << "tick " << k;
     q += qdot * dt;
     stack.setState(q);
@@ -123,16 +123,16 @@ TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
 }
 
 TEST(Hrp2Force, JacobianIsTheWristsWorldJacobianAndTheTickAllocatesNothing) {
-  Engine engine;
-  Vector q = halfSitting();
+  graph::Engine engine;
+  graph::Vector q = halfSitting();
   Hrp2ForceStack stack(engine, q);
-  const Matrix expected = stack.kin.jacobian(kSensor, model::ReferenceFrame::World);
+  const graph::Matrix expected = stack.kin.jacobian(kSensor, model::ReferenceFrame::World);
   EXPECT_LT((stack.taskForce.jacobian(1) - expected).norm(), 1e-12 * expected.norm());
 
   stack.push(Eigen::Vector3d(5, 0, 0));
-  for (Time t = 1; t <= 3; ++t) stack.sot.control(t);
+  for (graph::Time t = 1; t <= 3; ++t) stack.sot.control(t);
   long allocations = 0;
-  for (Time t = 4; t <= 40; ++t) {
+  for (graph::Time t = 4; t <= 40; ++t) {
     q += stack.sot.control(t - 1) * engine.dt();
     stack.setState(q);
     stack.push(Eigen::Vector3d(5, 0, 0));

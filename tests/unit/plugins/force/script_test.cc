@@ -23,25 +23,25 @@ namespace {
 using core::test::halfSitting;
 
 // A 0.8 kg hand, its CoM 6 cm down the forearm axis from the sensor, plus a push at the sensor.
-Vector sensorReading(const Homogeneous& sensorPose, const Eigen::Vector3d& worldPush) {
+graph::Vector sensorReading(const graph::Homogeneous& sensorPose, const Eigen::Vector3d& worldPush) {
   const Eigen::Matrix3d R = sensorPose.topLeftCorner<3, 3>();
   const Eigen::Vector3d weight(0, 0, -9.81 * 0.8);
   const Eigen::Vector3d com(0, 0, -0.06);
-  Vector w(6);
+  graph::Vector w(6);
   w.head<3>() = R.transpose() * (weight + worldPush);
   w.tail<3>() = com.cross(R.transpose() * weight);
   return w;
 }
 
 TEST(ForceScript, CaseStudySwitchToBothAdmittanceTasks) {
-  Engine engine;
+  graph::Engine engine;
   script::Interpreter interpreter(engine);
-  const Vector q0 = halfSitting();
+  const graph::Vector q0 = halfSitting();
   interpreter.runText(R"(loadPlugin sot-core
 loadPlugin sot-dynamic
 loadPlugin sot-force
 new VectorConstant state
-state.set )" + formatValue(q0) +
+state.set )" + graph::formatValue(q0) +
                           R"(
 new VectorConstant forceRARM
 forceRARM.resize 6
@@ -56,14 +56,14 @@ dyn.createOpPoint rwrist RARM_FORCE_SENSOR
 dyn.createOpPoint lwrist LARM_FORCE_SENSOR
 )",
                       "robot.sot");
-  Pool& pool = engine.pool();
+  graph::Pool& pool = engine.pool();
   auto value = [&](const std::string& signal) { return pool.signal(signal).read(engine.time()); };
   interpreter.runFile(sot::test::sourceTreePath("tests/unit/plugins/standing-tasks.sot"));
   interpreter.runText(R"(# taskLegs stands for the walk's articular references
 new FeaturePosture featureLegs
 plug state.sout featureLegs.state
 set featureLegs.posture )" +
-                          formatValue(q0) + R"(
+                          graph::formatValue(q0) + R"(
 set featureLegs.selec 000000111111111111111111111111111111
 new Task taskLegs
 taskLegs.add featureLegs
@@ -92,9 +92,9 @@ set taskForceLH.maxVelocity 0.2
   auto& forceLARM = dynamic_cast<core::VectorConstant&>(pool.get("forceLARM"));
   auto& sot = dynamic_cast<core::StackOfTasks&>(pool.get("sot"));
   const double dt = engine.dt();
-  auto pose = [&](const char* signal) { return std::get<Homogeneous>(value(signal)); };
+  auto pose = [&](const char* signal) { return std::get<graph::Homogeneous>(value(signal)); };
   auto position = [&](const char* signal) { return Eigen::Vector3d(pose(signal).topRightCorner<3, 1>()); };
-  Vector q = q0;
+  graph::Vector q = q0;
   // One control period: the device's sensors, then the SOT, then q += q̇·dt.
   auto tick = [&](const Eigen::Vector3d& rightPush, const Eigen::Vector3d& leftPush) {
     engine.tick();
@@ -158,7 +158,7 @@ sot.push taskForceLH
   // A broken left sensor: control = 0 for the tick, and both statuses say why.
   engine.tick();
   forceRARM.setValue(sensorReading(pose("dyn.rwrist"), rightPush));
-  Vector broken = Vector::Zero(6);
+  graph::Vector broken = graph::Vector::Zero(6);
   broken[2] = std::nan("");
   forceLARM.setValue(broken);
   EXPECT_EQ(sot.control(engine.time()).norm(), 0.0);

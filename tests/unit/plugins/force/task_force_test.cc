@@ -24,14 +24,14 @@ constexpr int kDofs = 12;
 
 // A random contact: J full rank, A and B symmetric positive definite, f a wrench.
 struct Problem {
-  Matrix J, A;
+  graph::Matrix J, A;
   Matrix6 B;
   Vector6 f;
   explicit Problem(unsigned seed) {
     std::srand(seed);
-    J = Matrix::Random(6, kDofs);
-    const Matrix M = Matrix::Random(kDofs, kDofs);
-    A = M * M.transpose() + kDofs * Matrix::Identity(kDofs, kDofs);
+    J = graph::Matrix::Random(6, kDofs);
+    const graph::Matrix M = graph::Matrix::Random(kDofs, kDofs);
+    A = M * M.transpose() + kDofs * graph::Matrix::Identity(kDofs, kDofs);
     const Matrix6 C = Matrix6::Random();
     B = C * C.transpose() + 20 * Matrix6::Identity();
     f = Vector6::Random() * 10;
@@ -40,7 +40,7 @@ struct Problem {
 };
 
 struct Rig {
-  Engine engine;
+  graph::Engine engine;
   TaskForce& task;
   core::StackOfTasks& sot;
 
@@ -49,24 +49,24 @@ struct Rig {
         sot(create<core::StackOfTasks>(engine, "SOT", "sot")) {
     // The bare law: no dead band, no saturation, r's frame is the world and the sensor's.
     task.setJacobianFrame(TaskForce::JacobianFrame::World);
-    task.position.set(Homogeneous::Identity());
+    task.position.set(graph::Homogeneous::Identity());
     task.forceDeadband.set(0.0);
     task.torqueDeadband.set(0.0);
     task.maxVelocity.set(1e9);
     task.maxAngularVelocity.set(1e9);
     task.Jq.set(p.J);
     task.inertia.set(p.A);
-    task.damping.set(Matrix(p.B));
-    task.force.set(Vector(p.f));
+    task.damping.set(graph::Matrix(p.B));
+    task.force.set(graph::Vector(p.f));
     sot.weight.set(p.A);
     sot.push(task);
   }
 
   template <class T>
-  static T& create(Engine& engine, const std::string& className, const std::string& name) {
+  static T& create(graph::Engine& engine, const std::string& className, const std::string& name) {
     return dynamic_cast<T&>(engine.pool().create(className, name));
   }
-  static Engine& withPlugins(Engine& engine) {
+  static graph::Engine& withPlugins(graph::Engine& engine) {
     engine.plugins().load("sot-core");
     engine.plugins().load("sot-force");
     return engine;
@@ -101,15 +101,15 @@ TEST(TaskForce, SotJointVelocitiesAreEquation14IntegratedInJointSpace) {
     const ExactAdmittance exact(p);
     ASSERT_GT(exact.rates.minCoeff(), 0.3) << "slowest mode of eq. 11 in 1/s";
     // Eq. 14 on its own, damping implicit as in the task: (A + dt·JᵀBJ) q̇⁺ = A q̇ + dt·Jᵀf.
-    const Matrix Bq = p.J.transpose() * p.B * p.J;
-    const Eigen::LDLT<Matrix> step(p.A + dt * Bq);
-    Vector reference = Vector::Zero(kDofs);
+    const graph::Matrix Bq = p.J.transpose() * p.B * p.J;
+    const Eigen::LDLT<graph::Matrix> step(p.A + dt * Bq);
+    graph::Vector reference = graph::Vector::Zero(kDofs);
     double worstGap = 0;
     double worstToExact = 0;
     // Long enough for the slowest mode to die out to e^-25.
     const int ticks = static_cast<int>(std::lround(25.0 / exact.rates.minCoeff() / dt));
     for (int k = 1; k <= ticks; ++k) {
-      const Vector& qdot = rig.sot.control(k);
+      const graph::Vector& qdot = rig.sot.control(k);
       ASSERT_EQ(rig.sot.failure(), "") << "tick " << k;
       reference = step.solve(p.A * reference + dt * p.J.transpose() * p.f);
       worstGap = std::max(worstGap, (qdot - reference).norm() / reference.norm());
@@ -155,7 +155,7 @@ TEST(TaskForce, OneStepPerTickEvenWhenRecomputedAndRestartAfterAGap) {
   const Vector6 first = system.lu().solve(dt * L * p.f);
   const Vector6 second = system.lu().solve(first + dt * L * p.f);
   EXPECT_LT((Vector6(rig.task.task(1)) - first).norm(), 1e-12);
-  rig.task.force.set(Vector(p.f));  // same tick, invalidated: the step is redone, not repeated
+  rig.task.force.set(graph::Vector(p.f));  // same tick, invalidated: the step is redone, not repeated
   EXPECT_LT((Vector6(rig.task.task(1)) - first).norm(), 1e-12);
   EXPECT_LT((Vector6(rig.task.task(2)) - second).norm(), 1e-12);
   EXPECT_LT((Vector6(rig.task.task(9)) - first).norm(), 1e-12);  // ticks 3-8 missed: from rest
@@ -167,10 +167,10 @@ TEST(TaskForce, WrenchIsMovedToTheContactPointInWorldAxesAndJacobianRotated) {
   const Problem p(6);
   Rig rig(p);
   rig.task.setJacobianFrame(TaskForce::JacobianFrame::Local);
-  Homogeneous contact = Homogeneous::Identity();
+  graph::Homogeneous contact = graph::Homogeneous::Identity();
   contact.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   contact.topRightCorner<3, 1>() = Eigen::Vector3d(0.3, -0.2, 0.8);
-  Homogeneous sensor = Homogeneous::Identity();
+  graph::Homogeneous sensor = graph::Homogeneous::Identity();
   sensor.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
   sensor.topRightCorner<3, 1>() = Eigen::Vector3d(0, 0, 0.05);
   rig.task.position.set(contact);
@@ -178,14 +178,14 @@ TEST(TaskForce, WrenchIsMovedToTheContactPointInWorldAxesAndJacobianRotated) {
   const Eigen::Matrix3d Rr = contact.topLeftCorner<3, 3>();
   const Eigen::Matrix3d Rs = Rr * sensor.topLeftCorner<3, 3>();
 
-  const Matrix& J = rig.task.jacobian(1);
+  const graph::Matrix& J = rig.task.jacobian(1);
   ASSERT_EQ(J.rows(), 6);
   EXPECT_LT((J.topRows<3>() - Rr * p.J.topRows<3>()).norm(), 1e-12);
   EXPECT_LT((J.bottomRows<3>() - Rr * p.J.bottomRows<3>()).norm(), 1e-12);
   // Same power for any joint velocity: at the sensor origin, v_s = v_r + ω × (R_r p_rs).
-  const Vector& w = rig.task.error(1);
+  const graph::Vector& w = rig.task.error(1);
   for (int trial = 0; trial < 5; ++trial) {
-    const Vector qdot = Vector::Random(kDofs);
+    const graph::Vector qdot = graph::Vector::Random(kDofs);
     const Vector6 twist = J * qdot;
     const Eigen::Vector3d sensorVelocity = twist.head<3>() + twist.tail<3>().cross(Rr * sensor.topRightCorner<3, 1>());
     const double sensorPower = (Rs * p.f.head<3>()).dot(sensorVelocity) + (Rs * p.f.tail<3>()).dot(twist.tail<3>());
@@ -194,17 +194,17 @@ TEST(TaskForce, WrenchIsMovedToTheContactPointInWorldAxesAndJacobianRotated) {
 }
 
 // A 0.9 kg hand on the sensor, seen at the sensor's world orientation R, and a push on top.
-Vector handReading(const Eigen::Matrix3d& R, const Eigen::Vector3d& worldPush = Eigen::Vector3d::Zero()) {
+graph::Vector handReading(const Eigen::Matrix3d& R, const Eigen::Vector3d& worldPush = Eigen::Vector3d::Zero()) {
   const Eigen::Vector3d com(0.005, 0.01, -0.06);
   const Eigen::Vector3d weight(0, 0, -9.81 * 0.9);
-  Vector w(6);
+  graph::Vector w(6);
   w.head<3>() = R.transpose() * (weight + worldPush);
   w.tail<3>() = com.cross(R.transpose() * weight);
   return w;
 }
 
-Homogeneous rotated(double angle, const Eigen::Vector3d& axis) {
-  Homogeneous M = Homogeneous::Identity();
+graph::Homogeneous rotated(double angle, const Eigen::Vector3d& axis) {
+  graph::Homogeneous M = graph::Homogeneous::Identity();
   M.topLeftCorner<3, 3>() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
   return M;
 }
@@ -212,17 +212,17 @@ Homogeneous rotated(double angle, const Eigen::Vector3d& axis) {
 TEST(TaskForce, CalibrationRemovesTheHandWeightAsTheWristTurns) {
   const Problem p(7);
   Rig rig(p);
-  const Homogeneous pose0 = rotated(2.0, Eigen::Vector3d(0.2, 1, 0));
-  const Homogeneous pose1 = rotated(1.2, Eigen::Vector3d(1, 0.3, 0.2));
-  const Homogeneous pose2 = rotated(0.5, Eigen::Vector3d(0, 0.4, 1));
-  const Homogeneous pose3 = rotated(2.5, Eigen::Vector3d(0.3, -0.2, 1));
+  const graph::Homogeneous pose0 = rotated(2.0, Eigen::Vector3d(0.2, 1, 0));
+  const graph::Homogeneous pose1 = rotated(1.2, Eigen::Vector3d(1, 0.3, 0.2));
+  const graph::Homogeneous pose2 = rotated(0.5, Eigen::Vector3d(0, 0.4, 1));
+  const graph::Homogeneous pose3 = rotated(2.5, Eigen::Vector3d(0.3, -0.2, 1));
   rig.task.position.set(pose0);
   rig.task.force.set(handReading(pose0.topLeftCorner<3, 3>()));
   // Uncalibrated, the task sees the hand's weight, 8.8 N down.
   EXPECT_NEAR(rig.task.error(1).head<3>().norm(), 9.81 * 0.9, 1e-9);
   rig.task.runCommand("calibrate", {});
   EXPECT_LT(rig.task.error(1).norm(), 1e-12);
-  for (const Homogeneous& pose : {pose1, pose3}) {
+  for (const graph::Homogeneous& pose : {pose1, pose3}) {
     rig.task.position.set(pose);
     rig.task.force.set(handReading(pose.topLeftCorner<3, 3>()));
     rig.task.runCommand("calibrate", std::vector<std::string>{"add"});
@@ -232,7 +232,7 @@ TEST(TaskForce, CalibrationRemovesTheHandWeightAsTheWristTurns) {
   // Turned elsewhere and pushed 5 N along world x at the sensor: the task sees the push only.
   rig.task.position.set(pose2);
   rig.task.force.set(handReading(pose2.topLeftCorner<3, 3>(), Eigen::Vector3d(5, 0, 0)));
-  const Vector& w = rig.task.error(2);
+  const graph::Vector& w = rig.task.error(2);
   EXPECT_LT((w.head<3>() - Eigen::Vector3d(5, 0, 0)).norm(), 1e-9);
   EXPECT_LT(w.tail<3>().norm(), 1e-8);
   EXPECT_NE(rig.task.statusText().find("3 samples"), std::string::npos) << rig.task.statusText();
@@ -246,19 +246,19 @@ TEST(TaskForce, DeadbandKeepsSensorNoiseFromMovingTheArm) {
   Rig rig(p);
   rig.task.forceDeadband.set(1.0);
   rig.task.torqueDeadband.set(0.1);
-  Vector noise(6);
+  graph::Vector noise(6);
   noise << 0.4, -0.5, 0.3, 0.05, -0.04, 0.06;  // |f| = 0.71 N, |τ| = 0.087 N·m
   std::srand(9);
   for (int k = 1; k <= 400; ++k) {
-    rig.task.force.set(Vector(noise.cwiseProduct(Vector::Random(6))));
-    const Vector& qdot = rig.sot.control(k);
+    rig.task.force.set(graph::Vector(noise.cwiseProduct(graph::Vector::Random(6))));
+    const graph::Vector& qdot = rig.sot.control(k);
     ASSERT_EQ(rig.sot.failure(), "");
     ASSERT_EQ(qdot.norm(), 0.0) << "tick " << k;
   }
-  Vector push(6);
+  graph::Vector push(6);
   push << 3, 0, -4, 0, 0.3, 0;  // 5 N, 0.3 N·m: shortened by the bands, same directions
   rig.task.force.set(push);
-  const Vector& w = rig.task.error(401);
+  const graph::Vector& w = rig.task.error(401);
   EXPECT_LT((w.head<3>() - Eigen::Vector3d(2.4, 0, -3.2)).norm(), 1e-12);
   EXPECT_LT((w.tail<3>() - Eigen::Vector3d(0, 0.2, 0)).norm(), 1e-12);
 }
@@ -268,7 +268,7 @@ TEST(TaskForce, SaturationBoundsTheReferenceVelocity) {
   Rig rig(p);
   rig.task.maxVelocity.set(0.3);
   rig.task.maxAngularVelocity.set(1.0);
-  Vector push(6);
+  graph::Vector push(6);
   push << 2000, 0, 0, 0, 0, 300;  // B⁻¹f far beyond both bounds
   rig.task.force.set(push);
   for (int k = 1; k <= 400; ++k) {
@@ -290,31 +290,31 @@ struct BadInput {
 TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
   const double nan = std::nan("");
   const std::vector<BadInput> cases = {
-      {"NaN wrench", [&](TaskForce& t) { t.force.set(Vector::Constant(6, nan)); }, "NaN"},
-      {"short wrench", [](TaskForce& t) { t.force.set(Vector::Zero(5)); }, "expected 6 entries"},
+      {"NaN wrench", [&](TaskForce& t) { t.force.set(graph::Vector::Constant(6, nan)); }, "NaN"},
+      {"short wrench", [](TaskForce& t) { t.force.set(graph::Vector::Zero(5)); }, "expected 6 entries"},
       {"NaN Jacobian",
        [&](TaskForce& t) {
-         Matrix J = Problem(11).J;
+         graph::Matrix J = Problem(11).J;
          J(2, 3) = nan;
          t.Jq.set(J);
        },
        "taskForce.Jq: has a NaN"},
-      {"Jacobian of 5 rows", [](TaskForce& t) { t.Jq.set(Matrix(Problem(11).J.topRows(5))); }, "expected 6 rows"},
+      {"Jacobian of 5 rows", [](TaskForce& t) { t.Jq.set(graph::Matrix(Problem(11).J.topRows(5))); }, "expected 6 rows"},
       {"singular arm",
        [](TaskForce& t) {
-         Matrix J = Problem(11).J;
+         graph::Matrix J = Problem(11).J;
          J.row(5) = J.row(4);  // a lost direction: no Λ
          t.Jq.set(J);
        },
        "singular"},
-      {"inertia of the wrong size", [](TaskForce& t) { t.inertia.set(Matrix::Identity(5, 5)); }, "expected 12x12"},
-      {"indefinite inertia", [](TaskForce& t) { t.inertia.set(Matrix(-Matrix::Identity(kDofs, kDofs))); },
+      {"inertia of the wrong size", [](TaskForce& t) { t.inertia.set(graph::Matrix::Identity(5, 5)); }, "expected 12x12"},
+      {"indefinite inertia", [](TaskForce& t) { t.inertia.set(graph::Matrix(-graph::Matrix::Identity(kDofs, kDofs))); },
        "not positive definite"},
-      {"NaN inertia", [&](TaskForce& t) { t.inertia.set(Matrix::Constant(kDofs, kDofs, nan)); }, "NaN"},
-      {"negative damping", [](TaskForce& t) { t.damping.set(Matrix(-Matrix6::Identity())); }, "B is not positive"},
-      {"damping of the wrong size", [](TaskForce& t) { t.damping.set(Matrix::Identity(3, 3)); }, "expected 6x6"},
+      {"NaN inertia", [&](TaskForce& t) { t.inertia.set(graph::Matrix::Constant(kDofs, kDofs, nan)); }, "NaN"},
+      {"negative damping", [](TaskForce& t) { t.damping.set(graph::Matrix(-Matrix6::Identity())); }, "B is not positive"},
+      {"damping of the wrong size", [](TaskForce& t) { t.damping.set(graph::Matrix::Identity(3, 3)); }, "expected 6x6"},
       {"zero velocity bound", [](TaskForce& t) { t.maxVelocity.set(0.0); }, "maxVelocity: must be"},
-      {"NaN position", [&](TaskForce& t) { t.position.set(Homogeneous::Constant(nan)); }, "position: has a NaN"},
+      {"NaN position", [&](TaskForce& t) { t.position.set(graph::Homogeneous::Constant(nan)); }, "position: has a NaN"},
   };
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.what);
@@ -322,7 +322,7 @@ TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
     Rig rig(p);
     for (int k = 1; k <= 3; ++k) ASSERT_GT(rig.sot.control(k).norm(), 0);
     c.spoil(rig.task);
-    const Vector& qdot = rig.sot.control(4);
+    const graph::Vector& qdot = rig.sot.control(4);
     EXPECT_EQ(qdot.size(), kDofs);
     EXPECT_TRUE(qdot.allFinite());
     EXPECT_EQ(qdot.norm(), 0.0);
@@ -334,18 +334,18 @@ TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
 
     // Repaired: the next tick is the first step from rest, not a continuation.
     Rig fresh(p);
-    const Vector firstStep = fresh.sot.control(1);
+    const graph::Vector firstStep = fresh.sot.control(1);
     Rig repaired(p);
     repaired.sot.control(1);
     repaired.sot.control(2);
     c.spoil(repaired.task);
     repaired.sot.control(3);
-    repaired.task.force.set(Vector(p.f));
+    repaired.task.force.set(graph::Vector(p.f));
     repaired.task.Jq.set(p.J);
     repaired.task.inertia.set(p.A);
-    repaired.task.damping.set(Matrix(p.B));
+    repaired.task.damping.set(graph::Matrix(p.B));
     repaired.task.maxVelocity.set(1e9);
-    repaired.task.position.set(Homogeneous::Identity());
+    repaired.task.position.set(graph::Homogeneous::Identity());
     EXPECT_LT((repaired.sot.control(4) - firstStep).norm(), 1e-12 * firstStep.norm());
     EXPECT_NE(repaired.task.statusText().find("ok at tick 4"), std::string::npos) << repaired.task.statusText();
   }
@@ -355,7 +355,7 @@ TEST(TaskForce, RefusesFeatures) {
   const Problem p(12);
   Rig rig(p);
   rig.engine.pool().create("FeatureGeneric", "feature");
-  EXPECT_THROW(rig.task.runCommand("add", std::vector<std::string>{"feature"}), GraphError);
+  EXPECT_THROW(rig.task.runCommand("add", std::vector<std::string>{"feature"}), graph::GraphError);
 }
 
 TEST(TaskForce, SteadyStateTickAllocatesNothing) {
@@ -366,10 +366,10 @@ TEST(TaskForce, SteadyStateTickAllocatesNothing) {
   rig.task.force.set(handReading(rotated(0.3, Eigen::Vector3d(1, 1, 0)).topLeftCorner<3, 3>()));
   rig.task.runCommand("calibrate", {});
   rig.task.forceDeadband.set(1.0);
-  for (Time t = 1; t <= 3; ++t) rig.sot.control(t);
+  for (graph::Time t = 1; t <= 3; ++t) rig.sot.control(t);
   long allocations = 0;
-  Vector push = handReading(rotated(0.3, Eigen::Vector3d(1, 1, 0)).topLeftCorner<3, 3>(), Eigen::Vector3d(4, 0, 0));
-  for (Time t = 4; t <= 50; ++t) {
+  graph::Vector push = handReading(rotated(0.3, Eigen::Vector3d(1, 1, 0)).topLeftCorner<3, 3>(), Eigen::Vector3d(4, 0, 0));
+  for (graph::Time t = 4; t <= 50; ++t) {
     push[0] += 0.01;
     rig.task.force.set(push);  // as a device publishes it; set itself copies into its buffer
     sot::test::AllocationScope scope;

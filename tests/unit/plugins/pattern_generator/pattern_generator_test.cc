@@ -24,7 +24,7 @@ class PatternGeneratorTest : public ::testing::Test {
   void SetUp() override {
     engine.plugins().load("sot-pattern-generator");
     pg = &engine.pool().create("PatternGenerator", "pg");
-    static_cast<Input<Vector>&>(pg->signal("position")).set(test::halfSitting());
+    static_cast<graph::Input<graph::Vector>&>(pg->signal("position")).set(test::halfSitting());
   }
   std::string run(const std::string& command, const std::string& line) {
     const std::vector<std::string> args = words(line);
@@ -33,19 +33,19 @@ class PatternGeneratorTest : public ::testing::Test {
   std::string error(const std::string& command, const std::string& line) {
     try {
       run(command, line);
-    } catch (const GraphError& e) {
+    } catch (const graph::GraphError& e) {
       return e.what();
     }
     return "(no error)";
   }
   template <class T>
   const T& read(const char* signal) {
-    return static_cast<Output<T>&>(pg->signal(signal))(engine.time());
+    return static_cast<graph::Output<T>&>(pg->signal(signal))(engine.time());
   }
-  double inprocess() { return read<Vector>("inprocess")[0]; }
+  double inprocess() { return read<graph::Vector>("inprocess")[0]; }
 
-  Engine engine;
-  Entity* pg = nullptr;
+  graph::Engine engine;
+  graph::Entity* pg = nullptr;
   model::Model model = model::loadUrdf(test::hrp2Urdf());
   model::Data data{model};
 };
@@ -85,10 +85,10 @@ TEST_F(PatternGeneratorTest, InfeasibleStepsAreRefusedWithTheReason) {
 TEST_F(PatternGeneratorTest, StandingOutputsHoldTheRobotWhereItIs) {
   engine.tick();
   const Eigen::VectorXd q = test::halfSitting();
-  EXPECT_EQ(read<Vector>("jointref"), q);
+  EXPECT_EQ(read<graph::Vector>("jointref"), q);
   model::forwardKinematics(model, data, q);
-  EXPECT_LT((read<Vector>("comref") - model::centerOfMass(model, data)).norm(), 1e-12);
-  EXPECT_TRUE(read<Homogeneous>("leftfootref").isApprox(data.framePlacements[model.frameIndex("LLEG_LINK5")].matrix()));
+  EXPECT_LT((read<graph::Vector>("comref") - model::centerOfMass(model, data)).norm(), 1e-12);
+  EXPECT_TRUE(read<graph::Homogeneous>("leftfootref").isApprox(data.framePlacements[model.frameIndex("LLEG_LINK5")].matrix()));
   EXPECT_EQ(read<int>("contactphase"), 0);
 }
 
@@ -108,16 +108,16 @@ TEST_F(PatternGeneratorTest, WalksFromStepseqUntilInprocessFalls) {
     engine.tick();
     ++ticks;
     if (inprocess() == 0.0) break;
-    const Vector& q = read<Vector>("jointref");
+    const graph::Vector& q = read<graph::Vector>("jointref");
     ASSERT_EQ(q.size(), 36);
     model::forwardKinematics(model, data, q);
-    worst = std::max(worst, (model::centerOfMass(model, data) - read<Vector>("comref")).norm());
+    worst = std::max(worst, (model::centerOfMass(model, data) - read<graph::Vector>("comref")).norm());
     worst = std::max(worst, (data.framePlacements[rightAnkle].translation() -
-                             read<Homogeneous>("rightfootref").topRightCorner<3, 1>()).norm());
+                             read<graph::Homogeneous>("rightfootref").topRightCorner<3, 1>()).norm());
     worst = std::max(worst, (data.framePlacements[leftAnkle].translation() -
-                             read<Homogeneous>("leftfootref").topRightCorner<3, 1>()).norm());
-    EXPECT_EQ(read<Vector>("waistposition"), q.head<3>());
-    EXPECT_EQ(read<Vector>("waistattitude"), q.segment<3>(3));
+                             read<graph::Homogeneous>("leftfootref").topRightCorner<3, 1>()).norm());
+    EXPECT_EQ(read<graph::Vector>("waistposition"), q.head<3>());
+    EXPECT_EQ(read<graph::Vector>("waistattitude"), q.segment<3>(3));
     if (read<int>("contactphase") != 0) ++singleSupportTicks;
   }
   EXPECT_LT(worst, 1e-6);
@@ -125,10 +125,10 @@ TEST_F(PatternGeneratorTest, WalksFromStepseqUntilInprocessFalls) {
   EXPECT_EQ(ticks, 200 + 200 + 3 * 160 - 20 + 500 + 1);
   EXPECT_EQ(singleSupportTicks, 3 * 140);
   // After the walk: the last sample is held; the feet side by side 0.4 m ahead.
-  EXPECT_NEAR(read<Homogeneous>("rightfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
-  EXPECT_NEAR(read<Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
-  EXPECT_NEAR(read<Vector>("comref")[0], 0.00949046 + 0.4, 2e-3);
-  const Vector& zmp = read<Vector>("zmpplan");
+  EXPECT_NEAR(read<graph::Homogeneous>("rightfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
+  EXPECT_NEAR(read<graph::Vector>("comref")[0], 0.00949046 + 0.4, 2e-3);
+  const graph::Vector& zmp = read<graph::Vector>("zmpplan");
   EXPECT_NEAR(zmp[0], 0.00949046 + 0.4, 2e-3);
   EXPECT_EQ(error("parsecmd", ":stepheight 0.04"), "(no error)");  // not walking any more
 }
@@ -139,8 +139,8 @@ TEST_F(PatternGeneratorTest, AddStepStartsAWalkWhenStandingAndExtendsOneUnderWay
   for (int i = 0; i < 450; ++i) engine.tick();
   run("addStep", "0.2 -0.19 0");
   while (inprocess() == 1.0) engine.tick();
-  EXPECT_NEAR(read<Homogeneous>("rightfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
-  EXPECT_NEAR(read<Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("rightfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.4, 1e-6);
 }
 
 TEST_F(PatternGeneratorTest, StopFinishesAtTheNextDoubleSupport) {
@@ -154,19 +154,19 @@ TEST_F(PatternGeneratorTest, StopFinishesAtTheNextDoubleSupport) {
     ++ticks;
   }
   EXPECT_LT(ticks, 400 + 500 + 10);  // the rest of the step, then the 2.5 s hold
-  EXPECT_NEAR(read<Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.2, 1e-6);
-  EXPECT_NEAR(read<Homogeneous>("rightfootref")(0, 3), 0.00949046, 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("leftfootref")(0, 3), 0.00949046 + 0.2, 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("rightfootref")(0, 3), 0.00949046, 1e-6);
 }
 
 TEST_F(PatternGeneratorTest, ReferencesAreInterpolatedWhenTheEngineTicksFaster) {
   engine.setDt(0.001);
   run("parsecmd", ":stepseq 0 -0.095 0 0.2 0.19 0");
   for (int i = 0; i < 1501; ++i) engine.tick();
-  const Vector a = read<Vector>("comref");
+  const graph::Vector a = read<graph::Vector>("comref");
   engine.tick();
-  const Vector b = read<Vector>("comref");
+  const graph::Vector b = read<graph::Vector>("comref");
   engine.tick();
-  const Vector c = read<Vector>("comref");
+  const graph::Vector c = read<graph::Vector>("comref");
   EXPECT_GT((b - a).norm(), 0);
   EXPECT_LT((c - 2 * b + a).norm(), 1e-6);  // straight between two 5 ms samples
 }

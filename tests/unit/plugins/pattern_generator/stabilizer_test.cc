@@ -74,27 +74,27 @@ class StabilizerTest : public ::testing::Test {
   void SetUp() override {
     engine.plugins().load("sot-pattern-generator");
     stab = &engine.pool().create("Stabilizer", "stab");
-    set<Vector>("jointrefIN", test::halfSitting());
-    set<Vector>("forceRLEG", wrenchWithCop(275, 0.0, 0.0));
-    set<Vector>("forceLLEG", wrenchWithCop(275, 0.0, 0.0));
-    set<Vector>("zmpplan", Eigen::Vector3d(0.0095, 0, 0));
-    Homogeneous right = Homogeneous::Identity(), left = Homogeneous::Identity();
+    set<graph::Vector>("jointrefIN", test::halfSitting());
+    set<graph::Vector>("forceRLEG", wrenchWithCop(275, 0.0, 0.0));
+    set<graph::Vector>("forceLLEG", wrenchWithCop(275, 0.0, 0.0));
+    set<graph::Vector>("zmpplan", Eigen::Vector3d(0.0095, 0, 0));
+    graph::Homogeneous right = graph::Homogeneous::Identity(), left = graph::Homogeneous::Identity();
     right.topRightCorner<3, 1>() << 0.0095, -0.095, 0.105;
     left.topRightCorner<3, 1>() << 0.0095, 0.095, 0.105;
-    set<Homogeneous>("rightfootref", right);
-    set<Homogeneous>("leftfootref", left);
+    set<graph::Homogeneous>("rightfootref", right);
+    set<graph::Homogeneous>("leftfootref", left);
   }
   template <class T>
   void set(const char* name, const T& value) {
-    static_cast<Input<T>&>(stab->signal(name)).set(value);
+    static_cast<graph::Input<T>&>(stab->signal(name)).set(value);
   }
-  const Vector& jointref() { return static_cast<Output<Vector>&>(stab->signal("jointref"))(engine.time()); }
-  Engine engine;
-  Entity* stab = nullptr;
+  const graph::Vector& jointref() { return static_cast<graph::Output<graph::Vector>&>(stab->signal("jointref"))(engine.time()); }
+  graph::Engine engine;
+  graph::Entity* stab = nullptr;
 };
 
 TEST_F(StabilizerTest, OffPassesTheReferenceThrough) {
-  set<Vector>("forceRLEG", wrenchWithCop(275, 0.1, 0.05));
+  set<graph::Vector>("forceRLEG", wrenchWithCop(275, 0.1, 0.05));
   for (int i = 0; i < 50; ++i) engine.tick();
   EXPECT_EQ(jointref(), test::halfSitting());
 }
@@ -102,26 +102,26 @@ TEST_F(StabilizerTest, OffPassesTheReferenceThrough) {
 TEST_F(StabilizerTest, SupportFootAimsAtZmpplanAndOnlyTheAnklesMove) {
   stab->runCommand("on", {});
   set<int>("contactphase", 2);                                  // right support
-  set<Vector>("zmpplan", Eigen::Vector3d(0.0095 + 0.02, -0.095, 0));  // 2 cm ahead of the right ankle
-  set<Vector>("forceRLEG", wrenchWithCop(540, 0.02, 0.0));      // the pressure is there: nothing to do
-  set<Vector>("forceLLEG", wrenchWithCop(0, 0, 0));
+  set<graph::Vector>("zmpplan", Eigen::Vector3d(0.0095 + 0.02, -0.095, 0));  // 2 cm ahead of the right ankle
+  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.02, 0.0));      // the pressure is there: nothing to do
+  set<graph::Vector>("forceLLEG", wrenchWithCop(0, 0, 0));
   for (int i = 0; i < 100; ++i) {
     engine.tick();
     jointref();
   }
   EXPECT_LT((jointref() - test::halfSitting()).norm(), 1e-12);
-  set<Vector>("forceRLEG", wrenchWithCop(540, 0.08, 0.0));      // 6 cm ahead of the target
+  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.08, 0.0));      // 6 cm ahead of the target
   for (int i = 0; i < 100; ++i) {
     engine.tick();
     jointref();
   }
-  Vector delta = jointref() - test::halfSitting();
+  graph::Vector delta = jointref() - test::halfSitting();
   EXPECT_LT(delta[10], -1e-3);  // right ankle pitch: toe up
   delta[10] = 0;
   EXPECT_LT(delta.norm(), 1e-12);
-  const Vector& offsets = static_cast<Output<Vector>&>(stab->signal("ankleoffsets"))(engine.time());
+  const graph::Vector& offsets = static_cast<graph::Output<graph::Vector>&>(stab->signal("ankleoffsets"))(engine.time());
   EXPECT_NEAR(offsets[0], jointref()[10] - test::halfSitting()[10], 1e-15);
-  EXPECT_THROW(stab->runCommand("setLeakTime", std::vector<std::string>{"0"}), GraphError);
+  EXPECT_THROW(stab->runCommand("setLeakTime", std::vector<std::string>{"0"}), graph::GraphError);
 }
 
 }  // namespace

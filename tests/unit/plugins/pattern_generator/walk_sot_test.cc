@@ -83,8 +83,8 @@ Outcome walkWithSot(const Walk& walk, const std::string& name) {
   loop.start();
   const Eigen::Vector3d startRight = simulation.framePose("RLEG_LINK5").translation();
   const Eigen::Vector3d startLeft = simulation.framePose("LLEG_LINK5").translation();
-  Engine& engine = controller.engine();
-  SignalBase& inprocess = engine.pool().signal("pg.inprocess");
+  graph::Engine& engine = controller.engine();
+  graph::SignalBase& inprocess = engine.pool().signal("pg.inprocess");
   Outcome o;
   const double T = simulator::Simulation::kControlPeriod;
   for (int k = 0; k < 8000; ++k) {
@@ -99,14 +99,14 @@ Outcome walkWithSot(const Walk& walk, const std::string& name) {
       o.fell = true;
       break;
     }
-    if (std::get<Vector>(inprocess.read(engine.time()))[0] == 0.0) {
+    if (std::get<graph::Vector>(inprocess.read(engine.time()))[0] == 0.0) {
       o.finished = true;
       break;
     }
   }
   for (int k = 0; k < 200 && !o.fell; ++k) loop.runPeriod();  // one more second standing
-  const Homogeneous right = std::get<Homogeneous>(engine.pool().signal("pg.rightfootref").read(engine.time()));
-  const Homogeneous left = std::get<Homogeneous>(engine.pool().signal("pg.leftfootref").read(engine.time()));
+  const graph::Homogeneous right = std::get<graph::Homogeneous>(engine.pool().signal("pg.rightfootref").read(engine.time()));
+  const graph::Homogeneous left = std::get<graph::Homogeneous>(engine.pool().signal("pg.leftfootref").read(engine.time()));
   const Eigen::Isometry3d rightNow = simulation.framePose("RLEG_LINK5"), leftNow = simulation.framePose("LLEG_LINK5");
   o.footError = std::max((rightNow.translation() - right.topRightCorner<3, 1>()).head<2>().norm(),
                          (leftNow.translation() - left.topRightCorner<3, 1>()).head<2>().norm());

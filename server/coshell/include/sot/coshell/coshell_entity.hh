@@ -27,23 +27,23 @@ namespace sot::coshell {
 // a reader holds the lock, and the copies are then not current until the next tick.
 class VectorProbes {
  public:
-  static constexpr Time kIdleTicks = 1000;
+  static constexpr graph::Time kIdleTicks = 1000;
   static constexpr std::size_t kMaxProbes = 64;
 
   // Copies the value of signal `path` into `out` if a current copy of it is held.
-  bool read(const std::string& path, const Engine& engine, Vector& out);
+  bool read(const std::string& path, const graph::Engine& engine, graph::Vector& out);
 
  private:
   friend class CoshellEntity;
   struct Probe {
     std::string path;
-    Input<Vector>* input = nullptr;
+    graph::Input<graph::Vector>* input = nullptr;
     // What `input` was plugged into, compared (never read) in the tick: a script that unplugs or
     // re-plugs the probe, or the signal's end, stops the copying.
-    const SignalBase* source = nullptr;
-    Vector value;
+    const graph::SignalBase* source = nullptr;
+    graph::Vector value;
     std::uint64_t copiedAt = 0;  // Engine::tickChanges() of the copy; 0: none current
-    Time lastRead = 0;
+    graph::Time lastRead = 0;
     long answered = 0;  // reads answered from the copy
     long missed = 0;    // reads that had to go through the loop
   };
@@ -51,17 +51,17 @@ class VectorProbes {
   std::vector<Probe> probes_;
 };
 
-class CoshellEntity final : public Entity {
+class CoshellEntity final : public graph::Entity {
  public:
   explicit CoshellEntity(std::string name = "coshell");
   ~CoshellEntity() override;
 
   // After every other entity (the Tracer is 1000): the copies hold the tick's final values.
   int tickPriority() const override { return 2000; }
-  void onTick(Time t) override;
+  void onTick(graph::Time t) override;
   // Called by readVector on the loop thread after a read that went through it: from now on the
   // signal is copied every tick (unless kMaxProbes are taken, or a reader holds the lock).
-  void watch(TypedSignal<Vector>& signal);
+  void watch(graph::TypedSignal<graph::Vector>& signal);
   const std::shared_ptr<VectorProbes>& probes() const { return probes_; }
 
   // The rank of the new signal, or of the existing one when NAME is already an output (an input).
@@ -70,19 +70,19 @@ class CoshellEntity final : public Entity {
   int createInputVectorSignal(const std::string& name);
 
   // Throws GraphError on a rank that was never returned.
-  void writeOutputVectorSignal(int rank, const Vector& value);
-  const Vector& readInputVectorSignal(int rank, Time t);
+  void writeOutputVectorSignal(int rank, const graph::Vector& value);
+  const graph::Vector& readInputVectorSignal(int rank, graph::Time t);
 
  private:
   struct WrittenOutput {
-    Output<Vector>* signal = nullptr;
-    Vector value;
+    graph::Output<graph::Vector>* signal = nullptr;
+    graph::Vector value;
     bool written = false;
   };
   void checkRank(int rank, std::size_t count, const char* what) const;
 
   std::vector<WrittenOutput> outputs_;
-  std::vector<Input<Vector>*> inputs_;
+  std::vector<graph::Input<graph::Vector>*> inputs_;
   std::shared_ptr<VectorProbes> probes_ = std::make_shared<VectorProbes>();
 };
 

@@ -35,7 +35,7 @@ struct CoshellServerOptions {
 
 class CoshellServer {
  public:
-  CoshellServer(Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options);
+  CoshellServer(graph::Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options);
   ~CoshellServer();
   CoshellServer(const CoshellServer&) = delete;
   CoshellServer& operator=(const CoshellServer&) = delete;

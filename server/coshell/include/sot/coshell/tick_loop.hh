@@ -32,7 +32,7 @@ class TickLoop {
  public:
   // realtimePriority > 0: the loop thread asks for SCHED_FIFO at that priority (1-99), as a
   // robot's control loop does, and runs with ordinary scheduling when the system refuses.
-  explicit TickLoop(Engine& engine, int realtimePriority = 0);
+  explicit TickLoop(graph::Engine& engine, int realtimePriority = 0);
   ~TickLoop();
   TickLoop(const TickLoop&) = delete;
   TickLoop& operator=(const TickLoop&) = delete;
@@ -52,7 +52,7 @@ class TickLoop {
   void run();
   void recordPeriod(Clock::duration period);
 
-  Engine& engine_;
+  graph::Engine& engine_;
   int realtimePriority_;
   bool realtime_ = false;
   std::thread thread_;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 class Engine {
  public:
@@ -103,4 +103,4 @@ class Engine {
   bool runningJob_ = false;  // graphMutex_ held
 };
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 class Engine;
 class Pool;
@@ -139,4 +139,4 @@ class CommandArgs {
 double parseNumber(std::string_view word, std::string_view what);
 long parseInteger(std::string_view word, std::string_view what);
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 using EntityMaker = std::unique_ptr<Entity> (*)(const std::string& name);
 
@@ -47,10 +47,10 @@ class ClassRegistration {
   std::string name_;
 };
 
-}  // namespace sot
+}  // namespace sot::graph
 
 #define SOT_ENTITY_CLASS(Type, Name)                                                   \
-  static const ::sot::ClassRegistration sotClassRegistration_##Type{                   \
-      Name, [](const std::string& entityName) -> std::unique_ptr<::sot::Entity> {      \
+  static const ::sot::graph::ClassRegistration sotClassRegistration_##Type{                   \
+      Name, [](const std::string& entityName) -> std::unique_ptr<::sot::graph::Entity> {      \
         return std::make_unique<Type>(entityName);                                     \
       }}

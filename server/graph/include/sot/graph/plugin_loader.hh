@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 class Pool;
 
@@ -36,4 +36,4 @@ class PluginLoader {
   std::map<std::string, Plugin> plugins_;  // by the name the user gave
 };
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 class Pool {
  public:
@@ -48,4 +48,4 @@ class Pool {
 // Names of entities are identifiers: a letter or '_' then letters, digits, '_' or '-'.
 bool isValidEntityName(std::string_view name);
 
-}  // namespace sot
+}  // namespace sot::graph

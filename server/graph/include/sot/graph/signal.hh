@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 class SignalBase {
  public:
@@ -245,4 +245,4 @@ void Input<T>::assign(const Value& value) {
   set(*typed);
 }
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sot {
+namespace sot::graph {
 
 // The candidates nearest to `wrong` (edit distance), best first, at most `limit`.
 std::vector<std::string> nearestNames(std::string_view wrong, const std::vector<std::string>& candidates,
@@ -13,4 +13,4 @@ std::vector<std::string> nearestNames(std::string_view wrong, const std::vector<
 // " — did you mean 'a' or 'b'?" or an empty string when nothing is close.
 std::string didYouMean(std::string_view wrong, const std::vector<std::string>& candidates);
 
-}  // namespace sot
+}  // namespace sot::graph

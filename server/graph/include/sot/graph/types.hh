@@ -9,7 +9,7 @@
 #include <string_view>
 #include <variant>
 
-namespace sot {
+namespace sot::graph {
 
 // The engine's clock: one tick per control period.
 using Time = std::int64_t;
@@ -72,4 +72,4 @@ class GraphError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace sot
+}  // namespace sot::graph

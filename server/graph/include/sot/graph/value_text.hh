@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-namespace sot {
+namespace sot::graph {
 
 class Pool;
 
@@ -30,4 +30,4 @@ std::string quoteText(std::string_view text);
 // how many characters it took; throws GraphError on a missing closing quote or a bad escape.
 std::size_t readQuoted(std::string_view text, std::string& out);
 
-}  // namespace sot
+}  // namespace sot::graph

@@ -3,28 +3,28 @@
 
 namespace sot::core {
 
-Feature::Feature(const std::string& name) : Entity(name) {
-  error.computeWith([this](Vector& e, Time t) {
+Feature::Feature(const std::string& name) : graph::Entity(name) {
+  error.computeWith([this](graph::Vector& e, graph::Time t) {
          computeError(fullError_, t);
          selectRows(fullError_, selec(t), e);
        })
       .dependsOn(selec, sdes);
-  jacobian.computeWith([this](Matrix& J, Time t) {
+  jacobian.computeWith([this](graph::Matrix& J, graph::Time t) {
             computeJacobian(fullJacobian_, t);
             selectRows(fullJacobian_, selec(t), J);
           })
       .dependsOn(selec, sdes);
 }
 
-const Vector& Feature::value(Time) {
-  throw GraphError(this->name() + " (" + className() + ") has no vector value to serve as a desired feature");
+const graph::Vector& Feature::value(graph::Time) {
+  throw graph::GraphError(this->name() + " (" + className() + ") has no vector value to serve as a desired feature");
 }
 
-Feature* Feature::desiredFeature(Time t) {
-  Entity* target = sdes(t).entity;
+Feature* Feature::desiredFeature(graph::Time t) {
+  graph::Entity* target = sdes(t).entity;
   auto* desired = dynamic_cast<Feature*>(target);
   if (target && !desired) {
-    throw GraphError(this->name() + ".sdes: '" + target->name() + "' is a " + target->className() + ", not a feature");
+    throw graph::GraphError(this->name() + ".sdes: '" + target->name() + "' is a " + target->className() + ", not a feature");
   }
   if (desired != trackedDesired_) {
     if (trackedDesired_) {
@@ -41,22 +41,22 @@ Feature* Feature::desiredFeature(Time t) {
   return desired;
 }
 
-const Vector* Feature::desiredValue(Time t) {
+const graph::Vector* Feature::desiredValue(graph::Time t) {
   Feature* desired = desiredFeature(t);
   return desired ? &desired->value(t) : nullptr;
 }
 
 void Feature::checkDesiredSize(Eigen::Index valueSize, Eigen::Index desiredSize) const {
   if (valueSize == desiredSize) return;
-  const Entity* desired = trackedDesired_;
-  throw GraphError(this->name() + ".error: s has " + std::to_string(valueSize) + " rows, s* (from " +
+  const graph::Entity* desired = trackedDesired_;
+  throw graph::GraphError(this->name() + ".error: s has " + std::to_string(valueSize) + " rows, s* (from " +
                    (desired ? desired->name() : std::string("sdes")) + ") has " + std::to_string(desiredSize));
 }
 
-void Feature::onEntityDestroyed(Entity& dying) {
+void Feature::onEntityDestroyed(graph::Entity& dying) {
   // Its signals unlink themselves when it is destroyed; only forget the pointer here.
   if (&dying == trackedDesired_) trackedDesired_ = nullptr;
-  Entity::onEntityDestroyed(dying);
+  graph::Entity::onEntityDestroyed(dying);
 }
 
 }  // namespace sot::core

@@ -7,9 +7,9 @@ FeatureGeneric::FeatureGeneric(const std::string& name) : Feature(name) {
   jacobian.dependsOn(jacobianIN);
 }
 
-void FeatureGeneric::computeError(Vector& fullError, Time t) {
-  const Vector& s = errorIN(t);
-  if (const Vector* desired = desiredValue(t)) {
+void FeatureGeneric::computeError(graph::Vector& fullError, graph::Time t) {
+  const graph::Vector& s = errorIN(t);
+  if (const graph::Vector* desired = desiredValue(t)) {
     checkDesiredSize(s.size(), desired->size());
     fullError = s - *desired;
   } else {
@@ -17,6 +17,6 @@ void FeatureGeneric::computeError(Vector& fullError, Time t) {
   }
 }
 
-void FeatureGeneric::computeJacobian(Matrix& fullJacobian, Time t) { fullJacobian = jacobianIN(t); }
+void FeatureGeneric::computeJacobian(graph::Matrix& fullJacobian, graph::Time t) { fullJacobian = jacobianIN(t); }
 
 }  // namespace sot::core

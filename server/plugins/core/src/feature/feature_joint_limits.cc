@@ -21,44 +21,44 @@ double pastSafeBand(double q, double lower, double upper, double margin) {
 FeatureJointLimits::FeatureJointLimits(const std::string& name) : Feature(name) {
   error.dependsOn(joint, upperJl, lowerJl);
   jacobian.dependsOn(joint, upperJl, lowerJl);
-  addCommand("margin", {{"FRACTION", ArgKind::Number, true}},
-             "print, or set, the fraction of each joint's range kept free at both ends", [this](const CommandArgs& args) {
+  addCommand("margin", {{"FRACTION", graph::ArgKind::Number, true}},
+             "print, or set, the fraction of each joint's range kept free at both ends", [this](const graph::CommandArgs& args) {
                if (args.has(0)) setMargin(args.number(0));
-               return formatNumber(margin_) + "\n";
+               return graph::formatNumber(margin_) + "\n";
              });
 }
 
 void FeatureJointLimits::setMargin(double margin) {
   if (!(margin >= 0 && margin < 0.5)) {
-    throw GraphError(this->name() + ".margin: expected a fraction in [0, 0.5), got " + formatNumber(margin));
+    throw graph::GraphError(this->name() + ".margin: expected a fraction in [0, 0.5), got " + graph::formatNumber(margin));
   }
   margin_ = margin;
   error.invalidate();
   jacobian.invalidate();
 }
 
-void FeatureJointLimits::checkSizes(Time t) {
+void FeatureJointLimits::checkSizes(graph::Time t) {
   const auto n = joint(t).size();
   if (upperJl(t).size() != n || lowerJl(t).size() != n) {
-    throw GraphError(this->name() + ": joint has " + std::to_string(n) + " entries, upperJl " +
+    throw graph::GraphError(this->name() + ": joint has " + std::to_string(n) + " entries, upperJl " +
                      std::to_string(upperJl(t).size()) + ", lowerJl " + std::to_string(lowerJl(t).size()));
   }
 }
 
-void FeatureJointLimits::computeError(Vector& fullError, Time t) {
+void FeatureJointLimits::computeError(graph::Vector& fullError, graph::Time t) {
   checkSizes(t);
-  const Vector& q = joint(t);
-  const Vector& upper = upperJl(t);
-  const Vector& lower = lowerJl(t);
+  const graph::Vector& q = joint(t);
+  const graph::Vector& upper = upperJl(t);
+  const graph::Vector& lower = lowerJl(t);
   fullError.resize(q.size());
   for (Eigen::Index i = 0; i < q.size(); ++i) fullError[i] = pastSafeBand(q[i], lower[i], upper[i], margin_);
 }
 
-void FeatureJointLimits::computeJacobian(Matrix& fullJacobian, Time t) {
+void FeatureJointLimits::computeJacobian(graph::Matrix& fullJacobian, graph::Time t) {
   checkSizes(t);
-  const Vector& q = joint(t);
-  const Vector& upper = upperJl(t);
-  const Vector& lower = lowerJl(t);
+  const graph::Vector& q = joint(t);
+  const graph::Vector& upper = upperJl(t);
+  const graph::Vector& lower = lowerJl(t);
   fullJacobian.setZero(q.size(), q.size());
   for (Eigen::Index i = 0; i < q.size(); ++i) {
     if (pastSafeBand(q[i], lower[i], upper[i], margin_) != 0) fullJacobian(i, i) = 1;

@@ -7,21 +7,21 @@ FeaturePosture::FeaturePosture(const std::string& name) : Feature(name) {
   jacobian.dependsOn(state);
 }
 
-void FeaturePosture::computeError(Vector& fullError, Time t) {
-  const Vector& q = state(t);
-  const Vector* desired = posture.hasValue() ? &posture(t) : desiredValue(t);
+void FeaturePosture::computeError(graph::Vector& fullError, graph::Time t) {
+  const graph::Vector& q = state(t);
+  const graph::Vector* desired = posture.hasValue() ? &posture(t) : desiredValue(t);
   if (!desired) {
     fullError = q;
     return;
   }
   if (desired->size() != q.size()) {
-    throw GraphError(this->name() + ".error: state has " + std::to_string(q.size()) + " entries, the posture has " +
+    throw graph::GraphError(this->name() + ".error: state has " + std::to_string(q.size()) + " entries, the posture has " +
                      std::to_string(desired->size()));
   }
   fullError = q - *desired;
 }
 
-void FeaturePosture::computeJacobian(Matrix& fullJacobian, Time t) {
+void FeaturePosture::computeJacobian(graph::Matrix& fullJacobian, graph::Time t) {
   const auto n = state(t).size();
   fullJacobian.setIdentity(n, n);
 }

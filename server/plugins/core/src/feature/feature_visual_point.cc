@@ -9,10 +9,10 @@ FeatureVisualPoint::FeatureVisualPoint(const std::string& name) : Feature(name) 
   jacobian.dependsOn(xy, Z, Jq);
 }
 
-void FeatureVisualPoint::computeError(Vector& fullError, Time t) {
-  const Vector& s = xy(t);
-  if (s.size() != 2) throw GraphError(this->name() + ".xy: expected 2 entries, got " + std::to_string(s.size()));
-  if (const Vector* desired = desiredValue(t)) {
+void FeatureVisualPoint::computeError(graph::Vector& fullError, graph::Time t) {
+  const graph::Vector& s = xy(t);
+  if (s.size() != 2) throw graph::GraphError(this->name() + ".xy: expected 2 entries, got " + std::to_string(s.size()));
+  if (const graph::Vector* desired = desiredValue(t)) {
     checkDesiredSize(s.size(), desired->size());
     fullError = s - *desired;
   } else {
@@ -20,13 +20,13 @@ void FeatureVisualPoint::computeError(Vector& fullError, Time t) {
   }
 }
 
-void FeatureVisualPoint::computeJacobian(Matrix& fullJacobian, Time t) {
-  const Vector& s = xy(t);
-  if (s.size() != 2) throw GraphError(this->name() + ".xy: expected 2 entries, got " + std::to_string(s.size()));
+void FeatureVisualPoint::computeJacobian(graph::Matrix& fullJacobian, graph::Time t) {
+  const graph::Vector& s = xy(t);
+  if (s.size() != 2) throw graph::GraphError(this->name() + ".xy: expected 2 entries, got " + std::to_string(s.size()));
   const double depth = Z(t);
-  if (!(std::abs(depth) > 0)) throw GraphError(this->name() + ".Z: the depth must not be zero");
-  const Matrix& J = Jq(t);
-  if (J.rows() != 6) throw GraphError(this->name() + ".Jq: expected 6 rows, got " + std::to_string(J.rows()));
+  if (!(std::abs(depth) > 0)) throw graph::GraphError(this->name() + ".Z: the depth must not be zero");
+  const graph::Matrix& J = Jq(t);
+  if (J.rows() != 6) throw graph::GraphError(this->name() + ".Jq: expected 6 rows, got " + std::to_string(J.rows()));
   const double x = s[0];
   const double y = s[1];
   Eigen::Matrix<double, 2, 6> L;

@@ -2,7 +2,7 @@
 
 namespace sot::core {
 
-void selectRows(const Vector& full, const Flags& selection, Vector& out) {
+void selectRows(const graph::Vector& full, const graph::Flags& selection, graph::Vector& out) {
   const int n = static_cast<int>(full.size());
   out.resize(selection.selectedAmong(n));
   int row = 0;
@@ -11,7 +11,7 @@ void selectRows(const Vector& full, const Flags& selection, Vector& out) {
   }
 }
 
-void selectRows(const Matrix& full, const Flags& selection, Matrix& out) {
+void selectRows(const graph::Matrix& full, const graph::Flags& selection, graph::Matrix& out) {
   const int n = static_cast<int>(full.rows());
   out.resize(selection.selectedAmong(n), full.cols());
   int row = 0;

@@ -6,45 +6,45 @@ namespace {
 // Throws "NAME.sout: sin1 has A entries, sin2 has B" unless the sizes agree.
 void checkSameSize(const std::string& entity, Eigen::Index first, Eigen::Index second) {
   if (first != second) {
-    throw GraphError(entity + ".sout: sin1 has " + std::to_string(first) + " entries, sin2 has " +
+    throw graph::GraphError(entity + ".sout: sin1 has " + std::to_string(first) + " entries, sin2 has " +
                      std::to_string(second));
   }
 }
 
 }  // namespace
 
-void VectorSum::compute(const std::string& entity, const Vector& first, const Vector& second, Vector& out) {
+void VectorSum::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out) {
   checkSameSize(entity, first.size(), second.size());
   out = first + second;
 }
 
-void VectorDifference::compute(const std::string& entity, const Vector& first, const Vector& second, Vector& out) {
+void VectorDifference::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out) {
   checkSameSize(entity, first.size(), second.size());
   out = first - second;
 }
 
-void MatrixVectorProduct::compute(const std::string& entity, const Matrix& matrix, const Vector& vector, Vector& out) {
+void MatrixVectorProduct::compute(const std::string& entity, const graph::Matrix& matrix, const graph::Vector& vector, graph::Vector& out) {
   if (matrix.cols() != vector.size()) {
-    throw GraphError(entity + ".sout: sin1 has " + std::to_string(matrix.cols()) + " columns, sin2 " +
+    throw graph::GraphError(entity + ".sout: sin1 has " + std::to_string(matrix.cols()) + " columns, sin2 " +
                      std::to_string(vector.size()) + " entries");
   }
   out.resize(matrix.rows());
   out.noalias() = matrix * vector;
 }
 
-void HomogeneousProduct::compute(const std::string&, const Homogeneous& left, const Homogeneous& right,
-                                 Homogeneous& out) {
+void HomogeneousProduct::compute(const std::string&, const graph::Homogeneous& left, const graph::Homogeneous& right,
+                                 graph::Homogeneous& out) {
   out.noalias() = left * right;
 }
 
-void VectorStack::compute(const std::string&, const Vector& upper, const Vector& lower, Vector& out) {
+void VectorStack::compute(const std::string&, const graph::Vector& upper, const graph::Vector& lower, graph::Vector& out) {
   out.resize(upper.size() + lower.size());
   out << upper, lower;
 }
 
 template <class Operation>
-BinaryOperator<Operation>::BinaryOperator(const std::string& name) : Entity(name) {
-  sout.computeWith([this](typename Operation::Result& out, Time t) {
+BinaryOperator<Operation>::BinaryOperator(const std::string& name) : graph::Entity(name) {
+  sout.computeWith([this](typename Operation::Result& out, graph::Time t) {
         // Named first so that sin1 is always read before sin2.
         const typename Operation::First& first = sin1(t);
         const typename Operation::Second& second = sin2(t);

@@ -13,25 +13,25 @@ std::string joined(std::span<const std::string> words) {
 
 }  // namespace
 
-VectorConstant::VectorConstant(const std::string& name) : Entity(name) {
-  sout.computeWith([this](Vector& out, Time) { out = value_; });
-  addCommand("resize", {{"N", ArgKind::Integer}}, "N zeros", [this](const CommandArgs& args) {
+VectorConstant::VectorConstant(const std::string& name) : graph::Entity(name) {
+  sout.computeWith([this](graph::Vector& out, graph::Time) { out = value_; });
+  addCommand("resize", {{"N", graph::ArgKind::Integer}}, "N zeros", [this](const graph::CommandArgs& args) {
     const long n = args.integer(0);
-    if (n < 0 || n > 1000000) throw GraphError(args.where() + ": N must be in [0, 1e6], got " + args.text(0));
-    setValue(Vector::Zero(n));
+    if (n < 0 || n > 1000000) throw graph::GraphError(args.where() + ": N must be in [0, 1e6], got " + args.text(0));
+    setValue(graph::Vector::Zero(n));
     return std::string();
   });
-  addCommand("fill", {{"X", ArgKind::Number}}, "every entry = X", [this](const CommandArgs& args) {
-    setValue(Vector::Constant(value_.size(), args.number(0)));
+  addCommand("fill", {{"X", graph::ArgKind::Number}}, "every entry = X", [this](const graph::CommandArgs& args) {
+    setValue(graph::Vector::Constant(value_.size(), args.number(0)));
     return std::string();
   });
-  addCommand("set", {{"VECTOR", ArgKind::Rest}}, "the value, e.g. [3](0,0,1)", [this](const CommandArgs& args) {
-    setValue(std::get<Vector>(parseValue(SignalType::Vector, joined(args.rest(0)), nullptr)));
+  addCommand("set", {{"VECTOR", graph::ArgKind::Rest}}, "the value, e.g. [3](0,0,1)", [this](const graph::CommandArgs& args) {
+    setValue(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, joined(args.rest(0)), nullptr)));
     return std::string();
   });
 }
 
-void VectorConstant::setValue(const Vector& value) {
+void VectorConstant::setValue(const graph::Vector& value) {
   value_ = value;
   sout.invalidate();
 }

@@ -6,25 +6,25 @@
 
 namespace sot::core {
 
-GainAdaptive::GainAdaptive(const std::string& name) : Entity(name) {
-  gain.computeWith([this](double& g, Time t) {
+GainAdaptive::GainAdaptive(const std::string& name) : graph::Entity(name) {
+  gain.computeWith([this](double& g, graph::Time t) {
         g = (gainAtZero_ - gainAtInfinity_) * std::exp(-slope_ * error(t).norm()) + gainAtInfinity_;
       })
       .dependsOn(error);
-  addCommand("set", {{"λ0", ArgKind::Number}, {"λ∞", ArgKind::Number}, {"SLOPE", ArgKind::Number}},
-             "λ(e) = (λ0 − λ∞)·exp(−SLOPE·‖e‖) + λ∞", [this](const CommandArgs& args) {
+  addCommand("set", {{"λ0", graph::ArgKind::Number}, {"λ∞", graph::ArgKind::Number}, {"SLOPE", graph::ArgKind::Number}},
+             "λ(e) = (λ0 − λ∞)·exp(−SLOPE·‖e‖) + λ∞", [this](const graph::CommandArgs& args) {
                set(args.number(0), args.number(1), args.number(2));
                return std::string();
              });
-  addCommand("params", {}, "print λ0 λ∞ slope", [this](const CommandArgs&) {
-    return formatNumber(gainAtZero_) + " " + formatNumber(gainAtInfinity_) + " " + formatNumber(slope_) + "\n";
+  addCommand("params", {}, "print λ0 λ∞ slope", [this](const graph::CommandArgs&) {
+    return graph::formatNumber(gainAtZero_) + " " + graph::formatNumber(gainAtInfinity_) + " " + graph::formatNumber(slope_) + "\n";
   });
 }
 
 void GainAdaptive::set(double gainAtZero, double gainAtInfinity, double slope) {
   if (!(gainAtZero >= 0) || !(gainAtInfinity >= 0) || !(slope >= 0)) {
-    throw GraphError(this->name() + ".set: λ0, λ∞ and the slope must be ≥ 0, got " + formatNumber(gainAtZero) + " " +
-                     formatNumber(gainAtInfinity) + " " + formatNumber(slope));
+    throw graph::GraphError(this->name() + ".set: λ0, λ∞ and the slope must be ≥ 0, got " + graph::formatNumber(gainAtZero) + " " +
+                     graph::formatNumber(gainAtInfinity) + " " + graph::formatNumber(slope));
   }
   gainAtZero_ = gainAtZero;
   gainAtInfinity_ = gainAtInfinity;

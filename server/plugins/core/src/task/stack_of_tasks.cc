@@ -14,55 +14,55 @@
 namespace sot::core {
 
 StackOfTasks::StackOfTasks(const std::string& name)
-    : Entity(name),
+    : graph::Entity(name),
       fast_(std::make_unique<solver::HierarchicalSolver>()),
       reference_(std::make_unique<solver::ReferenceSolver>()) {
-  control.computeWith([this](Vector& qdot, Time t) { computeControl(qdot, t); }).dependsOn(damping, weight);
+  control.computeWith([this](graph::Vector& qdot, graph::Time t) { computeControl(qdot, t); }).dependsOn(damping, weight);
 
-  auto taskArg = std::vector<ArgSpec>{{"TASK", ArgKind::Entity}};
-  addCommand("push", taskArg, "add a task at the lowest priority", [this](const CommandArgs& args) {
+  auto taskArg = std::vector<graph::ArgSpec>{{"TASK", graph::ArgKind::Entity}};
+  addCommand("push", taskArg, "add a task at the lowest priority", [this](const graph::CommandArgs& args) {
     push(findTask(args.entity(0), "push"));
     return std::string();
   });
-  addCommand("pop", {}, "remove the last pushed task (the lowest priority)", [this](const CommandArgs&) {
+  addCommand("pop", {}, "remove the last pushed task (the lowest priority)", [this](const graph::CommandArgs&) {
     pop();
     return std::string();
   });
-  addCommand("rm", taskArg, "remove a task", [this](const CommandArgs& args) {
+  addCommand("rm", taskArg, "remove a task", [this](const graph::CommandArgs& args) {
     remove(findTask(args.entity(0), "rm"));
     return std::string();
   });
-  addCommand("up", taskArg, "raise a task by one priority level", [this](const CommandArgs& args) {
+  addCommand("up", taskArg, "raise a task by one priority level", [this](const graph::CommandArgs& args) {
     up(findTask(args.entity(0), "up"));
     return std::string();
   });
-  addCommand("down", taskArg, "lower a task by one priority level", [this](const CommandArgs& args) {
+  addCommand("down", taskArg, "lower a task by one priority level", [this](const graph::CommandArgs& args) {
     down(findTask(args.entity(0), "down"));
     return std::string();
   });
-  addCommand("clear", {}, "remove every task", [this](const CommandArgs&) {
+  addCommand("clear", {}, "remove every task", [this](const graph::CommandArgs&) {
     clear();
     return std::string();
   });
   addCommand("display", {}, "the stack, highest priority first, with each task's size and error norm",
-             [this](const CommandArgs&) { return displayText(); });
+             [this](const graph::CommandArgs&) { return displayText(); });
   addCommand("status", {}, "whether the last control was computed, or which task made it fail",
-             [this](const CommandArgs&) { return statusText(); });
-  addCommand("resize", {{"N", ArgKind::Integer}}, "set the number of joints controlled", [this](const CommandArgs& args) {
+             [this](const graph::CommandArgs&) { return statusText(); });
+  addCommand("resize", {{"N", graph::ArgKind::Integer}}, "set the number of joints controlled", [this](const graph::CommandArgs& args) {
     const long n = args.integer(0);
-    if (n < 0 || n > 100000) throw GraphError(args.where() + ": N must be in [0, 100000], got " + args.text(0));
+    if (n < 0 || n > 100000) throw graph::GraphError(args.where() + ": N must be in [0, 100000], got " + args.text(0));
     setDofCount(static_cast<int>(n));
     return std::string();
   });
-  addCommand("solver", {{"fast|reference", ArgKind::Text, true}}, "print, or choose, the solver",
-             [this](const CommandArgs& args) {
+  addCommand("solver", {{"fast|reference", graph::ArgKind::Text, true}}, "print, or choose, the solver",
+             [this](const graph::CommandArgs& args) {
                if (args.has(0)) {
                  if (args.text(0) == "fast") {
                    useSolver(SolverKind::Fast);
                  } else if (args.text(0) == "reference") {
                    useSolver(SolverKind::Reference);
                  } else {
-                   throw GraphError(args.where() + ": expected fast or reference, got '" + args.text(0) + "'");
+                   throw graph::GraphError(args.where() + ": expected fast or reference, got '" + args.text(0) + "'");
                  }
                }
                return std::string(solverKind_ == SolverKind::Fast ? "fast\n" : "reference\n");
@@ -71,10 +71,10 @@ StackOfTasks::StackOfTasks(const std::string& name)
 
 StackOfTasks::~StackOfTasks() = default;
 
-Task& StackOfTasks::findTask(Entity& entity, const char* command) const {
+Task& StackOfTasks::findTask(graph::Entity& entity, const char* command) const {
   auto* task = dynamic_cast<Task*>(&entity);
   if (!task) {
-    throw GraphError(this->name() + "." + command + ": '" + entity.name() + "' is a " + entity.className() +
+    throw graph::GraphError(this->name() + "." + command + ": '" + entity.name() + "' is a " + entity.className() +
                      ", not a task");
   }
   return *task;
@@ -83,20 +83,20 @@ Task& StackOfTasks::findTask(Entity& entity, const char* command) const {
 std::vector<Task*>::iterator StackOfTasks::position(Task& task, const char* command) {
   auto it = std::find(tasks_.begin(), tasks_.end(), &task);
   if (it == tasks_.end()) {
-    throw GraphError(this->name() + "." + command + ": task '" + task.name() + "' is not in the stack");
+    throw graph::GraphError(this->name() + "." + command + ": task '" + task.name() + "' is not in the stack");
   }
   return it;
 }
 
 void StackOfTasks::push(Task& task) {
   if (std::find(tasks_.begin(), tasks_.end(), &task) != tasks_.end()) {
-    throw GraphError(this->name() + ".push: task '" + task.name() + "' is already in the stack");
+    throw graph::GraphError(this->name() + ".push: task '" + task.name() + "' is already in the stack");
   }
   // Width of a task's Jacobian when it can be computed now; -1 when it cannot (not plugged yet).
-  const Time now = inPool() ? engine().time() : 0;
+  const graph::Time now = inPool() ? engine().time() : 0;
   auto widthOf = [now](Task& t) -> Eigen::Index {
     try {
-      const Matrix& J = t.jacobian(now);
+      const graph::Matrix& J = t.jacobian(now);
       return J.rows() > 0 ? J.cols() : -1;
     } catch (const std::exception&) {
       return -1;
@@ -107,7 +107,7 @@ void StackOfTasks::push(Task& task) {
     Eigen::Index expected = dofCount_ > 0 ? dofCount_ : -1;
     for (std::size_t i = 0; expected < 0 && i < tasks_.size(); ++i) expected = widthOf(*tasks_[i]);
     if (expected >= 0 && width != expected) {
-      throw GraphError(this->name() + ".push: task '" + task.name() + "' has a Jacobian of " + std::to_string(width) +
+      throw graph::GraphError(this->name() + ".push: task '" + task.name() + "' has a Jacobian of " + std::to_string(width) +
                        " columns, the stack controls " + std::to_string(expected) + " joints");
     }
   }
@@ -126,7 +126,7 @@ void StackOfTasks::detach(Task& task) {
 }
 
 void StackOfTasks::pop() {
-  if (tasks_.empty()) throw GraphError(this->name() + ".pop: the stack is empty");
+  if (tasks_.empty()) throw graph::GraphError(this->name() + ".pop: the stack is empty");
   detach(*tasks_.back());
   tasks_.pop_back();
 }
@@ -139,7 +139,7 @@ void StackOfTasks::remove(Task& task) {
 
 void StackOfTasks::up(Task& task) {
   auto it = position(task, "up");
-  if (it == tasks_.begin()) throw GraphError(this->name() + ".up: task '" + task.name() + "' already has the highest priority");
+  if (it == tasks_.begin()) throw graph::GraphError(this->name() + ".up: task '" + task.name() + "' already has the highest priority");
   std::iter_swap(it, it - 1);
   control.invalidate();
 }
@@ -147,7 +147,7 @@ void StackOfTasks::up(Task& task) {
 void StackOfTasks::down(Task& task) {
   auto it = position(task, "down");
   if (it + 1 == tasks_.end()) {
-    throw GraphError(this->name() + ".down: task '" + task.name() + "' already has the lowest priority");
+    throw graph::GraphError(this->name() + ".down: task '" + task.name() + "' already has the lowest priority");
   }
   std::iter_swap(it, it + 1);
   control.invalidate();
@@ -171,21 +171,21 @@ void StackOfTasks::useSolver(SolverKind kind) {
   control.invalidate();
 }
 
-void StackOfTasks::fail(Vector& qdot, Time t, const std::string& what) {
+void StackOfTasks::fail(graph::Vector& qdot, graph::Time t, const std::string& what) {
   qdot.setZero(dofCount_);
   failure_ = what;
   failureTime_ = t;
   ++failedTicks_;
 }
 
-void StackOfTasks::computeControl(Vector& qdot, Time t) {
+void StackOfTasks::computeControl(graph::Vector& qdot, graph::Time t) {
   levels_.clear();
   taskOfLevel_.clear();
   int maxRows = 0;
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     Task& task = *tasks_[i];
-    const Matrix* J = nullptr;
-    const Vector* rate = nullptr;
+    const graph::Matrix* J = nullptr;
+    const graph::Vector* rate = nullptr;
     try {
       J = &task.jacobian(t);
       rate = &task.task(t);
@@ -207,7 +207,7 @@ void StackOfTasks::computeControl(Vector& qdot, Time t) {
     maxRows = std::max(maxRows, static_cast<int>(J->rows()));
   }
   double lambda = 0;
-  const Matrix* W = nullptr;
+  const graph::Matrix* W = nullptr;
   try {
     lambda = damping(t);
     W = &weight(t);
@@ -223,7 +223,7 @@ void StackOfTasks::computeControl(Vector& qdot, Time t) {
     reference_->reserve(dofCount_, reservedRows_, reservedLevels_);
   }
   try {
-    const Matrix* weightOrNull = W->size() > 0 ? W : nullptr;
+    const graph::Matrix* weightOrNull = W->size() > 0 ? W : nullptr;
     qdot = solverKind_ == SolverKind::Fast ? fast_->solve(levels_, lambda, weightOrNull)
                                            : reference_->solve(levels_, lambda, weightOrNull);
   } catch (const solver::SolverInputError& e) {
@@ -243,10 +243,10 @@ std::string StackOfTasks::displayText() const {
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     const Task& task = *tasks_[i];
     text += "  " + std::to_string(i + 1) + ". " + task.name();
-    if (task.error.lastComputed() == std::numeric_limits<Time>::min()) {
+    if (task.error.lastComputed() == std::numeric_limits<graph::Time>::min()) {
       text += ": not computed yet\n";
     } else {
-      const Vector& e = task.error.cached();
+      const graph::Vector& e = task.error.cached();
       char norm[32];
       std::snprintf(norm, sizeof norm, "%.6g", e.norm());
       text += ": " + std::to_string(e.size()) + " rows, |e| = " + norm + "\n";
@@ -256,7 +256,7 @@ std::string StackOfTasks::displayText() const {
 }
 
 std::string StackOfTasks::statusText() const {
-  if (control.lastComputed() == std::numeric_limits<Time>::min()) return "control not computed yet\n";
+  if (control.lastComputed() == std::numeric_limits<graph::Time>::min()) return "control not computed yet\n";
   std::string text;
   if (failure_.empty()) {
     text = "ok at tick " + std::to_string(control.lastComputed()) + "\n";
@@ -267,15 +267,15 @@ std::string StackOfTasks::statusText() const {
   return text;
 }
 
-std::vector<const Entity*> StackOfTasks::stackedTasks() const { return {tasks_.begin(), tasks_.end()}; }
+std::vector<const graph::Entity*> StackOfTasks::stackedTasks() const { return {tasks_.begin(), tasks_.end()}; }
 
-void StackOfTasks::onEntityDestroyed(Entity& dying) {
+void StackOfTasks::onEntityDestroyed(graph::Entity& dying) {
   auto it = std::find(tasks_.begin(), tasks_.end(), &dying);
   if (it != tasks_.end()) {
     tasks_.erase(it);
     control.invalidate();
   }
-  Entity::onEntityDestroyed(dying);
+  graph::Entity::onEntityDestroyed(dying);
 }
 
 }  // namespace sot::core

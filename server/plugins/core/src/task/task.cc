@@ -4,31 +4,31 @@
 
 namespace sot::core {
 
-Task::Task(const std::string& name) : Entity(name) {
-  error.computeWith([this](Vector& e, Time t) {
+Task::Task(const std::string& name) : graph::Entity(name) {
+  error.computeWith([this](graph::Vector& e, graph::Time t) {
     Eigen::Index rows = 0;
     for (Feature* f : features_) rows += f->error(t).size();
     e.resize(rows);
     Eigen::Index row = 0;
     for (Feature* f : features_) {
-      const Vector& fe = f->error(t);
+      const graph::Vector& fe = f->error(t);
       e.segment(row, fe.size()) = fe;
       row += fe.size();
     }
   });
-  jacobian.computeWith([this](Matrix& J, Time t) {
+  jacobian.computeWith([this](graph::Matrix& J, graph::Time t) {
     Eigen::Index rows = 0;
     Eigen::Index cols = -1;
     const Feature* first = nullptr;
     for (Feature* f : features_) {
-      const Matrix& fj = f->jacobian(t);
+      const graph::Matrix& fj = f->jacobian(t);
       const auto errorRows = f->error(t).size();
       if (fj.rows() != errorRows) {
-        throw GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has an error of " +
+        throw graph::GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has an error of " +
                          std::to_string(errorRows) + " rows but a Jacobian of " + std::to_string(fj.rows()));
       }
       if (cols >= 0 && fj.cols() != cols) {
-        throw GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has a Jacobian of " +
+        throw graph::GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has a Jacobian of " +
                          std::to_string(fj.cols()) + " columns, '" + first->name() + "' of " + std::to_string(cols));
       }
       if (cols < 0) {
@@ -40,33 +40,33 @@ Task::Task(const std::string& name) : Entity(name) {
     J.resize(rows, std::max<Eigen::Index>(cols, 0));
     Eigen::Index row = 0;
     for (Feature* f : features_) {
-      const Matrix& fj = f->jacobian(t);
+      const graph::Matrix& fj = f->jacobian(t);
       J.middleRows(row, fj.rows()) = fj;
       row += fj.rows();
     }
   });
-  task.computeWith([this](Vector& rate, Time t) { rate = -controlGain(t) * error(t); })
+  task.computeWith([this](graph::Vector& rate, graph::Time t) { rate = -controlGain(t) * error(t); })
       .dependsOn(controlGain, error);
 
-  addCommand("add", {{"FEATURE", ArgKind::Entity}}, "add a feature at the end of the task", [this](const CommandArgs& args) {
-    Entity& e = args.entity(0);
+  addCommand("add", {{"FEATURE", graph::ArgKind::Entity}}, "add a feature at the end of the task", [this](const graph::CommandArgs& args) {
+    graph::Entity& e = args.entity(0);
     auto* feature = dynamic_cast<Feature*>(&e);
-    if (!feature) throw GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
+    if (!feature) throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
     addFeature(*feature);
     return std::string();
   });
-  addCommand("remove", {{"FEATURE", ArgKind::Entity}}, "remove a feature from the task", [this](const CommandArgs& args) {
-    Entity& e = args.entity(0);
+  addCommand("remove", {{"FEATURE", graph::ArgKind::Entity}}, "remove a feature from the task", [this](const graph::CommandArgs& args) {
+    graph::Entity& e = args.entity(0);
     auto* feature = dynamic_cast<Feature*>(&e);
-    if (!feature) throw GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
+    if (!feature) throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
     removeFeature(*feature);
     return std::string();
   });
-  addCommand("clear", {}, "remove every feature", [this](const CommandArgs&) {
+  addCommand("clear", {}, "remove every feature", [this](const graph::CommandArgs&) {
     clearFeatures();
     return std::string();
   });
-  addCommand("list", {}, "the features, in order", [this](const CommandArgs&) {
+  addCommand("list", {}, "the features, in order", [this](const graph::CommandArgs&) {
     std::string text;
     for (const Feature* f : features_) text += f->name() + "\n";
     return text;
@@ -75,7 +75,7 @@ Task::Task(const std::string& name) : Entity(name) {
 
 void Task::addFeature(Feature& feature) {
   if (std::find(features_.begin(), features_.end(), &feature) != features_.end()) {
-    throw GraphError(this->name() + ".add: feature '" + feature.name() + "' is already in the task");
+    throw graph::GraphError(this->name() + ".add: feature '" + feature.name() + "' is already in the task");
   }
   features_.push_back(&feature);
   error.addDependencyOn(feature.error);
@@ -91,7 +91,7 @@ void Task::detach(Feature& feature) {
 
 void Task::removeFeature(Feature& feature) {
   auto it = std::find(features_.begin(), features_.end(), &feature);
-  if (it == features_.end()) throw GraphError(this->name() + ".remove: feature '" + feature.name() + "' is not in the task");
+  if (it == features_.end()) throw graph::GraphError(this->name() + ".remove: feature '" + feature.name() + "' is not in the task");
   detach(feature);
   features_.erase(it);
 }
@@ -103,9 +103,9 @@ void Task::clearFeatures() {
   jacobian.invalidate();
 }
 
-std::vector<const Entity*> Task::usedEntities() const { return {features_.begin(), features_.end()}; }
+std::vector<const graph::Entity*> Task::usedEntities() const { return {features_.begin(), features_.end()}; }
 
-void Task::onEntityDestroyed(Entity& dying) {
+void Task::onEntityDestroyed(graph::Entity& dying) {
   auto it = std::find(features_.begin(), features_.end(), &dying);
   if (it != features_.end()) {
     // Its signals unlink themselves when it is destroyed.
@@ -113,7 +113,7 @@ void Task::onEntityDestroyed(Entity& dying) {
     error.invalidate();
     jacobian.invalidate();
   }
-  Entity::onEntityDestroyed(dying);
+  graph::Entity::onEntityDestroyed(dying);
 }
 
 }  // namespace sot::core

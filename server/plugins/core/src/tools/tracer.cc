@@ -11,14 +11,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool isNumeric(SignalType type) {
+bool isNumeric(graph::SignalType type) {
   switch (type) {
-    case SignalType::Double:
-    case SignalType::Int:
-    case SignalType::Bool:
-    case SignalType::Vector:
-    case SignalType::Matrix:
-    case SignalType::Homogeneous:
+    case graph::SignalType::Double:
+    case graph::SignalType::Int:
+    case graph::SignalType::Bool:
+    case graph::SignalType::Vector:
+    case graph::SignalType::Matrix:
+    case graph::SignalType::Homogeneous:
       return true;
     default:
       return false;
@@ -27,32 +27,32 @@ bool isNumeric(SignalType type) {
 
 }  // namespace
 
-Tracer::Tracer(const std::string& name) : Entity(name), writer_(name) {
-  addCommand("add", {{"E.sig", ArgKind::Text}, {"NAME", ArgKind::Text, true}},
-             "record signal E.sig under NAME (default: E.sig)", [this](const CommandArgs& args) {
-               SignalBase& signal = engine().pool().signal(args.text(0));
+Tracer::Tracer(const std::string& name) : graph::Entity(name), writer_(name) {
+  addCommand("add", {{"E.sig", graph::ArgKind::Text}, {"NAME", graph::ArgKind::Text, true}},
+             "record signal E.sig under NAME (default: E.sig)", [this](const graph::CommandArgs& args) {
+               graph::SignalBase& signal = engine().pool().signal(args.text(0));
                add(signal, args.has(1) ? args.text(1) : args.text(0));
                return std::string();
              });
-  addCommand("clear", {}, "forget every signal and every recorded row", [this](const CommandArgs&) {
+  addCommand("clear", {}, "forget every signal and every recorded row", [this](const graph::CommandArgs&) {
     clear();
     return std::string();
   });
-  addCommand("start", {}, "record every tick from now on", [this](const CommandArgs&) {
+  addCommand("start", {}, "record every tick from now on", [this](const graph::CommandArgs&) {
     start();
     return std::string();
   });
-  addCommand("stop", {}, "stop recording (the rows are kept)", [this](const CommandArgs&) {
+  addCommand("stop", {}, "stop recording (the rows are kept)", [this](const graph::CommandArgs&) {
     stop();
     return std::string();
   });
-  addCommand("bufferSize", {{"ROWS", ArgKind::Integer, true}}, "print, or set, the number of ticks kept",
-             [this](const CommandArgs& args) {
+  addCommand("bufferSize", {{"ROWS", graph::ArgKind::Integer, true}}, "print, or set, the number of ticks kept",
+             [this](const graph::CommandArgs& args) {
                if (args.has(0)) setBufferSize(args.integer(0));
                return std::to_string(capacity_) + "\n";
              });
-  addCommand("dump", {{"FILE", ArgKind::Text}}, "write the recorded rows as CSV, in the background (see wait)",
-             [this](const CommandArgs& args) {
+  addCommand("dump", {{"FILE", graph::ArgKind::Text}}, "write the recorded rows as CSV, in the background (see wait)",
+             [this](const graph::CommandArgs& args) {
                const long rows = startDump(args.text(0));
                std::string text = "writing " + std::to_string(rows) + " rows to " + args.text(0) + "\n";
                if (readErrors_ > 0) {
@@ -61,31 +61,31 @@ Tracer::Tracer(const std::string& name) : Entity(name), writer_(name) {
                return text;
              });
   addCommand("wait", {}, "wait until the last dump is written, and say what it wrote",
-             [this](const CommandArgs&) { return waitForDump(); });
+             [this](const graph::CommandArgs&) { return waitForDump(); });
 }
 
-void Tracer::add(SignalBase& signal, const std::string& column) {
-  if (recording_) throw GraphError(this->name() + ".add: stop recording first");
+void Tracer::add(graph::SignalBase& signal, const std::string& column) {
+  if (recording_) throw graph::GraphError(this->name() + ".add: stop recording first");
   if (!isNumeric(signal.type())) {
-    throw GraphError(this->name() + ".add: " + signal.path() + " holds a " + std::string(typeName(signal.type())) +
+    throw graph::GraphError(this->name() + ".add: " + signal.path() + " holds a " + std::string(graph::typeName(signal.type())) +
                      ", which has no numeric value to record");
   }
   if (column.empty() || column.find_first_of(",\"\n") != std::string::npos) {
-    throw GraphError(this->name() + ".add: '" + column + "' cannot be a CSV column name");
+    throw graph::GraphError(this->name() + ".add: '" + column + "' cannot be a CSV column name");
   }
   for (const Trace& trace : traces_) {
-    if (trace.name == column) throw GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
+    if (trace.name == column) throw graph::GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
   }
   const std::string inputName = "trace" + std::to_string(inputsMade_++);
   const std::string help = "recorded as " + column + " (" + signal.path() + ")";
-  SignalBase* input = nullptr;
+  graph::SignalBase* input = nullptr;
   switch (signal.type()) {
-    case SignalType::Double: input = &addDynamicSignal(std::make_unique<Input<double>>(this, inputName, help)); break;
-    case SignalType::Int: input = &addDynamicSignal(std::make_unique<Input<int>>(this, inputName, help)); break;
-    case SignalType::Bool: input = &addDynamicSignal(std::make_unique<Input<bool>>(this, inputName, help)); break;
-    case SignalType::Vector: input = &addDynamicSignal(std::make_unique<Input<Vector>>(this, inputName, help)); break;
-    case SignalType::Matrix: input = &addDynamicSignal(std::make_unique<Input<Matrix>>(this, inputName, help)); break;
-    default: input = &addDynamicSignal(std::make_unique<Input<Homogeneous>>(this, inputName, help)); break;
+    case graph::SignalType::Double: input = &addDynamicSignal(std::make_unique<graph::Input<double>>(this, inputName, help)); break;
+    case graph::SignalType::Int: input = &addDynamicSignal(std::make_unique<graph::Input<int>>(this, inputName, help)); break;
+    case graph::SignalType::Bool: input = &addDynamicSignal(std::make_unique<graph::Input<bool>>(this, inputName, help)); break;
+    case graph::SignalType::Vector: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Vector>>(this, inputName, help)); break;
+    case graph::SignalType::Matrix: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Matrix>>(this, inputName, help)); break;
+    default: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Homogeneous>>(this, inputName, help)); break;
   }
   try {
     input->plug(signal);
@@ -106,14 +106,14 @@ void Tracer::clear() {
 long Tracer::rowCount() const { return ring_ ? ring_->rowsKept() : 0; }
 
 void Tracer::setBufferSize(long rows) {
-  if (recording_) throw GraphError(this->name() + ".bufferSize: stop recording first");
-  if (rows < 1 || rows > 100000000) throw GraphError(this->name() + ".bufferSize: expected 1 to 1e8 rows, got " + std::to_string(rows));
+  if (recording_) throw graph::GraphError(this->name() + ".bufferSize: stop recording first");
+  if (rows < 1 || rows > 100000000) throw graph::GraphError(this->name() + ".bufferSize: expected 1 to 1e8 rows, got " + std::to_string(rows));
   capacity_ = rows;
 }
 
 void Tracer::start() {
   if (recording_) return;
-  const Time now = inPool() ? engine().time() : 0;
+  const graph::Time now = inPool() ? engine().time() : 0;
   Eigen::Index width = 0;
   for (Trace& trace : traces_) {
     trace.offset = width;
@@ -121,17 +121,17 @@ void Tracer::start() {
     trace.scalar = false;
     trace.cols = 1;
     switch (trace.signal->type()) {
-      case SignalType::Vector:
-        trace.rows = static_cast<TypedSignal<Vector>*>(trace.signal)->get(now).size();
+      case graph::SignalType::Vector:
+        trace.rows = static_cast<graph::TypedSignal<graph::Vector>*>(trace.signal)->get(now).size();
         break;
-      case SignalType::Matrix: {
-        const Matrix& m = static_cast<TypedSignal<Matrix>*>(trace.signal)->get(now);
+      case graph::SignalType::Matrix: {
+        const graph::Matrix& m = static_cast<graph::TypedSignal<graph::Matrix>*>(trace.signal)->get(now);
         trace.rows = m.rows();
         trace.cols = m.cols();
         trace.matrix = true;
         break;
       }
-      case SignalType::Homogeneous:
+      case graph::SignalType::Homogeneous:
         trace.rows = 4;
         trace.cols = 4;
         trace.matrix = true;
@@ -152,25 +152,25 @@ void Tracer::start() {
 
 void Tracer::stop() { recording_ = false; }
 
-void Tracer::recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd> out) {
+void Tracer::recordTrace(const Trace& trace, graph::Time t, Eigen::Ref<Eigen::VectorXd> out) {
   switch (trace.signal->type()) {
-    case SignalType::Double: out[0] = static_cast<TypedSignal<double>*>(trace.signal)->get(t); return;
-    case SignalType::Int: out[0] = static_cast<TypedSignal<int>*>(trace.signal)->get(t); return;
-    case SignalType::Bool: out[0] = static_cast<TypedSignal<bool>*>(trace.signal)->get(t) ? 1 : 0; return;
-    case SignalType::Vector: {
-      const Vector& v = static_cast<TypedSignal<Vector>*>(trace.signal)->get(t);
-      if (v.size() != trace.rows) throw GraphError(trace.source + " changed size");
+    case graph::SignalType::Double: out[0] = static_cast<graph::TypedSignal<double>*>(trace.signal)->get(t); return;
+    case graph::SignalType::Int: out[0] = static_cast<graph::TypedSignal<int>*>(trace.signal)->get(t); return;
+    case graph::SignalType::Bool: out[0] = static_cast<graph::TypedSignal<bool>*>(trace.signal)->get(t) ? 1 : 0; return;
+    case graph::SignalType::Vector: {
+      const graph::Vector& v = static_cast<graph::TypedSignal<graph::Vector>*>(trace.signal)->get(t);
+      if (v.size() != trace.rows) throw graph::GraphError(trace.source + " changed size");
       out = v;
       return;
     }
-    case SignalType::Matrix: {
-      const Matrix& m = static_cast<TypedSignal<Matrix>*>(trace.signal)->get(t);
-      if (m.rows() != trace.rows || m.cols() != trace.cols) throw GraphError(trace.source + " changed size");
+    case graph::SignalType::Matrix: {
+      const graph::Matrix& m = static_cast<graph::TypedSignal<graph::Matrix>*>(trace.signal)->get(t);
+      if (m.rows() != trace.rows || m.cols() != trace.cols) throw graph::GraphError(trace.source + " changed size");
       for (Eigen::Index r = 0; r < m.rows(); ++r) out.segment(r * m.cols(), m.cols()) = m.row(r).transpose();
       return;
     }
-    case SignalType::Homogeneous: {
-      const Homogeneous& m = static_cast<TypedSignal<Homogeneous>*>(trace.signal)->get(t);
+    case graph::SignalType::Homogeneous: {
+      const graph::Homogeneous& m = static_cast<graph::TypedSignal<graph::Homogeneous>*>(trace.signal)->get(t);
       for (int r = 0; r < 4; ++r) out.segment<4>(4 * r) = m.row(r).transpose();
       return;
     }
@@ -179,7 +179,7 @@ void Tracer::recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd>
   }
 }
 
-void Tracer::onTick(Time t) {
+void Tracer::onTick(graph::Time t) {
   if (!recording_) return;
   row_[0] = static_cast<double>(t) * (inPool() ? engine().dt() : 1.0);
   for (const Trace& trace : traces_) {

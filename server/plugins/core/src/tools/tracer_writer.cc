@@ -49,12 +49,12 @@ std::string writeDump(Dump dump, const std::string& owner) {
   struct stat status{};
   const int fd = fileno(dump.file.get());
   if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && ftruncate(fd, 0) != 0) {
-    throw GraphError(owner + ".dump: cannot empty '" + dump.path + "'");
+    throw graph::GraphError(owner + ".dump: cannot empty '" + dump.path + "'");
   }
   std::fprintf(dump.file.get(), "%s\n", dump.header.c_str());
   const long lost = writeRows(dump.file.get(), dump.ring.get(), dump.first, dump.count);
   const bool flushed = std::fflush(dump.file.get()) == 0;
-  if (!flushed) throw GraphError(owner + ".dump: writing '" + dump.path + "' failed");
+  if (!flushed) throw graph::GraphError(owner + ".dump: writing '" + dump.path + "' failed");
   std::string report = std::to_string(dump.count - lost) + " rows written to " + dump.path + "\n";
   if (lost > 0) {
     report += std::to_string(lost) + " rows left out: the ring buffer came round onto them before they were " +
@@ -78,7 +78,7 @@ void TracerWriter::queue(const std::string& path, std::string header, std::share
   File file(descriptor >= 0 ? fdopen(descriptor, "w") : nullptr, &std::fclose);
   if (!file) {
     if (descriptor >= 0) ::close(descriptor);
-    throw GraphError(owner_ + ".dump: cannot write '" + path + "'");
+    throw graph::GraphError(owner_ + ".dump: cannot write '" + path + "'");
   }
   const long count = ring ? ring->rowsKept() : 0;
   const long first = ring ? ring->rowsPushed() - count : 0;
@@ -100,9 +100,9 @@ void TracerWriter::queue(const std::string& path, std::string header, std::share
     try {
       report += writeDump(std::move(dump), owner);
     } catch (const std::exception& e) {
-      throw GraphError(failures + report + e.what());
+      throw graph::GraphError(failures + report + e.what());
     }
-    if (!failures.empty()) throw GraphError(failures + report);
+    if (!failures.empty()) throw graph::GraphError(failures + report);
     return report;
   });
 }

@@ -27,7 +27,7 @@ struct SourceLocation {
 
 // A failing line. what() is "file:line: message", preceded by the include chain
 // ("in walk.sot:3 (run)\n") when the line was reached through `run`.
-class ScriptError : public GraphError {
+class ScriptError : public graph::GraphError {
  public:
   ScriptError(std::string message, std::vector<SourceLocation> chain);
   // With what the lines before the failing one printed.
@@ -46,7 +46,7 @@ class ScriptError : public GraphError {
 
 class Interpreter {
  public:
-  explicit Interpreter(Engine& engine);
+  explicit Interpreter(graph::Engine& engine);
   ~Interpreter();
   Interpreter(const Interpreter&) = delete;
   Interpreter& operator=(const Interpreter&) = delete;
@@ -64,11 +64,11 @@ class Interpreter {
   // Builtin names, for help and completion.
   static std::vector<std::string> builtins();
 
-  Engine& engine() { return engine_; }
+  graph::Engine& engine() { return engine_; }
 
  private:
   struct Impl;
-  Engine& engine_;
+  graph::Engine& engine_;
   Impl* impl_;
 };
 

@@ -13,8 +13,8 @@ struct OperationalPoint {
   std::string name;
   std::string target;  // as the user gave it: a rank, a joint name or a frame name
   int frame = 0;       // index in Model::frames
-  Output<Homogeneous>* placement = nullptr;
-  Output<Matrix>* jacobian = nullptr;
+  graph::Output<graph::Homogeneous>* placement = nullptr;
+  graph::Output<graph::Matrix>* jacobian = nullptr;
   model::Matrix6X jacobianBuffer;
   long placementComputations = 0;
   long jacobianComputations = 0;

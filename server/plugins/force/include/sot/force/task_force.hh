@@ -52,28 +52,28 @@ class TaskForce : public core::Task {
   std::string statusText() const;
   std::string helpText() const override;
 
-  Input<Vector> force{this, "force", "measured wrench [f; τ] (6), in the sensor frame, about its origin"};
-  Input<Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
-  Input<Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
-  Input<Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
-  Input<Matrix> damping{this, "damping", "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
-                        Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
-  Input<Homogeneous> sensorPlacement{this, "sensorPlacement", "the sensor frame in r's frame (4x4)",
-                                     Homogeneous::Identity()};
-  Input<double> forceDeadband{this, "forceDeadband", "|f| under this is ignored, above it shortened by it (N)", 1.0};
-  Input<double> torqueDeadband{this, "torqueDeadband", "the same for |τ| (N·m)", 0.1};
-  Input<double> maxVelocity{this, "maxVelocity", "bound on |v*| (m/s)", 0.3};
-  Input<double> maxAngularVelocity{this, "maxAngularVelocity", "bound on |ω*| (rad/s)", 1.0};
+  graph::Input<graph::Vector> force{this, "force", "measured wrench [f; τ] (6), in the sensor frame, about its origin"};
+  graph::Input<graph::Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
+  graph::Input<graph::Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
+  graph::Input<graph::Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
+  graph::Input<graph::Matrix> damping{this, "damping", "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
+                        graph::Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
+  graph::Input<graph::Homogeneous> sensorPlacement{this, "sensorPlacement", "the sensor frame in r's frame (4x4)",
+                                     graph::Homogeneous::Identity()};
+  graph::Input<double> forceDeadband{this, "forceDeadband", "|f| under this is ignored, above it shortened by it (N)", 1.0};
+  graph::Input<double> torqueDeadband{this, "torqueDeadband", "the same for |τ| (N·m)", 0.1};
+  graph::Input<double> maxVelocity{this, "maxVelocity", "bound on |v*| (m/s)", 0.3};
+  graph::Input<double> maxAngularVelocity{this, "maxAngularVelocity", "bound on |ω*| (rad/s)", 1.0};
 
  private:
-  [[noreturn]] void fail(const std::string& what, Time t);
-  void computeWrench(Vector& wrench, Time t);
-  void computeJacobian(Matrix& J, Time t);
-  void computeVelocity(Vector& velocity, Time t);
-  const Matrix6& inverseApparentInertia(const Matrix& J, Time t);
-  const Matrix6& checkedDamping(Time t);
-  double checkedLimit(Input<double>& limit, Time t);
-  Eigen::Matrix3d sensorRotation(Time t);
+  [[noreturn]] void fail(const std::string& what, graph::Time t);
+  void computeWrench(graph::Vector& wrench, graph::Time t);
+  void computeJacobian(graph::Matrix& J, graph::Time t);
+  void computeVelocity(graph::Vector& velocity, graph::Time t);
+  const Matrix6& inverseApparentInertia(const graph::Matrix& J, graph::Time t);
+  const Matrix6& checkedDamping(graph::Time t);
+  double checkedLimit(graph::Input<double>& limit, graph::Time t);
+  Eigen::Matrix3d sensorRotation(graph::Time t);
 
   JacobianFrame frame_ = JacobianFrame::Local;
   SensorBias bias_;
@@ -81,14 +81,14 @@ class TaskForce : public core::Task {
   // step from `previous_` instead of integrating twice.
   Vector6 velocity_ = Vector6::Zero();
   Vector6 previous_ = Vector6::Zero();
-  Time stepTime_;
-  Eigen::LLT<Matrix> inertiaFactor_;
-  Matrix inverseInertiaJt_;  // A⁻¹Jᵀ
+  graph::Time stepTime_;
+  Eigen::LLT<graph::Matrix> inertiaFactor_;
+  graph::Matrix inverseInertiaJt_;  // A⁻¹Jᵀ
   Matrix6 inverseLambda_;
   Matrix6 damping_;
   bool saturated_ = false;
   std::string failure_;
-  Time failureTime_ = 0;
+  graph::Time failureTime_ = 0;
   long failedTicks_ = 0;
 };
 

@@ -23,29 +23,29 @@
 
 namespace sot::pattern_generator {
 
-class PatternGenerator final : public Entity {
+class PatternGenerator final : public graph::Entity {
  public:
   explicit PatternGenerator(const std::string& name);
   ~PatternGenerator() override;
 
-  Input<Vector> position{this, "position", "the robot state (36), where walks start from"};
-  Output<Vector> comref{this, "comref", "CoM reference (3)"};
-  Output<Vector> dcomref{this, "dcomref", "CoM velocity reference (3)"};
-  Output<Vector> zmpref{this, "zmpref", "ZMP reference of the cart-table model (3, on the ground)"};
-  Output<Homogeneous> leftfootref{this, "leftfootref", "left ankle frame reference"};
-  Output<Homogeneous> rightfootref{this, "rightfootref", "right ankle frame reference"};
-  Output<Vector> waistattitude{this, "waistattitude", "waist roll pitch yaw reference (3)"};
-  Output<Vector> waistposition{this, "waistposition", "waist position reference (3)"};
-  Output<Vector> jointref{this, "jointref", "whole-body reference (36): waist and legs from the IK, upper body held"};
-  Output<Vector> zmpplan{this, "zmpplan", "multibody ZMP of jointref (3)"};
-  Output<int> contactphase{this, "contactphase", "0 double support, 1 left foot support, 2 right foot support"};
-  Output<Vector> inprocess{this, "inprocess", "[1](1) while walking, [1](0) otherwise"};
+  graph::Input<graph::Vector> position{this, "position", "the robot state (36), where walks start from"};
+  graph::Output<graph::Vector> comref{this, "comref", "CoM reference (3)"};
+  graph::Output<graph::Vector> dcomref{this, "dcomref", "CoM velocity reference (3)"};
+  graph::Output<graph::Vector> zmpref{this, "zmpref", "ZMP reference of the cart-table model (3, on the ground)"};
+  graph::Output<graph::Homogeneous> leftfootref{this, "leftfootref", "left ankle frame reference"};
+  graph::Output<graph::Homogeneous> rightfootref{this, "rightfootref", "right ankle frame reference"};
+  graph::Output<graph::Vector> waistattitude{this, "waistattitude", "waist roll pitch yaw reference (3)"};
+  graph::Output<graph::Vector> waistposition{this, "waistposition", "waist position reference (3)"};
+  graph::Output<graph::Vector> jointref{this, "jointref", "whole-body reference (36): waist and legs from the IK, upper body held"};
+  graph::Output<graph::Vector> zmpplan{this, "zmpplan", "multibody ZMP of jointref (3)"};
+  graph::Output<int> contactphase{this, "contactphase", "0 double support, 1 left foot support, 2 right foot support"};
+  graph::Output<graph::Vector> inprocess{this, "inprocess", "[1](1) while walking, [1](0) otherwise"};
 
   // Parses one parsecmd line (the words after `parsecmd`); throws GraphError naming the fault.
   std::string parseCommand(std::span<const std::string> words);
   const WalkParameters& nextWalkParameters() const { return parameters_; }
   // First tick of the current (or last) walk; meaningful once a walk was planned.
-  Time walkStart() const { return walkStart_; }
+  graph::Time walkStart() const { return walkStart_; }
   WalkGenerator& generator();
 
  private:
@@ -54,20 +54,20 @@ class PatternGenerator final : public Entity {
   static const std::vector<ParsecmdCommand>& parsecmdCommands();
   // Whether a walk is under way at the engine's current tick.
   bool walkingNow() const;
-  const WalkSample& current(Time t);
-  double sampleIndex(Time t) const;
-  bool walkingAt(Time t) const;
+  const WalkSample& current(graph::Time t);
+  double sampleIndex(graph::Time t) const;
+  bool walkingAt(graph::Time t) const;
   void startWalk(std::span<const RelativeStep> steps);
   void addSteps(std::span<const RelativeStep> steps);
   void invalidateOutputs();
-  Vector readPosition();
+  graph::Vector readPosition();
 
   std::string modelPath_;  // empty: HRP-2, found by name as `dyn.load hrp2` finds it
   std::unique_ptr<model::Model> model_;
   std::unique_ptr<WalkGenerator> generator_;
   WalkParameters parameters_;
-  Time commandTime_ = 0, walkStart_ = 0;
-  Time currentTime_ = std::numeric_limits<Time>::min();
+  graph::Time commandTime_ = 0, walkStart_ = 0;
+  graph::Time currentTime_ = std::numeric_limits<graph::Time>::min();
   bool currentValid_ = false;
   WalkSample current_, next_;
 };

@@ -11,37 +11,37 @@
 
 namespace sot::core {
 
-class Feature : public Entity {
+class Feature : public graph::Entity {
  public:
   explicit Feature(const std::string& name);
   Kind kind() const override { return Kind::Feature; }
 
   // The value s of this feature, as read by a feature that names this one as its `sdes`.
   // Features whose value is not a vector (6D poses) throw; they have their own accessor.
-  virtual const Vector& value(Time t);
+  virtual const graph::Vector& value(graph::Time t);
 
-  void onEntityDestroyed(Entity& dying) override;
+  void onEntityDestroyed(graph::Entity& dying) override;
 
-  Input<EntityRef> sdes{this, "sdes", "the desired feature: its value is s* (none: s* = 0)", EntityRef{}};
-  Input<Flags> selec{this, "selec", "rows of the feature to keep (default all)", Flags::all()};
-  Output<Vector> error{this, "error", "s - s*, selected rows"};
-  Output<Matrix> jacobian{this, "jacobian", "L·M·Jq, selected rows"};
+  graph::Input<graph::EntityRef> sdes{this, "sdes", "the desired feature: its value is s* (none: s* = 0)", graph::EntityRef{}};
+  graph::Input<graph::Flags> selec{this, "selec", "rows of the feature to keep (default all)", graph::Flags::all()};
+  graph::Output<graph::Vector> error{this, "error", "s - s*, selected rows"};
+  graph::Output<graph::Matrix> jacobian{this, "jacobian", "L·M·Jq, selected rows"};
 
  protected:
-  virtual void computeError(Vector& fullError, Time t) = 0;
-  virtual void computeJacobian(Matrix& fullJacobian, Time t) = 0;
+  virtual void computeError(graph::Vector& fullError, graph::Time t) = 0;
+  virtual void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) = 0;
 
   // The desired feature (nullptr for none), with `error` and `jacobian` kept dependent on it
   // so that changing its value invalidates them.
-  Feature* desiredFeature(Time t);
+  Feature* desiredFeature(graph::Time t);
   // The desired feature's vector value, or nullptr for none.
-  const Vector* desiredValue(Time t);
+  const graph::Vector* desiredValue(graph::Time t);
   // Throws "NAME.error: s has A rows, s* (from D) has B" when the sizes differ.
   void checkDesiredSize(Eigen::Index valueSize, Eigen::Index desiredSize) const;
 
  private:
-  Vector fullError_;
-  Matrix fullJacobian_;
+  graph::Vector fullError_;
+  graph::Matrix fullJacobian_;
   Feature* trackedDesired_ = nullptr;
 };
 

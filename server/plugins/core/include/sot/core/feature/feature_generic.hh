@@ -9,14 +9,14 @@ namespace sot::core {
 class FeatureGeneric : public Feature {
  public:
   explicit FeatureGeneric(const std::string& name);
-  const Vector& value(Time t) override { return errorIN(t); }
+  const graph::Vector& value(graph::Time t) override { return errorIN(t); }
 
-  Input<Vector> errorIN{this, "errorIN", "the current value s of the feature"};
-  Input<Matrix> jacobianIN{this, "jacobianIN", "its Jacobian L·M·Jq"};
+  graph::Input<graph::Vector> errorIN{this, "errorIN", "the current value s of the feature"};
+  graph::Input<graph::Matrix> jacobianIN{this, "jacobianIN", "its Jacobian L·M·Jq"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
 };
 
 }  // namespace sot::core

@@ -11,20 +11,20 @@ namespace sot::core {
 class FeatureJointLimits : public Feature {
  public:
   explicit FeatureJointLimits(const std::string& name);
-  const Vector& value(Time t) override { return joint(t); }
+  const graph::Vector& value(graph::Time t) override { return joint(t); }
   double margin() const { return margin_; }
   void setMargin(double margin);  // in [0, 0.5)
 
-  Input<Vector> joint{this, "joint", "the robot state q"};
-  Input<Vector> upperJl{this, "upperJl", "upper limits, one per entry of q"};
-  Input<Vector> lowerJl{this, "lowerJl", "lower limits, one per entry of q"};
+  graph::Input<graph::Vector> joint{this, "joint", "the robot state q"};
+  graph::Input<graph::Vector> upperJl{this, "upperJl", "upper limits, one per entry of q"};
+  graph::Input<graph::Vector> lowerJl{this, "lowerJl", "lower limits, one per entry of q"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
 
  private:
-  void checkSizes(Time t);
+  void checkSizes(graph::Time t);
   double margin_ = 0.1;
 };
 

@@ -20,25 +20,25 @@ class FeaturePoint6d : public Feature {
 
   explicit FeaturePoint6d(const std::string& name);
   // The pose this feature stands for; what a feature naming this one as `sdes` aims at.
-  virtual const Homogeneous& pose(Time t) { return position(t); }
+  virtual const graph::Homogeneous& pose(graph::Time t) { return position(t); }
   JacobianFrame jacobianFrame() const { return frame_; }
   void setJacobianFrame(JacobianFrame frame);
 
-  Input<Homogeneous> position{this, "position", "pose of the operational point (world)"};
-  Input<Matrix> Jq{this, "Jq", "its 6×n Jacobian [v; ω], local frame (see the frame command)"};
+  graph::Input<graph::Homogeneous> position{this, "position", "pose of the operational point (world)"};
+  graph::Input<graph::Matrix> Jq{this, "Jq", "its 6×n Jacobian [v; ω], local frame (see the frame command)"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
   // The desired pose (identity when sdes is none).
-  const Homogeneous& desiredPose(Time t);
+  const graph::Homogeneous& desiredPose(graph::Time t);
   // `jacobian` in the frame of the point, converted from the world frame if need be.
-  const Matrix& localJacobian(const Matrix& jacobian, const Eigen::Matrix3d& rotation, const char* signal);
+  const graph::Matrix& localJacobian(const graph::Matrix& jacobian, const Eigen::Matrix3d& rotation, const char* signal);
 
  private:
   JacobianFrame frame_ = JacobianFrame::Local;
-  Matrix localBuffer_;
-  Homogeneous identity_ = Homogeneous::Identity();
+  graph::Matrix localBuffer_;
+  graph::Homogeneous identity_ = graph::Homogeneous::Identity();
 };
 
 }  // namespace sot::core

@@ -14,18 +14,18 @@ namespace sot::core {
 class FeaturePoint6dRelative : public FeaturePoint6d {
  public:
   explicit FeaturePoint6dRelative(const std::string& name);
-  const Homogeneous& pose(Time t) override;
+  const graph::Homogeneous& pose(graph::Time t) override;
 
-  Input<Homogeneous> positionRef{this, "positionRef", "pose of the reference point (world)"};
-  Input<Matrix> JqRef{this, "JqRef", "its 6×n Jacobian [v; ω], in the same frame convention as Jq"};
+  graph::Input<graph::Homogeneous> positionRef{this, "positionRef", "pose of the reference point (world)"};
+  graph::Input<graph::Matrix> JqRef{this, "JqRef", "its 6×n Jacobian [v; ω], in the same frame convention as Jq"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
 
  private:
-  Homogeneous relative_ = Homogeneous::Identity();
-  Matrix localRef_;
+  graph::Homogeneous relative_ = graph::Homogeneous::Identity();
+  graph::Matrix localRef_;
 };
 
 }  // namespace sot::core

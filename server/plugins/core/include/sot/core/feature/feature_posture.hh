@@ -10,14 +10,14 @@ namespace sot::core {
 class FeaturePosture : public Feature {
  public:
   explicit FeaturePosture(const std::string& name);
-  const Vector& value(Time t) override { return state(t); }
+  const graph::Vector& value(graph::Time t) override { return state(t); }
 
-  Input<Vector> state{this, "state", "the robot state q"};
-  Input<Vector> posture{this, "posture", "the desired state, as many entries as state"};
+  graph::Input<graph::Vector> state{this, "state", "the robot state q"};
+  graph::Input<graph::Vector> posture{this, "posture", "the desired state, as many entries as state"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
 };
 
 }  // namespace sot::core

@@ -12,15 +12,15 @@ namespace sot::core {
 class FeatureVisualPoint : public Feature {
  public:
   explicit FeatureVisualPoint(const std::string& name);
-  const Vector& value(Time t) override { return xy(t); }
+  const graph::Vector& value(graph::Time t) override { return xy(t); }
 
-  Input<Vector> xy{this, "xy", "image point (x, y), normalised coordinates"};
-  Input<double> Z{this, "Z", "depth of the point in the camera frame", 1.0};
-  Input<Matrix> Jq{this, "Jq", "6×n Jacobian [v; ω] of the camera, camera frame"};
+  graph::Input<graph::Vector> xy{this, "xy", "image point (x, y), normalised coordinates"};
+  graph::Input<double> Z{this, "Z", "depth of the point in the camera frame", 1.0};
+  graph::Input<graph::Matrix> Jq{this, "Jq", "6×n Jacobian [v; ω] of the camera, camera frame"};
 
  protected:
-  void computeError(Vector& fullError, Time t) override;
-  void computeJacobian(Matrix& fullJacobian, Time t) override;
+  void computeError(graph::Vector& fullError, graph::Time t) override;
+  void computeJacobian(graph::Matrix& fullJacobian, graph::Time t) override;
 };
 
 }  // namespace sot::core

@@ -12,7 +12,7 @@ namespace sot::core {
 enum class JacobianFrame { Local, World };
 
 // The frame named by the command's first argument; throws naming the command otherwise.
-JacobianFrame parseJacobianFrame(const CommandArgs& args);
+JacobianFrame parseJacobianFrame(const graph::CommandArgs& args);
 // What the command prints: "local\n" or "world\n".
 std::string jacobianFrameText(JacobianFrame frame);
 

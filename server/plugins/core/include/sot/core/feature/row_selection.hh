@@ -5,7 +5,7 @@
 
 namespace sot::core {
 
-void selectRows(const Vector& full, const Flags& selection, Vector& out);
-void selectRows(const Matrix& full, const Flags& selection, Matrix& out);
+void selectRows(const graph::Vector& full, const graph::Flags& selection, graph::Vector& out);
+void selectRows(const graph::Matrix& full, const graph::Flags& selection, graph::Matrix& out);
 
 }  // namespace sot::core

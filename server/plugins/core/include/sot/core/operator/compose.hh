@@ -6,12 +6,12 @@
 
 namespace sot::core {
 
-class Compose : public Entity {
+class Compose : public graph::Entity {
  public:
   explicit Compose(const std::string& name);
 
-  Input<Vector> sin{this, "sin", "[x y z roll pitch yaw]"};
-  Output<Homogeneous> sout{this, "sout", "the 4×4 transformation"};
+  graph::Input<graph::Vector> sin{this, "sin", "[x y z roll pitch yaw]"};
+  graph::Output<graph::Homogeneous> sout{this, "sout", "the 4×4 transformation"};
 };
 
 }  // namespace sot::core

@@ -5,12 +5,12 @@
 
 namespace sot::core {
 
-class Inverse : public Entity {
+class Inverse : public graph::Entity {
  public:
   explicit Inverse(const std::string& name);
 
-  Input<Homogeneous> sin{this, "sin", "a rigid transformation"};
-  Output<Homogeneous> sout{this, "sout", "its inverse"};
+  graph::Input<graph::Homogeneous> sin{this, "sin", "a rigid transformation"};
+  graph::Output<graph::Homogeneous> sout{this, "sout", "its inverse"};
 };
 
 }  // namespace sot::core

@@ -6,15 +6,15 @@
 
 namespace sot::core {
 
-class MatrixConstant : public Entity {
+class MatrixConstant : public graph::Entity {
  public:
   explicit MatrixConstant(const std::string& name);
-  void setValue(const Matrix& value);
+  void setValue(const graph::Matrix& value);
 
-  Output<Matrix> sout{this, "sout", "the constant"};
+  graph::Output<graph::Matrix> sout{this, "sout", "the constant"};
 
  private:
-  Matrix value_;
+  graph::Matrix value_;
 };
 
 }  // namespace sot::core

@@ -6,13 +6,13 @@
 
 namespace sot::core {
 
-class Selec_of_matrix : public Entity {
+class Selec_of_matrix : public graph::Entity {
  public:
   explicit Selec_of_matrix(const std::string& name);
   void select(long rowFirst, long rowEnd, long colFirst, long colEnd);
 
-  Input<Matrix> sin{this, "sin", "the matrix"};
-  Output<Matrix> sout{this, "sout", "the selected block"};
+  graph::Input<graph::Matrix> sin{this, "sin", "the matrix"};
+  graph::Output<graph::Matrix> sout{this, "sout", "the selected block"};
 
  private:
   long rowFirst_ = 0;

@@ -6,14 +6,14 @@
 
 namespace sot::core {
 
-class Selec_of_vector : public Entity {
+class Selec_of_vector : public graph::Entity {
  public:
   explicit Selec_of_vector(const std::string& name);
   // 0 ≤ first ≤ end.
   void select(long first, long end);
 
-  Input<Vector> sin{this, "sin", "the vector"};
-  Output<Vector> sout{this, "sout", "the selected entries"};
+  graph::Input<graph::Vector> sin{this, "sin", "the vector"};
+  graph::Output<graph::Vector> sout{this, "sout", "the selected entries"};
 
  private:
   long first_ = 0;

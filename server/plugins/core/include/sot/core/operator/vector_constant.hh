@@ -5,15 +5,15 @@
 
 namespace sot::core {
 
-class VectorConstant : public Entity {
+class VectorConstant : public graph::Entity {
  public:
   explicit VectorConstant(const std::string& name);
-  void setValue(const Vector& value);
+  void setValue(const graph::Vector& value);
 
-  Output<Vector> sout{this, "sout", "the constant"};
+  graph::Output<graph::Vector> sout{this, "sout", "the constant"};
 
  private:
-  Vector value_;
+  graph::Vector value_;
 };
 
 }  // namespace sot::core

@@ -7,14 +7,14 @@
 
 namespace sot::core {
 
-class GainAdaptive : public Entity {
+class GainAdaptive : public graph::Entity {
  public:
   explicit GainAdaptive(const std::string& name);
   // λ0 the gain at e = 0, λ∞ the gain for large errors, slope ≥ 0.
   void set(double gainAtZero, double gainAtInfinity, double slope);
 
-  Input<Vector> error{this, "error", "the error e of the task"};
-  Output<double> gain{this, "gain", "λ(e)"};
+  graph::Input<graph::Vector> error{this, "error", "the error e of the task"};
+  graph::Output<double> gain{this, "gain", "λ(e)"};
 
  private:
   double gainAtZero_ = 1;

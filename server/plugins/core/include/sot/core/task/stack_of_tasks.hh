@@ -21,7 +21,7 @@ struct TaskLevel;
 
 namespace sot::core {
 
-class StackOfTasks : public Entity {
+class StackOfTasks : public graph::Entity {
  public:
   enum class SolverKind { Fast, Reference };
 
@@ -51,17 +51,17 @@ class StackOfTasks : public Entity {
   std::string displayText() const;
   std::string statusText() const;
 
-  std::vector<const Entity*> stackedTasks() const override;
-  void onEntityDestroyed(Entity& dying) override;
+  std::vector<const graph::Entity*> stackedTasks() const override;
+  void onEntityDestroyed(graph::Entity& dying) override;
 
-  Input<double> damping{this, "damping", "damping λ of the pseudo-inverses", 0.0};
-  Input<Matrix> weight{this, "weight", "n×n weight W of eq. 12 (empty: the identity)", Matrix()};
-  Output<Vector> control{this, "control", "the joint velocities q̇"};
+  graph::Input<double> damping{this, "damping", "damping λ of the pseudo-inverses", 0.0};
+  graph::Input<graph::Matrix> weight{this, "weight", "n×n weight W of eq. 12 (empty: the identity)", graph::Matrix()};
+  graph::Output<graph::Vector> control{this, "control", "the joint velocities q̇"};
 
  private:
-  void computeControl(Vector& qdot, Time t);
-  void fail(Vector& qdot, Time t, const std::string& what);
-  Task& findTask(Entity& entity, const char* command) const;
+  void computeControl(graph::Vector& qdot, graph::Time t);
+  void fail(graph::Vector& qdot, graph::Time t, const std::string& what);
+  Task& findTask(graph::Entity& entity, const char* command) const;
   std::vector<Task*>::iterator position(Task& task, const char* command);
   void attach(Task& task);
   void detach(Task& task);
@@ -78,7 +78,7 @@ class StackOfTasks : public Entity {
   int reservedRows_ = 0;
   int reservedLevels_ = 0;
   std::string failure_;
-  Time failureTime_ = 0;
+  graph::Time failureTime_ = 0;
   long failedTicks_ = 0;
 };
 

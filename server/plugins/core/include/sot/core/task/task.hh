@@ -11,7 +11,7 @@
 
 namespace sot::core {
 
-class Task : public Entity {
+class Task : public graph::Entity {
  public:
   explicit Task(const std::string& name);
   Kind kind() const override { return Kind::Task; }
@@ -23,13 +23,13 @@ class Task : public Entity {
   void clearFeatures();
   const std::vector<Feature*>& features() const { return features_; }
 
-  std::vector<const Entity*> usedEntities() const override;
-  void onEntityDestroyed(Entity& dying) override;
+  std::vector<const graph::Entity*> usedEntities() const override;
+  void onEntityDestroyed(graph::Entity& dying) override;
 
-  Input<double> controlGain{this, "controlGain", "the gain λ of ė* = −λ·e", 1.0};
-  Output<Vector> error{this, "error", "the features' errors, stacked (eq. 10)"};
-  Output<Matrix> jacobian{this, "jacobian", "the features' Jacobians, stacked"};
-  Output<Vector> task{this, "task", "the desired error rate −λ·e"};
+  graph::Input<double> controlGain{this, "controlGain", "the gain λ of ė* = −λ·e", 1.0};
+  graph::Output<graph::Vector> error{this, "error", "the features' errors, stacked (eq. 10)"};
+  graph::Output<graph::Matrix> jacobian{this, "jacobian", "the features' Jacobians, stacked"};
+  graph::Output<graph::Vector> task{this, "task", "the desired error rate −λ·e"};
 
  private:
   void detach(Feature& feature);

@@ -30,17 +30,17 @@ namespace sot::core {
 
 class TracerRing;
 
-class Tracer : public Entity {
+class Tracer : public graph::Entity {
  public:
   // After the device and everything else that ticks, so that it records the tick's values.
   static constexpr int kTickPriority = 1000;
 
   explicit Tracer(const std::string& name);
   int tickPriority() const override { return kTickPriority; }
-  void onTick(Time t) override;
+  void onTick(graph::Time t) override;
 
   // Throws for a signal type that has no numeric value, a name used twice, or while recording.
-  void add(SignalBase& signal, const std::string& column);
+  void add(graph::SignalBase& signal, const std::string& column);
   void clear();
   // Reads every signal once to size the columns; throws (and stays stopped) if one cannot be read.
   void start();
@@ -59,7 +59,7 @@ class Tracer : public Entity {
 
  private:
   struct Trace {
-    SignalBase* signal;  // the tracer's own input, plugged into the recorded signal
+    graph::SignalBase* signal;  // the tracer's own input, plugged into the recorded signal
     std::string name;
     std::string source;  // path of the recorded signal, for messages
     Eigen::Index rows = 0;
@@ -68,7 +68,7 @@ class Tracer : public Entity {
     bool matrix = false;
     bool scalar = false;  // a double, int or bool: one column named NAME
   };
-  void recordTrace(const Trace& trace, Time t, Eigen::Ref<Eigen::VectorXd> out);
+  void recordTrace(const Trace& trace, graph::Time t, Eigen::Ref<Eigen::VectorXd> out);
 
   std::vector<Trace> traces_;
   long inputsMade_ = 0;  // names the inputs: trace0, trace1, ...
