@@ -39,6 +39,7 @@ find_package(Threads REQUIRED)
 enable_testing()
 
 add_subdirectory(idl)
+add_subdirectory(models)
 add_subdirectory(server/graph)
 add_subdirectory(server/script)
 add_subdirectory(server/model)

@@ -28,7 +28,7 @@ sot_library(sot_simulator
     src/joint_servo.cc
     src/multi_body_pgs_solver.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
-  PRIVATE_LIBS PkgConfig::BULLET PkgConfig::URDFDOM)
+  PRIVATE_LIBS Sot::sot_model PkgConfig::BULLET PkgConfig::URDFDOM)
 target_sources(sot_simulator PRIVATE
   src/simulated_robot_io.cc
   src/control_loop.cc
@@ -69,7 +69,7 @@ set_target_properties(hold_posture_controller PROPERTIES PREFIX "")
 sot_target_warnings(hold_posture_controller)
 
 # The robot as the simulator had it: forward kinematics of a --log, for the report and the checks.
-add_executable(sot-trace-kinematics tools/trace_kinematics.cc)
+add_executable(sot-trace-kinematics src/sot_trace_kinematics_main.cc)
 target_link_libraries(sot-trace-kinematics PRIVATE Sot::sot_model Boost::program_options)
 sot_target_warnings(sot-trace-kinematics)
 install(TARGETS sot-trace-kinematics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

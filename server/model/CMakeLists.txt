@@ -18,18 +18,7 @@ sot_library(sot_model
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::URDFDOM PkgConfig::TINYXML)
 # Where a model named at run time (`dyn.load hrp2`) is looked for after $SOT_MODEL_PATH: the
-# source tree, then the install prefix.
+# source tree's models/, then the install prefix's (models/CMakeLists.txt installs them there).
 target_compile_definitions(sot_model PRIVATE
-  SOT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/simulator/models"
-  SOT_INSTALL_MODEL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sot/models")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/simulator/models/hrp2 DESTINATION ${CMAKE_INSTALL_DATADIR}/sot/models)
-
-# The converter from Klampt's .rob to the URDF under simulator/models/hrp2 (data tool, not
-# part of the library); it lives with the simulator's data but builds with the model.
-add_executable(sot-rob2urdf
-  ${PROJECT_SOURCE_DIR}/simulator/tools/rob2urdf.cc
-  ${PROJECT_SOURCE_DIR}/simulator/tools/rob_file.cc
-  ${PROJECT_SOURCE_DIR}/simulator/tools/off_to_stl.cc
-  ${PROJECT_SOURCE_DIR}/simulator/tools/urdf_writer.cc)
-target_link_libraries(sot-rob2urdf PRIVATE Eigen3::Eigen)
-sot_target_warnings(sot-rob2urdf)
+  SOT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/models"
+  SOT_INSTALL_MODEL_DIR="${SOT_INSTALL_MODEL_DIR}")

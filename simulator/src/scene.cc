@@ -1,5 +1,8 @@
 #include <sot/simulator/scene.hh>
 
+#include <sot/model/model_error.hh>
+#include <sot/model/model_path.hh>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -91,8 +94,17 @@ Scene parseScene(const std::string& text, const std::string& path) {
     LineReader reader(path, lineNumber, words);
     const std::string& key = words[0];
     if (key == "robot") {
-      const std::filesystem::path robot = reader.word("URDF path");
-      scene.robot = (robot.is_absolute() ? robot : directory / robot).lexically_normal().string();
+      const std::string word = reader.word("URDF path or model name");
+      if (model::isModelName(word)) {
+        try {
+          scene.robot = model::findModel(word);
+        } catch (const model::ModelError& error) {
+          throw SceneError(path, lineNumber, error.what());
+        }
+      } else {
+        const std::filesystem::path robot = word;
+        scene.robot = (robot.is_absolute() ? robot : directory / robot).lexically_normal().string();
+      }
     } else if (key == "base_position") {
       scene.basePosition = reader.vector("coordinate");
     } else if (key == "base_rpy") {

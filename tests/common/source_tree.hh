@@ -12,6 +12,6 @@ inline std::string sourceTreePath(const std::string& relative) {
   return std::string(source ? source : SOT_BUILD_SOURCE_DIR) + "/" + relative;
 }
 
-inline std::string hrp2UrdfPath() { return sourceTreePath("simulator/models/hrp2/hrp2.urdf"); }
+inline std::string hrp2UrdfPath() { return sourceTreePath("models/hrp2/hrp2.urdf"); }
 
 }  // namespace sot::test

@@ -1,6 +1,4 @@
 sot_benchmark(bench_pattern_generator SOURCES bench_pattern_generator.cc LIBS sot_walking)
-target_compile_definitions(bench_pattern_generator PRIVATE
-  SOT_HRP2_URDF="${PROJECT_SOURCE_DIR}/simulator/models/hrp2/hrp2.urdf")
 
 # Walks in the Bullet simulation (a plain harness: figures printed, nothing asserted).
 add_library(sot_walking_simulated STATIC simulated_walk.cc)

@@ -9,6 +9,7 @@
 #include <sot/model/forward_kinematics.hh>
 #include <sot/model/frame_jacobian.hh>
 #include <sot/model/load_urdf.hh>
+#include <sot/model/model_path.hh>
 #include <sot/model/zmp.hh>
 
 #include <benchmark/benchmark.h>
@@ -39,7 +40,7 @@ std::vector<RelativeStep> sixSteps() {
 }
 
 const model::Model& hrp2() {
-  static const model::Model model = model::loadUrdf(SOT_HRP2_URDF);
+  static const model::Model model = model::loadUrdf(model::findModel("hrp2"));
   return model;
 }
 

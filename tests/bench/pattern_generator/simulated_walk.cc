@@ -38,7 +38,7 @@ double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 WalkOutcome runSimulatedWalk(const SimulatedWalk& walk, const std::string& sourceDir) {
   const auto wallStart = std::chrono::steady_clock::now();
   simulator::Scene scene = simulator::loadScene(sourceDir + "/simulator/scenes/default.scene");
-  const model::Model model = model::loadUrdf(sourceDir + "/simulator/models/hrp2/hrp2.urdf");
+  const model::Model model = model::loadUrdf(sourceDir + "/models/hrp2/hrp2.urdf");
 
   // Where the walk will step, to lay the tile under one footprint.
   WalkGenerator generator(model);

@@ -1,4 +1,4 @@
-// The committed HRP-2 URDF (simulator/models/hrp2) against the facts of the robot and
+// The committed HRP-2 URDF (models/hrp2) against the facts of the robot and
 // against the converter that produced it.
 #include "source_tree.hh"
 
@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path modelDir() { return sot::test::sourceTreePath("simulator/models/hrp2"); }
+fs::path modelDir() { return sot::test::sourceTreePath("models/hrp2"); }
 
 std::string readBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -61,7 +61,7 @@ TEST(ControlLoopTest, CallsTheControllerInOpenHrpOrderBeforeThePhysics) {
   EXPECT_NEAR(simulation.time(), 0.010, 1e-12);
   EXPECT_EQ(io.options().at("answer"), "42");
   EXPECT_EQ(io.jointNames().size(), 30u);
-  EXPECT_EQ(io.modelPath(), sourcePath("simulator/models/hrp2/hrp2.urdf"));
+  EXPECT_EQ(io.modelPath(), sourcePath("models/hrp2/hrp2.urdf"));
 }
 
 TEST(ControlLoopTest, ReferencesReachTheServosOnlyThroughTheGuard) {

@@ -62,7 +62,7 @@ TEST(RobotDescriptionTest, KeepsTheFileOrderOfJointsAndFoldsFixedFrames) {
 
 TEST(RobotDescriptionTest, ReadsHrp2InOpenHrpOrder) {
   const RobotDescription robot =
-      loadRobotDescription(std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/models/hrp2/hrp2.urdf");
+      loadRobotDescription(std::string(std::getenv("SOT_SOURCE_DIR")) + "/models/hrp2/hrp2.urdf");
   ASSERT_EQ(robot.joints.size(), 30u);
   const char* expected[] = {"RLEG_JOINT0", "LLEG_JOINT0", "CHEST_JOINT0", "HEAD_JOINT0", "RARM_JOINT0", "LARM_JOINT0"};
   const int first[] = {0, 6, 12, 14, 16, 23};

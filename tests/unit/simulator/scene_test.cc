@@ -121,6 +121,15 @@ TEST(SceneTest, EveryShippedSceneLoads) {
   EXPECT_EQ(loadScene((folder / "person.scene").string()).persons.size(), 2u);
 }
 
+TEST(SceneTest, ARobotGivenByNameIsFoundOnTheModelPath) {
+  const std::string source = std::getenv("SOT_SOURCE_DIR");
+  ::unsetenv("SOT_MODEL_PATH");
+  EXPECT_EQ(parseScene("robot hrp2\n", "/scenes/test.scene").robot, source + "/models/hrp2/hrp2.urdf");
+  const std::string unknown = errorOf("robot nobody\n");
+  EXPECT_TRUE(unknown.starts_with("/scenes/test.scene:1: no model named 'nobody': tried ")) << unknown;
+  EXPECT_NE(unknown.find(source + "/models/nobody/nobody.urdf"), std::string::npos) << unknown;
+}
+
 TEST(SceneTest, AMissingFileIsAnErrorNamingIt) {
   try {
     loadScene("/nonexistent/none.scene");

@@ -182,7 +182,7 @@ TEST(SimulationTest, FallsFreelyWithoutGround) {
 }
 
 std::string robotErrorOf(const std::string& extraLines) {
-  const std::string urdf = std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/models/hrp2/hrp2.urdf";
+  const std::string urdf = std::string(std::getenv("SOT_SOURCE_DIR")) + "/models/hrp2/hrp2.urdf";
   try {
     Simulation sim(parseScene("robot " + urdf + "\n" + extraLines, "/scenes/test.scene"));
   } catch (const SceneError& error) {

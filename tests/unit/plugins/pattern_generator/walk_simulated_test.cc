@@ -45,7 +45,7 @@ struct FinalYaws {
 
 FinalYaws simulatedYawsAfter(const std::vector<RelativeStep>& steps) {
   const simulator::Scene scene = simulator::loadScene(sourceDir() + "/simulator/scenes/default.scene");
-  const model::Model model = model::loadUrdf(sourceDir() + "/simulator/models/hrp2/hrp2.urdf");
+  const model::Model model = model::loadUrdf(sourceDir() + "/models/hrp2/hrp2.urdf");
   const int joints = model.nq - 6;
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(model.nq);
   q0.head<3>() = scene.basePosition;

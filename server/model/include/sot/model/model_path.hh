@@ -1,6 +1,6 @@
 // Where a robot model given by name rather than by file is found at run time (`dyn.load hrp2`,
 // PatternGenerator's default model): NAME/NAME.urdf in each folder of $SOT_MODEL_PATH
-// (':'-separated), then in the source tree's simulator/models, then in the install prefix's
+// (':'-separated), then in the source tree's models, then in the install prefix's
 // share/sot/models. The first that exists wins.
 #pragma once
 
