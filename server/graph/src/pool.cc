@@ -18,8 +18,8 @@ class PoolEntity final : public Entity {
       for (const Entity* e : pool.entities()) text += e->name() + " (" + e->className() + ")\n";
       return text;
     });
-    addCommand("listFeature", {}, "list the features", [&pool](const CommandArgs&) { return listOf(pool, Kind::Feature); });
-    addCommand("listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, Kind::Task); });
+    addCommand("listFeature", {}, "list the features", [&pool](const CommandArgs&) { return listOf(pool, "feature"); });
+    addCommand("listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, "task"); });
     addCommand("listClasses", {}, "list the entity classes that can be created", [](const CommandArgs&) {
       std::string text;
       for (const std::string& c : ClassRegistry::instance().classNames()) text += c + "\n";
@@ -48,10 +48,10 @@ class PoolEntity final : public Entity {
   }
 
  private:
-  static std::string listOf(const Pool& pool, Kind kind) {
+  static std::string listOf(const Pool& pool, std::string_view category) {
     std::string text;
     for (const Entity* e : pool.entities()) {
-      if (e->kind() == kind) text += e->name() + "\n";
+      if (e->category().name == category) text += e->name() + "\n";
     }
     return text;
   }
@@ -181,11 +181,8 @@ std::string Pool::graphviz() const {
   const std::vector<Entity*> all = entities();
   for (const Entity* e : all) {
     if (isBuiltIn(*e)) continue;
-    std::string color = "black";
-    if (e->kind() == Entity::Kind::Feature) color = "darkgreen";
-    if (e->kind() == Entity::Kind::Task) color = "blue";
-    if (e->kind() == Entity::Kind::Solver) color = "red";
-    if (e->kind() == Entity::Kind::Device) color = "purple";
+    const std::string_view declared = e->category().colour;
+    const std::string color = declared.empty() ? "black" : dotId(std::string(declared));
     dot += "  " + dotId(e->name()) + " [label=\"" + dotEscaped(e->name()) + "\\n" + dotEscaped(e->className()) +
            "\", color=" + color + "];\n";
   }

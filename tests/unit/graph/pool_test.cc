@@ -130,7 +130,9 @@ TEST_F(PoolTest, WritegraphIsAcceptedByDot) {
   const std::string dot((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(dot.find("\"src\" -> \"sum\" [label=\"out -> a\"]"), std::string::npos) << dot;
   // Name and class on two lines: dot's own line break, not an escaped backslash.
-  EXPECT_NE(dot.find("\"src\" [label=\"src\\nVectorSource\""), std::string::npos) << dot;
+  // Each node in the colour its plugin's category declares, black without one.
+  EXPECT_NE(dot.find("\"src\" [label=\"src\\nVectorSource\", color=\"orange\"]"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("\"sum\" [label=\"sum\\nVectorSum\", color=black]"), std::string::npos) << dot;
   const std::string png = (dir / "g.png").string();
   ASSERT_EQ(std::system(("dot -Tpng -o " + png + " " + file[0]).c_str()), 0);
   EXPECT_GT(std::filesystem::file_size(png), 100u);

@@ -3,9 +3,10 @@
 
 namespace sot::test {
 
-// out = value; counts its computations.
+// out = value; counts its computations. Declares a category of its own, as a plugin would.
 class VectorSource final : public graph::Entity {
  public:
+  Category category() const override { return {"source", "orange"}; }
   explicit VectorSource(const std::string& name) : graph::Entity(name) {
     out.computeWith([this](graph::Vector& v, graph::Time t) {
          ++computations_;

@@ -29,7 +29,7 @@ struct SensorReadings {
 class Device final : public graph::Entity {
  public:
   explicit Device(const std::string& name);
-  Kind kind() const override { return Kind::Device; }
+  Category category() const override { return {"device", "purple"}; }
   // Before the solver's consumers: the device's tick publishes what the graph reads.
   int tickPriority() const override { return 0; }
   void onTick(graph::Time t) override;

@@ -153,7 +153,9 @@ pg.parsecmd :singlesupporttime 0.780
 
   EXPECT_EQ(interpreter.runText("pool.listFeature\n"), "featureCom\nfeatureComDes\nfeatureTwofeet\n");
   EXPECT_EQ(interpreter.runText("pool.listTask\n"), "taskCom\n");
-  EXPECT_NE(engine.pool().graphviz().find("taskCom"), std::string::npos);
+  const std::string dot = engine.pool().graphviz();
+  EXPECT_NE(dot.find("\"taskCom\" [label=\"taskCom\\nTask\", color=\"blue\"]"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("\"featureCom\" [label=\"featureCom\\nFeatureGeneric\", color=\"darkgreen\"]"), std::string::npos) << dot;
 }
 
 TEST_F(PaperScriptTest, AMistypedFeatureIsAnErrorWithItsLineAndASuggestion) {

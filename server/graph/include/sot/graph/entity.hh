@@ -41,7 +41,13 @@ struct Command {
 
 class Entity {
  public:
-  enum class Kind { Plain, Feature, Task, Solver, Device };
+  // What kind of node an entity is, as its plugin declares it; the engine knows no kinds. The pool
+  // lists by name (`listFeature` is category "feature", `listTask` "task", as sot-core's pool) and
+  // draws the graph in the colour (a Graphviz colour name). Plain entities have neither.
+  struct Category {
+    std::string_view name;
+    std::string_view colour;
+  };
   // Entities that take no part in ticks return this from tickPriority().
   static constexpr int kNoTick = -1;
 
@@ -53,7 +59,7 @@ class Entity {
   const std::string& name() const { return name_; }
   // The class name it was created with ("FeatureGeneric"); set by the factory or the pool.
   const std::string& className() const { return className_; }
-  virtual Kind kind() const { return Kind::Plain; }
+  virtual Category category() const { return {}; }
 
   const std::vector<SignalBase*>& signals() const { return signals_; }
   SignalBase* findSignal(std::string_view name) const;

@@ -14,7 +14,7 @@ namespace sot::core {
 class Feature : public graph::Entity {
  public:
   explicit Feature(const std::string& name);
-  Kind kind() const override { return Kind::Feature; }
+  Category category() const override { return {"feature", "darkgreen"}; }
 
   // The value s of this feature, as read by a feature that names this one as its `sdes`.
   // Features whose value is not a vector (6D poses) throw; they have their own accessor.

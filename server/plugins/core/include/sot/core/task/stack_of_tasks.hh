@@ -27,7 +27,7 @@ class StackOfTasks : public graph::Entity {
 
   explicit StackOfTasks(const std::string& name);
   ~StackOfTasks() override;
-  Kind kind() const override { return Kind::Solver; }
+  Category category() const override { return {"solver", "red"}; }
 
   // Each throws, and leaves the stack unchanged, on a task already in the stack (push), a
   // task not in it (rm, up, down), an empty stack (pop), or a task whose Jacobian is known

@@ -14,7 +14,7 @@ namespace sot::core {
 class Task : public graph::Entity {
  public:
   explicit Task(const std::string& name);
-  Kind kind() const override { return Kind::Task; }
+  Category category() const override { return {"task", "blue"}; }
 
   // Throws, and changes nothing, for a feature already in the task.
   void addFeature(Feature& feature);
