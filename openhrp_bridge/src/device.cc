@@ -1,8 +1,7 @@
 #include <sot/graph/engine.hh>
 #include <sot/graph/value_text.hh>
+#include <sot/model/free_flyer.hh>
 #include <sot/openhrp/device.hh>
-
-#include <Eigen/Geometry>
 
 #include <cmath>
 #include <cstdio>
@@ -14,7 +13,8 @@ Device::Device(const std::string& name) : graph::Entity(name) {
              [this](const graph::CommandArgs&) { return statusText(); });
 }
 
-void Device::configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits, const graph::Vector& velocityLimits) {
+void Device::configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits,
+                       const graph::Vector& velocityLimits) {
   const int n = 6 + joints;
   if (lowerLimits.size() != n || upperLimits.size() != n || velocityLimits.size() != n) {
     throw graph::GraphError(name() + ": limits must have " + std::to_string(n) + " entries");
@@ -34,7 +34,7 @@ void Device::configure(int joints, const graph::Vector& lowerLimits, const graph
 void Device::resetState(const graph::Vector& q) {
   if (q.size() != q_.size()) {
     throw graph::GraphError(name() + ": the initial state has " + std::to_string(q.size()) + " entries, expected " +
-                     std::to_string(q_.size()));
+                            std::to_string(q_.size()));
   }
   q_ = q;
   publishAll(inPool() ? engine().time() : 0);
@@ -48,10 +48,7 @@ void Device::publishAll(graph::Time t) {
   forceLLEG.publish(sensors_.forces[1], t);
   forceRARM.publish(sensors_.forces[2], t);
   forceLARM.publish(sensors_.forces[3], t);
-  const Eigen::Vector3d& a = sensors_.attitude;
-  rotation_ = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
-               Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
-                  .toRotationMatrix();
+  rotation_ = model::rpyToRotation(sensors_.attitude);
   attitude.publish(rotation_, t);
   gyrometer.publish(sensors_.gyrometer, t);
   accelerometer.publish(sensors_.accelerometer, t);

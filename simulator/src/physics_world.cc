@@ -2,6 +2,7 @@
 #include "physics_world.hh"
 
 #include "bullet_conversions.hh"
+#include <sot/model/free_flyer.hh>
 
 namespace sot::simulator {
 namespace {
@@ -26,7 +27,7 @@ StaticEnvironment::StaticEnvironment(PhysicsWorld& physics, const Scene& scene) 
   if (scene.ground) addGround(physics);
   for (const SceneBox& box : scene.boxes) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = rotationFromRpy(box.rpy);
+    pose.linear() = model::rpyToRotation(box.rpy);
     pose.translation() = box.position;
     addStaticBox(box.size, pose);
   }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bullet_conversions.hh"
+#include <sot/model/free_flyer.hh>
 
 namespace sot::simulator {
 namespace {
@@ -43,8 +44,8 @@ RobotBody::RobotBody(const RobotDescription& robot, const Scene& scene, btMultiB
   }
   findFeet(scene);
   // Bullet wants diagonal inertias: axes, pivots and offsets are expressed in the principal frames.
-  body_ = std::make_unique<btMultiBody>(linkCount - 1, robot.links[0].mass, toBullet(principal_[0].inertia),
-                                        false, false);
+  body_ =
+      std::make_unique<btMultiBody>(linkCount - 1, robot.links[0].mass, toBullet(principal_[0].inertia), false, false);
   for (int i = 1; i < linkCount; ++i) {
     const RobotLink& link = robot.links[i];
     const PrincipalFrame& parent = principal_[link.parent];
@@ -120,7 +121,7 @@ void RobotBody::place(const std::vector<double>& positions, const Eigen::Vector3
     body_->setJointVel(bulletIndex(robot_.joints[j].link), 0.0);
   }
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.linear() = rotationFromRpy(baseRpy);
+  base.linear() = model::rpyToRotation(baseRpy);
   base.translation() = basePosition;
   body_->setBaseWorldTransform(toBullet(base * principal_[0].fromLink));
   body_->setBaseVel(btVector3(0, 0, 0));

@@ -2,6 +2,7 @@
 #include "waist_imu.hh"
 
 #include "bullet_conversions.hh"
+#include <sot/model/free_flyer.hh>
 #include <sot/simulator/simulation.hh>
 
 namespace sot::simulator {
@@ -15,7 +16,7 @@ void sampleWaistImu(const RobotBody& body, SensorState& sensors) {
   };
   const Eigen::Vector3d acceleration =
       (originVelocity(body.link(0)) - originVelocity(body.previousLink(0))) / Simulation::kPhysicsStep;
-  const Eigen::Vector3d rpy = rpyFromRotation(rotation);
+  const Eigen::Vector3d rpy = model::rotationToRpy(rotation);
   const Eigen::Vector3d gyro = rotation.transpose() * body.link(0).angularVelocity;
   const Eigen::Vector3d specificForce =
       rotation.transpose() * (acceleration + Eigen::Vector3d(0.0, 0.0, Simulation::kGravity));
