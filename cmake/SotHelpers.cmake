@@ -33,19 +33,46 @@ function(sot_library name)
 endfunction()
 
 
+set(SOT_TEST_LABELS "" CACHE STRING
+  "Build and register only the tests carrying one of these labels (;-separated); empty: all")
+
 # A GoogleTest executable registered with ctest.
+#   sot_test(NAME SOURCES … [LIBS …] [LABELS …] [DEPENDS targets it runs or loads]
+#            [INCLUDES dirs] [TIMEOUT s] [RUN_SERIAL])
+# Tests without a label are unit tests (also run in the sanitizer tree). A test none of whose
+# labels is in SOT_TEST_LABELS is not built at all.
 function(sot_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS;DEPENDS;INCLUDES" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(SOT_TEST_LABELS)
+    set(_wanted FALSE)
+    foreach(_label IN LISTS ARG_LABELS)
+      if(_label IN_LIST SOT_TEST_LABELS)
+        set(_wanted TRUE)
+      endif()
+    endforeach()
+    if(NOT _wanted)
+      return()
+    endif()
+  endif()
   find_package(GTest REQUIRED)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main Sot::source_tree ${ARG_LIBS})
+  if(ARG_INCLUDES)
+    target_include_directories(${name} PRIVATE ${ARG_INCLUDES})
+  endif()
+  if(ARG_DEPENDS)
+    add_dependencies(${name} ${ARG_DEPENDS})
+  endif()
   sot_target_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT}
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_RUN_SERIAL}
     ENVIRONMENT "SOT_PLUGIN_PATH=${SOT_PLUGIN_OUTPUT_DIR};SOT_SOURCE_DIR=${PROJECT_SOURCE_DIR};SOT_BINARY_DIR=${PROJECT_BINARY_DIR}")
   # A GTEST_SKIP() is reported by ctest as "Skipped", not "Passed". A matching skip expression
   # wins over a failing exit code in ctest, so the expression only matches GoogleTest's list of
@@ -53,10 +80,6 @@ function(sot_test name)
   # run stays a failure.
   set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION
     "\\[  SKIPPED \\] [^\n]*, listed below:\n(\\[  SKIPPED \\] [^\n]*\n)*(\n  YOU HAVE [0-9]+ DISABLED TESTS?\n\n)?$")
-  # Tests without a label are unit tests (also run in the sanitizer tree).
-  if(NOT ARG_LABELS)
-    set(ARG_LABELS unit)
-  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 

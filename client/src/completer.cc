@@ -44,7 +44,8 @@ std::vector<std::string> entityNamesOf(std::string_view poolList) {
 std::vector<std::string> signalNamesOf(std::string_view signalsText) {
   std::vector<std::string> names;
   for (const std::string& line : lines(signalsText)) {
-    if (startsWith(line, "in ") || startsWith(line, "out ")) names.push_back(firstWord(std::string_view(line).substr(line.find(' '))));
+    if (startsWith(line, "in ") || startsWith(line, "out "))
+      names.push_back(firstWord(std::string_view(line).substr(line.find(' '))));
   }
   return names;
 }
@@ -67,8 +68,10 @@ std::vector<std::string> Completer::complete(std::string_view word, bool firstWo
       for (const std::string& e : entityNamesOf(client_.runAndRead("pool.list"))) candidates.push_back(e);
     } else {
       const std::string entity(word.substr(0, dot));
-      for (const std::string& s : signalNamesOf(client_.runAndRead(entity + ".signals"))) candidates.push_back(entity + "." + s);
-      for (const std::string& c : commandNamesOf(client_.runAndRead(entity + ".help"))) candidates.push_back(entity + "." + c);
+      for (const std::string& s : signalNamesOf(client_.runAndRead(entity + ".signals")))
+        candidates.push_back(entity + "." + s);
+      for (const std::string& c : commandNamesOf(client_.runAndRead(entity + ".help")))
+        candidates.push_back(entity + "." + c);
     }
   } catch (const std::exception&) {
     return {};

@@ -69,8 +69,7 @@ struct CoshellClient::Impl {
   }
 
   // Runs `call` on the server, resolving it first when needed and again when it went away.
-  template <class Call>
-  auto invoke(Repeat repeat, Call&& call) {
+  template <class Call> auto invoke(Repeat repeat, Call&& call) {
     const auto deadline = std::chrono::steady_clock::now() + options.reconnectTimeout;
     std::string lastFailure;
     while (true) {
@@ -89,7 +88,8 @@ struct CoshellClient::Impl {
         server = Command::_nil();
         throw ConnectionError("cannot reach " + target() + ": " + coshell::describe(error));
       }
-      if (std::chrono::steady_clock::now() >= deadline) throw ConnectionError("cannot reach " + target() + ": " + lastFailure);
+      if (std::chrono::steady_clock::now() >= deadline)
+        throw ConnectionError("cannot reach " + target() + ": " + lastFailure);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
@@ -133,12 +133,15 @@ std::vector<double> CoshellClient::readVector(std::string_view signalName) {
 
 int CoshellClient::createOutputVectorSignal(std::string_view signalName) {
   const Command::CharSeq name = charSeqOf(signalName);
-  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) { return static_cast<int>(server->createOutputVectorSignal(name)); });
+  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) {
+    return static_cast<int>(server->createOutputVectorSignal(name));
+  });
 }
 
 int CoshellClient::createInputVectorSignal(std::string_view signalName) {
   const Command::CharSeq name = charSeqOf(signalName);
-  return impl_->invoke(Repeat::Safe, [&](Command::_ptr_type server) { return static_cast<int>(server->createInputVectorSignal(name)); });
+  return impl_->invoke(
+      Repeat::Safe, [&](Command::_ptr_type server) { return static_cast<int>(server->createInputVectorSignal(name)); });
 }
 
 std::vector<double> CoshellClient::readInputVectorSignal(int rank) {

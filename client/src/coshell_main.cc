@@ -82,7 +82,8 @@ char* nextMatch(const char*, int state) {
 
 char** completeWord(const char* text, int start, int) {
   rl_attempted_completion_over = 1;
-  const bool firstWord = std::string_view(rl_line_buffer, static_cast<std::size_t>(start)).find_first_not_of(" \t") == std::string_view::npos;
+  const bool firstWord = std::string_view(rl_line_buffer, static_cast<std::size_t>(start)).find_first_not_of(" \t") ==
+                         std::string_view::npos;
   matches = activeCompleter->complete(text, firstWord);
   return rl_completion_matches(text, nextMatch);
 }
@@ -212,16 +213,17 @@ int main(int argc, char** argv) {
   std::vector<std::string> watched;
   double every = 0.1;
   long count = 0;
-  options.add_options()
-      ("help,h", "print this help")
-      ("command,c", po::value(&commands)->composing(), "run LINE (repeatable)")
-      ("name", po::value(&name)->default_value("sot/coshell"), "the server's name in the naming service (CONTEXT/.../OBJECT)")
-      ("ior", po::value(&ior), "reach the server by this IOR instead of the naming service")
-      ("wait", po::value(&wait)->default_value(2), "seconds to keep trying a server that is away (restarting)")
-      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
-      ("watch", po::value(&watched)->composing(), "print vector signal E.SIG as CSV rows (repeatable)")
-      ("every", po::value(&every)->default_value(0.1), "seconds between two --watch rows")
-      ("count", po::value(&count)->default_value(0), "--watch rows to print (0: until Ctrl-C)");
+  options.add_options()("help,h", "print this help")("command,c", po::value(&commands)->composing(),
+                                                     "run LINE (repeatable)")(
+      "name", po::value(&name)->default_value("sot/coshell"),
+      "the server's name in the naming service (CONTEXT/.../OBJECT)")(
+      "ior", po::value(&ior), "reach the server by this IOR instead of the naming service")(
+      "wait", po::value(&wait)->default_value(2), "seconds to keep trying a server that is away (restarting)")(
+      "naming", po::value<std::string>(),
+      "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")(
+      "watch", po::value(&watched)->composing(), "print vector signal E.SIG as CSV rows (repeatable)")(
+      "every", po::value(&every)->default_value(0.1), "seconds between two --watch rows")(
+      "count", po::value(&count)->default_value(0), "--watch rows to print (0: until Ctrl-C)");
   po::options_description hidden;
   hidden.add_options()("script", po::value(&scripts));
   po::positional_options_description positional;
@@ -232,7 +234,10 @@ int main(int argc, char** argv) {
   try {
     args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Client);
     po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
-                  .options(all).positional(positional).run(), vm);
+                  .options(all)
+                  .positional(positional)
+                  .run(),
+              vm);
     po::notify(vm);
   } catch (const std::exception& error) {
     std::cerr << "coshell: " << error.what() << "\n(coshell --help for usage)" << std::endl;

@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
   sot::simulator::corba::ControllerServerOptions server;
   std::string script;
   std::string coshellName;
-  description.add_options()("help,h", "this help")(
-      "naming", po::value(&server.naming)->default_value(server.naming), "naming service HOST:PORT")(
+  description.add_options()("help,h", "this help")("naming", po::value(&server.naming)->default_value(server.naming),
+                                                   "naming service HOST:PORT")(
       "name", po::value(&server.name)->default_value(server.name), "where the controller is registered")(
       "endpoint", po::value(&server.endpoint)->default_value(server.endpoint), "where this process listens")(
       "script", po::value(&script), "init script run at initialize (e.g. scripts/hrp2-init.sot)")(
@@ -41,7 +41,6 @@ int main(int argc, char** argv) {
     server.options["naming"] = server.naming;
     server.options["coshell"] = coshellName;
   }
-  return sot::simulator::corba::serveController(server, [](sot::simulator::RobotIo& io) {
-    return std::make_unique<sot::openhrp::SotController>(io);
-  });
+  return sot::simulator::corba::serveController(
+      server, [](sot::simulator::RobotIo& io) { return std::make_unique<sot::openhrp::SotController>(io); });
 }

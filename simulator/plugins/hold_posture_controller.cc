@@ -11,16 +11,14 @@ namespace {
 using sot::simulator::RobotIo;
 
 const std::map<std::string, double> kHalfSitting{
-    {"RLEG_JOINT0", 0.0},       {"RLEG_JOINT1", 0.0},       {"RLEG_JOINT2", -0.453786},
-    {"RLEG_JOINT3", 0.872665},  {"RLEG_JOINT4", -0.418879}, {"RLEG_JOINT5", 0.0},
-    {"LLEG_JOINT0", 0.0},       {"LLEG_JOINT1", 0.0},       {"LLEG_JOINT2", -0.453786},
-    {"LLEG_JOINT3", 0.872665},  {"LLEG_JOINT4", -0.418879}, {"LLEG_JOINT5", 0.0},
-    {"CHEST_JOINT0", 0.0},      {"CHEST_JOINT1", 0.0},      {"HEAD_JOINT0", 0.0},
-    {"HEAD_JOINT1", 0.0},       {"RARM_JOINT0", 0.261799},  {"RARM_JOINT1", -0.17453},
-    {"RARM_JOINT2", 0.0},       {"RARM_JOINT3", -0.523599}, {"RARM_JOINT4", 0.0},
-    {"RARM_JOINT5", 0.0},       {"RARM_JOINT6", 0.1},       {"LARM_JOINT0", 0.261799},
-    {"LARM_JOINT1", 0.17453},   {"LARM_JOINT2", 0.0},       {"LARM_JOINT3", -0.523599},
-    {"LARM_JOINT4", 0.0},       {"LARM_JOINT5", 0.0},       {"LARM_JOINT6", 0.1}};
+    {"RLEG_JOINT0", 0.0},       {"RLEG_JOINT1", 0.0},      {"RLEG_JOINT2", -0.453786}, {"RLEG_JOINT3", 0.872665},
+    {"RLEG_JOINT4", -0.418879}, {"RLEG_JOINT5", 0.0},      {"LLEG_JOINT0", 0.0},       {"LLEG_JOINT1", 0.0},
+    {"LLEG_JOINT2", -0.453786}, {"LLEG_JOINT3", 0.872665}, {"LLEG_JOINT4", -0.418879}, {"LLEG_JOINT5", 0.0},
+    {"CHEST_JOINT0", 0.0},      {"CHEST_JOINT1", 0.0},     {"HEAD_JOINT0", 0.0},       {"HEAD_JOINT1", 0.0},
+    {"RARM_JOINT0", 0.261799},  {"RARM_JOINT1", -0.17453}, {"RARM_JOINT2", 0.0},       {"RARM_JOINT3", -0.523599},
+    {"RARM_JOINT4", 0.0},       {"RARM_JOINT5", 0.0},      {"RARM_JOINT6", 0.1},       {"LARM_JOINT0", 0.261799},
+    {"LARM_JOINT1", 0.17453},   {"LARM_JOINT2", 0.0},      {"LARM_JOINT3", -0.523599}, {"LARM_JOINT4", 0.0},
+    {"LARM_JOINT5", 0.0},       {"LARM_JOINT6", 0.1}};
 
 class HoldPostureController final : public sot::simulator::Controller {
  public:

@@ -25,8 +25,8 @@ ExternalLoads::ExternalLoads(const RobotDescription& robot, const Scene& scene)
     persons_.push_back({PersonSpring(config), locateInScene(robot, scene, config.frame, config.line, "person")});
   }
   for (const SceneWrench& wrench : scene.wrenches) {
-    wrenches_.push_back({locateInScene(robot, scene, wrench.frame, wrench.line, "wrench"), wrench.force,
-                         wrench.torque, wrench.start, wrench.start + wrench.duration});
+    wrenches_.push_back({locateInScene(robot, scene, wrench.frame, wrench.line, "wrench"), wrench.force, wrench.torque,
+                         wrench.start, wrench.start + wrench.duration});
   }
 }
 

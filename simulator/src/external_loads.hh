@@ -28,8 +28,8 @@ class ExternalLoads {
   ExternalLoads(const RobotDescription& robot, const Scene& scene);
 
   // A wrench (world axes) at the origin of a link or frame, over [start, start + duration).
-  void addWrench(const std::string& frame, const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
-                 double start, double duration);
+  void addWrench(const std::string& frame, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double start,
+                 double duration);
   // The person holding `frame`; if nobody does yet, a new one with the given spring, holding from `time`.
   PersonSpring& personHolding(const std::string& frame, double stiffness, double damping, double time);
   // Force the person holding `frame` applied in the last step (zero if nobody holds it).

@@ -71,8 +71,8 @@ void JointServo::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   // is the change to it over the row's inverse effective mass. Computed in the order
   // btMultiBodyJointMotor does, so that the trajectories are bitwise the same as with it.
   const btScalar velocity = m_bodyA->getJointVel(m_linkA);
-  const btScalar target = positionGain_ * ((position_ - m_bodyA->getJointPos(m_linkA)) / info.m_timeStep) +
-                          velocity + velocityGain_ * (velocity_ - velocity);
+  const btScalar target = positionGain_ * ((position_ - m_bodyA->getJointPos(m_linkA)) / info.m_timeStep) + velocity +
+                          velocityGain_ * (velocity_ - velocity);
   row.m_jacDiagABInv = response[dof] > SIMD_EPSILON ? 1 / response[dof] : 0;
   row.m_rhs = (target - velocity) * row.m_jacDiagABInv;
   row.m_lowerLimit = -m_maxAppliedImpulse;

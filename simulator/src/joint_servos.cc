@@ -54,8 +54,8 @@ JointServos::JointServos(const RobotDescription& robot, const Scene& scene, btMu
   previousReferences_ = references_;
   servoTargets_ = references_;
   for (const RobotJoint& joint : robot.joints) {
-    auto motor = std::make_unique<JointServo>(&body.multiBody(), RobotBody::bulletIndex(joint.link),
-                                              joint.effort * physicsStep);
+    auto motor =
+        std::make_unique<JointServo>(&body.multiBody(), RobotBody::bulletIndex(joint.link), joint.effort * physicsStep);
     world_.addMultiBodyConstraint(motor.get());
     motors_.push_back(std::move(motor));
   }

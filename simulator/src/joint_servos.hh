@@ -45,7 +45,7 @@ class JointServos {
   double positionGain_, velocityGain_;
   ReferenceGuard guard_;
   std::vector<double> previousReferences_, references_;
-  std::vector<double> servoTargets_;  // what the motors were last told, rate-limited
+  std::vector<double> servoTargets_;                 // what the motors were last told, rate-limited
   std::vector<std::unique_ptr<JointServo>> motors_;  // per joint
 };
 

@@ -13,8 +13,7 @@ namespace sot::simulator {
 btScalar MultiBodyPgsSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies,
                                                           btPersistentManifold** manifolds, int numManifolds,
                                                           btTypedConstraint** constraints, int numConstraints,
-                                                          const btContactSolverInfo& info,
-                                                          btIDebugDraw* debugDrawer) {
+                                                          const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
   const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   ownIterations_ = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) &&
@@ -32,10 +31,11 @@ btScalar MultiBodyPgsSolver::solveGroupCacheFriendlySetup(btCollisionObject** bo
   bodies_.clear();
   const auto addBodies = [this](const btMultiBodyConstraintArray& rows) {
     for (int i = 0; i < rows.size(); ++i) {
-      for (const auto& [body, block] : {std::pair{rows[i].m_multiBodyA, rows[i].m_deltaVelAindex},
-                                        std::pair{rows[i].m_multiBodyB, rows[i].m_deltaVelBindex}}) {
+      for (const auto& side : {std::pair{rows[i].m_multiBodyA, rows[i].m_deltaVelAindex},
+                               std::pair{rows[i].m_multiBodyB, rows[i].m_deltaVelBindex}}) {
+        btMultiBody* body = side.first;
         if (body && std::none_of(bodies_.begin(), bodies_.end(), [&](const Body& b) { return b.body == body; })) {
-          bodies_.push_back({body, block});
+          bodies_.push_back({body, side.second});
         }
       }
     }
@@ -77,8 +77,10 @@ btScalar MultiBodyPgsSolver::solveSingleIteration(int iteration, btCollisionObje
     return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, numBodies, manifolds, numManifolds,
                                                              constraints, numConstraints, info, debugDrawer);
   }
-  btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
-      iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+  // The rigid-body rows only, on purpose: the multibody rows are swept below, in Bullet's order.
+  btScalar residual =
+      btSequentialImpulseConstraintSolver::solveSingleIteration(  // NOLINT(bugprone-parent-virtual-call)
+          iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
   const int jointRows = m_multiBodyNonContactConstraints.size();
   btScalar jointResidual = 0;
   for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner) {
@@ -123,7 +125,8 @@ btScalar MultiBodyPgsSolver::velocityChangeAlong(const btMultiBody* body, int ja
   btScalar along = 0;
   if (body) {
     const int dofs = body->getNumDofs() + 6;
-    for (int i = 0; i < dofs; ++i) along += m_data.m_jacobians[jacobianIndex + i] * m_data.m_deltaVelocities[deltaIndex + i];
+    for (int i = 0; i < dofs; ++i)
+      along += m_data.m_jacobians[jacobianIndex + i] * m_data.m_deltaVelocities[deltaIndex + i];
   } else if (solverBodyId >= 0) {
     btSolverBody& solverBody = m_tmpSolverBodyPool[solverBodyId];
     along = normal.dot(solverBody.internalGetDeltaLinearVelocity()) +

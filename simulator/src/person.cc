@@ -38,8 +38,7 @@ bool PersonSpring::holding(double time, const Eigen::Vector3d& position) {
   return holdStart_.has_value();
 }
 
-Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position,
-                                    const Eigen::Vector3d& velocity) {
+Eigen::Vector3d PersonSpring::force(double time, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   anchor_.reset();
   if (!enabled_) {
     stillSince_.reset();  // switched on again, the person waits for the hand to rest anew

@@ -10,12 +10,11 @@ ReferenceGuard::ReferenceGuard(std::vector<std::string> jointNames, std::vector<
                                std::vector<double> upper)
     : names_(std::move(jointNames)), lower_(std::move(lower)), upper_(std::move(upper)) {}
 
-void ReferenceGuard::filter(const std::vector<double>& requested, std::vector<double>& accepted,
-                            double time) {
+void ReferenceGuard::filter(const std::vector<double>& requested, std::vector<double>& accepted, double time) {
   if (requested.size() != names_.size()) {
     if (wrongSize_++ == 0) {
-      std::cerr << "sot-simulator: t=" << time << " s: " << requested.size()
-                << " joint references instead of " << names_.size() << " refused, previous ones held\n";
+      std::cerr << "sot-simulator: t=" << time << " s: " << requested.size() << " joint references instead of "
+                << names_.size() << " refused, previous ones held\n";
     }
     return;
   }
@@ -29,8 +28,8 @@ void ReferenceGuard::filter(const std::vector<double>& requested, std::vector<do
     } else if (value < lower_[j] || value > upper_[j]) {
       const double clamped = value < lower_[j] ? lower_[j] : upper_[j];
       if (clamped_++ == 0) {
-        std::cerr << "sot-simulator: t=" << time << " s: reference " << value << " for " << names_[j]
-                  << " outside [" << lower_[j] << ", " << upper_[j] << "], clamped to " << clamped << "\n";
+        std::cerr << "sot-simulator: t=" << time << " s: reference " << value << " for " << names_[j] << " outside ["
+                  << lower_[j] << ", " << upper_[j] << "], clamped to " << clamped << "\n";
       }
       accepted[j] = clamped;
     } else {
@@ -41,8 +40,8 @@ void ReferenceGuard::filter(const std::vector<double>& requested, std::vector<do
 
 std::string ReferenceGuard::summary() const {
   std::ostringstream text;
-  text << "refused references: " << held_ << " non-finite (held), " << clamped_
-       << " out of limits (clamped), " << wrongSize_ << " of wrong size";
+  text << "refused references: " << held_ << " non-finite (held), " << clamped_ << " out of limits (clamped), "
+       << wrongSize_ << " of wrong size";
   return text.str();
 }
 

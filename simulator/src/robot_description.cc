@@ -17,10 +17,9 @@ namespace {
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
   transform.translation() << pose.position.x, pose.position.y, pose.position.z;
-  transform.linear() =
-      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-          .normalized()
-          .toRotationMatrix();
+  transform.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                           .normalized()
+                           .toRotationMatrix();
   return transform;
 }
 
@@ -28,8 +27,7 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
 std::vector<std::string> jointNamesInFileOrder(const std::string& xml) {
   std::vector<std::string> names;
   const std::regex jointTag(R"(<joint\b[^>]*\bname\s*=\s*["']([^"']+)["'])");
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), jointTag); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), jointTag); it != std::sregex_iterator(); ++it) {
     names.push_back((*it)[1].str());
   }
   return names;
@@ -83,8 +81,7 @@ RobotDescription loadRobotDescription(const std::string& urdfPath) {
       [&](const urdf::LinkConstSharedPtr& link, int movingParent, const Eigen::Isometry3d& offset) {
         int self = movingParent;
         const urdf::JointConstSharedPtr& joint = link->parent_joint;
-        const bool moving = !joint || joint->type == urdf::Joint::REVOLUTE ||
-                            joint->type == urdf::Joint::CONTINUOUS;
+        const bool moving = !joint || joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS;
         if (joint && !moving && joint->type != urdf::Joint::FIXED) {
           fail("joint '" + joint->name + "': only revolute, continuous and fixed joints are supported");
         }
@@ -100,8 +97,8 @@ RobotDescription loadRobotDescription(const std::string& urdfPath) {
             const urdf::Inertial& inertial = *link->inertial;
             const Eigen::Isometry3d inertialFrame = toIsometry(inertial.origin);
             Eigen::Matrix3d tensor;
-            tensor << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy,
-                inertial.iyz, inertial.ixz, inertial.iyz, inertial.izz;
+            tensor << inertial.ixx, inertial.ixy, inertial.ixz, inertial.ixy, inertial.iyy, inertial.iyz, inertial.ixz,
+                inertial.iyz, inertial.izz;
             entry.mass = inertial.mass;
             entry.com = inertialFrame.translation();
             entry.inertia = inertialFrame.linear() * tensor * inertialFrame.linear().transpose();
@@ -132,8 +129,7 @@ RobotDescription loadRobotDescription(const std::string& urdfPath) {
           }
           robot.frames.push_back({link->name, movingParent, frameOffset});
         }
-        const Eigen::Isometry3d childOffset =
-            moving ? Eigen::Isometry3d::Identity() : robot.frames.back().offset;
+        const Eigen::Isometry3d childOffset = moving ? Eigen::Isometry3d::Identity() : robot.frames.back().offset;
         std::vector<urdf::LinkSharedPtr> children = link->child_links;
         const auto orderOf = [&](const urdf::LinkSharedPtr& child) {
           return std::find(fileOrder.begin(), fileOrder.end(), child->parent_joint->name) - fileOrder.begin();

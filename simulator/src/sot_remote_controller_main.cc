@@ -12,8 +12,8 @@ int main(int argc, char** argv) {
   po::options_description description(
       "sot-remote-controller: serves a controller plugin as a remote OpenHRP::Controller until SIGINT/SIGTERM\n"
       "Options");
-  description.add_options()("help,h", "print this help")(
-      "controller", po::value<std::string>()->required(), "controller plugin (shared library)")(
+  description.add_options()("help,h", "print this help")("controller", po::value<std::string>()->required(),
+                                                         "controller plugin (shared library)")(
       "name", po::value<std::string>()->default_value("sot/sot-controller"), "name in the naming service")(
       "naming", po::value<std::string>()->default_value("127.0.0.1:2809"), "HOST:PORT of the naming service")(
       "endpoint", po::value<std::string>()->default_value("giop:tcp:127.0.0.1:"), "CORBA endpoint to listen on")(
@@ -42,8 +42,8 @@ int main(int argc, char** argv) {
   }
   try {
     const sot::simulator::ControllerLibrary library(arguments["controller"].as<std::string>());
-    return sot::simulator::corba::serveController(
-        options, [&](sot::simulator::RobotIo& io) { return library.create(io); });
+    return sot::simulator::corba::serveController(options,
+                                                  [&](sot::simulator::RobotIo& io) { return library.create(io); });
   } catch (const std::exception& error) {
     std::cerr << "sot-remote-controller: " << error.what() << "\n";
     return 1;

@@ -48,9 +48,8 @@ int run(const po::variables_map& arguments) {
 
   std::unique_ptr<corba::SimulatorServer> server;
   if (arguments.count("naming")) {
-    server = std::make_unique<corba::SimulatorServer>(simulation, simulationMutex,
-                                                      arguments["naming"].as<std::string>(),
-                                                      arguments["endpoint"].as<std::string>());
+    server = std::make_unique<corba::SimulatorServer>(
+        simulation, simulationMutex, arguments["naming"].as<std::string>(), arguments["endpoint"].as<std::string>());
   }
   std::unique_ptr<SimulatedRobotIo> robotIo;
   std::unique_ptr<ControllerLibrary> library;
@@ -70,7 +69,8 @@ int run(const po::variables_map& arguments) {
   std::signal(SIGTERM, requestStop);
   const double duration = arguments["duration"].as<double>();
   const bool realtime = arguments.count("realtime") > 0;
-  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(Simulation::kControlPeriod));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(Simulation::kControlPeriod));
   std::int64_t overruns = 0;
   int status = 0;
 

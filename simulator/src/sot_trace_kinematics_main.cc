@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> frames;
   options.add_options()("help,h", "this help")("model", po::value(&modelPath)->required(), "the robot's URDF")(
       "log", po::value(&logPath)->required(), "the simulator's CSV log")(
-      "frame", po::value(&frames), "NAME=FRAME, e.g. rleg=RLEG_LINK5 (repeatable)")(
-      "com", "also the centre of mass")("output,o", po::value(&outputPath), "write there (default: standard output)");
+      "frame", po::value(&frames), "NAME=FRAME, e.g. rleg=RLEG_LINK5 (repeatable)")("com", "also the centre of mass")(
+      "output,o", po::value(&outputPath), "write there (default: standard output)");
   po::variables_map arguments;
   try {
     po::store(po::parse_command_line(argc, argv, options), arguments);

@@ -78,8 +78,7 @@ class KeywordReader {
     throw std::runtime_error(path_ + ": '" + key + "' value '" + text + "' is not a number");
   }
 
-  template <std::size_t N>
-  std::array<double, N> numbers(const std::string& key, std::size_t link) const {
+  template <std::size_t N> std::array<double, N> numbers(const std::string& key, std::size_t link) const {
     std::array<double, N> out{};
     for (std::size_t k = 0; k < N; ++k) out[k] = number(key, N, link, k);
     return out;
@@ -119,8 +118,8 @@ RobFile readRobFile(const std::string& path) {
     link.torqueMax = reader.number("torquemax", 1, i, 0);
     link.velocityMax = reader.number("velmax", 1, i, 0);
     if (link.parent >= static_cast<int>(i)) {
-      throw std::runtime_error(path + ": link '" + link.name + "' has parent " +
-                               std::to_string(link.parent) + ", links must follow their parent");
+      throw std::runtime_error(path + ": link '" + link.name + "' has parent " + std::to_string(link.parent) +
+                               ", links must follow their parent");
     }
     rob.links.push_back(std::move(link));
   }

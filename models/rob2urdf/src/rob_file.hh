@@ -9,8 +9,8 @@
 namespace sot::tools {
 
 struct RobLink {
-  std::string name;      // the .rob link name (a joint name such as RLEG_JOINT0)
-  int parent = -1;       // index in RobFile::links, -1 for the root
+  std::string name;  // the .rob link name (a joint name such as RLEG_JOINT0)
+  int parent = -1;   // index in RobFile::links, -1 for the root
   std::array<double, 3> axis{};
   char jointType = 'r';  // 'r' revolute, 'p' prismatic
   std::array<double, 9> parentRotation{};

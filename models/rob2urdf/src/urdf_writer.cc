@@ -18,9 +18,7 @@ std::string number(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string triple(const std::array<double, 3>& v) {
-  return number(v[0]) + " " + number(v[1]) + " " + number(v[2]);
-}
+std::string triple(const std::array<double, 3>& v) { return number(v[0]) + " " + number(v[1]) + " " + number(v[2]); }
 
 bool isIdentity(const std::array<double, 9>& r) {
   for (int i = 0; i < 9; ++i) {

@@ -20,8 +20,8 @@ struct FixedFrame {
 
 struct UrdfRobot {
   std::string text;
-  std::vector<std::string> linkNames;     // the kept links, in file order
-  std::vector<std::string> meshSources;   // their .rob geometry paths, same order
+  std::vector<std::string> linkNames;    // the kept links, in file order
+  std::vector<std::string> meshSources;  // their .rob geometry paths, same order
 };
 
 // Link names come from the geometry file names (hrp2/BODY.off -> BODY); meshes are referred

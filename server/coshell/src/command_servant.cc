@@ -95,7 +95,8 @@ void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Serv
   onGraph([&] {
     graph::SignalBase& signal = engine_.pool().signal(name);
     if (signal.type() != graph::SignalType::Vector) {
-      throw graph::GraphError("readVector: " + name + " is a " + std::string(graph::typeName(signal.type())) + ", not a vector");
+      throw graph::GraphError("readVector: " + name + " is a " + std::string(graph::typeName(signal.type())) +
+                              ", not a vector");
     }
     auto& vectorSignal = static_cast<graph::TypedSignal<graph::Vector>&>(signal);
     copyInto(vectorSignal.get(engine_.time()), result.inout());
@@ -129,7 +130,8 @@ CORBA::Long CommandServant::createInputVectorSignal(const CharSeq& signalNameCor
   return rank;
 }
 
-void CommandServant::readInputVectorSignal(CORBA::Long signalRank, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
+void CommandServant::readInputVectorSignal(CORBA::Long signalRank,
+                                           CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
   DoubleSeq_var result = new DoubleSeq;
   onGraph([&] {
     copyInto(coshellEntity(engine_, entityName_).readInputVectorSignal(signalRank, engine_.time()), result.inout());
@@ -139,7 +141,8 @@ void CommandServant::readInputVectorSignal(CORBA::Long signalRank, CorbaServer::
 }
 
 void CommandServant::writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) {
-  const graph::Vector v = Eigen::Map<const graph::Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
+  const graph::Vector v =
+      Eigen::Map<const graph::Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
   onGraph([&] {
     coshellEntity(engine_, entityName_).writeOutputVectorSignal(signalRank, v);
     return std::string();

@@ -20,7 +20,8 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   using DoubleSeq = CorbaServer::SOT_Server_Command::DoubleSeq;
   using DoubleSeq_var = CorbaServer::SOT_Server_Command::DoubleSeq_var;
 
-  CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake, std::string entityName);
+  CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
+                 std::string entityName);
 
   void run(const CharSeq& cmd) override;
   void runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) override;

@@ -24,16 +24,17 @@ bool VectorProbes::read(const std::string& path, const graph::Engine& engine, gr
 }
 
 CoshellEntity::CoshellEntity(std::string name) : graph::Entity(std::move(name)) {
-  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick", [this](const graph::CommandArgs&) {
-    std::lock_guard lock(probes_->mutex_);
-    std::string text;
-    for (const VectorProbes::Probe& probe : probes_->probes_) {
-      text += probe.path + " (" + probe.input->name() + "): " + std::to_string(probe.answered) +
-              " reads answered from the copy, " + std::to_string(probe.missed) + " through the loop" +
-              (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
-    }
-    return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
-  });
+  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick",
+             [this](const graph::CommandArgs&) {
+               std::lock_guard lock(probes_->mutex_);
+               std::string text;
+               for (const VectorProbes::Probe& probe : probes_->probes_) {
+                 text += probe.path + " (" + probe.input->name() + "): " + std::to_string(probe.answered) +
+                         " reads answered from the copy, " + std::to_string(probe.missed) + " through the loop" +
+                         (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
+               }
+               return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
+             });
 }
 
 CoshellEntity::~CoshellEntity() {
@@ -75,24 +76,31 @@ void CoshellEntity::watch(graph::TypedSignal<graph::Vector>& signal) {
   }
   if (probes_->probes_.size() == VectorProbes::kMaxProbes) return;
   std::string name;
-  for (std::size_t n = probes_->probes_.size(); name.empty() || findSignal(name); ++n) name = "probe" + std::to_string(n);
-  graph::Input<graph::Vector>& input = addDynamicSignal(
-      std::make_unique<graph::Input<graph::Vector>>(this, name, "copied at the end of each tick for readVector of " + path));
+  for (std::size_t n = probes_->probes_.size(); name.empty() || findSignal(name); ++n)
+    name = "probe" + std::to_string(n);
+  graph::Input<graph::Vector>& input = addDynamicSignal(std::make_unique<graph::Input<graph::Vector>>(
+      this, name, "copied at the end of each tick for readVector of " + path));
   input.plug(signal);
   probes_->probes_.push_back(VectorProbes::Probe{path, &input, &signal, signal.get(now), 0, now, 0, 1});
 }
 
 int CoshellEntity::createOutputVectorSignal(const std::string& name) {
-  if (!graph::isValidEntityName(name)) throw graph::GraphError("createOutputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
+  if (!graph::isValidEntityName(name))
+    throw graph::GraphError("createOutputVectorSignal: '" + name +
+                            "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
   for (std::size_t i = 0; i < outputs_.size(); ++i) {
     if (outputs_[i].signal->name() == name) return static_cast<int>(i);
   }
-  if (findSignal(name)) throw graph::GraphError("createOutputVectorSignal: " + this->name() + "." + name + " already exists as an input");
+  if (findSignal(name))
+    throw graph::GraphError("createOutputVectorSignal: " + this->name() + "." + name + " already exists as an input");
   const std::size_t rank = outputs_.size();
-  auto signal = std::make_unique<graph::Output<graph::Vector>>(this, name, "written by a coshell client (writeOutputVectorSignal rank " + std::to_string(rank) + ")");
+  auto signal = std::make_unique<graph::Output<graph::Vector>>(
+      this, name, "written by a coshell client (writeOutputVectorSignal rank " + std::to_string(rank) + ")");
   signal->computeWith([this, rank](graph::Vector& v, graph::Time) {
     const WrittenOutput& slot = outputs_[rank];
-    if (!slot.written) throw graph::GraphError(slot.signal->path() + ": no client wrote it yet (writeOutputVectorSignal " + std::to_string(rank) + ")");
+    if (!slot.written)
+      throw graph::GraphError(slot.signal->path() + ": no client wrote it yet (writeOutputVectorSignal " +
+                              std::to_string(rank) + ")");
     v = slot.value;
   });
   outputs_.push_back(WrittenOutput{&addDynamicSignal(std::move(signal)), graph::Vector(), false});
@@ -100,20 +108,25 @@ int CoshellEntity::createOutputVectorSignal(const std::string& name) {
 }
 
 int CoshellEntity::createInputVectorSignal(const std::string& name) {
-  if (!graph::isValidEntityName(name)) throw graph::GraphError("createInputVectorSignal: '" + name + "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
+  if (!graph::isValidEntityName(name))
+    throw graph::GraphError("createInputVectorSignal: '" + name +
+                            "' is not a signal name (a letter or '_', then letters, digits, '_' or '-')");
   for (std::size_t i = 0; i < inputs_.size(); ++i) {
     if (inputs_[i]->name() == name) return static_cast<int>(i);
   }
-  if (findSignal(name)) throw graph::GraphError("createInputVectorSignal: " + this->name() + "." + name + " already exists as an output");
+  if (findSignal(name))
+    throw graph::GraphError("createInputVectorSignal: " + this->name() + "." + name + " already exists as an output");
   const std::size_t rank = inputs_.size();
-  auto signal = std::make_unique<graph::Input<graph::Vector>>(this, name, "read by a coshell client (readInputVectorSignal rank " + std::to_string(rank) + ")");
+  auto signal = std::make_unique<graph::Input<graph::Vector>>(
+      this, name, "read by a coshell client (readInputVectorSignal rank " + std::to_string(rank) + ")");
   inputs_.push_back(&addDynamicSignal(std::move(signal)));
   return static_cast<int>(rank);
 }
 
 void CoshellEntity::checkRank(int rank, std::size_t count, const char* what) const {
   if (rank < 0 || static_cast<std::size_t>(rank) >= count) {
-    throw graph::GraphError(std::string(what) + ": no signal of rank " + std::to_string(rank) + " on " + name() + " (" + std::to_string(count) + " created)");
+    throw graph::GraphError(std::string(what) + ": no signal of rank " + std::to_string(rank) + " on " + name() + " (" +
+                            std::to_string(count) + " created)");
   }
 }
 

@@ -24,7 +24,9 @@ std::vector<std::string> parseNamePath(std::string_view path) {
   while (true) {
     const std::size_t slash = path.find('/', start);
     const std::string_view part = path.substr(start, slash == std::string_view::npos ? path.npos : slash - start);
-    if (part.empty()) throw std::invalid_argument("a name path is CONTEXT/.../OBJECT with no empty part, got '" + std::string(path) + "'");
+    if (part.empty())
+      throw std::invalid_argument("a name path is CONTEXT/.../OBJECT with no empty part, got '" + std::string(path) +
+                                  "'");
     parts.emplace_back(part);
     if (slash == std::string_view::npos) break;
     start = slash + 1;
@@ -61,7 +63,8 @@ void bindName(CosNaming::NamingContext_ptr root, const std::vector<std::string>&
       } catch (const CosNaming::NamingContext::AlreadyBound&) {
         CORBA::Object_var existing = context->resolve(part);
         next = CosNaming::NamingContext::_narrow(existing);
-        if (CORBA::is_nil(next)) throw CorbaError("'" + path[i] + "' is bound in the naming service but is not a context");
+        if (CORBA::is_nil(next))
+          throw CorbaError("'" + path[i] + "' is bound in the naming service but is not a context");
       }
       context = next;
     }

@@ -63,7 +63,8 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
     out.orb.push_back("-ORBendPoint");
     out.orb.push_back(kLoopbackEndpoint);
   }
-  if (out.namingService.empty()) out.namingService = "the NameService of omniORB's configuration ($OMNIORB_CONFIG or /etc/omniORB.cfg)";
+  if (out.namingService.empty())
+    out.namingService = "the NameService of omniORB's configuration ($OMNIORB_CONFIG or /etc/omniORB.cfg)";
   return out;
 }
 

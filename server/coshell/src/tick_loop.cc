@@ -27,8 +27,8 @@ class LoopEntity final : public graph::Entity {
 std::string formatStatistics(const TickStatistics& s) {
   auto us = [](double seconds) { return graph::formatNumber(std::round(seconds * 1e7) / 10); };
   return "periods " + std::to_string(s.ticks) + "\nmean " + us(s.meanPeriod) + "\np50 " + us(s.p50Period) + "\np99 " +
-         us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) +
-         "\nrealtime " + (s.realtime ? "yes" : "no") + "\n";
+         us(s.p99Period) + "\nmax " + us(s.maxPeriod) + "\njobWakeups " + std::to_string(s.jobWakeups) + "\nrealtime " +
+         (s.realtime ? "yes" : "no") + "\n";
 }
 
 TickLoop::TickLoop(graph::Engine& engine, int realtimePriority)
@@ -120,7 +120,9 @@ TickStatistics TickLoop::statistics() const {
   std::sort(sorted.begin(), sorted.end());
   double sum = 0;
   for (std::int64_t p : sorted) sum += static_cast<double>(p);
-  auto at = [&](double q) { return static_cast<double>(sorted[std::min(n - 1, static_cast<std::size_t>(q * static_cast<double>(n)))]) * 1e-9; };
+  auto at = [&](double q) {
+    return static_cast<double>(sorted[std::min(n - 1, static_cast<std::size_t>(q * static_cast<double>(n)))]) * 1e-9;
+  };
   s.meanPeriod = sum / static_cast<double>(n) * 1e-9;
   s.p50Period = at(0.5);
   s.p99Period = at(0.99);

@@ -10,7 +10,7 @@ namespace sot::decision {
 namespace {
 
 // False when a stop was requested before the end of `duration`.
-bool waitWall(std::stop_token stop, std::chrono::milliseconds duration) {
+bool waitWall(const std::stop_token& stop, std::chrono::milliseconds duration) {
   std::mutex mutex;
   std::condition_variable_any woken;
   std::unique_lock lock(mutex);
@@ -20,7 +20,7 @@ bool waitWall(std::stop_token stop, std::chrono::milliseconds duration) {
 
 // Enters the state, steps it until it finishes and leaves it; a failure is the outcome Failed.
 // Nothing when a stop was requested while it waited between two steps.
-std::optional<Finished> runState(State& state, Context& context, std::stop_token stop) {
+std::optional<Finished> runState(State& state, Context& context, const std::stop_token& stop) {
   try {
     state.enter(context);
     std::optional<Finished> finished;
@@ -39,7 +39,7 @@ std::optional<Finished> runState(State& state, Context& context, std::stop_token
 DecisionMachine::DecisionMachine(MachineOptions options, Record& record)
     : options_(std::move(options)), record_(record) {}
 
-void DecisionMachine::run(std::stop_token stop) {
+void DecisionMachine::run(const std::stop_token& stop) {
   Context context(options_, record_);
   for (StateId current = StateId::Starting; !isFinal(current);) {
     const std::unique_ptr<State> state = makeState(current);

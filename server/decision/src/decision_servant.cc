@@ -5,18 +5,12 @@ namespace {
 
 Decision::MachineState idlState(StateId s) {
   switch (s) {
-    case StateId::Starting:
-      return Decision::STARTING;
-    case StateId::Planning:
-      return Decision::PLANNING;
-    case StateId::Walking:
-      return Decision::WALKING;
-    case StateId::Switching:
-      return Decision::SWITCHING;
-    case StateId::Interacting:
-      return Decision::INTERACTING;
-    case StateId::Failed:
-      return Decision::FAILED;
+    case StateId::Starting: return Decision::STARTING;
+    case StateId::Planning: return Decision::PLANNING;
+    case StateId::Walking: return Decision::WALKING;
+    case StateId::Switching: return Decision::SWITCHING;
+    case StateId::Interacting: return Decision::INTERACTING;
+    case StateId::Failed: return Decision::FAILED;
   }
   return Decision::FAILED;
 }

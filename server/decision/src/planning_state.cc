@@ -11,12 +11,9 @@ namespace {
 
 PathPlanner::FirstFoot idlFoot(FirstFoot f) {
   switch (f) {
-    case FirstFoot::Right:
-      return PathPlanner::RIGHT;
-    case FirstFoot::Left:
-      return PathPlanner::LEFT;
-    case FirstFoot::Auto:
-      break;
+    case FirstFoot::Right: return PathPlanner::RIGHT;
+    case FirstFoot::Left: return PathPlanner::LEFT;
+    case FirstFoot::Auto: break;
   }
   return PathPlanner::AUTO;
 }

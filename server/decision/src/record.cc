@@ -16,18 +16,12 @@ std::string line(const Transition& t) {
 
 const char* stateName(StateId state) {
   switch (state) {
-    case StateId::Starting:
-      return "STARTING";
-    case StateId::Planning:
-      return "PLANNING";
-    case StateId::Walking:
-      return "WALKING";
-    case StateId::Switching:
-      return "SWITCHING";
-    case StateId::Interacting:
-      return "INTERACTING";
-    case StateId::Failed:
-      return "FAILED";
+    case StateId::Starting: return "STARTING";
+    case StateId::Planning: return "PLANNING";
+    case StateId::Walking: return "WALKING";
+    case StateId::Switching: return "SWITCHING";
+    case StateId::Interacting: return "INTERACTING";
+    case StateId::Failed: return "FAILED";
   }
   return "?";
 }

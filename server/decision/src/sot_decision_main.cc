@@ -77,37 +77,44 @@ int main(int argc, char** argv) {
   std::string name, coshellName, plannerName, person, firstFoot;
   double connectTimeout = 10;
   po::options_description options;
-  options.add_options()
-      ("help,h", "print this help")
-      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
-      ("name", po::value(&name)->default_value("sot/decision"), "where to register in the naming service (CONTEXT/.../OBJECT)")
-      ("coshell", po::value(&coshellName)->default_value("sot/coshell"), "the coshell's name in the naming service")
-      ("planner", po::value(&plannerName)->default_value("sot/planner"), "the planner's name in the naming service")
-      ("person", po::value(&person), "X,Y,YAW: where the person stands (m, world) and the way they face (degrees)")
-      ("person-signal", po::value(&machine.personSignal),
-       "or a vector signal read with readVector: the person's [x y yaw] (m, m, rad)")
-      ("distance", po::value(&machine.distance)->default_value(0.5), "m, from the person to the robot's waist at the end")
-      ("robot-state", po::value(&machine.robotStateSignal)->default_value("pg.position"),
-       "the robot state signal [x y z roll pitch yaw …] the walk starts from")
-      ("first-foot", po::value(&firstFoot)->default_value("auto"), "auto, right or left: the foot that steps first")
-      ("pg", po::value(&machine.patternGenerator)->default_value("pg"), "the pattern generator entity")
-      ("poll-period", po::value(&machine.pollPeriod)->default_value(1.0), "s of robot time between two readings of pg.inprocess")
-      ("walk-timeout", po::value(&machine.walkTimeout)->default_value(600),
-       "s of robot time: a walk still in process after that is a failure")
-      ("interaction-script", po::value(&machine.scriptPath)->default_value("scripts/interact.sot"),
-       "the script run through the coshell once the walk is over (read here, sent whole)")
-      ("connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")
-      ("exit-when-finished", "exit once INTERACTING (status 0) or FAILED (status 1)");
+  options.add_options()("help,h", "print this help")(
+      "naming", po::value<std::string>(),
+      "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")(
+      "name", po::value(&name)->default_value("sot/decision"),
+      "where to register in the naming service (CONTEXT/.../OBJECT)")(
+      "coshell", po::value(&coshellName)->default_value("sot/coshell"), "the coshell's name in the naming service")(
+      "planner", po::value(&plannerName)->default_value("sot/planner"), "the planner's name in the naming service")(
+      "person", po::value(&person), "X,Y,YAW: where the person stands (m, world) and the way they face (degrees)")(
+      "person-signal", po::value(&machine.personSignal),
+      "or a vector signal read with readVector: the person's [x y yaw] (m, m, rad)")(
+      "distance", po::value(&machine.distance)->default_value(0.5),
+      "m, from the person to the robot's waist at the end")(
+      "robot-state", po::value(&machine.robotStateSignal)->default_value("pg.position"),
+      "the robot state signal [x y z roll pitch yaw …] the walk starts from")(
+      "first-foot", po::value(&firstFoot)->default_value("auto"), "auto, right or left: the foot that steps first")(
+      "pg", po::value(&machine.patternGenerator)->default_value("pg"), "the pattern generator entity")(
+      "poll-period", po::value(&machine.pollPeriod)->default_value(1.0),
+      "s of robot time between two readings of pg.inprocess")(
+      "walk-timeout", po::value(&machine.walkTimeout)->default_value(600),
+      "s of robot time: a walk still in process after that is a failure")(
+      "interaction-script", po::value(&machine.scriptPath)->default_value("scripts/interact.sot"),
+      "the script run through the coshell once the walk is over (read here, sent whole)")(
+      "connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")(
+      "exit-when-finished", "exit once INTERACTING (status 0) or FAILED (status 1)");
   po::variables_map vm;
   try {
     args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end())).options(options).run(), vm);
+    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
+                  .options(options)
+                  .run(),
+              vm);
     po::notify(vm);
     if (vm.count("help")) {
       std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Server);
       return 0;
     }
-    if (vm.count("person") == vm.count("person-signal")) throw std::invalid_argument("give either --person or --person-signal");
+    if (vm.count("person") == vm.count("person-signal"))
+      throw std::invalid_argument("give either --person or --person-signal");
     if (vm.count("person")) machine.person = parsePerson(person);
     machine.firstFoot = parseFoot(firstFoot);
     if (!(machine.pollPeriod > 0)) throw std::invalid_argument("--poll-period must be positive");
@@ -142,7 +149,7 @@ int main(int argc, char** argv) {
   std::cout << "sot-decision: serving " << name << " in the naming service at " << args.namingService << std::endl;
 
   const bool exitWhenFinished = vm.count("exit-when-finished") > 0;
-  std::jthread decision([&](std::stop_token stop) {
+  std::jthread decision([&](const std::stop_token& stop) {
     sot::decision::DecisionMachine(machine, record).run(stop);
     // The signal wakes main's wait; it is the process's, not this thread's (which blocks it).
     if (exitWhenFinished && !stop.stop_requested()) kill(getpid(), SIGTERM);

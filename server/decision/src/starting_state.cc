@@ -37,7 +37,7 @@ std::optional<Finished> StartingState::step(Context& context) {
     if (CORBA::is_nil(planner)) {
       throw Failure("'" + context.plannerName + "' in the naming service is not a PathPlanner::Planner");
     }
-    context.planner = std::make_unique<PlannerReference>(planner);
+    context.planner = std::make_unique<PlannerReference>(PlannerReference{planner});
   } catch (const coshell::CorbaError& error) {
     why = error.what();
   } catch (const CORBA::Exception& error) {

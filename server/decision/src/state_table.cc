@@ -41,17 +41,12 @@ bool isFinal(StateId state) {
 
 std::unique_ptr<State> makeState(StateId state) {
   switch (state) {
-    case StateId::Starting:
-      return std::make_unique<StartingState>();
-    case StateId::Planning:
-      return std::make_unique<PlanningState>();
-    case StateId::Walking:
-      return std::make_unique<WalkingState>();
-    case StateId::Switching:
-      return std::make_unique<SwitchingState>();
+    case StateId::Starting: return std::make_unique<StartingState>();
+    case StateId::Planning: return std::make_unique<PlanningState>();
+    case StateId::Walking: return std::make_unique<WalkingState>();
+    case StateId::Switching: return std::make_unique<SwitchingState>();
     case StateId::Interacting:
-    case StateId::Failed:
-      break;
+    case StateId::Failed: break;
   }
   return nullptr;
 }

@@ -11,9 +11,8 @@ namespace {
 class EngineEntity final : public Entity {
  public:
   explicit EngineEntity(Engine& engine) : Entity("engine") {
-    addCommand("time", {}, "print the current tick", [&engine](const CommandArgs&) {
-      return std::to_string(engine.time()) + "\n";
-    });
+    addCommand("time", {}, "print the current tick",
+               [&engine](const CommandArgs&) { return std::to_string(engine.time()) + "\n"; });
     addCommand("dt", {{"SECONDS", ArgKind::Number, true}}, "print, or set, the control period in seconds",
                [&engine](const CommandArgs& args) {
                  if (args.has(0)) engine.setDt(args.number(0));
@@ -23,7 +22,8 @@ class EngineEntity final : public Entity {
                "advance the clock N ticks (default 1); refused while a control loop owns the engine",
                [&engine](const CommandArgs& args) {
                  const long n = args.has(0) ? args.integer(0) : 1;
-                 if (n < 0 || n > 100000000) throw GraphError("engine.tick: N must be in [0, 1e8], got " + args.text(0));
+                 if (n < 0 || n > 100000000)
+                   throw GraphError("engine.tick: N must be in [0, 1e8], got " + args.text(0));
                  if (engine.loopOwned()) throw GraphError("engine.tick: a control loop is ticking this engine");
                  for (long i = 0; i < n; ++i) engine.tick();
                  return std::string();
@@ -36,9 +36,7 @@ class EngineEntity final : public Entity {
 
 }  // namespace
 
-Engine::Engine() : pool_(std::make_unique<Pool>(*this)) {
-  pool_->add(std::make_unique<EngineEntity>(*this), "Engine");
-}
+Engine::Engine() : pool_(std::make_unique<Pool>(*this)) { pool_->add(std::make_unique<EngineEntity>(*this), "Engine"); }
 
 Engine::~Engine() {
   {
@@ -50,7 +48,8 @@ Engine::~Engine() {
 }
 
 void Engine::setDt(double dt) {
-  if (!(dt > 0) || !std::isfinite(dt)) throw GraphError("dt must be a positive number of seconds, got " + formatNumber(dt));
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw GraphError("dt must be a positive number of seconds, got " + formatNumber(dt));
   dt_ = dt;
 }
 

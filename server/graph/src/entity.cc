@@ -35,7 +35,9 @@ Entity::~Entity() {
 
 void Entity::registerSignal(SignalBase* s) { signals_.push_back(s); }
 
-void Entity::unregisterSignal(SignalBase* s) { signals_.erase(std::remove(signals_.begin(), signals_.end(), s), signals_.end()); }
+void Entity::unregisterSignal(SignalBase* s) {
+  signals_.erase(std::remove(signals_.begin(), signals_.end(), s), signals_.end());
+}
 
 SignalBase* Entity::findSignal(std::string_view name) const {
   for (SignalBase* s : signals_) {
@@ -87,7 +89,10 @@ std::string Entity::runCommand(std::string_view name, std::span<const std::strin
   }
   const std::string where = name_ + "." + command->name;
   if (args.size() < required || (!unbounded && args.size() > most)) {
-    throw GraphError(where + ": expected " + (unbounded ? "at least " : required == most ? "" : "from ") +
+    throw GraphError(where + ": expected " +
+                     (unbounded          ? "at least "
+                      : required == most ? ""
+                                         : "from ") +
                      std::to_string(required) + (unbounded || required == most ? "" : " to " + std::to_string(most)) +
                      " argument" + (most == 1 && !unbounded ? "" : "s") + ", got " + std::to_string(args.size()) +
                      " (usage: " + command->usage() + ")");
@@ -158,7 +163,8 @@ Engine& Entity::engine() const {
 void Entity::removeDynamicSignal(std::string_view name) {
   auto it = std::find_if(dynamicSignals_.begin(), dynamicSignals_.end(),
                          [&](const std::unique_ptr<SignalBase>& s) { return s->name() == name; });
-  if (it == dynamicSignals_.end()) throw GraphError("entity '" + name_ + "' has no signal '" + std::string(name) + "' to remove");
+  if (it == dynamicSignals_.end())
+    throw GraphError("entity '" + name_ + "' has no signal '" + std::string(name) + "' to remove");
   dynamicSignals_.erase(it);
 }
 
@@ -180,13 +186,9 @@ std::string argLabel(const Command& c, std::size_t i) {
 }
 }  // namespace
 
-double CommandArgs::number(std::size_t i) const {
-  return parseNumber(text(i), where() + ": " + argLabel(command_, i));
-}
+double CommandArgs::number(std::size_t i) const { return parseNumber(text(i), where() + ": " + argLabel(command_, i)); }
 
-long CommandArgs::integer(std::size_t i) const {
-  return parseInteger(text(i), where() + ": " + argLabel(command_, i));
-}
+long CommandArgs::integer(std::size_t i) const { return parseInteger(text(i), where() + ": " + argLabel(command_, i)); }
 
 Entity& CommandArgs::entity(std::size_t i) const {
   const std::string& name = text(i);

@@ -98,8 +98,9 @@ Entity& Pool::create(const std::string& className, const std::string& name) {
   ClassInfo info;
   if (!ClassRegistry::instance().find(className, info)) {
     const std::vector<std::string> classes = ClassRegistry::instance().classNames();
-    throw GraphError("unknown entity class '" + className + "'" + didYouMean(className, classes) +
-                     (classes.empty() ? " (no plugin is loaded: loadPlugin NAME)" : " ('pool.listClasses' lists them)"));
+    throw GraphError(
+        "unknown entity class '" + className + "'" + didYouMean(className, classes) +
+        (classes.empty() ? " (no plugin is loaded: loadPlugin NAME)" : " ('pool.listClasses' lists them)"));
   }
   if (!isValidEntityName(name)) {
     throw GraphError("invalid entity name '" + name + "': use a letter or '_' then letters, digits, '_' or '-'");
@@ -176,8 +177,9 @@ std::vector<std::string> Pool::names() const {
 }
 
 std::string Pool::graphviz() const {
-  std::string dot = "digraph sot {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
-                    "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  std::string dot =
+      "digraph sot {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
+      "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   const std::vector<Entity*> all = entities();
   for (const Entity* e : all) {
     if (isBuiltIn(*e)) continue;
@@ -189,8 +191,7 @@ std::string Pool::graphviz() const {
   for (const Entity* e : all) {
     const std::vector<const Entity*> stack = e->stackedTasks();
     if (stack.empty()) continue;
-    dot += "  subgraph " + dotId("cluster_" + e->name()) + " {\n    label=" + dotId(e->name()) +
-           ";\n    color=blue;\n";
+    dot += "  subgraph " + dotId("cluster_" + e->name()) + " {\n    label=" + dotId(e->name()) + ";\n    color=blue;\n";
     for (const Entity* task : stack) dot += "    " + dotId(task->name()) + ";\n";
     for (std::size_t i = 1; i < stack.size(); ++i) {
       dot += "    " + dotId(stack[i - 1]->name()) + " -> " + dotId(stack[i]->name()) +
@@ -205,8 +206,8 @@ std::string Pool::graphviz() const {
     for (const SignalBase* s : e->signals()) {
       const SignalBase* src = s->source();
       if (src) {
-        dot += "  " + dotId(src->owner().name()) + " -> " + dotId(e->name()) + " [label=" +
-               dotId(src->name() + " -> " + s->name()) + "];\n";
+        dot += "  " + dotId(src->owner().name()) + " -> " + dotId(e->name()) +
+               " [label=" + dotId(src->name() + " -> " + s->name()) + "];\n";
       }
       if (s->type() == SignalType::EntityRef && s->isInput() && !src && s->hasValue()) {
         auto* ref = static_cast<Input<EntityRef>*>(const_cast<SignalBase*>(s));

@@ -53,8 +53,8 @@ void SignalBase::assign(const Value&) {
 }
 
 void throwTypeMismatch(const SignalBase& target, const Value& value) {
-  throw GraphError("cannot set " + target.path() + ": it holds a " + std::string(typeName(target.type())) +
-                   ", not a " + std::string(typeName(static_cast<SignalType>(value.index()))));
+  throw GraphError("cannot set " + target.path() + ": it holds a " + std::string(typeName(target.type())) + ", not a " +
+                   std::string(typeName(static_cast<SignalType>(value.index()))));
 }
 
 void SignalBase::plug(SignalBase& source) {
@@ -63,12 +63,12 @@ void SignalBase::plug(SignalBase& source) {
   }
   if (&source == this) throw GraphError("cannot plug " + path() + " into itself");
   if (source.type() != type()) {
-    throw GraphError("cannot plug " + source.path() + " (" + std::string(typeName(source.type())) + ") into " +
-                     path() + " (" + std::string(typeName(type())) + "): the types differ");
+    throw GraphError("cannot plug " + source.path() + " (" + std::string(typeName(source.type())) + ") into " + path() +
+                     " (" + std::string(typeName(type())) + "): the types differ");
   }
   if (isUpstreamOf(source)) {
-    throw GraphError("cannot plug " + source.path() + " into " + path() + ": " + source.path() +
-                     " is computed from " + path() + ", so the plug would close a cycle");
+    throw GraphError("cannot plug " + source.path() + " into " + path() + ": " + source.path() + " is computed from " +
+                     path() + ", so the plug would close a cycle");
   }
   detachSource();
   source_ = &source;

@@ -123,7 +123,9 @@ Matrix readMatrix(Reader& r) {
     r.expect('(');
     for (long j = 0; j < cols; ++j) {
       if (j > 0) {
-        if (r.accept(')')) r.fail("row " + std::to_string(i + 1) + " has " + std::to_string(j) + " numbers, expected " + std::to_string(cols));
+        if (r.accept(')'))
+          r.fail("row " + std::to_string(i + 1) + " has " + std::to_string(j) + " numbers, expected " +
+                 std::to_string(cols));
         r.expect(',');
       }
       m(i, j) = r.number();

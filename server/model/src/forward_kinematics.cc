@@ -9,8 +9,7 @@ namespace sot::model {
 namespace {
 
 // Columns a, b of R ← rotated by the angle (c = cos, s = sin) about the third axis.
-template <int a, int b>
-inline void turnColumns(Eigen::Isometry3d::LinearPart R, double c, double s) {
+template <int a, int b> inline void turnColumns(Eigen::Isometry3d::LinearPart R, double c, double s) {
   const Eigen::Vector3d first = R.col(a);
   R.col(a) = c * first + s * R.col(b);
   R.col(b) = c * R.col(b) - s * first;

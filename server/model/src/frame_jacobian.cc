@@ -15,8 +15,8 @@ void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFra
   const Eigen::Isometry3d& placement = data.framePlacements[static_cast<std::size_t>(frame)];
   const Eigen::Vector3d& origin = placement.translation();
   // World, or the frame's own axes: both blocks are rotated by Rᵀ.
-  const Eigen::Matrix3d toFrame =
-      reference == ReferenceFrame::Local ? Eigen::Matrix3d(placement.linear().transpose()) : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d toFrame = reference == ReferenceFrame::Local ? Eigen::Matrix3d(placement.linear().transpose())
+                                                                     : Eigen::Matrix3d::Identity();
 
   // Base: v = ṗ + ω × (o − p), ω = E·rpẏ.
   const Eigen::Matrix3d& E = data.rpyRatesToAngularVelocity;
@@ -25,7 +25,8 @@ void frameJacobian(const Model& model, const Data& data, int frame, ReferenceFra
   J.block<3, 3>(0, 3).noalias() = toFrame * (-SpatialInertia::skew(lever) * E);
   J.block<3, 3>(3, 3).noalias() = toFrame * E;
 
-  for (int i = model.frames[static_cast<std::size_t>(frame)].body; i > 0; i = model.bodies[static_cast<std::size_t>(i)].parent) {
+  for (int i = model.frames[static_cast<std::size_t>(frame)].body; i > 0;
+       i = model.bodies[static_cast<std::size_t>(i)].parent) {
     const auto b = static_cast<std::size_t>(i);
     const Eigen::Vector3d& axis = data.worldAxes[b];
     const int column = model.bodies[b].velocityIndex;

@@ -32,7 +32,8 @@ std::vector<JointElement> readJointsInDocumentOrder(const std::string& xml, cons
                      std::to_string(document.ErrorRow()));
   }
   const TiXmlElement* robot = document.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot") throw ModelError(source + ": not a valid URDF: no <robot> element");
+  if (!robot || std::string(robot->Value()) != "robot")
+    throw ModelError(source + ": not a valid URDF: no <robot> element");
 
   std::set<std::string> links;
   for (const TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
@@ -40,12 +41,14 @@ std::vector<JointElement> readJointsInDocumentOrder(const std::string& xml, cons
   }
   std::vector<JointElement> joints;
   std::map<std::string, std::string> parentJointOf;
-  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
     const auto attribute = [&](const TiXmlElement* element, const char* name) -> std::string {
       const char* value = element ? element->Attribute(name) : nullptr;
       return value ? value : "";
     };
-    JointElement j{attribute(joint, "name"), attribute(joint, "type"), attribute(joint->FirstChildElement("parent"), "link"),
+    JointElement j{attribute(joint, "name"), attribute(joint, "type"),
+                   attribute(joint->FirstChildElement("parent"), "link"),
                    attribute(joint->FirstChildElement("child"), "link")};
     for (const std::string* link : {&j.parent, &j.child}) {
       if (!links.contains(*link)) {
@@ -86,7 +89,8 @@ std::vector<JointElement> readJointsInDocumentOrder(const std::string& xml, cons
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
 }
@@ -148,7 +152,9 @@ class ModelBuilder {
     }
     model_.nq = model_.nv = 6 + static_cast<int>(model_.jointNames.size());
     model_.bodyOfRank.assign(model_.jointNames.size() + 1, 0);
-    const auto toVector = [](const std::vector<double>& v) { return Eigen::VectorXd::Map(v.data(), static_cast<Eigen::Index>(v.size())); };
+    const auto toVector = [](const std::vector<double>& v) {
+      return Eigen::VectorXd::Map(v.data(), static_cast<Eigen::Index>(v.size()));
+    };
     model_.lowerPositionLimits = toVector(lower);
     model_.upperPositionLimits = toVector(upper);
     model_.velocityLimits = toVector(velocity);

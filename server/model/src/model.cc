@@ -23,9 +23,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-template <class Names>
-std::string unknownName(const std::string& kind, const std::string& name, const std::string& source,
-                        const Names& names) {
+template <class Names> std::string unknownName(const std::string& kind, const std::string& name,
+                                               const std::string& source, const Names& names) {
   std::string message = "unknown " + kind + " '" + name + "' in " + source;
   const auto closest = std::min_element(names.begin(), names.end(), [&](const auto& a, const auto& b) {
     return editDistance(name, a) < editDistance(name, b);
@@ -56,8 +55,8 @@ int Model::frameIndex(const std::string& name) const {
 
 int Model::bodyOfJoint(int rank) const {
   if (rank < 0 || rank >= static_cast<int>(bodyOfRank.size())) {
-    throw ModelError("joint rank " + std::to_string(rank) + " out of range in " + source + ": ranks go from 0 (free-flyer) to " +
-                     std::to_string(bodyOfRank.size() - 1));
+    throw ModelError("joint rank " + std::to_string(rank) + " out of range in " + source +
+                     ": ranks go from 0 (free-flyer) to " + std::to_string(bodyOfRank.size() - 1));
   }
   return bodyOfRank[static_cast<std::size_t>(rank)];
 }

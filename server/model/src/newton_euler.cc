@@ -32,7 +32,8 @@ void newtonEulerPasses(const Model& model, Data& data, const ConstVectorRef& q, 
   const Eigen::Vector3d pDot = velocity.head<3>(), rpyDot = velocity.segment<3>(3);
   const Eigen::Matrix3d& E = data.rpyRatesToAngularVelocity;
   const Eigen::Vector3d omega = E * rpyDot;
-  const Eigen::Vector3d omegaDot = E * acceleration.segment<3>(3) + rpyRatesToAngularVelocityDerivative(rpy, rpyDot) * rpyDot;
+  const Eigen::Vector3d omegaDot =
+      E * acceleration.segment<3>(3) + rpyRatesToAngularVelocityDerivative(rpy, rpyDot) * rpyDot;
   data.velocities[0] << pDot + p.cross(omega), omega;
   // Gravity enters as an upward acceleration of the base (a uniform field at every point).
   data.accelerations[0] << acceleration.head<3>() + pDot.cross(omega) + p.cross(omegaDot) - model.gravity, omegaDot;

@@ -9,9 +9,9 @@
 namespace sot::planner {
 namespace {
 
-constexpr double kPositionTolerance = 1e-3;             // m: a goal this close needs no walk
+constexpr double kPositionTolerance = 1e-3;                     // m: a goal this close needs no walk
 constexpr double kYawTolerance = 0.1 * std::numbers::pi / 180;  // rad
-constexpr double kLimitSlack = 1e-9;                    // the pattern generator's own slack
+constexpr double kLimitSlack = 1e-9;                            // the pattern generator's own slack
 
 double radians(double degrees) { return degrees * std::numbers::pi / 180; }
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
@@ -134,13 +134,15 @@ void checkParameters(const PlannerParameters& p) {
   auto require = [](bool ok, const std::string& why) {
     if (!ok) throw PlanningError("planner parameters: " + why);
   };
-  require(std::isfinite(p.maxStride) && p.maxStride > 0, "the stride limit must be positive, got " + number(p.maxStride));
+  require(std::isfinite(p.maxStride) && p.maxStride > 0,
+          "the stride limit must be positive, got " + number(p.maxStride));
   require(std::isfinite(p.maxTurnDegrees) && p.maxTurnDegrees > 0 && p.maxTurnDegrees <= 90,
           "the turn limit must be in (0, 90] degrees, got " + number(p.maxTurnDegrees));
   require(std::isfinite(p.minLateralGap) && p.minLateralGap >= 0,
           "the lateral gap must be at least 0, got " + number(p.minLateralGap));
-  require(std::isfinite(p.feetWidth) && p.feetWidth > p.minLateralGap,
-          "the feet width (" + number(p.feetWidth) + " m) must exceed the lateral gap (" + number(p.minLateralGap) + " m)");
+  require(
+      std::isfinite(p.feetWidth) && p.feetWidth > p.minLateralGap,
+      "the feet width (" + number(p.feetWidth) + " m) must exceed the lateral gap (" + number(p.minLateralGap) + " m)");
   require(std::isfinite(p.ankleForward), "the ankle offset must be finite, got " + number(p.ankleForward));
   require(p.maxSteps >= 3, "a plan must be allowed at least 3 steps, got " + std::to_string(p.maxSteps));
 }
@@ -161,7 +163,8 @@ std::string stepInfeasibility(const Step& step, Foot support, const PlannerParam
            number(p.minLateralGap) + " m)";
   }
   const double stride = std::hypot(step.dx, step.dy - side * p.feetWidth);
-  if (stride > p.maxStride + kLimitSlack) return "stride of " + number(stride) + " m (at most " + number(p.maxStride) + " m)";
+  if (stride > p.maxStride + kLimitSlack)
+    return "stride of " + number(stride) + " m (at most " + number(p.maxStride) + " m)";
   if (std::abs(step.dthetaDegrees) > p.maxTurnDegrees + kLimitSlack) {
     return "turn of " + number(step.dthetaDegrees) + "° (at most " + number(p.maxTurnDegrees) + "°)";
   }
@@ -178,15 +181,17 @@ std::vector<Step> planFootsteps(const Pose2d& start, const Pose2d& goal, std::op
   if (distance <= kPositionTolerance && std::abs(turn) <= kYawTolerance) return {};
 
   // A straight walk needs at least this many increments, whatever the way; each adds a step.
-  const double fewest = std::max(incrementsFor(distance, p.maxStride), incrementsFor(std::abs(turn), radians(p.maxTurnDegrees)));
+  const double fewest =
+      std::max(incrementsFor(distance, p.maxStride), incrementsFor(std::abs(turn), radians(p.maxTurnDegrees)));
   if (fewest + 2 > p.maxSteps) {
-    throw PlanningError("the goal " + describe(goal) + " is " + number(distance) + " m from the start " + describe(start) +
-                        ": at least " + number(fewest + 2) + " steps, more than the " + std::to_string(p.maxSteps) +
-                        " of a plan");
+    throw PlanningError("the goal " + describe(goal) + " is " + number(distance) + " m from the start " +
+                        describe(start) + ": at least " + number(fewest + 2) + " steps, more than the " +
+                        std::to_string(p.maxSteps) + " of a plan");
   }
 
   const Foot preferred = preferredFirstSwing(start, goal);
-  std::vector<Foot> feet = firstSwing ? std::vector<Foot>{*firstSwing} : std::vector<Foot>{preferred, otherFoot(preferred)};
+  std::vector<Foot> feet =
+      firstSwing ? std::vector<Foot>{*firstSwing} : std::vector<Foot>{preferred, otherFoot(preferred)};
   std::vector<Step> best;
   std::string refusal;
   for (const Foot foot : feet) {
@@ -206,8 +211,8 @@ std::vector<Step> planFootsteps(const Pose2d& start, const Pose2d& goal, std::op
   }
   if (best.empty()) throw PlanningError("no plan to " + describe(goal) + " within the step limits: " + refusal);
   if (best.size() > static_cast<std::size_t>(p.maxSteps)) {
-    throw PlanningError("the goal " + describe(goal) + " needs " + std::to_string(best.size()) + " steps, more than the " +
-                        std::to_string(p.maxSteps) + " of a plan");
+    throw PlanningError("the goal " + describe(goal) + " needs " + std::to_string(best.size()) +
+                        " steps, more than the " + std::to_string(p.maxSteps) + " of a plan");
   }
   return best;
 }

@@ -9,12 +9,9 @@ Pose2d poseOf(const PathPlanner::Pose2D& p) { return {p.x, p.y, p.yaw}; }
 
 std::optional<Foot> footOf(PathPlanner::FirstFoot f) {
   switch (f) {
-    case PathPlanner::RIGHT:
-      return Foot::Right;
-    case PathPlanner::LEFT:
-      return Foot::Left;
-    default:
-      return std::nullopt;
+    case PathPlanner::RIGHT: return Foot::Right;
+    case PathPlanner::LEFT: return Foot::Left;
+    default: return std::nullopt;
   }
 }
 

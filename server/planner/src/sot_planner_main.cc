@@ -42,24 +42,33 @@ int main(int argc, char** argv) {
   std::string name;
   sot::planner::PlannerParameters parameters;
   po::options_description options;
-  options.add_options()
-      ("help,h", "print this help")
-      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
-      ("name", po::value(&name)->default_value("sot/planner"), "where to register in the naming service (CONTEXT/.../OBJECT)")
-      ("max-stride", po::value(&parameters.maxStride)->default_value(parameters.maxStride, shown(parameters.maxStride)),
-       "m, swing ankle from its place beside the support ankle")
-      ("max-turn", po::value(&parameters.maxTurnDegrees)->default_value(parameters.maxTurnDegrees, shown(parameters.maxTurnDegrees)), "degrees per step")
-      ("min-lateral-gap", po::value(&parameters.minLateralGap)->default_value(parameters.minLateralGap, shown(parameters.minLateralGap)),
-       "m, ankles across the support foot's axis (less: the feet cross)")
-      ("feet-width", po::value(&parameters.feetWidth)->default_value(parameters.feetWidth, shown(parameters.feetWidth)), "m, ankle to ankle, standing")
-      ("ankle-forward", po::value(&parameters.ankleForward)->default_value(parameters.ankleForward, shown(parameters.ankleForward)),
-       "m, ankles ahead of the waist's ground projection, standing")
-      ("max-steps", po::value(&parameters.maxSteps)->default_value(parameters.maxSteps), "triples of a plan at most");
+  options.add_options()("help,h", "print this help")(
+      "naming", po::value<std::string>(),
+      "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")(
+      "name", po::value(&name)->default_value("sot/planner"),
+      "where to register in the naming service (CONTEXT/.../OBJECT)")(
+      "max-stride", po::value(&parameters.maxStride)->default_value(parameters.maxStride, shown(parameters.maxStride)),
+      "m, swing ankle from its place beside the support ankle")(
+      "max-turn",
+      po::value(&parameters.maxTurnDegrees)->default_value(parameters.maxTurnDegrees, shown(parameters.maxTurnDegrees)),
+      "degrees per step")(
+      "min-lateral-gap",
+      po::value(&parameters.minLateralGap)->default_value(parameters.minLateralGap, shown(parameters.minLateralGap)),
+      "m, ankles across the support foot's axis (less: the feet cross)")(
+      "feet-width", po::value(&parameters.feetWidth)->default_value(parameters.feetWidth, shown(parameters.feetWidth)),
+      "m, ankle to ankle, standing")(
+      "ankle-forward",
+      po::value(&parameters.ankleForward)->default_value(parameters.ankleForward, shown(parameters.ankleForward)),
+      "m, ankles ahead of the waist's ground projection, standing")(
+      "max-steps", po::value(&parameters.maxSteps)->default_value(parameters.maxSteps), "triples of a plan at most");
   po::variables_map vm;
   std::vector<std::string> namePath;
   try {
     args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end())).options(options).run(), vm);
+    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
+                  .options(options)
+                  .run(),
+              vm);
     po::notify(vm);
     namePath = sot::coshell::parseNamePath(name);
     sot::planner::checkParameters(parameters);

@@ -25,8 +25,7 @@ namespace sot::core {
 namespace {
 
 // SOT_ENTITY_CLASS pastes its type into a variable name, which a template-id cannot be part of.
-template <class Operation>
-std::unique_ptr<graph::Entity> makeBinaryOperator(const std::string& name) {
+template <class Operation> std::unique_ptr<graph::Entity> makeBinaryOperator(const std::string& name) {
   return std::make_unique<BinaryOperator<Operation>>(name);
 }
 
@@ -44,9 +43,9 @@ SOT_ENTITY_CLASS(StackOfTasks, "SOT");
 static const graph::ClassRegistration registrationVectorSum{"Add", makeBinaryOperator<VectorSum>};
 static const graph::ClassRegistration registrationVectorDifference{"Substract", makeBinaryOperator<VectorDifference>};
 static const graph::ClassRegistration registrationMatrixVectorProduct{"Multiply_matrix_vector",
-                                                               makeBinaryOperator<MatrixVectorProduct>};
+                                                                      makeBinaryOperator<MatrixVectorProduct>};
 static const graph::ClassRegistration registrationHomogeneousProduct{"Multiply_of_homogeneous",
-                                                              makeBinaryOperator<HomogeneousProduct>};
+                                                                     makeBinaryOperator<HomogeneousProduct>};
 SOT_ENTITY_CLASS(Selec_of_vector, "Selec_of_vector");
 SOT_ENTITY_CLASS(Selec_of_matrix, "Selec_of_matrix");
 SOT_ENTITY_CLASS(Inverse, "Inverse");

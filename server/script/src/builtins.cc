@@ -44,13 +44,15 @@ std::vector<std::string> builtinNames() {
 
 const std::vector<BuiltinInfo>& builtinTable() {
   static const std::vector<BuiltinInfo> table{
-      {"loadPlugin", "loadPlugin NAME", "load the entity classes of a plugin (NAME.so in the plugin path, or a path)", 1, 1},
+      {"loadPlugin", "loadPlugin NAME", "load the entity classes of a plugin (NAME.so in the plugin path, or a path)",
+       1, 1},
       {"unloadPlugin", "unloadPlugin NAME", "unload a plugin; refused while entities of its classes exist", 1, 1},
       {"new", "new CLASS NAME", "create an entity", 2, 2},
       {"destroy", "destroy NAME", "destroy an entity; inputs plugged into it are unplugged", 1, 1},
       {"plug", "plug A.out B.in", "connect the signal A.out to the input B.in (same type)", 2, 2},
       {"unplug", "unplug B.in", "disconnect an input", 1, 1},
-      {"set", "set E.sig VALUE", "make an input hold a constant (the rest of the line, in the literal syntax)", 2, kAny},
+      {"set", "set E.sig VALUE", "make an input hold a constant (the rest of the line, in the literal syntax)", 2,
+       kAny},
       {"get", "get E.sig", "print the current value of a signal, in the literal syntax", 1, 1},
       {"compute", "compute E.sig [T]", "force the evaluation of a signal at tick T (default: now)", 1, 2},
       {"run", "run FILE", "run a script (a relative FILE is found beside the including script)", 1, 1},
@@ -79,13 +81,14 @@ void LineExecutor::execute(const LexedLine& line, const std::filesystem::path& f
     runEntityCommand(line, out);
     return;
   }
-  if (!isPlainWord(first)) throw graph::GraphError("unknown command " + quotedWord(first) + " ('help' lists the commands)");
+  if (!isPlainWord(first))
+    throw graph::GraphError("unknown command " + quotedWord(first) + " ('help' lists the commands)");
   if (engine_.pool().find(first)) {
     throw graph::GraphError("'" + first + "' is an entity, not a command: write " + first + ".COMMAND ('" + first +
-                     ".help' lists them)");
+                            ".help' lists them)");
   }
   throw graph::GraphError("unknown command '" + first + "'" + graph::didYouMean(first, builtinNames()) +
-                   " ('help' lists the commands)");
+                          " ('help' lists the commands)");
 }
 
 graph::Entity& LineExecutor::entityNamed(const std::string& word) const {
@@ -127,7 +130,7 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
     if (!isPlainWord(w[1].text)) throw graph::GraphError("new: unknown entity class " + quotedWord(w[1].text));
     if (!graph::isValidEntityName(w[2].text)) {
       throw graph::GraphError("new: invalid entity name " + quotedWord(w[2].text) +
-                       ": use a letter or '_' then letters, digits, '_' or '-'");
+                              ": use a letter or '_' then letters, digits, '_' or '-'");
     }
     pool.create(w[1].text, w[2].text);
   } else if (name == "destroy") {
@@ -141,7 +144,8 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
   } else if (name == "set") {
     graph::SignalBase& target = signalNamed(w[1].text);
     if (!target.isInput()) {
-      throw graph::GraphError("set: " + target.path() + " is an output signal: it cannot be set (set an input instead)");
+      throw graph::GraphError("set: " + target.path() +
+                              " is an output signal: it cannot be set (set an input instead)");
     }
     const std::string_view text = line.restAfter(1);
     graph::Value value;
@@ -180,8 +184,9 @@ std::string LineExecutor::help(const std::vector<Word>& words) const {
   if (words.size() == 1) {
     std::string text = "Commands:\n";
     for (const BuiltinInfo& b : builtinTable()) text += "- " + std::string(b.usage) + ": " + std::string(b.help) + "\n";
-    text += "- ENTITY.COMMAND ARGS...: a command of an entity ('pool.list' lists the entities, "
-            "'ENTITY.help' their commands)\n";
+    text +=
+        "- ENTITY.COMMAND ARGS...: a command of an entity ('pool.list' lists the entities, "
+        "'ENTITY.help' their commands)\n";
     return text;
   }
   const std::string& topic = words[1].text;
@@ -203,7 +208,7 @@ std::string LineExecutor::help(const std::vector<Word>& words) const {
     for (const graph::Command& c : entity.commands()) names.push_back(c.name);
     for (const graph::SignalBase* s : entity.signals()) names.push_back(s->name());
     throw graph::GraphError("help: entity '" + entity.name() + "' has no command or signal " + quotedWord(command) +
-                     (isPlainWord(command) ? graph::didYouMean(command, names) : ""));
+                            (isPlainWord(command) ? graph::didYouMean(command, names) : ""));
   }
   if (isPlainWord(topic)) {
     if (graph::Entity* entity = engine_.pool().find(topic)) return entity->helpText();
@@ -221,7 +226,7 @@ void LineExecutor::runEntityCommand(const LexedLine& line, std::string& out) {
   const std::string command = first.substr(dot + 1);
   if (!isPlainWord(command)) {
     throw graph::GraphError("unknown command " + quotedWord(command) + " of entity '" + entity.name() + "' ('" +
-                     entity.name() + ".help' lists them)");
+                            entity.name() + ".help' lists them)");
   }
   std::vector<std::string> args;
   for (std::size_t i = 1; i < line.words.size(); ++i) args.push_back(line.words[i].text);

@@ -29,7 +29,8 @@ const BuiltinInfo* findBuiltin(std::string_view name);
 class LineExecutor {
  public:
   // Runs the script at `path` (already resolved), shown in messages as `shownName`.
-  using RunFile = std::function<void(const std::filesystem::path& path, const std::string& shownName, std::string& out)>;
+  using RunFile =
+      std::function<void(const std::filesystem::path& path, const std::string& shownName, std::string& out)>;
 
   LineExecutor(graph::Engine& engine, RunFile runFile);
   // `folder` resolves a relative `run FILE`; what the line prints is appended to `out`.

@@ -24,8 +24,7 @@ std::string boundedMessage(const char* what) {
 }
 
 // Pops what a scope pushed, however the scope is left.
-template <class T>
-class PushedFor {
+template <class T> class PushedFor {
  public:
   PushedFor(std::vector<T>& stack, T value) : stack_(stack) { stack_.push_back(std::move(value)); }
   ~PushedFor() { stack_.pop_back(); }

@@ -9,7 +9,7 @@
 namespace sot::script {
 
 struct Word {
-  std::string text;      // quotes removed, escapes decoded
+  std::string text;       // quotes removed, escapes decoded
   std::size_t begin = 0;  // offsets in the line
   std::size_t end = 0;
 };

@@ -3,9 +3,7 @@
 namespace sot::script {
 namespace {
 
-std::string where(const SourceLocation& at) {
-  return at.line > 0 ? at.file + ":" + std::to_string(at.line) : at.file;
-}
+std::string where(const SourceLocation& at) { return at.line > 0 ? at.file + ":" + std::to_string(at.line) : at.file; }
 
 std::string describe(const std::string& message, const std::vector<SourceLocation>& chain) {
   if (chain.empty()) return message;

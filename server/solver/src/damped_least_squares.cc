@@ -39,8 +39,7 @@ void DampedLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix,
     double beta = 0;
     column.makeHouseholderInPlace(tau, beta);
     const auto essential = column.tail(stackedRows - j - 1);
-    kernels::reflectRows(system.bottomRightCorner(stackedRows - j, cols - j - 1), essential.data(),
-                         tau);
+    kernels::reflectRows(system.bottomRightCorner(stackedRows - j, cols - j - 1), essential.data(), tau);
     kernels::reflectRows(rhs.tail(stackedRows - j), essential.data(), tau);
     column(0) = beta;
   }

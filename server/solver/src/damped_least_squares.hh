@@ -1,3 +1,4 @@
+// Damped least squares by a QR of the stacked system (private to the solver).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,9 +10,8 @@ namespace sot::solver {
 class DampedLeastSquares {
  public:
   void reserve(int maxRows, int maxCols);
-  void solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix,
-             const Eigen::Ref<const Eigen::VectorXd>& target, double damping,
-             Eigen::Ref<Eigen::VectorXd> solution);
+  void solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix, const Eigen::Ref<const Eigen::VectorXd>& target,
+             double damping, Eigen::Ref<Eigen::VectorXd> solution);
 
  private:
   Eigen::MatrixXd stacked_;

@@ -1,3 +1,4 @@
+// Damped least squares of a triangular system by Givens rotations (private to the solver).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,13 +11,11 @@ class DampedTriangle {
  public:
   void reserve(int maxSize);
   /// Reads only the upper triangle of `upper`.
-  void solveUpper(const Eigen::Ref<const Eigen::MatrixXd>& upper,
-                  const Eigen::Ref<const Eigen::VectorXd>& target, double damping,
-                  Eigen::Ref<Eigen::VectorXd> solution);
+  void solveUpper(const Eigen::Ref<const Eigen::MatrixXd>& upper, const Eigen::Ref<const Eigen::VectorXd>& target,
+                  double damping, Eigen::Ref<Eigen::VectorXd> solution);
   /// Reads only the lower triangle of `lower` (reversing both orders makes it upper).
-  void solveLower(const Eigen::Ref<const Eigen::MatrixXd>& lower,
-                  const Eigen::Ref<const Eigen::VectorXd>& target, double damping,
-                  Eigen::Ref<Eigen::VectorXd> solution);
+  void solveLower(const Eigen::Ref<const Eigen::MatrixXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& target,
+                  double damping, Eigen::Ref<Eigen::VectorXd> solution);
 
  private:
   void solveLoaded(Eigen::Index size, double damping);

@@ -10,8 +10,7 @@ namespace sot::solver {
 
 void FullColumnRankLeastSquares::reserve(int maxRows, int maxCols) {
   if (factor_.rows() < maxRows || factor_.cols() < maxCols) {
-    factor_.resize(std::max<Eigen::Index>(factor_.rows(), maxRows),
-                   std::max<Eigen::Index>(factor_.cols(), maxCols));
+    factor_.resize(std::max<Eigen::Index>(factor_.rows(), maxRows), std::max<Eigen::Index>(factor_.cols(), maxCols));
     triangle_.reserve(static_cast<int>(factor_.cols()));
     target_.resize(factor_.rows());
     columnNorms_.resize(factor_.cols());
@@ -21,9 +20,8 @@ void FullColumnRankLeastSquares::reserve(int maxRows, int maxCols) {
 }
 
 bool FullColumnRankLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix,
-                                       const Eigen::Ref<const Eigen::VectorXd>& target,
-                                       double threshold, double damping,
-                                       Eigen::Ref<Eigen::VectorXd> solution) {
+                                       const Eigen::Ref<const Eigen::VectorXd>& target, double threshold,
+                                       double damping, Eigen::Ref<Eigen::VectorXd> solution) {
   const Eigen::Index rows = matrix.rows();
   const Eigen::Index cols = matrix.cols();
   reserve(static_cast<int>(rows), static_cast<int>(cols));
@@ -34,8 +32,7 @@ bool FullColumnRankLeastSquares::solve(const Eigen::Ref<const Eigen::MatrixXd>& 
   for (Eigen::Index j = 0; j < cols; ++j) permutation_[j] = static_cast<int>(j);
   for (Eigen::Index j = 0; j < cols; ++j) {
     auto norms = columnNorms_.head(cols - j);
-    norms.noalias() =
-        factor.bottomRightCorner(rows - j, cols - j).colwise().squaredNorm().transpose();
+    norms.noalias() = factor.bottomRightCorner(rows - j, cols - j).colwise().squaredNorm().transpose();
     Eigen::Index pivot = 0;
     if (std::sqrt(norms.maxCoeff(&pivot)) <= threshold) return false;
     if (pivot != 0) {

@@ -1,3 +1,4 @@
+// The full-column-rank shortcut for a level that takes every remaining degree of freedom.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,9 +15,8 @@ class FullColumnRankLeastSquares {
  public:
   void reserve(int maxRows, int maxCols);
   /// False, with `solution` untouched, when a pivot is at or under `threshold`.
-  bool solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix,
-             const Eigen::Ref<const Eigen::VectorXd>& target, double threshold, double damping,
-             Eigen::Ref<Eigen::VectorXd> solution);
+  bool solve(const Eigen::Ref<const Eigen::MatrixXd>& matrix, const Eigen::Ref<const Eigen::VectorXd>& target,
+             double threshold, double damping, Eigen::Ref<Eigen::VectorXd> solution);
 
  private:
   Eigen::MatrixXd factor_;

@@ -113,9 +113,8 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
     pivotTail(0) = beta;
     const int remaining = rows - rank - 1;
     if (remaining > 0)
-      kernels::reflectColumns(jacobians.block(pivotRow + 1, column, remaining, length),
-                              reflector.data() + 1, reflectorCoefficients[column],
-                              householderWorkspace.data());
+      kernels::reflectColumns(jacobians.block(pivotRow + 1, column, remaining, length), reflector.data() + 1,
+                              reflectorCoefficients[column], householderWorkspace.data());
     // The reflector keeps each row's norm over [column, n); dropping `column` downdates it.
     // Once most of a norm has cancelled, the downdate is no longer accurate: recompute.
     for (int r = rank + 1; r < rows; ++r) {
@@ -135,10 +134,9 @@ void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeCol
   const int below = stack.rowOffset(level) + stack.rowCount(level);
   const int belowCount = stack.totalRows() - below;
   for (int column = firstFreeColumn; column < firstFreeColumn + rank && belowCount > 0; ++column)
-    kernels::reflectColumns(
-        stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
-        reflectors.col(column).data() + column + 1, reflectorCoefficients[column],
-        householderWorkspace.data());
+    kernels::reflectColumns(stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
+                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column],
+                            householderWorkspace.data());
 }
 
 HierarchicalSolver::HierarchicalSolver() : workspace_(std::make_unique<Workspace>()) {}
@@ -174,14 +172,12 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
     auto residual = ws.residual.head(rows);
     const auto computeResidual = [&] {
       residual = rates.segment(first, rows);
-      residual.noalias() -=
-          jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
+      residual.noalias() -= jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
     };
     if (usedColumns < n && rows >= n - usedColumns) {
       computeResidual();
-      if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns),
-                                    residual, ws.stack.rankThreshold(level), damping,
-                                    coordinates.tail(n - usedColumns))) {
+      if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns), residual,
+                                    ws.stack.rankThreshold(level), damping, coordinates.tail(n - usedColumns))) {
         ws.report.setRank(level, n - usedColumns);
         usedColumns = n;
         continue;
@@ -206,8 +202,7 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
     const int length = ws.reflectorLengths[column];
     coordinates.segment(column, length)
         .applyHouseholderOnTheLeft(ws.reflectors.col(column).segment(column + 1, length - 1),
-                                   ws.reflectorCoefficients[column],
-                                   ws.householderWorkspace.data());
+                                   ws.reflectorCoefficients[column], ws.householderWorkspace.data());
   }
   ws.stack.toJointVelocity(coordinates);
   ws.velocity = coordinates;

@@ -39,11 +39,9 @@ ReferenceSolver& ReferenceSolver::operator=(ReferenceSolver&&) noexcept = defaul
 void ReferenceSolver::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
   workspace_->stack.reserve(dofCount, maxRowsPerLevel, maxLevels);
   workspace_->report.reserve(maxRowsPerLevel, maxLevels);
-  if (workspace_->levels.size() < static_cast<std::size_t>(maxLevels))
-    workspace_->levels.resize(maxLevels);
+  if (workspace_->levels.size() < static_cast<std::size_t>(maxLevels)) workspace_->levels.resize(maxLevels);
   workspace_->projector.resize(dofCount, dofCount);
-  if (workspace_->velocity.size() != dofCount)
-    workspace_->velocity = Eigen::VectorXd::Zero(dofCount);
+  if (workspace_->velocity.size() != dofCount) workspace_->velocity = Eigen::VectorXd::Zero(dofCount);
 }
 
 int ReferenceSolver::dofCount() const { return workspace_->stack.dofCount(); }
@@ -62,8 +60,7 @@ const Eigen::VectorXd& ReferenceSolver::solve(std::span<const TaskLevel> levels,
   ws.projector.setIdentity(n, n);
   for (int level = 0; level < ws.stack.levelCount(); ++level) {
     LevelWorkspace& lw = ws.levels[level];
-    const auto jacobian =
-        ws.stack.jacobians().middleRows(ws.stack.rowOffset(level), ws.stack.rowCount(level));
+    const auto jacobian = ws.stack.jacobians().middleRows(ws.stack.rowOffset(level), ws.stack.rowCount(level));
     const auto rate = ws.stack.rates().segment(ws.stack.rowOffset(level), jacobian.rows());
     lw.projected.noalias() = jacobian * ws.projector;
     lw.svd.compute(lw.projected, Eigen::ComputeThinU | Eigen::ComputeThinV);

@@ -1,3 +1,4 @@
+// Householder reflectors applied to small blocks (private to the solver).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,8 +10,7 @@
 namespace sot::solver::kernels {
 
 /// block ← H block; block.rows() == 1 + essential size.
-template <typename Block>
-void reflectRows(Block&& block, const double* essential, double tau) {
+template <typename Block> void reflectRows(Block&& block, const double* essential, double tau) {
   const Eigen::Index rows = block.rows();
   if (tau == 0 || rows == 0) return;
   const Eigen::Map<const Eigen::VectorXd> tail(essential, rows - 1);
@@ -23,15 +23,12 @@ void reflectRows(Block&& block, const double* essential, double tau) {
 }
 
 /// block ← block H; block.cols() == 1 + essential size; `workspace` holds block.rows().
-template <typename Block>
-void reflectColumns(Block&& block, const double* essential, double tau, double* workspace) {
+template <typename Block> void reflectColumns(Block&& block, const double* essential, double tau, double* workspace) {
   const Eigen::Index rows = block.rows();
   const Eigen::Index cols = block.cols();
   if (tau == 0 || rows == 0) return;
   Eigen::Map<Eigen::VectorXd> product(workspace, rows);
-  const auto column = [&](Eigen::Index c) {
-    return Eigen::Map<Eigen::VectorXd>(&block.coeffRef(0, c), rows);
-  };
+  const auto column = [&](Eigen::Index c) { return Eigen::Map<Eigen::VectorXd>(&block.coeffRef(0, c), rows); };
   product = column(0);
   for (Eigen::Index c = 1; c < cols; ++c) product += essential[c - 1] * column(c);
   product *= tau;

@@ -12,9 +12,7 @@ namespace {
 
 using Reason = SolverInputError::Reason;
 
-std::string sizeText(Eigen::Index rows, Eigen::Index cols) {
-  return std::to_string(rows) + "x" + std::to_string(cols);
-}
+std::string sizeText(Eigen::Index rows, Eigen::Index cols) { return std::to_string(rows) + "x" + std::to_string(cols); }
 
 // A weight built by a model is symmetric up to rounding; anything more is a caller's bug.
 constexpr double kSymmetryTolerance = 1e-9;
@@ -42,15 +40,13 @@ void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
   const auto& jacobian = level.jacobian;
   if (jacobian.cols() != dofCount_)
     throw SolverInputError(Reason::WrongSize, index,
-                           "Jacobian is " + sizeText(jacobian.rows(), jacobian.cols()) +
-                               " but the solver has " + std::to_string(dofCount_) +
-                               " degrees of freedom (expected " +
+                           "Jacobian is " + sizeText(jacobian.rows(), jacobian.cols()) + " but the solver has " +
+                               std::to_string(dofCount_) + " degrees of freedom (expected " +
                                sizeText(jacobian.rows(), dofCount_) + ")");
   if (level.desiredRate.size() != jacobian.rows())
     throw SolverInputError(Reason::WrongSize, index,
                            "desired rate has " + std::to_string(level.desiredRate.size()) +
-                               " entries but the Jacobian has " + std::to_string(jacobian.rows()) +
-                               " rows");
+                               " entries but the Jacobian has " + std::to_string(jacobian.rows()) + " rows");
   if (!level.desiredRate.allFinite())
     throw SolverInputError(Reason::NotFinite, index, "desired rate has a NaN or infinite entry");
 }
@@ -58,12 +54,10 @@ void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
 void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
   if (weight.rows() != dofCount_ || weight.cols() != dofCount_)
     throw SolverInputError(Reason::WrongSize, -1,
-                           "weight is " + sizeText(weight.rows(), weight.cols()) +
-                               " but the solver has " + std::to_string(dofCount_) +
-                               " degrees of freedom (expected " + sizeText(dofCount_, dofCount_) +
-                               ")");
-  if (!weight.allFinite())
-    throw SolverInputError(Reason::NotFinite, -1, "weight has a NaN or infinite entry");
+                           "weight is " + sizeText(weight.rows(), weight.cols()) + " but the solver has " +
+                               std::to_string(dofCount_) + " degrees of freedom (expected " +
+                               sizeText(dofCount_, dofCount_) + ")");
+  if (!weight.allFinite()) throw SolverInputError(Reason::NotFinite, -1, "weight has a NaN or infinite entry");
   const double scale = weight.cwiseAbs().maxCoeff();
   if ((weight - weight.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale)
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not symmetric");
@@ -79,13 +73,10 @@ void WeightedStack::grow(std::span<const TaskLevel> levels) {
   reserve(dofCount_, static_cast<int>(maxRows), static_cast<int>(levels.size()));
 }
 
-void WeightedStack::load(std::span<const TaskLevel> levels, double damping,
-                         const Eigen::MatrixXd* weight) {
-  if (!std::isfinite(damping))
-    throw SolverInputError(Reason::NotFinite, -1, "damping is not finite");
+void WeightedStack::load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight) {
+  if (!std::isfinite(damping)) throw SolverInputError(Reason::NotFinite, -1, "damping is not finite");
   if (damping < 0)
-    throw SolverInputError(Reason::NegativeDamping, -1,
-                           "damping must be >= 0, got " + std::to_string(damping));
+    throw SolverInputError(Reason::NegativeDamping, -1, "damping must be >= 0, got " + std::to_string(damping));
   Eigen::Index totalRows = 0;
   for (std::size_t i = 0; i < levels.size(); ++i) {
     checkLevel(static_cast<int>(i), levels[i]);

@@ -1,3 +1,4 @@
+// The validated stack after the change of variable by the weight (private to the solver).
 #pragma once
 
 #include <Eigen/Cholesky>

@@ -35,19 +35,23 @@ int main(int argc, char** argv) {
   double dt = 0.005;
   int realtimePriority = 20;
   po::options_description options;
-  options.add_options()
-      ("help,h", "print this help")
-      ("naming", po::value<std::string>(), "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")
-      ("name", po::value(&name)->default_value("sot/coshell"), "where to register in the naming service (CONTEXT/.../OBJECT)")
-      ("plugin", po::value(&plugins)->composing(), "load the plugin NAME at start (repeatable)")
-      ("script", po::value(&scripts)->composing(), "run the script FILE at start, after the plugins (repeatable)")
-      ("dt", po::value(&dt)->default_value(0.005), "control period in seconds")
-      ("realtime-priority", po::value(&realtimePriority)->default_value(20),
-       "SCHED_FIFO priority of the tick loop (0: ordinary scheduling; ignored when not permitted)");
+  options.add_options()("help,h", "print this help")(
+      "naming", po::value<std::string>(),
+      "HOST:PORT of the naming service (-ORBInitRef NameService=corbaname::HOST:PORT)")(
+      "name", po::value(&name)->default_value("sot/coshell"),
+      "where to register in the naming service (CONTEXT/.../OBJECT)")("plugin", po::value(&plugins)->composing(),
+                                                                      "load the plugin NAME at start (repeatable)")(
+      "script", po::value(&scripts)->composing(), "run the script FILE at start, after the plugins (repeatable)")(
+      "dt", po::value(&dt)->default_value(0.005), "control period in seconds")(
+      "realtime-priority", po::value(&realtimePriority)->default_value(20),
+      "SCHED_FIFO priority of the tick loop (0: ordinary scheduling; ignored when not permitted)");
   po::variables_map vm;
   try {
     args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end())).options(options).run(), vm);
+    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
+                  .options(options)
+                  .run(),
+              vm);
     po::notify(vm);
   } catch (const std::exception& error) {
     std::cerr << "sot-server: " << error.what() << "\n(sot-server --help for usage)" << std::endl;
@@ -73,11 +77,11 @@ int main(int argc, char** argv) {
 
   sot::coshell::TickLoop loop(engine, realtimePriority);
   loop.start();
-  sot::coshell::CoshellServer coshell(engine, interpreter,
-                                      {.orbArguments = args.orb,
-                                       .namingService = args.namingService,
-                                       .namePath = namePath,
-                                       .wake = [&loop] { loop.wake(); }});
+  sot::coshell::CoshellServer coshell(
+      engine, interpreter,
+      {.orbArguments = args.orb, .namingService = args.namingService, .namePath = namePath, .wake = [&loop] {
+         loop.wake();
+       }});
   try {
     coshell.start();
   } catch (const std::exception& error) {

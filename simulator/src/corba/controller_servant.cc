@@ -6,8 +6,7 @@
 
 namespace sot::simulator::corba {
 
-template <typename Call>
-void ControllerServant::guarded(const char* operation, Call&& call) {
+template <typename Call> void ControllerServant::guarded(const char* operation, Call&& call) {
   try {
     call();
   } catch (const CORBA::Exception& error) {

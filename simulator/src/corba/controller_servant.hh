@@ -13,8 +13,7 @@ namespace sot::simulator::corba {
 class ControllerServant final : public POA_OpenHRP::Controller {
  public:
   // `makeController` is called once, with this servant's RobotIo.
-  template <typename Maker>
-  ControllerServant(std::map<std::string, std::string> options, Maker&& makeController)
+  template <typename Maker> ControllerServant(std::map<std::string, std::string> options, Maker&& makeController)
       : io_(std::move(options)), controller_(makeController(io_)) {}
 
   void setDynamicsSimulator(OpenHRP::DynamicsSimulator_ptr simulator) override;
@@ -28,8 +27,7 @@ class ControllerServant final : public POA_OpenHRP::Controller {
   void stop() override;
 
  private:
-  template <typename Call>
-  void guarded(const char* operation, Call&& call);
+  template <typename Call> void guarded(const char* operation, Call&& call);
 
   RemoteRobotIo io_;
   std::unique_ptr<sot::simulator::Controller> controller_;

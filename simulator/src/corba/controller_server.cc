@@ -22,8 +22,7 @@ int serveController(const ControllerServerOptions& options, const ControllerMake
       OpenHRP::Controller_var reference = servant._this();
       context.bind(options.name, reference.in());
     }
-    std::cerr << "controller registered as " << options.name << " in the naming service at " << options.naming
-              << "\n";
+    std::cerr << "controller registered as " << options.name << " in the naming service at " << options.naming << "\n";
     int received = 0;
     sigwait(&stopSignals, &received);
     context.poa()->deactivate_object(id.in());

@@ -15,7 +15,8 @@ std::string describe(const CORBA::Exception& error) {
 
 CorbaContext::CorbaContext(const std::string& naming, const std::string& endpoint) : namingAddress_(naming) {
   std::vector<std::string> args{"sot-simulator", "-ORBInitRef", "NameService=corbaname::" + naming,
-                                "-ORBendPoint", endpoint, "-ORBclientCallTimeOutPeriod", "20000"};
+                                "-ORBendPoint",  endpoint,      "-ORBclientCallTimeOutPeriod",
+                                "20000"};
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   int argc = static_cast<int>(argv.size());

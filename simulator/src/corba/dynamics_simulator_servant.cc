@@ -5,8 +5,7 @@
 namespace sot::simulator::corba {
 namespace {
 
-template <typename Range>
-OpenHRP::DblSequence toSequence(const Range& values) {
+template <typename Range> OpenHRP::DblSequence toSequence(const Range& values) {
   OpenHRP::DblSequence sequence;
   sequence.length(static_cast<CORBA::ULong>(std::size(values)));
   CORBA::ULong i = 0;
@@ -126,14 +125,9 @@ void DynamicsSimulatorServant::getCharacterAllLinkData(const char* characterName
   const std::lock_guard lock(mutex_);
   const SensorState& sensors = simulation_.sensors();
   switch (type) {
-    case OpenHRP::JOINT_VALUE:
-      data = new OpenHRP::DblSequence(toSequence(sensors.jointPositions));
-      return;
-    case OpenHRP::JOINT_VELOCITY:
-      data = new OpenHRP::DblSequence(toSequence(sensors.jointVelocities));
-      return;
-    default:
-      throw OpenHRP::InvalidRequest("getCharacterAllLinkData supports JOINT_VALUE and JOINT_VELOCITY");
+    case OpenHRP::JOINT_VALUE: data = new OpenHRP::DblSequence(toSequence(sensors.jointPositions)); return;
+    case OpenHRP::JOINT_VELOCITY: data = new OpenHRP::DblSequence(toSequence(sensors.jointVelocities)); return;
+    default: throw OpenHRP::InvalidRequest("getCharacterAllLinkData supports JOINT_VALUE and JOINT_VELOCITY");
   }
 }
 

@@ -12,8 +12,7 @@ RemoteController::RemoteController(std::string name, OpenHRP::Controller_ptr rem
   invoke("setDynamicsSimulator", [&] { remote_->setDynamicsSimulator(simulator); });
 }
 
-template <typename Call>
-void RemoteController::invoke(const char* operation, Call&& call) {
+template <typename Call> void RemoteController::invoke(const char* operation, Call&& call) {
   try {
     call();
   } catch (const CORBA::Exception& error) {

@@ -24,8 +24,7 @@ class RemoteController final : public Controller {
   void stop() override;
 
  private:
-  template <typename Call>
-  void invoke(const char* operation, Call&& call);
+  template <typename Call> void invoke(const char* operation, Call&& call);
 
   std::string name_;
   OpenHRP::Controller_var remote_;

@@ -5,8 +5,7 @@
 namespace sot::simulator::corba {
 namespace {
 
-template <std::size_t N>
-void copyInto(std::array<double, N>& target, const OpenHRP::DblSequence& source) {
+template <std::size_t N> void copyInto(std::array<double, N>& target, const OpenHRP::DblSequence& source) {
   for (std::size_t k = 0; k < N && k < source.length(); ++k) target[k] = source[static_cast<CORBA::ULong>(k)];
 }
 

@@ -78,8 +78,8 @@ RunFigures runStanding(double seconds, bool pushWristTask) {
   const int pushPeriod = static_cast<int>(kPushTime / Simulation::kControlPeriod + 0.5);
   const int checkPeriod = pushPeriod + static_cast<int>(3.0 / Simulation::kControlPeriod + 0.5);
   RunFigures figures;
-  for (std::vector<double>* v : {&figures.physicsMicroseconds, &figures.controllerCpuMicroseconds,
-                                 &figures.physicsCpuMicroseconds}) {
+  for (std::vector<double>* v :
+       {&figures.physicsMicroseconds, &figures.controllerCpuMicroseconds, &figures.physicsCpuMicroseconds}) {
     v->reserve(static_cast<std::size_t>(periods));
   }
   std::optional<std::future<std::string>> pushed;
@@ -124,19 +124,20 @@ std::size_t report(const char* title, double seconds, const RunFigures& run) {
   const std::vector<double>& controllerCpu = run.controllerCpuMicroseconds;
   const std::vector<double>& physicsCpu = run.physicsCpuMicroseconds;
   const std::size_t misses = c.over(kDeadlineMicroseconds);
-  const auto cpuMisses = std::count_if(controllerCpu.begin(), controllerCpu.end(),
-                                       [](double us) { return us > kDeadlineMicroseconds; });
+  const auto cpuMisses =
+      std::count_if(controllerCpu.begin(), controllerCpu.end(), [](double us) { return us > kDeadlineMicroseconds; });
   std::printf("%s, %.1f s simulated (%zu periods of 5 ms)\n", title, seconds, c.microseconds.size());
   std::printf("  us per period                      p50        p99        max\n");
   std::printf("  input+control+output, wall  %10.1f %10.1f %10.1f\n", c.percentile(50), c.percentile(99),
               c.percentile(100));
   std::printf("  input+control+output, cpu   %10.1f %10.1f %10.1f\n", percentile(controllerCpu, 50),
               percentile(controllerCpu, 99), percentile(controllerCpu, 100));
-  std::printf("  physics step (5 x 1 ms), wall %8.1f %10.1f %10.1f\n", percentile(physics, 50),
-              percentile(physics, 99), percentile(physics, 100));
+  std::printf("  physics step (5 x 1 ms), wall %8.1f %10.1f %10.1f\n", percentile(physics, 50), percentile(physics, 99),
+              percentile(physics, 100));
   std::printf("  physics step (5 x 1 ms), cpu  %8.1f %10.1f %10.1f\n", percentile(physicsCpu, 50),
               percentile(physicsCpu, 99), percentile(physicsCpu, 100));
-  const double cpuRatio = percentile(physicsCpu, 50) > 0 ? percentile(controllerCpu, 50) / percentile(physicsCpu, 50) : 0;
+  const double cpuRatio =
+      percentile(physicsCpu, 50) > 0 ? percentile(controllerCpu, 50) / percentile(physicsCpu, 50) : 0;
   std::printf("  controller / physics, cpu p50: %.3f\n", cpuRatio);
   std::printf("  deadline misses (> %.0f us): %zu in wall time (must be 0), %td in cpu time; ticks held: %llu\n",
               kDeadlineMicroseconds, misses, cpuMisses, static_cast<unsigned long long>(run.heldTicks));

@@ -57,8 +57,7 @@ void BM_TickFast(benchmark::State& state) {
   }
 }
 
-template <class Solver>
-void BM_Solver(benchmark::State& state) {
+template <class Solver> void BM_Solver(benchmark::State& state) {
   graph::Engine engine;
   Hrp2Stack stack(engine, benchState());
   std::vector<solver::TaskLevel> levels;
@@ -76,7 +75,9 @@ constexpr int kTracerValues = 60;
 void BM_TracerDump(benchmark::State& state) {
   graph::Engine engine;
   engine.plugins().load("sot-core");
-  engine.pool().create("VectorConstant", "values").runCommand("resize", std::vector<std::string>{std::to_string(kTracerValues)});
+  engine.pool()
+      .create("VectorConstant", "values")
+      .runCommand("resize", std::vector<std::string>{std::to_string(kTracerValues)});
   auto& tracer = dynamic_cast<Tracer&>(engine.pool().create("Tracer", "tracer"));
   tracer.runCommand("add", std::vector<std::string>{"values.sout", "v"});
   tracer.runCommand("start", {});

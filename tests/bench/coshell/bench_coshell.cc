@@ -205,7 +205,8 @@ int main(int argc, char** argv) {
   }
   CORBA::ORB_var orb = sot::coshell::initOrb({"bench_coshell"});
   coshell = Command::_narrow(CORBA::Object_var(orb->string_to_object(iors.substr(0, newline).c_str())));
-  echo = Command::_narrow(CORBA::Object_var(orb->string_to_object(iors.substr(newline + 1, iors.find('\n', newline + 1) - newline - 1).c_str())));
+  echo = Command::_narrow(CORBA::Object_var(
+      orb->string_to_object(iors.substr(newline + 1, iors.find('\n', newline + 1) - newline - 1).c_str())));
 
   for (const auto& [op, call] : std::vector<std::pair<const char*, Call>>{
            {"run", callRun}, {"runAndRead", callRunAndRead}, {"readVector_36", callReadVector}}) {

@@ -24,10 +24,14 @@ class EchoServant final : public POA_CorbaServer::SOT_Server_Command {
     std::copy(cmd.get_buffer(), cmd.get_buffer() + cmd.length(), output->get_buffer());
     os = output;
   }
-  void readVector(const CharSeq&, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override { value = new DoubleSeq(vector_); }
+  void readVector(const CharSeq&, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override {
+    value = new DoubleSeq(vector_);
+  }
   CORBA::Long createOutputVectorSignal(const CharSeq&) override { return 0; }
   CORBA::Long createInputVectorSignal(const CharSeq&) override { return 0; }
-  void readInputVectorSignal(CORBA::Long, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override { value = new DoubleSeq(vector_); }
+  void readInputVectorSignal(CORBA::Long, CorbaServer::SOT_Server_Command::DoubleSeq_out value) override {
+    value = new DoubleSeq(vector_);
+  }
   void writeOutputVectorSignal(CORBA::Long, const DoubleSeq&) override {}
 
  private:

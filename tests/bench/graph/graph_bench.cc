@@ -6,7 +6,6 @@
 
 #include "allocation_counter.hh"
 
-
 namespace sot {
 namespace {
 
@@ -92,8 +91,9 @@ BENCHMARK(BM_Tick40_Graph);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  std::printf("reference: the paper's graph overhead per control iteration is 300 ns (HRP-2, 2009);\n"
-              "           graph overhead here = BM_Tick40_Graph - BM_Tick40_Handwritten (same run)\n");
+  std::printf(
+      "reference: the paper's graph overhead per control iteration is 300 ns (HRP-2, 2009);\n"
+      "           graph overhead here = BM_Tick40_Graph - BM_Tick40_Handwritten (same run)\n");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

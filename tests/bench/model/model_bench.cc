@@ -214,10 +214,11 @@ int main(int argc, char** argv) {
       {"inertia matrix, FK included", "JointSpaceInertia_sot", "JointSpaceInertia_kdl"},
       {"RNEA, FK included", "InverseDynamics_sot", "InverseDynamics_kdl"},
   };
-  std::printf("\nCPU time per call on HRP-2, measured in this run: sot with the free flyer (36 DoF),\n"
-              "KDL with the base fixed (30 joints; inertia matrix from 30 RNEA calls, KDL having no CRBA)\n"
-              "%-40s %10s %10s %10s\n",
-              "what is timed", "sot (us)", "KDL (us)", "KDL / sot");
+  std::printf(
+      "\nCPU time per call on HRP-2, measured in this run: sot with the free flyer (36 DoF),\n"
+      "KDL with the base fixed (30 joints; inertia matrix from 30 RNEA calls, KDL having no CRBA)\n"
+      "%-40s %10s %10s %10s\n",
+      "what is timed", "sot (us)", "KDL (us)", "KDL / sot");
   for (const Row& row : rows) {
     const auto sot = reporter.nanoseconds.find(row.sot);
     if (sot == reporter.nanoseconds.end()) continue;

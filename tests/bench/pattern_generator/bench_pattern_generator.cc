@@ -92,8 +92,8 @@ void BM_WholeBodyIk(benchmark::State& state) {
   for (auto _ : state) {
     if (k > 0) q.head<3>() += walk.com[k] - walk.com[k - 1];  // the generator's warm start
     const WholeBodyIk::Result r =
-        ik.solve(walk.com[k], 0.5 * (walk.right[k].yaw + walk.left[k].yaw), WalkGenerator::ankleTransform(walk.right[k]),
-                 WalkGenerator::ankleTransform(walk.left[k]), q);
+        ik.solve(walk.com[k], 0.5 * (walk.right[k].yaw + walk.left[k].yaw),
+                 WalkGenerator::ankleTransform(walk.right[k]), WalkGenerator::ankleTransform(walk.left[k]), q);
     iterations += r.iterations;
     k = (k + 1) % walk.com.size();
     if (k == 0) q = walk.q[0];

@@ -53,9 +53,11 @@ WalkOutcome runSimulatedWalk(const SimulatedWalk& walk, const std::string& sourc
   if (walk.tileHeight > 0) {
     const Footprint& print = generator.schedule().footprints().at(walk.tileUnder);
     const Eigen::Vector2d centre =
-        print.position + Eigen::Rotation2Dd(print.yaw) * Eigen::Vector2d(0.015, print.foot == Foot::Right ? -0.01 : 0.01);
+        print.position +
+        Eigen::Rotation2Dd(print.yaw) * Eigen::Vector2d(0.015, print.foot == Foot::Right ? -0.01 : 0.01);
     scene.boxes.push_back({"tile", Eigen::Vector3d(0.30, 0.18, walk.tileHeight),
-                           Eigen::Vector3d(centre.x(), centre.y(), walk.tileHeight / 2), Eigen::Vector3d(0, 0, print.yaw)});
+                           Eigen::Vector3d(centre.x(), centre.y(), walk.tileHeight / 2),
+                           Eigen::Vector3d(0, 0, print.yaw)});
   }
   simulator::Simulation simulation(scene);
   std::vector<double> references(model.nq - 6);
@@ -83,8 +85,8 @@ WalkOutcome runSimulatedWalk(const SimulatedWalk& walk, const std::string& sourc
       for (int f = 0; f < 2; ++f) {
         for (int c = 0; c < 6; ++c) feet[f].wrench[c] = sensors.forceSensors[f][c];
         feet[f].aimAtTarget = s.phase == (f == 0 ? ContactPhase::RightSupport : ContactPhase::LeftSupport);
-        feet[f].copTarget = Eigen::Rotation2Dd(plan[f]->yaw).inverse() *
-                            (s.zmpPlan.head<2>() - plan[f]->position.head<2>());
+        feet[f].copTarget =
+            Eigen::Rotation2Dd(plan[f]->yaw).inverse() * (s.zmpPlan.head<2>() - plan[f]->position.head<2>());
       }
       stabilizer.update(T, feet[0], feet[1]);
       references[4] += stabilizer.rotation(0).y();

@@ -25,11 +25,11 @@ struct SimulatedWalk {
 
 struct WalkOutcome {
   bool fell = false;
-  double distance = 0;        // of the feet's middle, m
-  double footError = 0;       // worst final ankle position error against the plan, m
-  double footYawError = 0;    // rad
-  double maxTilt = 0;         // of the waist, rad
-  double maxZmpError = 0;     // |measured ZMP (10 ms low-pass) − zmpplan| in single support, m
+  double distance = 0;      // of the feet's middle, m
+  double footError = 0;     // worst final ankle position error against the plan, m
+  double footYawError = 0;  // rad
+  double maxTilt = 0;       // of the waist, rad
+  double maxZmpError = 0;   // |measured ZMP (10 ms low-pass) − zmpplan| in single support, m
   double simulatedSeconds = 0;
   double wallSeconds = 0;
 };

@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
   }
   std::printf("stabilizer: gain %g 1/s, filter %g s, dead band %g m, leak %g s\n", stabilizer.gain,
               stabilizer.filterTime, stabilizer.deadBand, stabilizer.leakTime);
-  std::printf("reference (docs/walking.md, open loop): 4 x 0.15 m feet within 0.1 mm, tilt 1e-4 rad; "
-              "a 5 mm tile fell 7/8, a 200 N push fell; the stabilized spike survived both\n");
+  std::printf(
+      "reference (docs/walking.md, open loop): 4 x 0.15 m feet within 0.1 mm, tilt 1e-4 rad; "
+      "a 5 mm tile fell 7/8, a 200 N push fell; the stabilized spike survived both\n");
   return 0;
 }

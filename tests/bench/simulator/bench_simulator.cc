@@ -46,8 +46,7 @@ double slideOf(const Simulation& sim, const Eigen::Vector3d& right, const Eigen:
                   (sim.framePose("LLEG_SOLE").translation() - left).head<2>().norm());
 }
 
-template <typename Step>
-Speed timed(Simulation& sim, double seconds, Step&& step) {
+template <typename Step> Speed timed(Simulation& sim, double seconds, Step&& step) {
   const auto wallStart = std::chrono::steady_clock::now();
   const double cpuStart = threadCpuSeconds();
   while (sim.time() < seconds - 1e-9) step();
@@ -125,8 +124,9 @@ int main(int argc, char** argv) {
   std::vector<int> counts;
   for (int i = 2; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
   if (counts.empty()) counts = {50, 20, 15, 10};
-  std::printf("HRP-2, 1 ms physics, 5 ms control, %.1f simulated s per run; ratios = simulated s per wall s (per CPU s)\n",
-              seconds);
+  std::printf(
+      "HRP-2, 1 ms physics, 5 ms control, %.1f simulated s per run; ratios = simulated s per wall s (per CPU s)\n",
+      seconds);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::printf("%5s | %17s | %17s | %-44s | %s\n", "iters", "physics alone", "with controller",
               "standing (whole run): waist dz, tilt, slide, sum Fz error", "squat 2 s: max joint error, tilt, slide");
@@ -135,20 +135,24 @@ int main(int argc, char** argv) {
     Standing standing{};
     const Speed controlled = withController(iterations, seconds, standing);
     const Squat squatted = squat(iterations);
-    std::printf("%5d | %6.2fx (%6.2fx) | %6.2fx (%6.2fx) | %7.4f mm %7.4f deg %7.4f mm %6.3f%%     | %.5f rad %.4f deg %.4f mm\n",
-                iterations, alone.wallRatio, alone.cpuRatio, controlled.wallRatio, controlled.cpuRatio,
-                1e3 * standing.waistDrift, standing.tilt * 180.0 / std::numbers::pi, 1e3 * standing.slide,
-                100.0 * standing.forceError, squatted.trackingError, squatted.tilt * 180.0 / std::numbers::pi,
-                1e3 * squatted.slide);
+    std::printf(
+        "%5d | %6.2fx (%6.2fx) | %6.2fx (%6.2fx) | %7.4f mm %7.4f deg %7.4f mm %6.3f%%     | %.5f rad %.4f deg %.4f "
+        "mm\n",
+        iterations, alone.wallRatio, alone.cpuRatio, controlled.wallRatio, controlled.cpuRatio,
+        1e3 * standing.waistDrift, standing.tilt * 180.0 / std::numbers::pi, 1e3 * standing.slide,
+        100.0 * standing.forceError, squatted.trackingError, squatted.tilt * 180.0 / std::numbers::pi,
+        1e3 * squatted.slide);
   }
   if (std::FILE* load = std::fopen("/proc/loadavg", "r")) {
     double oneMinute = 0.0;
     if (std::fscanf(load, "%lf", &oneMinute) == 1) {
-      std::printf("machine load average (1 min) at the end: %.2f (wall ratios suffer from it; CPU ratios less)\n", oneMinute);
+      std::printf("machine load average (1 min) at the end: %.2f (wall ratios suffer from it; CPU ratios less)\n",
+                  oneMinute);
     }
     std::fclose(load);
   }
-  std::printf("requirements: >= 4x real time (aim 10x); standing: dz < 5 mm, tilt < 0.5 deg, slide < 1 mm, "
-              "sum Fz within 2%%; squat: error < 0.01 rad\n");
+  std::printf(
+      "requirements: >= 4x real time (aim 10x); standing: dz < 5 mm, tilt < 0.5 deg, slide < 1 mm, "
+      "sum Fz within 2%%; squat: error < 0.01 rad\n");
   return 0;
 }

@@ -32,18 +32,14 @@ struct Case {
 std::vector<Case> cases() {
   std::mt19937 rng(2009);
   std::vector<Case> result;
-  result.push_back(
-      {"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, false});
-  result.push_back(
-      {"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, false});
-  result.push_back(
-      {"interaction, weighted", sot::solver::test::hrp2InteractionStack(rng), 1e-3, true});
+  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, false});
+  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, false});
+  result.push_back({"interaction, weighted", sot::solver::test::hrp2InteractionStack(rng), 1e-3, true});
   result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3, false});
   return result;
 }
 
-template <typename Solver>
-void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& weight) {
+template <typename Solver> void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& weight) {
   const auto levels = sample.stack.levels();
   Solver solver;
   solver.reserve(36, 36, static_cast<int>(levels.size()));
@@ -87,12 +83,10 @@ int main(int argc, char** argv) {
   std::mt19937 rng(7);
   const Eigen::MatrixXd weight = sot::solver::test::symmetricPositiveDefinite(36, rng);
   for (const Case& sample : samples) {
-    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample,
-                                 weight)
+    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample, weight)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
-    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>,
-                                 sample, weight)
+    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>, sample, weight)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
   }
@@ -105,8 +99,8 @@ int main(int argc, char** argv) {
     const auto fast = reporter.timings.find(sample.name + "/fast");
     const auto reference = reporter.timings.find(sample.name + "/reference");
     if (fast == reporter.timings.end() || reference == reporter.timings.end()) continue;
-    std::printf("%-24s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(),
-                fast->second.cpu, fast->second.real, reference->second.cpu, reference->second.real,
+    std::printf("%-24s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(), fast->second.cpu,
+                fast->second.real, reference->second.cpu, reference->second.real,
                 reference->second.cpu / fast->second.cpu);
   }
   std::printf("reference: eq. 8-9 literally (an SVD per level), its workspaces preallocated\n");

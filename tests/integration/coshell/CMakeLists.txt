@@ -1,10 +1,14 @@
 # Integration tests of the coshell: real omniNames, real sot-server and coshell processes.
+# coshell_server_test measures the tick period under load: alone, so that other tests do not
+# take its cores.
 foreach(_test coshell_server_test coshell_lifecycle_test coshell_cli_test)
-  sot_test(integration_${_test} SOURCES ${_test}.cc LIBS Sot::sot_client Sot::sot_orb GTest::gmock TIMEOUT 240 LABELS integration)
-  add_dependencies(integration_${_test} sot-server coshell sot-test-entities)
+  set(_serial)
+  if(_test STREQUAL "coshell_server_test")
+    set(_serial RUN_SERIAL)
+  endif()
+  sot_test(integration_${_test} SOURCES ${_test}.cc LIBS Sot::sot_client Sot::sot_orb GTest::gmock TIMEOUT 240
+    LABELS integration DEPENDS sot-server coshell sot-test-entities ${_serial})
 endforeach()
 sot_test(coshell_orb_arguments_test SOURCES orb_arguments_test.cc LIBS Sot::sot_orb)
-sot_test(integration_coshell_sot_core_test SOURCES coshell_sot_core_test.cc LIBS Sot::sot_client Sot::sot_orb TIMEOUT 120 LABELS integration)
-add_dependencies(integration_coshell_sot_core_test sot-server sot-core)
-# It measures the tick period under load: alone, so that other tests do not take its cores.
-set_tests_properties(integration_coshell_server_test PROPERTIES RUN_SERIAL TRUE)
+sot_test(integration_coshell_sot_core_test SOURCES coshell_sot_core_test.cc LIBS Sot::sot_client Sot::sot_orb
+  TIMEOUT 120 LABELS integration DEPENDS sot-server sot-core)

@@ -59,8 +59,8 @@ class CoshellCliTest : public ::testing::Test {
 SotServerProcess* CoshellCliTest::server_ = nullptr;
 
 TEST_F(CoshellCliTest, CommandLinesRunInOrderAndPrintTheirOutput) {
-  EXPECT_EQ(coshell({"-c", "new VectorSource cliSource", "-c", "set cliSource.value [2](1,2)", "-c", "get cliSource.out",
-                     "-c", "engine.dt"}),
+  EXPECT_EQ(coshell({"-c", "new VectorSource cliSource", "-c", "set cliSource.value [2](1,2)", "-c",
+                     "get cliSource.out", "-c", "engine.dt"}),
             0)
       << output;
   EXPECT_EQ(output, "[2](1,2)\n0.005\n");
@@ -73,10 +73,12 @@ TEST_F(CoshellCliTest, AFailingCommandStopsWithStatusOne) {
 }
 
 TEST_F(CoshellCliTest, ScriptFilesRunLineByLineAndErrorsNameTheLine) {
-  const std::string good = writeFile("good.sot", "# a comment\n\nnew VectorSource fromFile\nset fromFile.value [1](4)\nget fromFile.out\n");
+  const std::string good =
+      writeFile("good.sot", "# a comment\n\nnew VectorSource fromFile\nset fromFile.value [1](4)\nget fromFile.out\n");
   EXPECT_EQ(coshell({good}), 0) << output;
   EXPECT_EQ(output, "[1](4)\n");
-  const std::string bad = writeFile("bad.sot", "new VectorSource beforeError\n\nplug beforeError.out nobody.in\nnew VectorSource afterError\n");
+  const std::string bad = writeFile(
+      "bad.sot", "new VectorSource beforeError\n\nplug beforeError.out nobody.in\nnew VectorSource afterError\n");
   EXPECT_EQ(coshell({bad}), 1) << output;
   EXPECT_NE(output.find(bad + ":3: "), std::string::npos) << output;
   EXPECT_TRUE(exists("beforeError"));
@@ -189,7 +191,9 @@ TEST_F(CoshellCliTest, InteractivePromptCompletesNamesAndKeepsHistory) {
     }
     return screen.find(text, from) != std::string::npos;
   };
-  auto type = [&](const std::string& keys) { ASSERT_EQ(write(terminal, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); };
+  auto type = [&](const std::string& keys) {
+    ASSERT_EQ(write(terminal, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
+  };
   // Each line is typed at a prompt, as a person would: between lines the terminal is not raw.
   std::size_t mark = 0;
   auto atPrompt = [&](const std::string& keys) {
@@ -226,8 +230,10 @@ TEST_F(CoshellCliTest, InteractivePromptCompletesNamesAndKeepsHistory) {
 
 TEST(CompletionParsers, ReadTheServersListings) {
   EXPECT_THAT(client::entityNamesOf("a (A)\nengine (Engine)\n"), ElementsAre("a", "engine"));
-  EXPECT_THAT(client::signalNamesOf("in  value (vector): the vector\nout out (vector) <- x.y: value\n"), ElementsAre("value", "out"));
-  EXPECT_THAT(client::commandNamesOf("VectorSource 'src':\n- help: list\n- scale FACTOR [TIMES]: multiply\n"), ElementsAre("help", "scale"));
+  EXPECT_THAT(client::signalNamesOf("in  value (vector): the vector\nout out (vector) <- x.y: value\n"),
+              ElementsAre("value", "out"));
+  EXPECT_THAT(client::commandNamesOf("VectorSource 'src':\n- help: list\n- scale FACTOR [TIMES]: multiply\n"),
+              ElementsAre("help", "scale"));
 }
 
 }  // namespace

@@ -120,7 +120,8 @@ TEST(CoshellLifecycle, TheStartScriptBuildsTheGraphBeforeClientsCome) {
   std::ofstream(script) << "new VectorSource fromScript\nset fromScript.value [2](5,6)\nengine.dt\n";
   const std::string name = "life/script";
   SotServerProcess server(name, {"--script", script, "--dt", "0.01"});
-  EXPECT_NE(server.process().output().find("0.01\n"), std::string::npos) << "what the script printed: " << server.process().output();
+  EXPECT_NE(server.process().output().find("0.01\n"), std::string::npos)
+      << "what the script printed: " << server.process().output();
   CoshellClient client(clientOptions(name));
   EXPECT_EQ(client.readVector("fromScript.out"), (std::vector<double>{5, 6}));
   EXPECT_EQ(client.runAndRead("engine.dt"), "0.01\n");
@@ -131,7 +132,8 @@ TEST(CoshellLifecycle, TheStartScriptBuildsTheGraphBeforeClientsCome) {
 TEST(CoshellLifecycle, ABadCommandLineIsRefused) {
   ChildProcess badNaming({binary("bin/sot-server"), "--naming", "localhost"});
   EXPECT_EQ(badNaming.wait(std::chrono::seconds(10)), 2) << badNaming.output();
-  ChildProcess badScript({binary("bin/sot-server"), "--naming", sharedNamingService().hostPort(), "--script", "/no/such.sot"});
+  ChildProcess badScript(
+      {binary("bin/sot-server"), "--naming", sharedNamingService().hostPort(), "--script", "/no/such.sot"});
   EXPECT_EQ(badScript.wait(std::chrono::seconds(10)), 1) << badScript.output();
   ChildProcess help({binary("bin/sot-server"), "--help"});
   EXPECT_EQ(help.wait(std::chrono::seconds(10)), 0);

@@ -161,7 +161,8 @@ TEST_F(CoshellServerTest, RunAppliesTheCommandWithoutReturningItsResult) {
   EXPECT_NO_THROW(client_->run("get src.nowhere"));
   EXPECT_NO_THROW(client_->run("this is not a command"));
   EXPECT_EQ(client_->runAndRead("get src.out"), "[2](7,8)\n");
-  EXPECT_TRUE(server_->process().waitForOutput("coshell run: ", std::chrono::seconds(5))) << server_->process().output();
+  EXPECT_TRUE(server_->process().waitForOutput("coshell run: ", std::chrono::seconds(5)))
+      << server_->process().output();
   EXPECT_NE(server_->process().output().find("nowhere"), std::string::npos) << server_->process().output();
 }
 
@@ -237,8 +238,7 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
       ADD_FAILURE() << "'" << shown << "' must fail";
     } catch (const CommandError& error) {
       const std::string message = error.what();
-      EXPECT_NE(message.find(expectedError), std::string::npos)
-          << "'" << shown << "': " << message.substr(0, 300);
+      EXPECT_NE(message.find(expectedError), std::string::npos) << "'" << shown << "': " << message.substr(0, 300);
     }
     EXPECT_TRUE(server_->process().running()) << "after '" << shown << "'";
   }

@@ -36,7 +36,9 @@ plug sot.control coshell.control
   // e = s − s*, ė* = −λe, and (J)^+ = [I; 0] for J = [I 0]: q̇ = [−λe; 0] (eq. 3, 8).
   const std::vector<double> desired{0, 0, 0.64};
   std::vector<double> expected(4, 0.0);
-  for (int i = 0; i < 3; ++i) expected[static_cast<std::size_t>(i)] = -2 * (measured[static_cast<std::size_t>(i)] - desired[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 3; ++i)
+    expected[static_cast<std::size_t>(i)] =
+        -2 * (measured[static_cast<std::size_t>(i)] - desired[static_cast<std::size_t>(i)]);
   const std::vector<double> qdot = shell.readInputVectorSignal(control);
   ASSERT_EQ(qdot.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(qdot[i], expected[i], 1e-12) << i;

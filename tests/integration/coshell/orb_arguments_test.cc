@@ -27,9 +27,9 @@ TEST(OrbArguments, ServersListenOnLoopbackUnlessToldOtherwise) {
 }
 
 TEST(OrbArguments, OrbOptionsPassThroughWithTheirValue) {
-  const OrbArguments a =
-      splitOrbArguments(Args{"p", "-ORBInitRef", "NameService=corbaloc::h:1/NameService", "--dt", "0.01", "-ORBtraceLevel", "5"},
-                        OrbRole::Client);
+  const OrbArguments a = splitOrbArguments(
+      Args{"p", "-ORBInitRef", "NameService=corbaloc::h:1/NameService", "--dt", "0.01", "-ORBtraceLevel", "5"},
+      OrbRole::Client);
   EXPECT_EQ(a.orb, (Args{"p", "-ORBInitRef", "NameService=corbaloc::h:1/NameService", "-ORBtraceLevel", "5"}));
   EXPECT_EQ(a.program, (Args{"p", "--dt", "0.01"}));
   EXPECT_EQ(a.namingService, "corbaloc::h:1/NameService");
@@ -49,7 +49,8 @@ TEST(NamePath, SplitsOnSlashes) {
   EXPECT_EQ(parseNamePath("coshell"), (Args{"coshell"}));
   EXPECT_EQ(parseNamePath("a/b/c"), (Args{"a", "b", "c"}));
   EXPECT_EQ(formatNamePath({"a", "b", "c"}), "a/b/c");
-  for (const char* bad : {"", "/", "sot/", "/coshell", "a//b"}) EXPECT_THROW(parseNamePath(bad), std::invalid_argument) << bad;
+  for (const char* bad : {"", "/", "sot/", "/coshell", "a//b"})
+    EXPECT_THROW(parseNamePath(bad), std::invalid_argument) << bad;
 }
 
 }  // namespace

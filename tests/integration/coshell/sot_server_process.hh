@@ -17,7 +17,8 @@ inline NamingService& sharedNamingService() {
   return naming;
 }
 
-inline client::ClientOptions clientOptions(const std::string& name, std::chrono::milliseconds reconnect = std::chrono::seconds(5)) {
+inline client::ClientOptions clientOptions(const std::string& name,
+                                           std::chrono::milliseconds reconnect = std::chrono::seconds(5)) {
   const coshell::OrbArguments args =
       coshell::splitOrbArguments({"test", "--naming", sharedNamingService().hostPort()}, coshell::OrbRole::Client);
   return client::ClientOptions{.orbArguments = args.orb,
@@ -39,8 +40,9 @@ class SotServerProcess {
 
  private:
   static std::vector<std::string> arguments(const std::string& name, std::vector<std::string> extra) {
-    std::vector<std::string> args{binary("bin/sot-server"), "--naming", sharedNamingService().hostPort(), "--name", name,
-                                  "--plugin", "sot-test-entities"};
+    std::vector<std::string> args{
+        binary("bin/sot-server"), "--naming", sharedNamingService().hostPort(), "--name", name, "--plugin",
+        "sot-test-entities"};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   }

@@ -29,8 +29,8 @@ TEST(DecisionFailureTest, AFailingScriptLineStopsItInTheFailedState) {
   ASSERT_EQ(failed.state, Decision::FAILED) << decisionProcess->output();
   EXPECT_STREQ(failed.stateName.in(), "FAILED");
   const std::string message = failed.message.in();
-  EXPECT_TRUE(message.starts_with("the interaction script failed at `sot.push taskForc`: " + fixture("interact-typo.sot") +
-                                  ":3: "))
+  EXPECT_TRUE(message.starts_with(
+      "the interaction script failed at `sot.push taskForc`: " + fixture("interact-typo.sot") + ":3: "))
       << message;
   EXPECT_TRUE(contains(message, "did you mean 'taskForce'")) << message;
   EXPECT_STREQ(failed.stepseq.in(), "");
@@ -40,7 +40,8 @@ TEST(DecisionFailureTest, AFailingScriptLineStopsItInTheFailedState) {
   ASSERT_EQ(transitions.size(), 3u);
   EXPECT_EQ(transitions[0].to, Decision::PLANNING);
   EXPECT_EQ(transitions[1].to, Decision::SWITCHING);
-  EXPECT_TRUE(contains(transitions[1].reason.in(), "already at (0.000, 0.000, 0.0°): no step to make")) << transitions[1].reason.in();
+  EXPECT_TRUE(contains(transitions[1].reason.in(), "already at (0.000, 0.000, 0.0°): no step to make"))
+      << transitions[1].reason.in();
   EXPECT_EQ(transitions[2].from, Decision::SWITCHING);
   EXPECT_EQ(transitions[2].to, Decision::FAILED);
   EXPECT_EQ(std::string(transitions[2].reason.in()), message);
@@ -60,13 +61,15 @@ TEST(DecisionFailureTest, AFailingScriptLineStopsItInTheFailedState) {
 TEST(DecisionFailureTest, ACommandTheCoshellRefusesIsReportedWithTheCommand) {
   auto server = startServer("sot-server", {"--name", "nopg/coshell", "--script", fixture("robot.sot")});
   auto plannerProcess = startServer("sot-planner", {"--name", "nopg/planner"});
-  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name", "nopg/decision",
-                         "--coshell", "nopg/coshell", "--planner", "nopg/planner", "--person", "1.2,0,180", "--pg", "walker",
-                         "--interaction-script", fixture("interact.sot"), "--exit-when-finished"});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name",
+                         "nopg/decision", "--coshell", "nopg/coshell", "--planner", "nopg/planner", "--person",
+                         "1.2,0,180", "--pg", "walker", "--interaction-script", fixture("interact.sot"),
+                         "--exit-when-finished"});
   EXPECT_EQ(decision.wait(std::chrono::seconds(30)), 1) << decision.output();
   const std::string output = decision.output();
-  EXPECT_TRUE(contains(output, "PLANNING -> FAILED: `walker.parsecmd :stepseq 0.0095 -0.095 0 0.233333333 0.19 0 "
-                               "0.233333333 -0.19 0 0.233333333 0.19 0 0 -0.19 0` failed: "))
+  EXPECT_TRUE(contains(output,
+                       "PLANNING -> FAILED: `walker.parsecmd :stepseq 0.0095 -0.095 0 0.233333333 0.19 0 "
+                       "0.233333333 -0.19 0 0.233333333 0.19 0 0 -0.19 0` failed: "))
       << output;
   EXPECT_TRUE(contains(output, "unknown entity 'walker'")) << output;
   EXPECT_TRUE(contains(output, "finished in FAILED")) << output;
@@ -79,10 +82,10 @@ TEST(DecisionFailureTest, ACommandTheCoshellRefusesIsReportedWithTheCommand) {
 TEST(DecisionFailureTest, AWalkStillInProcessAfterTheTimeoutIsAFailure) {
   auto server = startServer("sot-server", {"--name", "slow/coshell", "--script", fixture("robot.sot")});
   auto plannerProcess = startServer("sot-planner", {"--name", "slow/planner"});
-  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name", "slow/decision",
-                         "--coshell", "slow/coshell", "--planner", "slow/planner", "--person", "1.2,0,180",
-                         "--poll-period", "0.5", "--walk-timeout", "1.2", "--interaction-script", fixture("interact.sot"),
-                         "--exit-when-finished"});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name",
+                         "slow/decision", "--coshell", "slow/coshell", "--planner", "slow/planner", "--person",
+                         "1.2,0,180", "--poll-period", "0.5", "--walk-timeout", "1.2", "--interaction-script",
+                         fixture("interact.sot"), "--exit-when-finished"});
   EXPECT_EQ(decision.wait(std::chrono::seconds(30)), 1) << decision.output();
   // Polls at 0.5, 1.0, 1.5 s: the third finds the walk (6 s long) still in process.
   const std::string output = decision.output();
@@ -103,11 +106,13 @@ TEST(DecisionFailureTest, AWalkStillInProcessAfterTheTimeoutIsAFailure) {
 
 TEST(DecisionFailureTest, NoPlannerIsAFailureAfterTheConnectTimeout) {
   auto server = startServer("sot-server", {"--name", "alone/coshell", "--script", fixture("robot.sot")});
-  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name", "alone/decision",
-                         "--coshell", "alone/coshell", "--planner", "alone/planner", "--person", "1.2,0,180",
-                         "--connect-timeout", "1", "--interaction-script", fixture("interact.sot"), "--exit-when-finished"});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", sharedNamingService().hostPort(), "--name",
+                         "alone/decision", "--coshell", "alone/coshell", "--planner", "alone/planner", "--person",
+                         "1.2,0,180", "--connect-timeout", "1", "--interaction-script", fixture("interact.sot"),
+                         "--exit-when-finished"});
   EXPECT_EQ(decision.wait(std::chrono::seconds(30)), 1) << decision.output();
-  EXPECT_TRUE(contains(decision.output(), "STARTING -> FAILED: cannot find the planner: nothing is bound as 'alone/planner'"))
+  EXPECT_TRUE(
+      contains(decision.output(), "STARTING -> FAILED: cannot find the planner: nothing is bound as 'alone/planner'"))
       << decision.output();
 }
 
@@ -161,10 +166,12 @@ TEST(DecisionOptionsTest, BadOptionsAreRefusedWithAReason) {
   const auto [badPerson, badPersonText] = run({decision, "--person", "1,2", "--interaction-script", script});
   EXPECT_EQ(badPerson, 2);
   EXPECT_TRUE(contains(badPersonText, "--person expects X,Y,YAW (m, m, degrees), got '1,2'")) << badPersonText;
-  const auto [noScript, noScriptText] = run({decision, "--person", "1,0,180", "--interaction-script", "/nonexistent.sot"});
+  const auto [noScript, noScriptText] =
+      run({decision, "--person", "1,0,180", "--interaction-script", "/nonexistent.sot"});
   EXPECT_EQ(noScript, 2);
   EXPECT_TRUE(contains(noScriptText, "cannot read the interaction script '/nonexistent.sot'")) << noScriptText;
-  const auto [badFoot, badFootText] = run({decision, "--person", "1,0,180", "--first-foot", "middle", "--interaction-script", script});
+  const auto [badFoot, badFootText] =
+      run({decision, "--person", "1,0,180", "--first-foot", "middle", "--interaction-script", script});
   EXPECT_EQ(badFoot, 2);
   EXPECT_TRUE(contains(badFootText, "--first-foot expects auto, right or left, got 'middle'")) << badFootText;
   const auto [badTurn, badTurnText] = run({planner, "--max-turn", "100"});

@@ -27,7 +27,9 @@ inline coshell::OrbArguments clientArguments() {
   return coshell::splitOrbArguments({"test", "--naming", sharedNamingService().hostPort()}, coshell::OrbRole::Client);
 }
 
-inline std::string fixture(const std::string& name) { return test::sourceTreePath("tests/integration/decision/" + name); }
+inline std::string fixture(const std::string& name) {
+  return test::sourceTreePath("tests/integration/decision/" + name);
+}
 
 // A child process started with `--naming` and waited for until it prints "PROGRAM: serving".
 inline std::unique_ptr<ChildProcess> startServer(const std::string& program, std::vector<std::string> arguments) {

@@ -39,7 +39,8 @@ TEST(DecisionWalkTest, WalksToThePersonThenSwitchesToInteraction) {
   ASSERT_EQ(done.state, Decision::INTERACTING) << done.message.in() << "\n" << decisionProcess->output();
 
   EXPECT_STREQ(done.stateName.in(), "INTERACTING");
-  EXPECT_STREQ(done.stepseq.in(), "0.0095 -0.095 0 0.233333333 0.19 0 0.233333333 -0.19 0 0.233333333 0.19 0 0 -0.19 0");
+  EXPECT_STREQ(done.stepseq.in(),
+               "0.0095 -0.095 0 0.233333333 0.19 0 0.233333333 -0.19 0 0.233333333 0.19 0 0 -0.19 0");
   const std::vector<Decision::Transition> transitions = history(decision);
   ASSERT_EQ(transitions.size(), 4u);
   const Decision::MachineState expected[4][2] = {{Decision::STARTING, Decision::PLANNING},

@@ -99,10 +99,10 @@ TEST_F(CliTest, StopsCleanlyOnSigint) {
 
 TEST_F(CliTest, RefusesAndReportsBadReferencesFromAController) {
   std::string output, error;
-  ASSERT_EQ(run({"--duration", "0.5", "--controller", binary("lib/sot_test_faulty_controller.so"), "--log",
-                 path("run.csv")},
-                output, error),
-            0)
+  ASSERT_EQ(
+      run({"--duration", "0.5", "--controller", binary("lib/sot_test_faulty_controller.so"), "--log", path("run.csv")},
+          output, error),
+      0)
       << error;
   EXPECT_NE(error.find("t=0.1 s: reference nan for CHEST_JOINT1 refused"), std::string::npos) << error;
   EXPECT_NE(error.find("t=0.2 s: reference 10 for HEAD_JOINT0 outside"), std::string::npos) << error;

@@ -22,7 +22,8 @@ class FaultyController final : public sot::simulator::Controller {
     std::vector<double> reference = posture_;
     const std::vector<std::string>& names = io_.jointNames();
     for (std::size_t j = 0; j < names.size(); ++j) {
-      if (names[j] == "CHEST_JOINT1" && io_.sensors().time >= 0.1) reference[j] = std::numeric_limits<double>::quiet_NaN();
+      if (names[j] == "CHEST_JOINT1" && io_.sensors().time >= 0.1)
+        reference[j] = std::numeric_limits<double>::quiet_NaN();
       if (names[j] == "HEAD_JOINT0" && io_.sensors().time >= 0.2) reference[j] = 10.0;
     }
     io_.setJointReferences(reference);

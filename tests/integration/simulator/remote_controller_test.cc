@@ -53,8 +53,8 @@ class RemoteControllerTest : public ::testing::Test {
 };
 
 TEST_F(RemoteControllerTest, AControllerInAnotherProcessHoldsTheRobot) {
-  auto controller = start({binary("bin/sot-remote-controller"), "--controller", binary("lib/hold_posture_controller.so"),
-                           "--naming", naming_, "--name", "sot/test-holder"});
+  auto controller = start({binary("bin/sot-remote-controller"), "--controller",
+                           binary("lib/hold_posture_controller.so"), "--naming", naming_, "--name", "sot/test-holder"});
   ASSERT_TRUE(controller->waitForOutput("controller registered as sot/test-holder", 20s)) << controller->errors();
 
   auto simulator = start({binary("bin/sot-simulator"), "--scene", sceneWithArmDown(), "--naming", naming_,

@@ -13,7 +13,9 @@
 namespace sot::openhrp {
 namespace {
 
-std::string sourcePath(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
+std::string sourcePath(const std::string& relative) {
+  return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative;
+}
 
 class StandingTest : public ::testing::Test {
  protected:
@@ -82,7 +84,8 @@ TEST_F(StandingTest, HoldsHrp2StandingForTenSeconds) {
 TEST_F(StandingTest, ReachesARightWristTargetWithinOneCentimetreInThreeSeconds) {
   run(0.5);
   const Eigen::Vector3d target = simulation.framePose("RARM_LINK5").translation() + Eigen::Vector3d(0.2, 0, 0.1);
-  auto posted = controller.engine().post([&] { return controller.interpreter().runFile(sourcePath("scripts/reach-right-wrist.sot")); });
+  auto posted = controller.engine().post(
+      [&] { return controller.interpreter().runFile(sourcePath("scripts/reach-right-wrist.sot")); });
   run(3.0);
   ASSERT_EQ(posted.wait_for(std::chrono::seconds(0)), std::future_status::ready);
   posted.get();

@@ -2,8 +2,7 @@
 # sot-decision and a coshell client; and its checks shown to fail on a robot whose feet slide.
 foreach(test case_study slippery_floor)
   sot_test(scenario_${test}_test SOURCES ${test}_test.cc LIBS Sot::sot_client Sot::sot_orb
-    LABELS scenario TIMEOUT 240)
-  add_dependencies(scenario_${test}_test sot-decision sot-planner sot-simulator sot-openhrp-controller
-    sot-trace-kinematics sot-core sot-dynamic sot-pattern-generator sot-force)
-  set_tests_properties(scenario_${test}_test PROPERTIES RUN_SERIAL TRUE)
+    LABELS scenario TIMEOUT 240 RUN_SERIAL
+    DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller sot-trace-kinematics sot-core sot-dynamic
+      sot-pattern-generator sot-force)
 endforeach()

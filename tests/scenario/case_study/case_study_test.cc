@@ -56,16 +56,19 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   ChildProcess simulator({binary("bin/sot-simulator"), "--realtime", "--naming", naming.hostPort(), "--scene",
                           source("simulator/scenes/case-study.scene"), "--duration", std::to_string(kDuration + 10),
                           "--log", logPath, "--controller", binary("lib/sot-openhrp-controller.so"),
-                          "--controller-option", "script=" + source("scripts/case-study.sot"),
-                          "--controller-option", "naming=" + naming.hostPort()});
+                          "--controller-option", "script=" + source("scripts/case-study.sot"), "--controller-option",
+                          "naming=" + naming.hostPort()});
   ChildProcess decision({binary("bin/sot-decision"), "--naming", naming.hostPort(), "--person", "1.2,0,180",
                          "--distance", "0.5", "--interaction-script", source("scripts/interact.sot"),
                          "--exit-when-finished"});
 
   const coshell::OrbArguments orb =
       coshell::splitOrbArguments({"test", "--naming", naming.hostPort()}, coshell::OrbRole::Client);
-  client::CoshellClient shell({.orbArguments = orb.orb, .namingService = orb.namingService,
-                               .namePath = {"sot", "coshell"}, .ior = {}, .reconnectTimeout = 30s});
+  client::CoshellClient shell({.orbArguments = orb.orb,
+                               .namingService = orb.namingService,
+                               .namePath = {"sot", "coshell"},
+                               .ior = {},
+                               .reconnectTimeout = 30s});
 
   // The decision server walks the robot there and switches to the interaction by itself.
   ASSERT_EQ(decision.wait(120s), 0) << decision.output() << simulator.output();
@@ -135,7 +138,8 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   // Each hand's anchor 8 cm ahead since 1 s: the largest pull between 2.5 and 3 s after the grip.
   auto largestPull = [&](const std::string& wrist, double held) {
     double pull = 0;
-    for (double t = held + 2.5; t <= held + 3.0; t += 0.005) pull = std::max(pull, displacement(robot, wrist, 0, from, t));
+    for (double t = held + 2.5; t <= held + 3.0; t += 0.005)
+      pull = std::max(pull, displacement(robot, wrist, 0, from, t));
     return pull;
   };
   const double rightPull = largestPull("rwrist", rightHeld);
@@ -150,7 +154,8 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
 
   // The report of the demo, on the same run, comes to the same verdict.
   std::ofstream(directory.path() / "decision.log") << decision.output();
-  ChildProcess report({source("scripts/case-study-report"), directory.path().string()}, {"SOT_BIN_DIR=" + binary("bin")});
+  ChildProcess report({source("scripts/case-study-report"), directory.path().string()},
+                      {"SOT_BIN_DIR=" + binary("bin")});
   ASSERT_EQ(report.wait(60s), 0) << report.output();
   EXPECT_NE(report.output().find("verdict: the robot stayed up and its feet held"), std::string::npos)
       << report.output();

@@ -30,9 +30,9 @@ inline constexpr double kFeetStillBound = 3e-3;
 inline CsvTable simulatedRobot(const std::string& logPath, const std::filesystem::path& directory) {
   const std::string out = (directory / "robot.csv").string();
   ChildProcess tool({binary("bin/sot-trace-kinematics"), "--model",
-                     std::string(std::getenv("SOT_SOURCE_DIR")) + "/models/hrp2/hrp2.urdf", "--log", logPath,
-                     "--com", "--frame", "rleg=RLEG_LINK5", "--frame", "lleg=LLEG_LINK5", "--frame",
-                     "rwrist=RARM_FORCE_SENSOR", "--frame", "lwrist=LARM_FORCE_SENSOR", "-o", out});
+                     std::string(std::getenv("SOT_SOURCE_DIR")) + "/models/hrp2/hrp2.urdf", "--log", logPath, "--com",
+                     "--frame", "rleg=RLEG_LINK5", "--frame", "lleg=LLEG_LINK5", "--frame", "rwrist=RARM_FORCE_SENSOR",
+                     "--frame", "lwrist=LARM_FORCE_SENSOR", "-o", out});
   if (tool.wait(std::chrono::seconds(60)) != 0) throw std::runtime_error("sot-trace-kinematics: " + tool.output());
   return CsvTable(out);
 }

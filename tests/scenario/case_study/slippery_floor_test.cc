@@ -33,8 +33,11 @@ TEST(CaseStudyChecks, SeeTheFeetSlideOnASlipperyFloor) {
                           "naming=" + naming.hostPort()});
   const coshell::OrbArguments orb =
       coshell::splitOrbArguments({"test", "--naming", naming.hostPort()}, coshell::OrbRole::Client);
-  client::CoshellClient shell({.orbArguments = orb.orb, .namingService = orb.namingService,
-                               .namePath = {"sot", "coshell"}, .ior = {}, .reconnectTimeout = 30s});
+  client::CoshellClient shell({.orbArguments = orb.orb,
+                               .namingService = orb.namingService,
+                               .namePath = {"sot", "coshell"},
+                               .ior = {},
+                               .reconnectTimeout = 30s});
   while (std::stod(shell.runAndRead("get OpenHRP.time")) < kEnd) std::this_thread::sleep_for(20ms);
   shell.runAndRead("tracer.stop");
   shell.runAndRead("tracer.dump " + signalsPath);
@@ -44,10 +47,10 @@ TEST(CaseStudyChecks, SeeTheFeetSlideOnASlipperyFloor) {
 
   const CsvTable robot = simulatedRobot(logPath, directory.path());
   const CsvTable signals(signalsPath);
-  const double simulatedSlide = std::max(largestDisplacement(robot, "rleg", 1.0, kEnd),
-                                         largestDisplacement(robot, "lleg", 1.0, kEnd));
-  const double believedSlide = std::max(largestDisplacement(signals, "rleg", 1.0, kEnd),
-                                        largestDisplacement(signals, "lleg", 1.0, kEnd));
+  const double simulatedSlide =
+      std::max(largestDisplacement(robot, "rleg", 1.0, kEnd), largestDisplacement(robot, "lleg", 1.0, kEnd));
+  const double believedSlide =
+      std::max(largestDisplacement(signals, "rleg", 1.0, kEnd), largestDisplacement(signals, "lleg", 1.0, kEnd));
   EXPECT_GT(simulatedSlide, 10 * kFeetStillBound) << "the push must make the feet slide on the simulated floor";
   EXPECT_LT(believedSlide, kFeetStillBound) << "the controller's model does not see a slide: why it is not checked";
   EXPECT_GT(displacement(robot, "rleg", 0, 1.0, kEnd), 0.0) << "the feet slide along the push";

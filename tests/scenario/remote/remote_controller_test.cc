@@ -73,8 +73,11 @@ class RemoteControllerScenario : public ::testing::Test {
  protected:
   RemoteControllerScenario()
       : orb(coshell::splitOrbArguments({"test", "--naming", naming.hostPort()}, coshell::OrbRole::Client)),
-        shell({.orbArguments = orb.orb, .namingService = orb.namingService, .namePath = {"sot", "coshell"},
-               .ior = {}, .reconnectTimeout = 5s}),
+        shell({.orbArguments = orb.orb,
+               .namingService = orb.namingService,
+               .namePath = {"sot", "coshell"},
+               .ior = {},
+               .reconnectTimeout = 5s}),
         robot(orb) {}
 
   // The controller's robot time (OpenHRP.time), read through the coshell.
@@ -111,8 +114,8 @@ class RemoteControllerScenario : public ::testing::Test {
 };
 
 TEST_F(RemoteControllerScenario, StandsReachesAndOutlivesKilledCoshellClients) {
-  ChildProcess controller({binary("bin/sot-controller"), "--naming", naming.hostPort(), "--script",
-                           source("scripts/hrp2-init.sot")});
+  ChildProcess controller(
+      {binary("bin/sot-controller"), "--naming", naming.hostPort(), "--script", source("scripts/hrp2-init.sot")});
   ASSERT_TRUE(controller.waitForOutput("controller registered as sot/sot-controller", 30s)) << controller.output();
   const std::string logPath = (directory.path() / "run.csv").string();
   ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming.hostPort(), "--remote-controller",
@@ -176,7 +179,8 @@ TEST_F(RemoteControllerScenario, StandsReachesAndOutlivesKilledCoshellClients) {
     EXPECT_EQ(client.wait(5s), 128 + SIGKILL);
   }
   const double afterKills = robotTime();
-  EXPECT_FALSE(std::isnan(waitForRobotTime(afterKills + 20 * kControlPeriod, 10s))) << "the loop stopped at " << afterKills;
+  EXPECT_FALSE(std::isnan(waitForRobotTime(afterKills + 20 * kControlPeriod, 10s)))
+      << "the loop stopped at " << afterKills;
 
   // Near the end: the controller never held the robot, the feet never moved.
   ASSERT_FALSE(std::isnan(waitForRobotTime(kDuration - 0.5)));
@@ -188,7 +192,8 @@ TEST_F(RemoteControllerScenario, StandsReachesAndOutlivesKilledCoshellClients) {
   // The run completes all its periods, and the controller's stop() reports every one of them.
   ASSERT_EQ(simulator.wait(60s), 0) << simulator.output() << controller.output();
   EXPECT_NE(simulator.output().find("simulated 10.000 s"), std::string::npos) << simulator.output();
-  const std::string periods = "sot-controller: " + std::to_string(static_cast<int>(kDuration / kControlPeriod + 0.5)) + " periods";
+  const std::string periods =
+      "sot-controller: " + std::to_string(static_cast<int>(kDuration / kControlPeriod + 0.5)) + " periods";
   EXPECT_TRUE(controller.waitForOutput(periods, 10s)) << controller.output();
   EXPECT_EQ(controller.output().find("controller stop:"), std::string::npos) << controller.output();
 

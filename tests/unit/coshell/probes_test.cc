@@ -68,11 +68,13 @@ TEST_F(ProbesTest, ACopyTakenByATickInsideAJobIsNotUsed) {
   engine.tick();
   graph::Vector copy;
   ASSERT_TRUE(readCopy(copy));
-  engine.post([&] {
-    engine.tick();
-    ramp().in.set(graph::Vector::Constant(36, 7.0));
-    return std::string();
-  }).get();
+  engine
+      .post([&] {
+        engine.tick();
+        ramp().in.set(graph::Vector::Constant(36, 7.0));
+        return std::string();
+      })
+      .get();
   EXPECT_FALSE(readCopy(copy));
   engine.tick();
   ASSERT_TRUE(readCopy(copy));

@@ -1,7 +1,6 @@
 sot_plugin(sot-test-entities SOURCES test_entities.cc)
 sot_test(graph_signal_test SOURCES signal_test.cc LIBS Sot::sot_graph)
-sot_test(graph_pool_test SOURCES pool_test.cc LIBS Sot::sot_graph)
-add_dependencies(graph_pool_test sot-test-entities)
+sot_test(graph_pool_test SOURCES pool_test.cc LIBS Sot::sot_graph DEPENDS sot-test-entities)
 sot_test(graph_engine_test SOURCES engine_test.cc LIBS Sot::sot_graph)
 sot_test(graph_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_graph Sot::allocation_counter)
 

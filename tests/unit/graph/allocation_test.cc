@@ -5,7 +5,6 @@
 
 #include "allocation_counter.hh"
 
-
 namespace sot {
 namespace {
 

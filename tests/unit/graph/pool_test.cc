@@ -122,7 +122,8 @@ TEST_F(PoolTest, WritegraphIsAcceptedByDot) {
   graph::Entity& a = pool.create("VectorSource", "src");
   graph::Entity& b = pool.create("VectorSum", "sum");
   b.signal("a").plug(a.signal("out"));
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sot-graph-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sot-graph-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::vector<std::string> file{(dir / "g.dot").string()};
   pool.get("pool").runCommand("writegraph", file);

@@ -33,7 +33,7 @@ class VectorSum final : public graph::Entity {
          const graph::Vector& y = b(t);
          if (x.size() != y.size()) {
            throw graph::GraphError(this->name() + ".sum: a has " + std::to_string(x.size()) + " rows, b has " +
-                            std::to_string(y.size()));
+                                   std::to_string(y.size()));
          }
          s = x + y;
        })
@@ -68,20 +68,21 @@ class AllTypes final : public graph::Entity {
                  doubleIn.set(v);
                  return std::string();
                });
-    addCommand("point", {{"ENTITY", graph::ArgKind::Entity}}, "make ref point at ENTITY", [this](const graph::CommandArgs& args) {
-      ref.set(graph::EntityRef{&args.entity(0)});
-      return std::string();
-    });
-    addCommand("fail", {}, "always fails", [](const graph::CommandArgs&) -> std::string {
-      throw graph::GraphError("fail: failing on purpose");
-    });
+    addCommand("point", {{"ENTITY", graph::ArgKind::Entity}}, "make ref point at ENTITY",
+               [this](const graph::CommandArgs& args) {
+                 ref.set(graph::EntityRef{&args.entity(0)});
+                 return std::string();
+               });
+    addCommand("fail", {}, "always fails",
+               [](const graph::CommandArgs&) -> std::string { throw graph::GraphError("fail: failing on purpose"); });
   }
   graph::Input<double> doubleIn{this, "doubleIn", "a double", 0.0};
   graph::Input<int> intIn{this, "intIn", "an int", 0};
   graph::Input<bool> boolIn{this, "boolIn", "a bool", false};
   graph::Input<graph::Vector> vectorIn{this, "vectorIn", "a vector"};
   graph::Input<graph::Matrix> matrixIn{this, "matrixIn", "a matrix"};
-  graph::Input<graph::Homogeneous> homogeneousIn{this, "homogeneousIn", "a homogeneous matrix", graph::Homogeneous::Identity()};
+  graph::Input<graph::Homogeneous> homogeneousIn{this, "homogeneousIn", "a homogeneous matrix",
+                                                 graph::Homogeneous::Identity()};
   graph::Input<graph::Flags> flagsIn{this, "flagsIn", "selection flags", graph::Flags::all()};
   graph::Input<std::string> stringIn{this, "stringIn", "a string", std::string()};
   graph::Input<graph::EntityRef> ref{this, "ref", "another entity", graph::EntityRef{}};

@@ -2,8 +2,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
-sot_test(model_urdf_test SOURCES hrp2_urdf_test.cc LIBS PkgConfig::URDFDOM PkgConfig::TINYXML Eigen3::Eigen)
-add_dependencies(model_urdf_test sot-rob2urdf)
+sot_test(model_urdf_test SOURCES hrp2_urdf_test.cc LIBS PkgConfig::URDFDOM PkgConfig::TINYXML Eigen3::Eigen DEPENDS sot-rob2urdf)
 
 sot_test(model_load_urdf_test SOURCES load_urdf_test.cc LIBS Sot::sot_model)
 sot_test(model_kinematics_test SOURCES kinematics_test.cc LIBS Sot::sot_model PkgConfig::URDFDOM)

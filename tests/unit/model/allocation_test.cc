@@ -43,8 +43,7 @@ void free(void* p) { __libc_free(p); }
 namespace sot::model {
 namespace {
 
-template <class Call>
-long allocationsOf(Call&& call) {
+template <class Call> long allocationsOf(Call&& call) {
   const long before = allocations.load();
   call();
   return allocations.load() - before;
@@ -52,10 +51,18 @@ long allocationsOf(Call&& call) {
 
 TEST(Allocations, CountingSeesEigenAndNew) {
   volatile double sink = 0;
-  EXPECT_GT(allocationsOf([&] { Eigen::VectorXd v = Eigen::VectorXd::Ones(100); sink = v.sum(); }), 0);
+  EXPECT_GT(allocationsOf([&] {
+              Eigen::VectorXd v = Eigen::VectorXd::Ones(100);
+              sink = v.sum();
+            }),
+            0);
   static std::unique_ptr<double> kept;
   EXPECT_GT(allocationsOf([&] { kept = std::make_unique<double>(1.0); }), 0);
-  EXPECT_GT(allocationsOf([&] { Data data(test::hrp2()); sink = data.com.x(); }), 0);
+  EXPECT_GT(allocationsOf([&] {
+              Data data(test::hrp2());
+              sink = data.com.x();
+            }),
+            0);
 }
 
 TEST(Allocations, NoneInAnyAlgorithmOnceDataIsBuilt) {

@@ -126,7 +126,8 @@ TEST(InverseDynamics, WrongSizesAreErrors) {
     inverseDynamics(model, data, q, Eigen::VectorXd::Zero(35), Eigen::VectorXd::Zero(36));
     FAIL() << "no error";
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("velocity has 35 entries, hrp2.urdf expects 36"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("velocity has 35 entries, hrp2.urdf expects 36"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(jointSpaceInertia(model, data, Eigen::VectorXd::Zero(7)), ModelError);
   EXPECT_THROW(gravityTorques(model, data, Eigen::VectorXd::Zero(37)), ModelError);

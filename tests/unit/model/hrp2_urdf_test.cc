@@ -36,11 +36,11 @@ std::vector<std::string> openHrpJointOrder() {
 }
 
 std::map<std::string, double> halfSitting() {
-  const std::vector<double> angles = {0, 0, -0.453786, 0.872665, -0.418879, 0,          // right leg
-                                      0, 0, -0.453786, 0.872665, -0.418879, 0,          // left leg
-                                      0, 0, 0, 0,                                       // chest, head
-                                      0.261799, -0.17453, 0, -0.523599, 0, 0, 0.1,      // right arm
-                                      0.261799, 0.17453, 0, -0.523599, 0, 0, 0.1};      // left arm
+  const std::vector<double> angles = {0,        0,        -0.453786, 0.872665,  -0.418879, 0,        // right leg
+                                      0,        0,        -0.453786, 0.872665,  -0.418879, 0,        // left leg
+                                      0,        0,        0,         0,                              // chest, head
+                                      0.261799, -0.17453, 0,         -0.523599, 0,         0, 0.1,   // right arm
+                                      0.261799, 0.17453,  0,         -0.523599, 0,         0, 0.1};  // left arm
   std::map<std::string, double> q;
   const auto names = openHrpJointOrder();
   for (std::size_t i = 0; i < names.size(); ++i) q[names[i]] = angles[i];
@@ -108,11 +108,13 @@ TEST_F(Hrp2Urdf, ThirtyRevoluteJointsInOpenHrpOrder) {
 }
 
 TEST_F(Hrp2Urdf, NamedFramesAreFixedToTheirLinks) {
-  const std::map<std::string, std::string> parents = {
-      {"RLEG_SOLE", "RLEG_LINK5"},         {"LLEG_SOLE", "LLEG_LINK5"},
-      {"RLEG_FORCE_SENSOR", "RLEG_LINK5"}, {"LLEG_FORCE_SENSOR", "LLEG_LINK5"},
-      {"RARM_FORCE_SENSOR", "RARM_LINK5"}, {"LARM_FORCE_SENSOR", "LARM_LINK5"},
-      {"GAZE", "HEAD_LINK1"}};
+  const std::map<std::string, std::string> parents = {{"RLEG_SOLE", "RLEG_LINK5"},
+                                                      {"LLEG_SOLE", "LLEG_LINK5"},
+                                                      {"RLEG_FORCE_SENSOR", "RLEG_LINK5"},
+                                                      {"LLEG_FORCE_SENSOR", "LLEG_LINK5"},
+                                                      {"RARM_FORCE_SENSOR", "RARM_LINK5"},
+                                                      {"LARM_FORCE_SENSOR", "LARM_LINK5"},
+                                                      {"GAZE", "HEAD_LINK1"}};
   for (const auto& [frame, parent] : parents) {
     const auto joint = model->getJoint(frame + "_FIXED");
     ASSERT_TRUE(joint) << frame;

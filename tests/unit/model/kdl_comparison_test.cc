@@ -56,7 +56,8 @@ TEST_P(AgainstKdl, ForwardKinematics) {
     KDL::Frame frame;
     ASSERT_GE(solver.JntToCart(qKdl, frame, robot.segmentOfBody[b]), 0);
     const Eigen::Isometry3d expected = test::fromKdl(frame);
-    EXPECT_LT((data.bodyPlacements[b].matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-9) << model.bodies[b].name;
+    EXPECT_LT((data.bodyPlacements[b].matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-9)
+        << model.bodies[b].name;
   }
 }
 

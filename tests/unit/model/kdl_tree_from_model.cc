@@ -32,9 +32,9 @@ KDL::RigidBodyInertia inertiaOf(const Body& body) {
 KdlRobot kdlTreeFromModel(const Model& model, const Eigen::Isometry3d& basePlacement) {
   KdlRobot robot{KDL::Tree("world"), {}};
   const Body& base = model.bodies[0];
-  robot.tree.addSegment(KDL::Segment(base.name, KDL::Joint("base_fixed", KDL::Joint::None), toKdl(basePlacement),
-                                     inertiaOf(base)),
-                        "world");
+  robot.tree.addSegment(
+      KDL::Segment(base.name, KDL::Joint("base_fixed", KDL::Joint::None), toKdl(basePlacement), inertiaOf(base)),
+      "world");
   robot.segmentOfBody.push_back(base.name);
   for (std::size_t i = 1; i < model.bodies.size(); ++i) {
     const Body& body = model.bodies[i];

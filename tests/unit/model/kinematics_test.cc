@@ -58,10 +58,10 @@ TEST(ForwardKinematics, BasePlacementFollowsTheRpyConvention) {
   q.segment<3>(0) << 0.1, -0.2, 0.7;
   q.segment<3>(3) << 0.3, -0.2, 1.1;
   forwardKinematics(model, data, q);
-  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
+  const Eigen::Matrix3d expected =
+      (Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   EXPECT_TRUE(data.bodyPlacements[0].linear().isApprox(expected, 1e-14));
   EXPECT_TRUE(data.bodyPlacements[0].translation().isApprox(Eigen::Vector3d(0.1, -0.2, 0.7)));
   EXPECT_TRUE(rotationToRpy(expected).isApprox(Eigen::Vector3d(0.3, -0.2, 1.1), 1e-14));
@@ -87,10 +87,12 @@ TEST_P(FrameJacobian, MatchesFiniteDifferencesForEveryFrame) {
     const Eigen::Matrix3d R = data.framePlacements[static_cast<std::size_t>(f)].linear();
     for (int k = 0; k < model.nv; ++k) {
       const Vector6d numeric = numericalTwist(model, f, q, Eigen::VectorXd::Unit(model.nv, k));
-      EXPECT_LT((world.col(k) - numeric).norm(), 1e-6) << model.frames[static_cast<std::size_t>(f)].name << " column " << k;
+      EXPECT_LT((world.col(k) - numeric).norm(), 1e-6)
+          << model.frames[static_cast<std::size_t>(f)].name << " column " << k;
       Vector6d numericLocal;
       numericLocal << R.transpose() * numeric.head<3>(), R.transpose() * numeric.tail<3>();
-      EXPECT_LT((local.col(k) - numericLocal).norm(), 1e-6) << model.frames[static_cast<std::size_t>(f)].name << " column " << k;
+      EXPECT_LT((local.col(k) - numericLocal).norm(), 1e-6)
+          << model.frames[static_cast<std::size_t>(f)].name << " column " << k;
     }
   }
 }

@@ -23,7 +23,8 @@ std::string errorOf(const std::function<void()>& action) {
   return "no ModelError";
 }
 
-const char* const kLink = R"(<link name="%s"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
+const char* const kLink =
+    R"(<link name="%s"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
 
 std::string link(const std::string& name) {
   char buffer[512];
@@ -31,9 +32,11 @@ std::string link(const std::string& name) {
   return buffer;
 }
 
-std::string joint(const std::string& name, const std::string& type, const std::string& parent, const std::string& child) {
+std::string joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child) {
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
-         "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+         "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" "
+         "velocity=\"1\"/></joint>";
 }
 
 std::string robot(const std::string& body) { return "<robot name=\"r\">" + body + "</robot>"; }
@@ -131,15 +134,17 @@ TEST(LoadUrdfErrors, RejectedByUrdfdom) {
 }
 
 TEST(LoadUrdfErrors, MissingFile) {
-  EXPECT_NE(errorOf([] { loadUrdf("/nonexistent/robot.urdf"); }).find("cannot open URDF file '/nonexistent/robot.urdf'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { loadUrdf("/nonexistent/robot.urdf"); }).find("cannot open URDF file '/nonexistent/robot.urdf'"),
+      std::string::npos);
 }
 
 TEST(LoadUrdfErrors, MissingMesh) {
   const auto directory = std::filesystem::temp_directory_path() / "sot_model_missing_mesh";
   std::filesystem::create_directories(directory);
   const auto path = directory / "robot.urdf";
-  std::ofstream(path) << robot("<link name=\"a\"><visual><geometry><mesh filename=\"meshes/a.stl\"/></geometry></visual></link>");
+  std::ofstream(path) << robot(
+      "<link name=\"a\"><visual><geometry><mesh filename=\"meshes/a.stl\"/></geometry></visual></link>");
   const std::string message = errorOf([&] { loadUrdf(path.string()); });
   EXPECT_NE(message.find("robot.urdf: link 'a': mesh file 'meshes/a.stl' not found"), std::string::npos) << message;
 }
@@ -154,12 +159,13 @@ TEST(LoadUrdfErrors, LinkWithTwoParents) {
   const std::string xml = robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "a", "b") +
                                 joint("j2", "revolute", "b", "c") + joint("j3", "revolute", "a", "c"));
   const std::string message = errorOf([&] { loadUrdfString(xml, "loop.urdf"); });
-  EXPECT_NE(message.find("link 'c' is the child of both 'j2' and 'j3': a kinematic loop"), std::string::npos) << message;
+  EXPECT_NE(message.find("link 'c' is the child of both 'j2' and 'j3': a kinematic loop"), std::string::npos)
+      << message;
 }
 
 TEST(LoadUrdfErrors, DetachedLoop) {
-  const std::string xml = robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "b", "c") +
-                                joint("j2", "revolute", "c", "b"));
+  const std::string xml =
+      robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "b", "c") + joint("j2", "revolute", "c", "b"));
   const std::string message = errorOf([&] { loadUrdfString(xml, "loop.urdf"); });
   EXPECT_NE(message.find("kinematic loop"), std::string::npos) << message;
 }
@@ -172,7 +178,8 @@ TEST(LoadUrdfErrors, UnsupportedJointType) {
 
 TEST(LoadUrdfErrors, JointToAnUnknownLink) {
   const std::string xml = robot(link("a") + joint("j", "revolute", "a", "ghost"));
-  EXPECT_NE(errorOf([&] { loadUrdfString(xml, "ghost.urdf"); }).find("joint 'j' refers to link 'ghost'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { loadUrdfString(xml, "ghost.urdf"); }).find("joint 'j' refers to link 'ghost'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -28,8 +28,10 @@ std::vector<pg::Footprint> pgFootprints(const Pose2d& start, const std::vector<S
   const PlannerParameters standing;
   const Eigen::Rotation2Dd yaw(start.yaw);
   const Eigen::Vector2d waist(start.x, start.y);
-  const pg::Footprint right{pg::Foot::Right, waist + yaw * Eigen::Vector2d(standing.ankleForward, -standing.feetWidth / 2), start.yaw};
-  const pg::Footprint left{pg::Foot::Left, waist + yaw * Eigen::Vector2d(standing.ankleForward, standing.feetWidth / 2), start.yaw};
+  const pg::Footprint right{pg::Foot::Right,
+                            waist + yaw * Eigen::Vector2d(standing.ankleForward, -standing.feetWidth / 2), start.yaw};
+  const pg::Footprint left{pg::Foot::Left, waist + yaw * Eigen::Vector2d(standing.ankleForward, standing.feetWidth / 2),
+                           start.yaw};
   std::vector<pg::RelativeStep> relative;
   for (const Step& s : steps) relative.push_back({s.dx, s.dy, s.dthetaDegrees});
   return pg::planFootprints(Eigen::Vector3d(start.x, start.y, start.yaw), right, left, relative, pg::StepLimits{});
@@ -88,21 +90,21 @@ const Pose2d kOrigin{0, 0, 0};
 
 INSTANTIATE_TEST_SUITE_P(
     Goals, PlannerReachTest,
-    ::testing::Values(Case{"ahead", kOrigin, {2.0, 0, 0}, std::nullopt},
-                      Case{"ahead_right_foot_first", kOrigin, {1.37, 0, 0}, Foot::Right},
-                      Case{"ahead_left_turned", kOrigin, {1.5, 0.8, 40 * kDegree}, std::nullopt},
-                      Case{"left_sideways", kOrigin, {0, 0.5, 0}, std::nullopt},
-                      Case{"right_sideways_left_foot_first", kOrigin, {0, -0.35, 0}, Foot::Left},
-                      Case{"behind", kOrigin, {-1.5, 0, 0}, std::nullopt},
-                      Case{"behind_facing_back", kOrigin, {-2.0, 0.7, 170 * kDegree}, std::nullopt},
-                      Case{"far_behind_right", kOrigin, {-3.0, -2.0, -90 * kDegree}, Foot::Right},
-                      Case{"turn_in_place_left", kOrigin, {0, 0, 90 * kDegree}, std::nullopt},
-                      Case{"half_turn_in_place", kOrigin, {0, 0, 180 * kDegree}, Foot::Left},
-                      Case{"turn_in_place_right", kOrigin, {0, 0, -135 * kDegree}, std::nullopt},
-                      Case{"a_few_millimetres", kOrigin, {0.004, -0.003, 0}, std::nullopt},
-                      Case{"from_elsewhere", {3.0, -1.0, 2.5}, {1.0, 2.0, -2.8}, std::nullopt},
-                      Case{"in_front_of_a_person", {0.5, 0.2, 0.3}, poseInFrontOf({2.5, 1.0, -150 * kDegree}, 0.5),
-                           std::nullopt}),
+    ::testing::Values(
+        Case{"ahead", kOrigin, {2.0, 0, 0}, std::nullopt},
+        Case{"ahead_right_foot_first", kOrigin, {1.37, 0, 0}, Foot::Right},
+        Case{"ahead_left_turned", kOrigin, {1.5, 0.8, 40 * kDegree}, std::nullopt},
+        Case{"left_sideways", kOrigin, {0, 0.5, 0}, std::nullopt},
+        Case{"right_sideways_left_foot_first", kOrigin, {0, -0.35, 0}, Foot::Left},
+        Case{"behind", kOrigin, {-1.5, 0, 0}, std::nullopt},
+        Case{"behind_facing_back", kOrigin, {-2.0, 0.7, 170 * kDegree}, std::nullopt},
+        Case{"far_behind_right", kOrigin, {-3.0, -2.0, -90 * kDegree}, Foot::Right},
+        Case{"turn_in_place_left", kOrigin, {0, 0, 90 * kDegree}, std::nullopt},
+        Case{"half_turn_in_place", kOrigin, {0, 0, 180 * kDegree}, Foot::Left},
+        Case{"turn_in_place_right", kOrigin, {0, 0, -135 * kDegree}, std::nullopt},
+        Case{"a_few_millimetres", kOrigin, {0.004, -0.003, 0}, std::nullopt},
+        Case{"from_elsewhere", {3.0, -1.0, 2.5}, {1.0, 2.0, -2.8}, std::nullopt},
+        Case{"in_front_of_a_person", {0.5, 0.2, 0.3}, poseInFrontOf({2.5, 1.0, -150 * kDegree}, 0.5), std::nullopt}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(PlannerTest, StraightAheadIsEqualStridesThenTheFeetTogether) {
@@ -150,7 +152,8 @@ TEST(PlannerTest, BadInputIsAClearError) {
   EXPECT_EQ(planningError(kOrigin, {100, 0, 0}),
             "the goal (100 m, 0 m, 0°) is 100 m from the start (0 m, 0 m, 0°): at least 336 steps, more than the 200 "
             "of a plan");
-  EXPECT_EQ(planningError(kOrigin, {1, 0, 0}, {.maxStride = 0}), "planner parameters: the stride limit must be positive, got 0");
+  EXPECT_EQ(planningError(kOrigin, {1, 0, 0}, {.maxStride = 0}),
+            "planner parameters: the stride limit must be positive, got 0");
   EXPECT_EQ(planningError(kOrigin, {1, 0, 0}, {.maxTurnDegrees = 120}),
             "planner parameters: the turn limit must be in (0, 90] degrees, got 120");
   EXPECT_EQ(planningError(kOrigin, {1, 0, 0}, {.minLateralGap = 0.2}),

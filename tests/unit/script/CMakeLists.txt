@@ -3,8 +3,7 @@ target_link_libraries(sot_script_test_fixture PUBLIC Sot::sot_script GTest::gtes
 sot_target_warnings(sot_script_test_fixture)
 
 foreach(test builtins literal_round_trip failing_lines malformed_input completion shell shell_interactive)
-  sot_test(script_${test}_test SOURCES ${test}_test.cc LIBS sot_script_test_fixture)
-  add_dependencies(script_${test}_test sot-test-entities)
+  sot_test(script_${test}_test SOURCES ${test}_test.cc LIBS sot_script_test_fixture DEPENDS sot-test-entities)
 endforeach()
 add_dependencies(script_shell_test sot-shell)
 add_dependencies(script_shell_interactive_test sot-shell)

@@ -8,7 +8,9 @@ using Words = std::vector<std::string>;
 
 class CompletionTest : public ScriptTest {
  protected:
-  void SetUp() override { run("loadPlugin sot-test-entities\nnew VectorSum featureCom\nnew VectorSource featureComDes"); }
+  void SetUp() override {
+    run("loadPlugin sot-test-entities\nnew VectorSum featureCom\nnew VectorSource featureComDes");
+  }
 };
 
 TEST_F(CompletionTest, FirstWordIsABuiltinOrAnEntity) {
@@ -23,7 +25,8 @@ TEST_F(CompletionTest, FirstWordIsABuiltinOrAnEntity) {
 }
 
 TEST_F(CompletionTest, EntityCommands) {
-  EXPECT_EQ(interpreter.complete("pool.l"), (Words{"pool.list", "pool.listClasses", "pool.listFeature", "pool.listTask"}));
+  EXPECT_EQ(interpreter.complete("pool.l"),
+            (Words{"pool.list", "pool.listClasses", "pool.listFeature", "pool.listTask"}));
   EXPECT_EQ(interpreter.complete("featureCom.c"), (Words{"featureCom.computations"}));
   EXPECT_EQ(interpreter.complete("nobody.h"), Words{});
 }

@@ -17,8 +17,7 @@ class LiteralRoundTripTest : public ScriptTest {
   void SetUp() override { run("loadPlugin sot-test-entities\nnew AllTypes all\nnew VectorSum other"); }
 
   // set LITERAL, get, set what get printed, get again: both reads must give `expected`.
-  template <class T>
-  void expectRoundTrip(const std::string& signal, const std::string& literal, const T& expected) {
+  template <class T> void expectRoundTrip(const std::string& signal, const std::string& literal, const T& expected) {
     SCOPED_TRACE(signal + " " + literal);
     run("set all." + signal + " " + literal);
     EXPECT_TRUE(valueOf<T>("all." + signal) == expected);
@@ -68,7 +67,8 @@ TEST_F(LiteralRoundTripTest, IntsAndBools) {
 TEST_F(LiteralRoundTripTest, Vectors) {
   expectRoundTrip("vectorIn", "[3](0,-0,0.64)", graph::Vector((graph::Vector(3) << 0, -0.0, 0.64).finished()));
   expectRoundTrip("vectorIn", "[0]()", graph::Vector(0));
-  expectRoundTrip("vectorIn", "[ 2 ] ( 1e-310 , -3.25 )", graph::Vector((graph::Vector(2) << 1e-310, -3.25).finished()));
+  expectRoundTrip("vectorIn", "[ 2 ] ( 1e-310 , -3.25 )",
+                  graph::Vector((graph::Vector(2) << 1e-310, -3.25).finished()));
   graph::Vector big = graph::Vector::LinSpaced(36, -1.0, 1.0) / 3.0;
   input<graph::Vector>("all.vectorIn").set(big);
   const std::string printed = run("get all.vectorIn");
@@ -78,7 +78,8 @@ TEST_F(LiteralRoundTripTest, Vectors) {
 }
 
 TEST_F(LiteralRoundTripTest, Matrices) {
-  expectRoundTrip("matrixIn", "[2,3]((1,2,3),(4,5,6))", graph::Matrix((graph::Matrix(2, 3) << 1, 2, 3, 4, 5, 6).finished()));
+  expectRoundTrip("matrixIn", "[2,3]((1,2,3),(4,5,6))",
+                  graph::Matrix((graph::Matrix(2, 3) << 1, 2, 3, 4, 5, 6).finished()));
   expectRoundTrip("matrixIn", "[1,1]( ( -0.5 ) )", graph::Matrix((graph::Matrix(1, 1) << -0.5).finished()));
   expectRoundTrip("matrixIn", "[0,4]()", graph::Matrix(0, 4));
   expectRoundTrip("matrixIn", "[2,0]((),())", graph::Matrix(2, 0));
@@ -101,8 +102,9 @@ TEST_F(LiteralRoundTripTest, HomogeneousMatrices) {
   const std::string printed = run("get all.homogeneousIn");
   EXPECT_EQ(printed.substr(0, 7), "[4,4]((");
   expectRoundTrip("homogeneousIn", printed.substr(0, printed.size() - 1), h);
-  expectRoundTrip("homogeneousIn", "[4,4]((1,0,0,1),(0,1,0,2),(0,0,1,3),(0,0,0,1))",
-                  graph::Homogeneous((graph::Homogeneous() << 1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1).finished()));
+  expectRoundTrip(
+      "homogeneousIn", "[4,4]((1,0,0,1),(0,1,0,2),(0,0,1,3),(0,0,0,1))",
+      graph::Homogeneous((graph::Homogeneous() << 1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1).finished()));
 }
 
 TEST_F(LiteralRoundTripTest, Flags) {

@@ -22,15 +22,14 @@ class ScriptTest : public ::testing::Test {
   // value (or why it has none), and the loaded plugins.
   std::string graphState();
 
-  template <class T>
-  T valueOf(const std::string& path) {
+  template <class T> T valueOf(const std::string& path) {
     return std::get<T>(engine.pool().signal(path).read(engine.time()));
   }
 
-  template <class T>
-  graph::Input<T>& input(const std::string& path) {
+  template <class T> graph::Input<T>& input(const std::string& path) {
     graph::SignalBase& s = engine.pool().signal(path);
-    if (!s.isInput() || s.type() != graph::signalTypeOf<T>()) throw graph::GraphError(path + " is not an input of that type");
+    if (!s.isInput() || s.type() != graph::signalTypeOf<T>())
+      throw graph::GraphError(path + " is not an input of that type");
     return static_cast<graph::Input<T>&>(s);
   }
 

@@ -60,7 +60,8 @@ TEST_F(ShellTest, PipedScriptStopsAtTheFirstError) {
 
 TEST_F(ShellTest, CommandLinesRunInOrderWithFiles) {
   folder.write("make.sot", "new VectorSource v\nset v.value [1](3)\n");
-  const Outcome o = shell("-c 'loadPlugin sot-test-entities' make.sot -c 'get v.out' -c 'engine.tick 4' -c engine.time");
+  const Outcome o =
+      shell("-c 'loadPlugin sot-test-entities' make.sot -c 'get v.out' -c 'engine.tick 4' -c engine.time");
   EXPECT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(o.out, "[1](3)\n4\n");
 }

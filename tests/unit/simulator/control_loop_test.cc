@@ -13,8 +13,12 @@
 namespace sot::simulator {
 namespace {
 
-std::string sourcePath(const std::string& relative) { return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative; }
-std::string binaryPath(const std::string& relative) { return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative; }
+std::string sourcePath(const std::string& relative) {
+  return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative;
+}
+std::string binaryPath(const std::string& relative) {
+  return std::string(std::getenv("SOT_BINARY_DIR")) + "/" + relative;
+}
 
 class RecordingController final : public Controller {
  public:
@@ -52,8 +56,17 @@ TEST(ControlLoopTest, CallsTheControllerInOpenHrpOrderBeforeThePhysics) {
   loop.runPeriod();
   loop.runPeriod();
   loop.stop();
-  const std::vector<std::string> expected{"setModelName hrp2", "setTimeStep 0.005000", "initialize", "start",
-                                          "input", "control", "output", "input", "control", "output", "stop"};
+  const std::vector<std::string> expected{"setModelName hrp2",
+                                          "setTimeStep 0.005000",
+                                          "initialize",
+                                          "start",
+                                          "input",
+                                          "control",
+                                          "output",
+                                          "input",
+                                          "control",
+                                          "output",
+                                          "stop"};
   EXPECT_EQ(controller.calls, expected);
   ASSERT_EQ(controller.inputTimes.size(), 2u);
   EXPECT_NEAR(controller.inputTimes[0], 0.0, 1e-12);
@@ -103,7 +116,9 @@ TEST(ControlLoopTest, APluginHoldsHalfSittingFromAnotherPosture) {
   loop.start();
   while (simulation.time() < 1.0 - 1e-9) loop.runPeriod();
   loop.stop();
-  const auto angle = [&](const char* joint) { return simulation.sensors().jointPositions[simulation.robot().jointIndex(joint)]; };
+  const auto angle = [&](const char* joint) {
+    return simulation.sensors().jointPositions[simulation.robot().jointIndex(joint)];
+  };
   EXPECT_NEAR(angle("RARM_JOINT0"), 0.261799, 1e-3);  // docs/architecture.md §5
   EXPECT_NEAR(angle("HEAD_JOINT1"), 0.0, 1e-3);
   EXPECT_NEAR(angle("RLEG_JOINT3"), 0.872665, 1e-3);
@@ -132,7 +147,8 @@ TEST(ControllerLibraryTest, ErrorsNameTheLibraryAndTheFactory) {
     ControllerLibrary library(notAController);
     FAIL();
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("has no sot_simulator_create_controller"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("has no sot_simulator_create_controller"), std::string::npos)
+        << error.what();
   }
 }
 

@@ -17,7 +17,8 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 TEST(CsvLogTest, WritesAHeaderThenOneRowPerState) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("sot_csv_log_" + std::to_string(::getpid()) + ".csv")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sot_csv_log_" + std::to_string(::getpid()) + ".csv")).string();
   SensorState state;
   state.time = 0.25;
   state.basePose = {1, 2, 3, 4, 5, 6};

@@ -23,8 +23,7 @@ namespace {
 
 constexpr double kStep = 0.001;
 
-template <typename Solver>
-struct BoxWithArm {
+template <typename Solver> struct BoxWithArm {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;

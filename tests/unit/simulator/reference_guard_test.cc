@@ -20,8 +20,8 @@ TEST(ReferenceGuardTest, HoldsNonFiniteAndClampsOutOfLimit) {
   ReferenceGuard guard({"a", "b", "c"}, {-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0});
   std::vector<double> accepted{0.25, 0.5, 0.75};
   testing::internal::CaptureStderr();
-  guard.filter({std::numeric_limits<double>::quiet_NaN(), 3.0, -std::numeric_limits<double>::infinity()},
-               accepted, 1.5);
+  guard.filter({std::numeric_limits<double>::quiet_NaN(), 3.0, -std::numeric_limits<double>::infinity()}, accepted,
+               1.5);
   guard.filter({std::numeric_limits<double>::quiet_NaN(), -7.0, 0.0}, accepted, 1.505);
   const std::string report = testing::internal::GetCapturedStderr();
   EXPECT_EQ(accepted, (std::vector<double>{0.25, -1.0, 0.0}));

@@ -32,7 +32,8 @@ const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
 )";
 
 std::string writeTemporary(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("sot_robot_description_" + std::to_string(::getpid()) + ".urdf");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("sot_robot_description_" + std::to_string(::getpid()) + ".urdf");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -69,8 +70,8 @@ TEST(RobotDescriptionTest, ReadsHrp2InOpenHrpOrder) {
   for (int group = 0; group < 6; ++group) EXPECT_EQ(robot.joints[first[group]].name, expected[group]);
   EXPECT_EQ(robot.links[0].name, "BODY");
   EXPECT_NEAR(robot.totalMass(), 56.037, 0.01);  // docs/architecture.md §5
-  for (const char* frame : {"RLEG_SOLE", "LLEG_SOLE", "RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR",
-                            "RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR", "GAZE"}) {
+  for (const char* frame : {"RLEG_SOLE", "LLEG_SOLE", "RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR", "RARM_FORCE_SENSOR",
+                            "LARM_FORCE_SENSOR", "GAZE"}) {
     EXPECT_NE(robot.frame(frame), nullptr) << frame;
   }
   for (std::size_t i = 1; i < robot.links.size(); ++i) EXPECT_LT(robot.links[i].parent, static_cast<int>(i));

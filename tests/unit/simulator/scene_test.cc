@@ -63,8 +63,7 @@ TEST(SceneTest, ReadsEverySetting) {
 TEST(SceneTest, ErrorsNameTheFileAndTheLine) {
   EXPECT_EQ(errorOf("robot r.urdf\n\nsolver_iteration 20\n"),
             "/scenes/test.scene:3: unknown setting 'solver_iteration'");
-  EXPECT_EQ(errorOf("robot r.urdf\nbase_position 0 0\n"),
-            "/scenes/test.scene:2: base_position: missing coordinate");
+  EXPECT_EQ(errorOf("robot r.urdf\nbase_position 0 0\n"), "/scenes/test.scene:2: base_position: missing coordinate");
   EXPECT_EQ(errorOf("robot r.urdf\nfriction abc\n"),
             "/scenes/test.scene:2: friction: friction coefficient must be a finite number, got 'abc'");
   EXPECT_EQ(errorOf("robot r.urdf\nposture A nan\n"),
@@ -84,8 +83,8 @@ TEST(SceneTest, ErrorsNameTheFileAndTheLine) {
 }
 
 TEST(SceneTest, APersonCanWaitForTheRobotToComeAndStop) {
-  const Scene scene = parseScene("robot r.urdf\nperson H stiffness 300 damping 30 reach 0.78 -0.34 0.66 0.1 still 1.5\n",
-                                 "/scenes/test.scene");
+  const Scene scene = parseScene(
+      "robot r.urdf\nperson H stiffness 300 damping 30 reach 0.78 -0.34 0.66 0.1 still 1.5\n", "/scenes/test.scene");
   ASSERT_EQ(scene.persons.size(), 1u);
   ASSERT_TRUE(scene.persons[0].reach.has_value());
   EXPECT_EQ(scene.persons[0].reach->point, Eigen::Vector3d(0.78, -0.34, 0.66));

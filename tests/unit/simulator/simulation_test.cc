@@ -15,9 +15,7 @@ std::string defaultScenePath() {
   return std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/scenes/default.scene";
 }
 
-double tiltOf(const Eigen::Isometry3d& pose) {
-  return std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0));
-}
+double tiltOf(const Eigen::Isometry3d& pose) { return std::acos(std::clamp(pose.linear()(2, 2), -1.0, 1.0)); }
 
 Eigen::Vector3d worldForce(const Simulation& sim, int sensor) {
   const auto& reading = sim.sensors().forceSensors[sensor];
@@ -117,8 +115,9 @@ TEST(SimulationTest, TracksASquatWithoutFalling) {
 TEST(SimulationTest, WristSensorReadsTheHandsWeightAndAPush) {
   Simulation sim(loadScene(defaultScenePath()));
   const RobotDescription& robot = sim.robot();
-  const double handWeight = (robot.links[robot.linkIndex("RARM_LINK5")].mass +
-                             robot.links[robot.linkIndex("RARM_LINK6")].mass) * Simulation::kGravity;
+  const double handWeight =
+      (robot.links[robot.linkIndex("RARM_LINK5")].mass + robot.links[robot.linkIndex("RARM_LINK6")].mass) *
+      Simulation::kGravity;
   while (sim.time() < 1.0 - 1e-9) sim.stepControlPeriod();
   const Eigen::Vector3d resting = worldForce(sim, 2);
   EXPECT_NEAR(resting.z(), -handWeight, 0.02);
@@ -131,8 +130,10 @@ TEST(SimulationTest, WristSensorReadsTheHandsWeightAndAPush) {
   EXPECT_NEAR(change.dot(push.normalized()), 20.0, 1.0);
   EXPECT_LT((change - push).norm(), 1.0);
   const Eigen::Vector3d other = worldForce(sim, 3);
-  EXPECT_NEAR(other.z(), -handWeight * robot.links[robot.linkIndex("LARM_LINK5")].mass /
-                             robot.links[robot.linkIndex("RARM_LINK5")].mass, 0.5);
+  EXPECT_NEAR(
+      other.z(),
+      -handWeight * robot.links[robot.linkIndex("LARM_LINK5")].mass / robot.links[robot.linkIndex("RARM_LINK5")].mass,
+      0.5);
 
   while (sim.time() < 3.0 - 1e-9) sim.stepControlPeriod();
   EXPECT_LT((worldForce(sim, 2) - resting).norm(), 0.05);
@@ -192,11 +193,21 @@ std::string robotErrorOf(const std::string& extraLines) {
 }
 
 TEST(SimulationTest, SceneErrorsFoundWithTheRobotNameTheLine) {
-  EXPECT_EQ(robotErrorOf("posture RLEG_JOINT0 0\nposture RLEG_JOINT9 0.1\n").rfind("/scenes/test.scene:3: posture: no joint 'RLEG_JOINT9' in ", 0), 0u);
-  EXPECT_EQ(robotErrorOf("\nposture HEAD_JOINT0 2\n").rfind("/scenes/test.scene:3: posture: HEAD_JOINT0 = 2.000000 is outside the joint's limits", 0), 0u);
-  EXPECT_EQ(robotErrorOf("foot RLEG_LINK9 0.2 0.1 0.02 0 0 0\n").rfind("/scenes/test.scene:2: foot: no link 'RLEG_LINK9' in ", 0), 0u);
-  EXPECT_EQ(robotErrorOf("person HAND stiffness 1 damping 1 start 0\n").rfind("/scenes/test.scene:2: person: no link or frame 'HAND' in ", 0), 0u);
-  EXPECT_EQ(robotErrorOf("\n\nwrench NOSE start 0 duration 1 force 0 0 1\n").rfind("/scenes/test.scene:4: wrench: no link or frame 'NOSE'", 0), 0u);
+  EXPECT_EQ(robotErrorOf("posture RLEG_JOINT0 0\nposture RLEG_JOINT9 0.1\n")
+                .rfind("/scenes/test.scene:3: posture: no joint 'RLEG_JOINT9' in ", 0),
+            0u);
+  EXPECT_EQ(robotErrorOf("\nposture HEAD_JOINT0 2\n")
+                .rfind("/scenes/test.scene:3: posture: HEAD_JOINT0 = 2.000000 is outside the joint's limits", 0),
+            0u);
+  EXPECT_EQ(robotErrorOf("foot RLEG_LINK9 0.2 0.1 0.02 0 0 0\n")
+                .rfind("/scenes/test.scene:2: foot: no link 'RLEG_LINK9' in ", 0),
+            0u);
+  EXPECT_EQ(robotErrorOf("person HAND stiffness 1 damping 1 start 0\n")
+                .rfind("/scenes/test.scene:2: person: no link or frame 'HAND' in ", 0),
+            0u);
+  EXPECT_EQ(robotErrorOf("\n\nwrench NOSE start 0 duration 1 force 0 0 1\n")
+                .rfind("/scenes/test.scene:4: wrench: no link or frame 'NOSE'", 0),
+            0u);
 }
 
 TEST(SimulationTest, RefusesNonFiniteAndOutOfLimitReferences) {

@@ -20,8 +20,7 @@ Eigen::MatrixXd handJacobian(double shoulder, double elbow) {
   return jacobian;
 }
 
-template <typename Solver>
-class SolverDamping : public ::testing::Test {};
+template <typename Solver> class SolverDamping : public ::testing::Test {};
 
 using Solvers = ::testing::Types<ReferenceSolver, HierarchicalSolver>;
 TYPED_TEST_SUITE(SolverDamping, Solvers);

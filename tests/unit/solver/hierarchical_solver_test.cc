@@ -20,12 +20,9 @@ struct Variant {
 
 constexpr Variant kVariants[] = {{0.0, false}, {0.0, true}, {0.05, false}, {0.05, true}};
 
-double agreementTolerance(const Eigen::VectorXd& velocity) {
-  return 1e-8 * std::max(1.0, velocity.norm());
-}
+double agreementTolerance(const Eigen::VectorXd& velocity) { return 1e-8 * std::max(1.0, velocity.norm()); }
 
-void expectSameAsReference(const SampleStack& stack, const Variant& variant,
-                           const Eigen::MatrixXd* weight) {
+void expectSameAsReference(const SampleStack& stack, const Variant& variant, const Eigen::MatrixXd* weight) {
   const auto levels = stack.levels();
   HierarchicalSolver fast;
   ReferenceSolver reference;
@@ -51,8 +48,8 @@ TEST(HierarchicalSolver, AgreesWithReferenceOnRandomStacks) {
     const SampleStack stack = test::randomStack(dofCount, levelCount, rng);
     const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(dofCount, rng);
     for (const Variant& variant : kVariants) {
-      SCOPED_TRACE(::testing::Message() << "seed " << seed << " damping " << variant.damping
-                                        << " weighted " << variant.weighted);
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " damping " << variant.damping << " weighted "
+                                        << variant.weighted);
       expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
     }
     ReferenceSolver reference;
@@ -70,9 +67,8 @@ TEST(HierarchicalSolver, AgreesWithReferenceOnHrp2Stacks) {
     const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(36, rng);
     for (const SampleStack& stack : {test::hrp2InteractionStack(rng), test::hrp2WalkingStack(rng)})
       for (const Variant& variant : kVariants) {
-        SCOPED_TRACE(::testing::Message()
-                     << "seed " << seed << " levels " << stack.jacobians.size() << " damping "
-                     << variant.damping << " weighted " << variant.weighted);
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " levels " << stack.jacobians.size() << " damping "
+                                          << variant.damping << " weighted " << variant.weighted);
         expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
       }
   }
@@ -100,8 +96,8 @@ TEST(HierarchicalSolver, TallLevelsAgreeWithReferenceWhateverTheirRank) {
       stack.add(test::matrixOfRank(8, n, tallRank, rng), test::gaussianVector(8, rng));
       stack.add(test::matrixOfRank(3, n, 3, rng), test::gaussianVector(3, rng));
       for (const Variant& variant : kVariants) {
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << " tall rank " << tallRank
-                                          << " damping " << variant.damping);
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << " tall rank " << tallRank << " damping " << variant.damping);
         const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
         expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
       }
@@ -153,8 +149,7 @@ TEST(HierarchicalSolver, ReportGivesAchievedRatesAndResiduals) {
 }
 
 // Adding a lower level must leave every feasible higher level exactly as it was.
-template <typename Solver>
-void expectLowerLevelsDoNotDisturbHigherOnes(double damping, bool weighted) {
+template <typename Solver> void expectLowerLevelsDoNotDisturbHigherOnes(double damping, bool weighted) {
   for (unsigned seed = 0; seed < 30; ++seed) {
     std::mt19937 rng(seed + 100);
     const int dofCount = 12;
@@ -168,8 +163,7 @@ void expectLowerLevelsDoNotDisturbHigherOnes(double damping, bool weighted) {
     solver.reserve(dofCount, 12, 4);
     Eigen::VectorXd previous = Eigen::VectorXd::Zero(dofCount);
     for (std::size_t count = 1; count <= stack.jacobians.size(); ++count) {
-      const Eigen::VectorXd velocity =
-          solver.solve(stack.levels(count), damping, weighted ? &weight : nullptr);
+      const Eigen::VectorXd velocity = solver.solve(stack.levels(count), damping, weighted ? &weight : nullptr);
       for (std::size_t higher = 0; higher + 1 < count; ++higher)
         EXPECT_LE((stack.jacobians[higher] * (velocity - previous)).norm(), 1e-9)
             << "seed " << seed << ": level " << count - 1 << " moved level " << higher;

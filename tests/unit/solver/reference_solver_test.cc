@@ -40,40 +40,35 @@ Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& matrix, double tolerance) {
 
 // A^#W = W^-½ (A W^-½)⁺ = W⁻¹Aᵀ(AW⁻¹Aᵀ)⁻¹ (eq. 12) for a full-row-rank A, or the damped
 // W⁻¹Aᵀ(AW⁻¹Aᵀ + λ²I)⁻¹. W^-½ is the symmetric root, not the Cholesky factor the solvers use.
-Eigen::MatrixXd weightedInverse(const Eigen::MatrixXd& matrix, const Eigen::MatrixXd& weight,
-                                double damping, double tolerance) {
+Eigen::MatrixXd weightedInverse(const Eigen::MatrixXd& matrix, const Eigen::MatrixXd& weight, double damping,
+                                double tolerance) {
   if (damping == 0) {
-    const Eigen::MatrixXd inverseRoot =
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(weight).operatorInverseSqrt();
+    const Eigen::MatrixXd inverseRoot = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(weight).operatorInverseSqrt();
     return inverseRoot * pseudoInverse(matrix * inverseRoot, tolerance);
   }
   const Eigen::MatrixXd weightInverseTransposed = weight.llt().solve(matrix.transpose());
   const Eigen::MatrixXd damped =
-      matrix * weightInverseTransposed +
-      damping * damping * Eigen::MatrixXd::Identity(matrix.rows(), matrix.rows());
+      matrix * weightInverseTransposed + damping * damping * Eigen::MatrixXd::Identity(matrix.rows(), matrix.rows());
   return weightInverseTransposed * damped.inverse();
 }
 
 // Eq. 8–9 exactly as printed (eq. 12 for the inverse), in joint space.
-Eigen::VectorXd equationsEightAndNine(const SampleStack& stack, double damping,
-                                      const Eigen::MatrixXd& weight) {
+Eigen::VectorXd equationsEightAndNine(const SampleStack& stack, double damping, const Eigen::MatrixXd& weight) {
   const int n = stack.dofCount;
   Eigen::VectorXd velocity = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd projector = Eigen::MatrixXd::Identity(n, n);
-  const Eigen::MatrixXd inverseRoot =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(weight).operatorInverseSqrt();
+  const Eigen::MatrixXd inverseRoot = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(weight).operatorInverseSqrt();
   for (std::size_t i = 0; i < stack.jacobians.size(); ++i) {
     const double tolerance = 1e-9 * (stack.jacobians[i] * inverseRoot).norm();
     const Eigen::MatrixXd projected = stack.jacobians[i] * projector;
-    velocity += weightedInverse(projected, weight, damping, tolerance) *
-                (stack.rates[i] - stack.jacobians[i] * velocity);
+    velocity +=
+        weightedInverse(projected, weight, damping, tolerance) * (stack.rates[i] - stack.jacobians[i] * velocity);
     projector -= weightedInverse(projected, weight, 0.0, tolerance) * projected;
   }
   return velocity;
 }
 
-template <typename Solver>
-class SolverEquations : public ::testing::Test {};
+template <typename Solver> class SolverEquations : public ::testing::Test {};
 
 using Solvers = ::testing::Types<ReferenceSolver, HierarchicalSolver>;
 TYPED_TEST_SUITE(SolverEquations, Solvers);
@@ -90,12 +85,9 @@ TYPED_TEST(SolverEquations, MatchEquationsEightAndNine) {
     solver.reserve(dofCount, dofCount, levelCount);
     for (const double damping : {0.0, 0.05}) {
       for (const bool weighted : {false, true}) {
-        SCOPED_TRACE(::testing::Message()
-                     << "seed " << seed << " damping " << damping << " weighted " << weighted);
-        const Eigen::VectorXd expected =
-            equationsEightAndNine(stack, damping, weighted ? weight : identity);
-        const Eigen::VectorXd& actual =
-            solver.solve(stack.levels(), damping, weighted ? &weight : nullptr);
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " damping " << damping << " weighted " << weighted);
+        const Eigen::VectorXd expected = equationsEightAndNine(stack, damping, weighted ? weight : identity);
+        const Eigen::VectorXd& actual = solver.solve(stack.levels(), damping, weighted ? &weight : nullptr);
         EXPECT_LE((actual - expected).norm(), 1e-8 * std::max(1.0, expected.norm()));
       }
     }
@@ -108,8 +100,7 @@ TYPED_TEST(SolverEquations, DampedSingleLevelIsTheDampedLeastSquaresSolution) {
   const Eigen::VectorXd rate = test::gaussianVector(4, rng);
   const double damping = 0.3;
   // The minimiser of ‖J q̇ − ė‖² + λ²‖q̇‖², from its normal equations.
-  const Eigen::MatrixXd normal =
-      jacobian.transpose() * jacobian + damping * damping * Eigen::MatrixXd::Identity(9, 9);
+  const Eigen::MatrixXd normal = jacobian.transpose() * jacobian + damping * damping * Eigen::MatrixXd::Identity(9, 9);
   const Eigen::VectorXd expected = normal.llt().solve(jacobian.transpose() * rate);
   TypeParam solver;
   solver.reserve(9, 4, 1);

@@ -21,9 +21,7 @@ Eigen::MatrixXd gaussianMatrix(Eigen::Index rows, Eigen::Index cols, std::mt1993
   return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
 }
 
-Eigen::VectorXd gaussianVector(Eigen::Index size, std::mt19937& rng) {
-  return gaussianMatrix(size, 1, rng);
-}
+Eigen::VectorXd gaussianVector(Eigen::Index size, std::mt19937& rng) { return gaussianMatrix(size, 1, rng); }
 
 Eigen::MatrixXd matrixOfRank(int rows, int cols, int rank, std::mt19937& rng) {
   if (rank == 0) return Eigen::MatrixXd::Zero(rows, cols);

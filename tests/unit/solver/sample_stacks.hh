@@ -1,3 +1,4 @@
+// Random and structured stacks of tasks shared by the solver tests and benchmarks.
 #pragma once
 
 #include <Eigen/Core>

@@ -15,8 +15,7 @@ namespace {
 
 using Reason = SolverInputError::Reason;
 
-template <typename Solver>
-class SolverInput : public ::testing::Test {
+template <typename Solver> class SolverInput : public ::testing::Test {
  protected:
   SolverInput() {
     solver.reserve(36, 6, 3);
@@ -121,8 +120,7 @@ TYPED_TEST(SolverInput, BadWeightIsRefused) {
 TYPED_TEST(SolverInput, BadDampingIsRefused) {
   this->makeValid();
   EXPECT_EQ(this->expectError(-0.1).reason(), Reason::NegativeDamping);
-  EXPECT_EQ(this->expectError(std::numeric_limits<double>::quiet_NaN()).reason(),
-            Reason::NotFinite);
+  EXPECT_EQ(this->expectError(std::numeric_limits<double>::quiet_NaN()).reason(), Reason::NotFinite);
 }
 
 TYPED_TEST(SolverInput, ErrorLeavesThePreviousResult) {

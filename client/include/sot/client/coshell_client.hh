@@ -34,7 +34,7 @@ class ConnectionError : public std::runtime_error {
 };
 
 struct ClientOptions {
-  std::vector<std::string> orbArguments;  // for ORB_init (splitOrbArguments)
+  std::vector<std::string> orbArguments;                     // for ORB_init (splitOrbArguments)
   std::string namingService = "the configured NameService";  // for messages
   std::vector<std::string> namePath{"sot", "coshell"};
   std::string ior;  // when not empty, the server's reference, used instead of the naming service

@@ -18,9 +18,9 @@ namespace sot::openhrp {
 // The sensors of one control period, in the device's own buffers (no allocation per tick).
 struct SensorReadings {
   double time = 0;
-  graph::Vector encoders;                      // joint angles
+  graph::Vector encoders;  // joint angles
   graph::Vector jointVelocities;
-  std::array<graph::Vector, 4> forces;         // RLEG, LLEG, RARM, LARM wrenches (fx fy fz tx ty tz)
+  std::array<graph::Vector, 4> forces;                 // RLEG, LLEG, RARM, LARM wrenches (fx fy fz tx ty tz)
   Eigen::Vector3d attitude = Eigen::Vector3d::Zero();  // waist roll, pitch, yaw
   graph::Vector gyrometer = graph::Vector::Zero(3);
   graph::Vector accelerometer = graph::Vector::Zero(3);
@@ -35,7 +35,8 @@ class Device final : public graph::Entity {
   void onTick(graph::Time t) override;
 
   // Sizes the device for a robot of `joints` joints, with per-state-coordinate limits (6 + joints).
-  void configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits, const graph::Vector& velocityLimits);
+  void configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits,
+                 const graph::Vector& velocityLimits);
   // The state the robot starts from; published at the current tick.
   void resetState(const graph::Vector& q);
   SensorReadings& sensors() { return sensors_; }
@@ -48,11 +49,14 @@ class Device final : public graph::Entity {
   const std::string& lastHoldReason() const { return holdReason_; }
   std::string statusText() const;
 
-  graph::Input<graph::Vector> control{this, "control", "q̇: the time derivative of the state (6 free-flyer rates, then joints)"};
-  graph::Output<graph::Vector> state{this, "state", "q: [x y z roll pitch yaw] of the waist, then the joints (integrated)"};
+  graph::Input<graph::Vector> control{this, "control",
+                                      "q̇: the time derivative of the state (6 free-flyer rates, then joints)"};
+  graph::Output<graph::Vector> state{this, "state",
+                                     "q: [x y z roll pitch yaw] of the waist, then the joints (integrated)"};
   graph::Output<graph::Vector> encoders{this, "encoders", "measured joint angles (rad)"};
   graph::Output<graph::Vector> velocities{this, "velocities", "measured joint velocities (rad/s)"};
-  graph::Output<graph::Vector> forceRLEG{this, "forceRLEG", "right ankle wrench at the sole, sensor frame (fx fy fz tx ty tz)"};
+  graph::Output<graph::Vector> forceRLEG{this, "forceRLEG",
+                                         "right ankle wrench at the sole, sensor frame (fx fy fz tx ty tz)"};
   graph::Output<graph::Vector> forceLLEG{this, "forceLLEG", "left ankle wrench at the sole, sensor frame"};
   graph::Output<graph::Vector> forceRARM{this, "forceRARM", "right wrist wrench, sensor frame"};
   graph::Output<graph::Vector> forceLARM{this, "forceLARM", "left wrist wrench, sensor frame"};

@@ -139,7 +139,7 @@ std::string Dynamic::helpText() const {
 const Dynamic::Robot& Dynamic::robot() const {
   if (!robot_) {
     throw graph::GraphError("entity '" + name() + "' has no model: load one with '" + name() + ".load FILE.urdf' or '" +
-                     name() + ".load hrp2'");
+                            name() + ".load hrp2'");
   }
   return *robot_;
 }
@@ -158,7 +158,7 @@ const graph::Vector& Dynamic::state(graph::Input<graph::Vector>& input, graph::T
     Eigen::Index i = 0;
     while (std::isfinite(value[i])) ++i;
     throw graph::GraphError(input.path() + "[" + std::to_string(i) + "] (" + coordinateName(model, i) + ") is " +
-                     describeNonFinite(value[i]) + ": every entry of the state must be finite");
+                            describeNonFinite(value[i]) + ": every entry of the state must be finite");
   }
   return value;
 }
@@ -178,8 +178,8 @@ std::string Dynamic::load(const std::string& fileOrModel) {
       frames.push_back(resolveOperationalPoint(loaded->model, point->target));
     } catch (const graph::GraphError& e) {
       throw graph::GraphError(where + "op point '" + point->name + "' (" + point->target +
-                       ") has no place in the new model: " + e.what() +
-                       (robot_ ? "; the previous model is kept" : ""));
+                              ") has no place in the new model: " + e.what() +
+                              (robot_ ? "; the previous model is kept" : ""));
     }
   }
   robot_ = std::move(loaded);
@@ -204,14 +204,15 @@ void Dynamic::createOpPoint(const std::string& pointName, const std::string& tar
   const std::string jacobianName = "J" + pointName;
   if (!graph::isValidEntityName(pointName)) {
     throw graph::GraphError(where + "invalid op point name '" + pointName +
-                     "' (a letter or '_', then letters, digits, '_' or '-')");
+                            "' (a letter or '_', then letters, digits, '_' or '-')");
   }
   if (const auto existing = findOpPoint(pointName); existing != opPoints_.end()) {
     throw graph::GraphError(where + "op point '" + pointName + "' already exists (" + (*existing)->target +
-                     "); destroyOpPoint it first");
+                            "); destroyOpPoint it first");
   }
   for (const std::string& signalName : {pointName, jacobianName}) {
-    if (findSignal(signalName)) throw graph::GraphError(where + "'" + name() + "' already has a signal '" + signalName + "'");
+    if (findSignal(signalName))
+      throw graph::GraphError(where + "'" + name() + "' already has a signal '" + signalName + "'");
   }
   int frame = 0;
   try {
@@ -234,7 +235,8 @@ void Dynamic::createOpPoint(const std::string& pointName, const std::string& tar
           pointName + "'s axes, = " + jacobianName + ".dq"));
   p.placement->computeWith([this, &p](graph::Homogeneous& T, graph::Time t) { computeOpPointPlacement(p, T, t); })
       .dependsOn(kinematics);
-  p.jacobian->computeWith([this, &p](graph::Matrix& J, graph::Time t) { computeOpPointJacobian(p, J, t); }).dependsOn(kinematics);
+  p.jacobian->computeWith([this, &p](graph::Matrix& J, graph::Time t) { computeOpPointJacobian(p, J, t); })
+      .dependsOn(kinematics);
   opPoints_.push_back(std::move(point));
 }
 
@@ -261,8 +263,8 @@ void Dynamic::destroyOpPoint(const std::string& pointName) {
   if (it == opPoints_.end()) {
     std::vector<std::string> names;
     for (const auto& p : opPoints_) names.push_back(p->name);
-    throw graph::GraphError(name() + ".destroyOpPoint: no op point '" + pointName + "'" + graph::didYouMean(pointName, names) +
-                     (names.empty() ? " (there is none)" : ""));
+    throw graph::GraphError(name() + ".destroyOpPoint: no op point '" + pointName + "'" +
+                            graph::didYouMean(pointName, names) + (names.empty() ? " (there is none)" : ""));
   }
   removeDynamicSignal("J" + pointName);
   removeDynamicSignal(pointName);

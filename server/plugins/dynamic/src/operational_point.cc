@@ -34,9 +34,9 @@ int resolveOperationalPoint(const model::Model& model, const std::string& target
   }
   std::vector<std::string> names = model.jointNames;
   for (const model::Frame& f : model.frames) names.push_back(f.name);
-  throw graph::GraphError("unknown joint or frame '" + target + "' in " + model.source + graph::didYouMean(target, names) +
-                   " (give a joint rank from 0 to " + std::to_string(model.jointNames.size()) +
-                   ", a joint name or a frame name)");
+  throw graph::GraphError("unknown joint or frame '" + target + "' in " + model.source +
+                          graph::didYouMean(target, names) + " (give a joint rank from 0 to " +
+                          std::to_string(model.jointNames.size()) + ", a joint name or a frame name)");
 }
 
 }  // namespace sot::dynamic

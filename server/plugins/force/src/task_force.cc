@@ -36,13 +36,13 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
   task.computeWith(guarded(&TaskForce::computeVelocity))
       .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity);
 
-  addCommand(
-      "add", {{"FEATURE", graph::ArgKind::Entity}}, "refused: a TaskForce has no features",
-      [this](const graph::CommandArgs&) -> std::string {
-        throw graph::GraphError(this->name() + ".add: a TaskForce has no features; plug force, position, Jq and inertia");
-      });
-  addCommand("frame", {{"local|world", graph::ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
-             [this](const graph::CommandArgs& args) {
+  addCommand("add", {{"FEATURE", graph::ArgKind::Entity}}, "refused: a TaskForce has no features",
+             [this](const graph::CommandArgs&) -> std::string {
+               throw graph::GraphError(this->name() +
+                                       ".add: a TaskForce has no features; plug force, position, Jq and inertia");
+             });
+  addCommand("frame", {{"local|world", graph::ArgKind::Text, true}},
+             "print, or set, the frame in which Jq is expressed", [this](const graph::CommandArgs& args) {
                if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
                return core::jacobianFrameText(frame_);
              });
@@ -82,7 +82,7 @@ void TaskForce::calibrate(bool addSample) {
   const graph::Vector& wrench = force(now);
   if (wrench.size() != 6 || !wrench.allFinite()) {
     throw graph::GraphError(name() + ".calibrate: " + force.path() + " must be 6 finite numbers, got " +
-                     std::to_string(wrench.size()) + (wrench.allFinite() ? " entries" : " entries with a NaN"));
+                            std::to_string(wrench.size()) + (wrench.allFinite() ? " entries" : " entries with a NaN"));
   }
   const Eigen::Matrix3d rotation = sensorRotation(now);
   if (!rotation.allFinite()) throw graph::GraphError(name() + ".calibrate: the sensor's orientation is not finite");
@@ -139,7 +139,8 @@ void TaskForce::computeWrench(graph::Vector& wrench, graph::Time t) {
 
 void TaskForce::computeJacobian(graph::Matrix& J, graph::Time t) {
   const graph::Matrix& given = Jq(t);
-  if (given.rows() != 6) throw graph::GraphError(Jq.path() + ": expected 6 rows [v; ω], got " + std::to_string(given.rows()));
+  if (given.rows() != 6)
+    throw graph::GraphError(Jq.path() + ": expected 6 rows [v; ω], got " + std::to_string(given.rows()));
   if (!given.allFinite()) throw graph::GraphError(Jq.path() + ": has a NaN or infinite entry");
   if (frame_ == JacobianFrame::World) {
     J = given;
@@ -157,7 +158,8 @@ const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::
   const graph::Matrix& A = inertia(t);
   if (A.rows() != J.cols() || A.cols() != J.cols()) {
     throw graph::GraphError(inertia.path() + ": expected " + std::to_string(J.cols()) + "x" + std::to_string(J.cols()) +
-                     " (the Jacobian's width), got " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
+                            " (the Jacobian's width), got " + std::to_string(A.rows()) + "x" +
+                            std::to_string(A.cols()));
   }
   if (!A.allFinite()) throw graph::GraphError(inertia.path() + ": has a NaN or infinite entry");
   inertiaFactor_.compute(A);
@@ -168,7 +170,7 @@ const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::
   const double ratio = eigenvalueRatio(inverseLambda_);
   if (ratio < kSingularEigenvalueRatio) {
     throw graph::GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
-                     "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
+                            "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
   }
   return inverseLambda_;
 }
@@ -177,13 +179,14 @@ const Matrix6& TaskForce::checkedDamping(graph::Time t) {
   const graph::Matrix& B = damping(t);
   if (B.rows() != 6 || B.cols() != 6) {
     throw graph::GraphError(damping.path() + ": expected 6x6, got " + std::to_string(B.rows()) + "x" +
-                     std::to_string(B.cols()));
+                            std::to_string(B.cols()));
   }
   damping_ = B;
   if (!damping_.allFinite()) throw graph::GraphError(damping.path() + ": has a NaN or infinite entry");
   // A positive definite symmetric part is what makes the admittance dissipate energy.
   const Matrix6 symmetric = 0.5 * (damping_ + damping_.transpose());
-  if (symmetric.llt().info() != Eigen::Success) throw graph::GraphError(damping.path() + ": B is not positive definite");
+  if (symmetric.llt().info() != Eigen::Success)
+    throw graph::GraphError(damping.path() + ": B is not positive definite");
   return damping_;
 }
 

@@ -49,17 +49,16 @@ Footprint footprintAfter(const Footprint& from, const RelativeStep& step) {
   return next;
 }
 
-std::vector<Footprint> planFootprints(const Eigen::Vector3d& waistGround, const Footprint& right,
-                                      const Footprint& left, std::span<const RelativeStep> steps,
-                                      const StepLimits& limits) {
+std::vector<Footprint> planFootprints(const Eigen::Vector3d& waistGround, const Footprint& right, const Footprint& left,
+                                      std::span<const RelativeStep> steps, const StepLimits& limits) {
   if (steps.empty()) throw StepError("no step given");
   const RelativeStep& first = steps[0];
   if (!(std::abs(first.dy) > 0)) {
     throw StepError("step 1: its dy must name the support foot (negative: right, positive: left), got 0");
   }
   const Footprint& support = first.dy < 0 ? right : left;
-  const Eigen::Vector2d named = waistGround.head<2>() + Eigen::Rotation2Dd(waistGround.z()) *
-                                                            Eigen::Vector2d(first.dx, first.dy);
+  const Eigen::Vector2d named =
+      waistGround.head<2>() + Eigen::Rotation2Dd(waistGround.z()) * Eigen::Vector2d(first.dx, first.dy);
   const double offset = (named - support.position).norm();
   if (offset > limits.firstFootprintTolerance) {
     throw StepError("step 1: the " + std::string(footName(support.foot)) + " foot stands " + metres(offset) +

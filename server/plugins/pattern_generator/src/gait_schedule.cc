@@ -14,9 +14,7 @@ int samplesOf(double seconds, double period) { return std::max(0, static_cast<in
 Eigen::Vector2d lerp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s) { return a + s * (b - a); }
 
 // The angle equal to `to` modulo 2π nearest to `from`.
-double unwrapNear(double from, double to) {
-  return from + std::remainder(to - from, 2 * std::numbers::pi);
-}
+double unwrapNear(double from, double to) { return from + std::remainder(to - from, 2 * std::numbers::pi); }
 
 }  // namespace
 
@@ -31,16 +29,15 @@ GaitSchedule::GaitSchedule(const GaitTiming& timing, const AnklePose& right, con
       initialRight_(right),
       initialLeft_(left),
       initialZmp_(initialZmp),
-      footprints_(std::move(footprints)),
-      width_(width) {
+      footprints_(std::move(footprints)) {
   if (footprints_.size() >= 2) {
     const Footprint& last = footprints_.back();
     const Footprint& other = footprints_[footprints_.size() - 2];
     Footprint closing;
     closing.foot = other.foot;
     closing.yaw = last.yaw;
-    closing.position = last.position + Eigen::Rotation2Dd(last.yaw) *
-                                           Eigen::Vector2d(0, closing.foot == Foot::Left ? width : -width);
+    closing.position =
+        last.position + Eigen::Rotation2Dd(last.yaw) * Eigen::Vector2d(0, closing.foot == Foot::Left ? width : -width);
     const bool besideAlready = (closing.position - other.position).norm() < 1e-3 &&
                                std::abs(std::remainder(closing.yaw - other.yaw, 2 * std::numbers::pi)) < 1e-3;
     if (!besideAlready) {

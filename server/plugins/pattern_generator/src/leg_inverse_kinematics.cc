@@ -19,15 +19,17 @@ LegInverseKinematics::LegInverseKinematics(const model::Model& model, const std:
     bodies_[i] = model.bodyOfJoint(rank + i);
     const model::Body& body = model.bodies[bodies_[i]];
     const std::string where = model.source + ": leg joint " + model.jointNames[rank + i - 1];
-    if (i > 0 && body.parent != bodies_[i - 1]) throw std::runtime_error(where + " is not the child of the previous one");
+    if (i > 0 && body.parent != bodies_[i - 1])
+      throw std::runtime_error(where + " is not the child of the previous one");
     if (i == 0 && body.parent != 0) throw std::runtime_error(where + " is not on the waist");
     if (!body.jointRotationIsIdentity || body.axisKind != kAxes[i] || body.axis.sum() < 0) {
       throw std::runtime_error(where + ": expected a hip yaw-roll-pitch, knee pitch, ankle pitch-roll leg");
     }
     const Eigen::Vector3d& t = body.jointTranslation;
     const bool fits = i == 0 || (i == 3 ? t.x() == 0 && t.z() < 0 : i == 4 ? t.x() == 0 && t.z() < 0 : t.isZero());
-    if (!fits) throw std::runtime_error(where + ": offset " + std::to_string(t.x()) + " " + std::to_string(t.y()) + " " +
-                                        std::to_string(t.z()) + " does not fit the closed-form leg");
+    if (!fits)
+      throw std::runtime_error(where + ": offset " + std::to_string(t.x()) + " " + std::to_string(t.y()) + " " +
+                               std::to_string(t.z()) + " does not fit the closed-form leg");
   }
   hipOffset_ = model.bodies[bodies_[0]].jointTranslation;
   thigh_ = -model.bodies[bodies_[3]].jointTranslation.z();

@@ -18,8 +18,9 @@ double boundedNumber(const std::string& where, std::string_view word, double low
                      const char* unit) {
   const double value = graph::parseNumber(word, where);
   if (value < lowest || (lowestOpen && value == lowest) || value > highest) {
-    throw graph::GraphError(where + ": expected " + (lowestOpen ? "more than " : "at least ") + graph::formatNumber(lowest) +
-                     " and at most " + graph::formatNumber(highest) + " " + unit + ", got '" + std::string(word) + "'");
+    throw graph::GraphError(where + ": expected " + (lowestOpen ? "more than " : "at least ") +
+                            graph::formatNumber(lowest) + " and at most " + graph::formatNumber(highest) + " " + unit +
+                            ", got '" + std::string(word) + "'");
   }
   return value;
 }
@@ -41,9 +42,10 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
   using Args = std::span<const std::string>;
   // A parameter of the walks planned after it: one argument, refused while walking.
   const auto parameter = [](std::function<void(WalkParameters&, const std::string& at, const std::string& word)> set) {
-    return [set](PatternGenerator& pg, const std::string& at, Args args) {
+    return [set = std::move(set)](PatternGenerator& pg, const std::string& at, Args args) {
       if (args.size() != 1) throw graph::GraphError(at + ": expected 1 argument, got " + std::to_string(args.size()));
-      if (pg.walkingNow()) throw graph::GraphError(at + ": cannot change while walking (it applies to walks planned after)");
+      if (pg.walkingNow())
+        throw graph::GraphError(at + ": cannot change while walking (it applies to walks planned after)");
       set(pg.parameters_, at, args[0]);
     };
   };
@@ -77,14 +79,15 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
        [](PatternGenerator& pg, const std::string& at, Args args) {
          if (args.empty() || args.size() % 3 != 0) {
            throw graph::GraphError(at + ": expected triples DX DY DTHETA (the support foot first), got " +
-                            std::to_string(args.size()) + " number" + (args.size() == 1 ? "" : "s"));
+                                   std::to_string(args.size()) + " number" + (args.size() == 1 ? "" : "s"));
          }
-         if (pg.walkingNow()) throw graph::GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
+         if (pg.walkingNow())
+           throw graph::GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
          std::vector<RelativeStep> steps;
          for (std::size_t i = 0; i < args.size(); i += 3) {
            const std::string which = at + " (step " + std::to_string(i / 3 + 1) + ")";
-           steps.push_back(
-               {graph::parseNumber(args[i], which), graph::parseNumber(args[i + 1], which), graph::parseNumber(args[i + 2], which)});
+           steps.push_back({graph::parseNumber(args[i], which), graph::parseNumber(args[i + 1], which),
+                            graph::parseNumber(args[i + 2], which)});
          }
          pg.startWalk(steps);
        }},
@@ -104,10 +107,14 @@ PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name
   comref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).com; }).dependsOn(position);
   dcomref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).comVelocity; }).dependsOn(position);
   zmpref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).zmpReference; }).dependsOn(position);
-  leftfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).left); }).dependsOn(position);
-  rightfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).right); }).dependsOn(position);
-  waistattitude.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.segment<3>(3); }).dependsOn(position);
-  waistposition.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.head<3>(); }).dependsOn(position);
+  leftfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).left); })
+      .dependsOn(position);
+  rightfootref.computeWith([this](graph::Homogeneous& m, graph::Time t) { m = transformOf(current(t).right); })
+      .dependsOn(position);
+  waistattitude.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.segment<3>(3); })
+      .dependsOn(position);
+  waistposition.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q.head<3>(); })
+      .dependsOn(position);
   jointref.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).q; }).dependsOn(position);
   zmpplan.computeWith([this](graph::Vector& v, graph::Time t) { v = current(t).zmpPlan; }).dependsOn(position);
   contactphase.computeWith([this](int& phase, graph::Time t) { phase = static_cast<int>(current(t).phase); })
@@ -125,7 +132,8 @@ PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name
   }
   addCommand("parsecmd", {{"COMMAND", graph::ArgKind::Rest}}, parsecmdHelp,
              [this](const graph::CommandArgs& args) { return parseCommand(args.rest(0)); });
-  addCommand("addStep", {{"DX", graph::ArgKind::Number}, {"DY", graph::ArgKind::Number}, {"DTHETA", graph::ArgKind::Number}},
+  addCommand("addStep",
+             {{"DX", graph::ArgKind::Number}, {"DY", graph::ArgKind::Number}, {"DTHETA", graph::ArgKind::Number}},
              "one more footprint relative to the last one (θ in degrees); starts a walk when standing",
              [this](const graph::CommandArgs& args) {
                const RelativeStep step{args.number(0), args.number(1), args.number(2)};
@@ -134,7 +142,8 @@ PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name
              });
   addCommand("loadModel", {{"URDF", graph::ArgKind::Text}}, "the robot model for the IK (default: the project's HRP-2)",
              [this](const graph::CommandArgs& args) {
-               if (generator_ && walkingAt(engine().time())) throw graph::GraphError(args.where() + ": not while walking");
+               if (generator_ && walkingAt(engine().time()))
+                 throw graph::GraphError(args.where() + ": not while walking");
                auto loaded = std::make_unique<model::Model>(model::loadUrdf(args.text(0)));
                auto generator = std::make_unique<WalkGenerator>(*loaded);
                generator_ = std::move(generator);
@@ -156,7 +165,7 @@ WalkGenerator& PatternGenerator::generator() {
     } catch (const std::exception& e) {
       model_.reset();
       throw graph::GraphError(name() + ": cannot load the robot model (" + e.what() + "); give one with '" + name() +
-                       ".loadModel URDF'");
+                              ".loadModel URDF'");
     }
   }
   return *generator_;
@@ -164,7 +173,8 @@ WalkGenerator& PatternGenerator::generator() {
 
 std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
   const std::string where = name() + ".parsecmd";
-  if (words.empty()) throw graph::GraphError(where + ": expected a command such as ':stepseq' (see '" + name() + ".help')");
+  if (words.empty())
+    throw graph::GraphError(where + ": expected a command such as ':stepseq' (see '" + name() + ".help')");
   const std::string& requested = words[0];
   std::vector<std::string> names;
   std::string list;
@@ -177,7 +187,7 @@ std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
     list += (list.empty() ? "" : " ") + command.name;
   }
   throw graph::GraphError(where + ": unknown command '" + requested + "'" + graph::didYouMean(requested, names) +
-                   " (commands: " + list + ")");
+                          " (commands: " + list + ")");
 }
 
 bool PatternGenerator::walkingNow() const { return generator_ && walkingAt(engine().time()); }
@@ -187,7 +197,7 @@ graph::Vector PatternGenerator::readPosition() {
   WalkGenerator& g = generator();
   if (q.size() != g.model().nq) {
     throw graph::GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
-                     " entries, got " + std::to_string(q.size()));
+                            " entries, got " + std::to_string(q.size()));
   }
   return q;
 }
@@ -254,7 +264,7 @@ const WalkSample& PatternGenerator::current(graph::Time t) {
       const graph::Vector q = position(t);
       if (q.size() != g.model().nq) {
         throw graph::GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
-                         " entries, got " + std::to_string(q.size()));
+                                " entries, got " + std::to_string(q.size()));
       }
       g.standing(q, current_);
     } else {

@@ -8,7 +8,8 @@ namespace sot::pattern_generator {
 PreviewController::PreviewController(const Parameters& parameters) : parameters_(parameters) {
   const double T = parameters.samplingPeriod;
   if (!(T > 0) || !(parameters.comHeight > 0) || parameters.previewSteps < 1 || !(parameters.inputWeight > 0)) {
-    throw std::invalid_argument("preview control needs a positive sampling period, CoM height, horizon and input weight");
+    throw std::invalid_argument(
+        "preview control needs a positive sampling period, CoM height, horizon and input weight");
   }
   transition_ << 1, T, T * T / 2, 0, 1, T, 0, 0, 1;
   input_ << T * T * T / 6, T * T / 2, T;

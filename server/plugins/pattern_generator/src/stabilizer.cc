@@ -11,9 +11,10 @@
 namespace sot::pattern_generator {
 namespace {
 
-AnkleDampingControl::FootMeasure measureOf(const graph::Vector& wrench, const std::string& what, const graph::Homogeneous& foot,
-                                           const graph::Vector& zmp, bool aim) {
-  if (wrench.size() != 6) throw graph::GraphError(what + ": expected a wrench of 6, got " + std::to_string(wrench.size()));
+AnkleDampingControl::FootMeasure measureOf(const graph::Vector& wrench, const std::string& what,
+                                           const graph::Homogeneous& foot, const graph::Vector& zmp, bool aim) {
+  if (wrench.size() != 6)
+    throw graph::GraphError(what + ": expected a wrench of 6, got " + std::to_string(wrench.size()));
   AnkleDampingControl::FootMeasure m;
   m.wrench = wrench;
   m.aimAtTarget = aim;
@@ -28,38 +29,41 @@ AnkleDampingControl::FootMeasure measureOf(const graph::Vector& wrench, const st
 }  // namespace
 
 Stabilizer::Stabilizer(const std::string& name) : graph::Entity(name) {
-  jointref.computeWith([this](graph::Vector& q, graph::Time t) {
-            advance(t);
-            q = jointrefIN(t);
-            if (!on_) return;
-            if (q.size() <= kLeftAnkleRoll) {
-              throw graph::GraphError(jointrefIN.path() + ": expected the HRP-2 state (36), got " + std::to_string(q.size()));
-            }
-            q[kRightAnklePitch] += control_.rotation(0).y();
-            q[kRightAnkleRoll] += control_.rotation(0).x();
-            q[kLeftAnklePitch] += control_.rotation(1).y();
-            q[kLeftAnkleRoll] += control_.rotation(1).x();
-          })
+  jointref
+      .computeWith([this](graph::Vector& q, graph::Time t) {
+        advance(t);
+        q = jointrefIN(t);
+        if (!on_) return;
+        if (q.size() <= kLeftAnkleRoll) {
+          throw graph::GraphError(jointrefIN.path() + ": expected the HRP-2 state (36), got " +
+                                  std::to_string(q.size()));
+        }
+        q[kRightAnklePitch] += control_.rotation(0).y();
+        q[kRightAnkleRoll] += control_.rotation(0).x();
+        q[kLeftAnklePitch] += control_.rotation(1).y();
+        q[kLeftAnkleRoll] += control_.rotation(1).x();
+      })
       .dependsOn(jointrefIN, forceRLEG, forceLLEG, zmpplan, contactphase, rightfootref, leftfootref);
-  ankleoffsets.computeWith([this](graph::Vector& v, graph::Time t) {
-                advance(t);
-                v.resize(4);
-                v << control_.rotation(0).y(), control_.rotation(0).x(), control_.rotation(1).y(),
-                    control_.rotation(1).x();
-              })
+  ankleoffsets
+      .computeWith([this](graph::Vector& v, graph::Time t) {
+        advance(t);
+        v.resize(4);
+        v << control_.rotation(0).y(), control_.rotation(0).x(), control_.rotation(1).y(), control_.rotation(1).x();
+      })
       .dependsOn(forceRLEG, forceLLEG, zmpplan, contactphase, rightfootref, leftfootref);
 
   auto parameter = [this](const char* command, const char* help, double AnkleDampingControl::Parameters::*field,
                           double lowest, bool positive) {
-    addCommand(command, {{"VALUE", graph::ArgKind::Number}}, help, [this, field, lowest, positive](const graph::CommandArgs& args) {
-      const double v = args.number(0);
-      if (v < lowest || (positive && v <= lowest)) {
-        throw graph::GraphError(args.where() + ": expected " + (positive ? "more than " : "at least ") + graph::formatNumber(lowest) +
-                         ", got " + graph::formatNumber(v));
-      }
-      control_.parameters().*field = v;
-      return std::string();
-    });
+    addCommand(command, {{"VALUE", graph::ArgKind::Number}}, help,
+               [this, field, lowest, positive](const graph::CommandArgs& args) {
+                 const double v = args.number(0);
+                 if (v < lowest || (positive && v <= lowest)) {
+                   throw graph::GraphError(args.where() + ": expected " + (positive ? "more than " : "at least ") +
+                                           graph::formatNumber(lowest) + ", got " + graph::formatNumber(v));
+                 }
+                 control_.parameters().*field = v;
+                 return std::string();
+               });
   };
   parameter("setGain", "k (1/s), 0.3 to 0.5 worked", &AnkleDampingControl::Parameters::gain, 0, false);
   parameter("setDeadBand", "dead band on the centre of pressure (m)", &AnkleDampingControl::Parameters::deadBand, 0,
@@ -96,8 +100,9 @@ Stabilizer::Stabilizer(const std::string& name) : graph::Entity(name) {
 
 void Stabilizer::advance(graph::Time t) {
   if (!on_ || t <= lastUpdate_) return;
-  const double dt =
-      lastUpdate_ == std::numeric_limits<graph::Time>::min() ? 0.0 : std::min(0.05, double(t - lastUpdate_) * engine().dt());
+  const double dt = lastUpdate_ == std::numeric_limits<graph::Time>::min()
+                        ? 0.0
+                        : std::min(0.05, double(t - lastUpdate_) * engine().dt());
   lastUpdate_ = t;
   const int phase = contactphase(t);
   const bool aimRight = phase == 2, aimLeft = phase == 1;

@@ -21,9 +21,7 @@ namespace {
 
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
-AnklePose poseOf(const Eigen::Isometry3d& placement) {
-  return {placement.translation(), yawOf(placement.linear())};
-}
+AnklePose poseOf(const Eigen::Isometry3d& placement) { return {placement.translation(), yawOf(placement.linear())}; }
 
 }  // namespace
 
@@ -59,8 +57,8 @@ void WalkGenerator::standing(const Eigen::VectorXd& q, WalkSample& out) {
   model::forwardKinematics(model_, data_, q);
   out.com = model::centerOfMass(model_, data_);
   out.comVelocity.setZero();
-  const double ground =
-      0.5 * (data_.framePlacements[rightSoleFrame_].translation().z() + data_.framePlacements[leftSoleFrame_].translation().z());
+  const double ground = 0.5 * (data_.framePlacements[rightSoleFrame_].translation().z() +
+                               data_.framePlacements[leftSoleFrame_].translation().z());
   out.zmpReference << out.com.x(), out.com.y(), ground;
   out.zmpPlan = out.zmpReference;
   out.right = poseOf(data_.framePlacements[rightAnkleFrame_]);
@@ -184,8 +182,8 @@ void WalkGenerator::computeCom(int p, int k) {
     preview_->step(pass.x[k], [this](int j) { return referenceX_[j]; });
     preview_->step(pass.y[k], [this](int j) { return referenceY_[j]; });
   }
-  const int initialSamples = std::max(1, static_cast<int>(std::lround(parameters_.timing.initialDoubleSupport /
-                                                                      parameters_.timing.samplingPeriod)));
+  const int initialSamples = std::max(
+      1, static_cast<int>(std::lround(parameters_.timing.initialDoubleSupport / parameters_.timing.samplingPeriod)));
   const double rise = quinticBlend(double(k) / initialSamples);
   pass.com[k] << pass.x[k].x.x(), pass.y[k].x.x(), 0;
   pass.comVelocity[k] << pass.x[k].x.y(), pass.y[k].x.y(), 0;

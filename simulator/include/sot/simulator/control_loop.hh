@@ -14,8 +14,7 @@ namespace sot::simulator {
 
 class ControlLoop {
  public:
-  ControlLoop(Simulation& simulation, std::mutex& simulationMutex, Controller* controller,
-              SimulatedRobotIo* robotIo);
+  ControlLoop(Simulation& simulation, std::mutex& simulationMutex, Controller* controller, SimulatedRobotIo* robotIo);
 
   // setModelName, setTimeStep, initialize, start.
   void start();

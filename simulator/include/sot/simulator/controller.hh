@@ -22,8 +22,8 @@
 namespace sot::simulator {
 
 // The four 6-axis force/torque sensors, in this order in SensorState::forceSensors.
-inline constexpr std::array<const char*, 4> kForceSensorNames{
-    "RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR", "RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR"};
+inline constexpr std::array<const char*, 4> kForceSensorNames{"RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR",
+                                                              "RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR"};
 
 // What the robot's sensors read at the start of a control period.
 struct SensorState {

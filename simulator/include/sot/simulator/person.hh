@@ -36,7 +36,7 @@ class PersonSpring {
   bool enabled_ = true;
   std::optional<Eigen::Vector3d> grip_;
   std::optional<double> holdStart_;
-  std::optional<double> stillSince_;  // with `reach`: since when the point rests near the hand,
+  std::optional<double> stillSince_;                     // with `reach`: since when the point rests near the hand,
   Eigen::Vector3d restPoint_ = Eigen::Vector3d::Zero();  // and where
   std::optional<Eigen::Vector3d> target_;
   std::optional<Eigen::Vector3d> anchor_;

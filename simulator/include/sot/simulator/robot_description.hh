@@ -10,13 +10,13 @@ namespace sot::simulator {
 
 struct RobotLink {
   std::string name;
-  int parent = -1;                                       // index in links, -1 for the root
-  int joint = -1;                                        // index in jointNames, -1 for the root
+  int parent = -1;                                                // index in links, -1 for the root
+  int joint = -1;                                                 // index in jointNames, -1 for the root
   Eigen::Isometry3d jointOrigin = Eigen::Isometry3d::Identity();  // parent frame -> this, q = 0
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();       // in this link's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                // in this link's frame
   double mass = 0.0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();         // in this link's frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     // about the COM, this link's axes
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // in this link's frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the COM, this link's axes
 };
 
 struct RobotJoint {
@@ -40,8 +40,8 @@ struct RobotDescription {
   std::vector<RobotFrame> frames;
 
   double totalMass() const;
-  int linkIndex(const std::string& linkName) const;    // -1 if absent
-  int jointIndex(const std::string& jointName) const;  // -1 if absent
+  int linkIndex(const std::string& linkName) const;             // -1 if absent
+  int jointIndex(const std::string& jointName) const;           // -1 if absent
   const RobotFrame* frame(const std::string& frameName) const;  // nullptr if absent
 };
 

@@ -34,7 +34,7 @@ struct SceneFoot {
 };
 
 struct SceneWaypoint {
-  double time = 0.0;  // after the person's start time, s
+  double time = 0.0;                                       // after the person's start time, s
   Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // from the grip point, world axes
 };
 
@@ -52,9 +52,9 @@ struct SceneReach {
 struct ScenePerson {
   int line = 0;
   std::string frame;
-  double stiffness = 0.0;  // N/m
-  double damping = 0.0;    // N s/m
-  double start = 0.0;      // s; the anchor starts at the frame's position then (unless `reach`)
+  double stiffness = 0.0;           // N/m
+  double damping = 0.0;             // N s/m
+  double start = 0.0;               // s; the anchor starts at the frame's position then (unless `reach`)
   std::optional<SceneReach> reach;  // instead of `start`: when the robot comes and stops
   std::vector<SceneWaypoint> waypoints;
 };
@@ -74,7 +74,7 @@ struct Scene {
   std::string robot;  // absolute URDF path
   Eigen::Vector3d basePosition{0.0, 0.0, 0.6487};
   Eigen::Vector3d baseRpy = Eigen::Vector3d::Zero();
-  std::map<std::string, double> posture;  // joint name -> rad; unnamed joints start at 0
+  std::map<std::string, double> posture;    // joint name -> rad; unnamed joints start at 0
   std::map<std::string, int> postureLines;  // joint name -> line of its last posture entry
   int solverIterations = 50;
   double friction = 1.0;

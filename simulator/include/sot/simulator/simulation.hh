@@ -53,8 +53,8 @@ class Simulation {
   std::vector<double> footLowestCornerHeights() const;
 
   // A wrench (world axes) at the origin of a link or frame, from now for `duration` s.
-  void applyExternalWrench(const std::string& frame, const Eigen::Vector3d& force,
-                           const Eigen::Vector3d& torque, double duration);
+  void applyExternalWrench(const std::string& frame, const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                           double duration);
   // Persons of the scene, by held frame. Setting a target for a frame nobody holds yet
   // makes a person with kDefaultPersonStiffness / kDefaultPersonDamping take it.
   static constexpr double kDefaultPersonStiffness = 1000.0;

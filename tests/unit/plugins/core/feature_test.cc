@@ -67,14 +67,16 @@ void expectJacobianMatchesFiniteDifferences(FeatureProbe& probe, const graph::Ve
   ASSERT_EQ(analytic.rows(), numeric.rows());
   ASSERT_EQ(analytic.cols(), numeric.cols());
   EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), tolerance) << "analytic:\n"
-                                                                    << analytic << "\nnumeric:\n"
-                                                                    << numeric;
+                                                                   << analytic << "\nnumeric:\n"
+                                                                   << numeric;
 }
 
-graph::Homogeneous offsetPose(const graph::Homogeneous& pose, const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation) {
+graph::Homogeneous offsetPose(const graph::Homogeneous& pose, const Eigen::Vector3d& translation,
+                              const Eigen::Vector3d& rotation) {
   graph::Homogeneous M = pose;
   M.topRightCorner<3, 1>() += translation;
-  M.topLeftCorner<3, 3>() = pose.topLeftCorner<3, 3>() * Eigen::AngleAxisd(rotation.norm(), rotation.normalized()).toRotationMatrix();
+  M.topLeftCorner<3, 3>() =
+      pose.topLeftCorner<3, 3>() * Eigen::AngleAxisd(rotation.norm(), rotation.normalized()).toRotationMatrix();
   return M;
 }
 
@@ -238,8 +240,8 @@ TEST(FeatureVisualPoint, InteractionMatrixMatchesFiniteDifferencesOfTheProjectio
   kin.update(q);
   const graph::Homogeneous camera0 = kin.pose("GAZE");
   // A point fixed in the world, about 1 m in front of the camera's z axis.
-  const Eigen::Vector3d world = camera0.topLeftCorner<3, 3>() * Eigen::Vector3d(0.1, -0.05, 1.0) +
-                                camera0.topRightCorner<3, 1>();
+  const Eigen::Vector3d world =
+      camera0.topLeftCorner<3, 3>() * Eigen::Vector3d(0.1, -0.05, 1.0) + camera0.topRightCorner<3, 1>();
   FeatureProbe probe{point, [&](const graph::Vector& x) {
                        kin.update(x);
                        const graph::Homogeneous camera = kin.pose("GAZE");

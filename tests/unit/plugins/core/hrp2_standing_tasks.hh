@@ -82,8 +82,7 @@ class Hrp2StandingTasks {
   graph::Vector comTarget;
 
  protected:
-  template <class T>
-  T& make(const std::string& className, const std::string& name) {
+  template <class T> T& make(const std::string& className, const std::string& name) {
     return dynamic_cast<T&>(engine_.pool().create(className, name));
   }
 

@@ -16,7 +16,9 @@ namespace {
 class OperatorsTest : public ::testing::Test {
  protected:
   void SetUp() override { engine.plugins().load("sot-core"); }
-  graph::Entity& make(const std::string& className, const std::string& name) { return engine.pool().create(className, name); }
+  graph::Entity& make(const std::string& className, const std::string& name) {
+    return engine.pool().create(className, name);
+  }
   void set(const std::string& signal, const graph::Value& value) { engine.pool().signal(signal).assign(value); }
   graph::Value get(const std::string& signal) { return engine.pool().signal(signal).read(engine.time()); }
   graph::Engine engine;
@@ -144,8 +146,8 @@ TEST_F(OperatorsTest, TracerRecordsEveryTickWhileStartedAndDumpsCsv) {
   }
   tracer.runCommand("stop", {});
   engine.tick();  // not recorded
-  const std::string path = std::string(std::getenv("SOT_BINARY_DIR") ? std::getenv("SOT_BINARY_DIR") : ".") +
-                           "/tracer_test.csv";
+  const std::string path =
+      std::string(std::getenv("SOT_BINARY_DIR") ? std::getenv("SOT_BINARY_DIR") : ".") + "/tracer_test.csv";
   const std::string answer = tracer.runCommand("dump", std::vector<std::string>{path});
   EXPECT_NE(answer.find("writing 5 rows"), std::string::npos) << answer;
   const std::string written = tracer.runCommand("wait", {});

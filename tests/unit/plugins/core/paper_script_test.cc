@@ -31,7 +31,8 @@ class StandInPGselec final : public graph::Entity {
     scomref.computeWith([this](graph::Vector& v, graph::Time t) { v = sin(t); }).dependsOn(sin);
   }
   graph::Input<graph::Vector> sin{this, "sin", "pg's CoM reference"};
-  graph::Output<graph::Vector> scomref{this, "scomref", "the CoM reference of the pattern generator, as the paper names it"};
+  graph::Output<graph::Vector> scomref{this, "scomref",
+                                       "the CoM reference of the pattern generator, as the paper names it"};
 };
 
 class PaperScriptTest : public ::testing::Test {
@@ -44,7 +45,8 @@ class PaperScriptTest : public ::testing::Test {
 loadPlugin sot-dynamic
 loadPlugin sot-pattern-generator
 new VectorConstant state
-state.set )" + graph::formatValue(sot::test::halfSitting()) + R"(
+state.set )" + graph::formatValue(sot::test::halfSitting()) +
+                            R"(
 new Dynamic dyn
 dyn.load hrp2
 plug state.sout dyn.position
@@ -62,8 +64,7 @@ new SOT sot
     engine.pool().add(std::make_unique<StandInPGselec>("PGselec"), "StandInPGselec");
     interpreter.runText("plug pg.comref PGselec.sin\n", "robot.sot");
   }
-  template <class T>
-  T read(const std::string& signal) {
+  template <class T> T read(const std::string& signal) {
     return std::get<T>(engine.pool().signal(signal).read(engine.time()));
   }
 
@@ -98,8 +99,8 @@ set featureCom.sdes featureComDes
   EXPECT_NEAR(dynCom.x(), 0.01289, 1e-4);
   EXPECT_NEAR(dynCom.y(), 0.00157, 1e-4);
   EXPECT_NEAR(dynCom.z(), 0.80850, 1e-4);
-  const Eigen::Vector3d betweenAnkles =
-      0.5 * (read<graph::Homogeneous>("dyn.rleg").topRightCorner<3, 1>() + read<graph::Homogeneous>("dyn.lleg").topRightCorner<3, 1>());
+  const Eigen::Vector3d betweenAnkles = 0.5 * (read<graph::Homogeneous>("dyn.rleg").topRightCorner<3, 1>() +
+                                               read<graph::Homogeneous>("dyn.lleg").topRightCorner<3, 1>());
   EXPECT_LT((dynCom.head<2>() - betweenAnkles.head<2>()).norm(), 0.004);
   EXPECT_LT((read<graph::Vector>("featureCom.error") - (dynCom - Eigen::Vector3d(0, 0, 0.64))).norm(), 1e-15);
   EXPECT_EQ(read<graph::Matrix>("featureCom.jacobian"), read<graph::Matrix>("dyn.Jcom"));
@@ -119,7 +120,8 @@ pg.parsecmd :singlesupporttime 0.780
 )",
                       "paper");
   // Standing, pg's CoM reference is where dyn's CoM is: the CoM task has nothing to do.
-  EXPECT_LT(read<graph::Vector>("featureCom.error").norm(), 1e-12) << read<graph::Vector>("featureCom.error").transpose();
+  EXPECT_LT(read<graph::Vector>("featureCom.error").norm(), 1e-12)
+      << read<graph::Vector>("featureCom.error").transpose();
   // featureTwofeet: the right ankle seen from the left one, 0.19 m to its right, both flat.
   const graph::Vector twoFeet = read<graph::Vector>("featureTwofeet.error");
   ASSERT_EQ(twoFeet.size(), 6);
@@ -136,7 +138,8 @@ pg.parsecmd :singlesupporttime 0.780
     engine.tick();
     if (read<int>("pg.contactphase") != 0) ++singleSupportTicks;
     const graph::Vector error = read<graph::Vector>("featureCom.error");
-    EXPECT_LT((error - (read<graph::Vector>("dyn.com") - read<graph::Vector>("pg.comref"))).norm(), 1e-15) << "tick " << tick;
+    EXPECT_LT((error - (read<graph::Vector>("dyn.com") - read<graph::Vector>("pg.comref"))).norm(), 1e-15)
+        << "tick " << tick;
     if (tick % 100 != 0) continue;
     const graph::Vector qdot = sot.control(engine.time());
     ASSERT_EQ(sot.failure(), "") << "tick " << tick;
@@ -155,7 +158,8 @@ pg.parsecmd :singlesupporttime 0.780
   EXPECT_EQ(interpreter.runText("pool.listTask\n"), "taskCom\n");
   const std::string dot = engine.pool().graphviz();
   EXPECT_NE(dot.find("\"taskCom\" [label=\"taskCom\\nTask\", color=\"blue\"]"), std::string::npos) << dot;
-  EXPECT_NE(dot.find("\"featureCom\" [label=\"featureCom\\nFeatureGeneric\", color=\"darkgreen\"]"), std::string::npos) << dot;
+  EXPECT_NE(dot.find("\"featureCom\" [label=\"featureCom\\nFeatureGeneric\", color=\"darkgreen\"]"), std::string::npos)
+      << dot;
 }
 
 TEST_F(PaperScriptTest, AMistypedFeatureIsAnErrorWithItsLineAndASuggestion) {

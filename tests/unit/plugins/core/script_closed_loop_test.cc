@@ -25,7 +25,8 @@ TEST(ScriptClosedLoop, Hrp2StackBuiltByScriptOnTheDynamicEntity) {
   interpreter.runText(R"(loadPlugin sot-core
 loadPlugin sot-dynamic
 new VectorConstant state
-state.set )" + graph::formatValue(q0) + R"(
+state.set )" + graph::formatValue(q0) +
+                          R"(
 new Dynamic dyn
 dyn.load hrp2
 plug state.sout dyn.position
@@ -47,7 +48,8 @@ new FeaturePoint6d featureWrist
 plug dyn.rwrist featureWrist.position
 plug dyn.Jrwrist featureWrist.Jq
 new FeaturePoint6d featureWristDes
-set featureWristDes.position )" + graph::formatValue(wristTarget) + R"(
+set featureWristDes.position )" +
+                          graph::formatValue(wristTarget) + R"(
 set featureWrist.sdes featureWristDes
 new Task taskWrist
 taskWrist.add featureWrist
@@ -55,7 +57,8 @@ set taskWrist.controlGain 2
 
 new FeaturePosture featurePosture
 plug state.sout featurePosture.state
-set featurePosture.posture )" + graph::formatValue(q0) + R"(
+set featurePosture.posture )" +
+                          graph::formatValue(q0) + R"(
 set featurePosture.selec 000000111111111111111111111111111111
 new Task taskPosture
 taskPosture.add featurePosture

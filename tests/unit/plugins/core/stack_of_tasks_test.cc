@@ -32,8 +32,7 @@ class StackOfTasksTest : public ::testing::Test {
  protected:
   void SetUp() override { engine.plugins().load("sot-core"); }
 
-  template <class T>
-  T& make(const std::string& className, const std::string& name) {
+  template <class T> T& make(const std::string& className, const std::string& name) {
     auto* entity = dynamic_cast<T*>(&engine.pool().create(className, name));
     EXPECT_NE(entity, nullptr) << className;
     return *entity;

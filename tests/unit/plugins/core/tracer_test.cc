@@ -61,7 +61,8 @@ class TracerDumpTest : public ::testing::Test {
   // One tick with v = (k, -k, 2k, 3k) for the tick's number k, so that a row can be checked alone.
   void tick() {
     const long k = static_cast<long>(engine.time()) + 1;
-    engine.pool().signal("v.sin1").assign(graph::Value(graph::Vector((graph::Vector(4) << k, -k, 2 * k, 3 * k).finished())));
+    engine.pool().signal("v.sin1").assign(
+        graph::Value(graph::Vector((graph::Vector(4) << k, -k, 2 * k, 3 * k).finished())));
     engine.tick();
   }
   // A row as tick() recorded it: time k·dt and v of tick k.
@@ -167,7 +168,8 @@ TEST_F(TracerDumpTest, AWriterOvertakenByTheRingLeavesOutTheOverwrittenRowsAndSa
   const auto rows = parseCsvRows(text);
   ASSERT_GT(rows.size(), 0u);
   ASSERT_LT(rows.size(), 4000u);
-  for (size_t k = 1; k <= rows.size(); ++k) expectRowOfTick(rows[k - 1], static_cast<long>(k));  // none from the next round
+  for (size_t k = 1; k <= rows.size(); ++k)
+    expectRowOfTick(rows[k - 1], static_cast<long>(k));  // none from the next round
   const long lost = 4000 - static_cast<long>(rows.size());
   EXPECT_NE(report.find(std::to_string(rows.size()) + " rows written to " + fifo + "\n" + std::to_string(lost) +
                         " rows left out: the ring buffer came round onto them"),

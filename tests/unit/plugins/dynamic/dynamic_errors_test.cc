@@ -56,11 +56,17 @@ TEST_F(DynamicTest, RankOutOfRangeIsRefused) {
 
 TEST_F(DynamicTest, DuplicateOpPointAndClashingSignalNamesAreRefused) {
   command("createOpPoint", {"rleg", "6"});
-  EXPECT_EQ(errorOf([&] { command("createOpPoint", {"rleg", "12"}); }),
+  EXPECT_EQ(errorOf([&] {
+              command("createOpPoint", {"rleg", "12"});
+            }),
             "dyn.createOpPoint: op point 'rleg' already exists (6); destroyOpPoint it first");
-  EXPECT_EQ(errorOf([&] { command("createOpPoint", {"com", "12"}); }),
+  EXPECT_EQ(errorOf([&] {
+              command("createOpPoint", {"com", "12"});
+            }),
             "dyn.createOpPoint: 'dyn' already has a signal 'com'");
-  EXPECT_EQ(errorOf([&] { command("createOpPoint", {"Jrleg", "12"}); }),
+  EXPECT_EQ(errorOf([&] {
+              command("createOpPoint", {"Jrleg", "12"});
+            }),
             "dyn.createOpPoint: 'dyn' already has a signal 'Jrleg'");
   EXPECT_TRUE(contains(errorOf([&] { command("createOpPoint", {"a.b", "12"}); }), "invalid op point name 'a.b'"));
   EXPECT_EQ(command("opPoints"), "rleg (6): frame RLEG_LINK5, signals rleg and Jrleg\n");

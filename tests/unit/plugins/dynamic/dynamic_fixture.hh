@@ -57,11 +57,12 @@ class DynamicTest : public ::testing::Test {
   std::string command(const std::string& name, const std::vector<std::string>& args = {}) {
     return dyn->runCommand(name, args);
   }
-  template <class T>
-  graph::Output<T>& output(const std::string& name) {
+  template <class T> graph::Output<T>& output(const std::string& name) {
     return dynamic_cast<graph::Output<T>&>(dyn->signal(name));
   }
-  graph::Input<graph::Vector>& input(const std::string& name) { return dynamic_cast<graph::Input<graph::Vector>&>(dyn->signal(name)); }
+  graph::Input<graph::Vector>& input(const std::string& name) {
+    return dynamic_cast<graph::Input<graph::Vector>&>(dyn->signal(name));
+  }
   // How many times `what` was computed, from the entity's `computations` command.
   long computations(const std::string& what) {
     const std::string text = "\n" + command("computations");

@@ -17,8 +17,7 @@ namespace {
 class DynamicOutputsTest : public DynamicTest {
  protected:
   // Central differences of `f` over each state coordinate at q, read through the entity.
-  template <class F>
-  graph::Matrix differentiate(const graph::Vector& q, int rows, F f) {
+  template <class F> graph::Matrix differentiate(const graph::Vector& q, int rows, F f) {
     const double h = 1e-6;
     graph::Matrix J(rows, 36);
     for (int k = 0; k < 36; ++k) {
@@ -45,8 +44,8 @@ class DynamicOutputsTest : public DynamicTest {
     const graph::Matrix placements = differentiate(q, 12, [&] {
       const graph::Homogeneous M = output<graph::Homogeneous>(point)(0);
       graph::Vector flat(12);
-      flat << M.topRightCorner<3, 1>(), Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
-                                            Eigen::Matrix3d(M.topLeftCorner<3, 3>()).data());
+      flat << M.topRightCorner<3, 1>(),
+          Eigen::Map<const Eigen::Matrix<double, 9, 1>>(Eigen::Matrix3d(M.topLeftCorner<3, 3>()).data());
       return flat;
     });
     for (int k = 0; k < 36; ++k) {
@@ -124,7 +123,8 @@ TEST_F(DynamicOutputsTest, GravityTorquesAreTheGradientOfThePotentialEnergy) {
   const graph::Vector q = randomState(4);
   input("position").set(q);
   const graph::Vector expected = reference.totalMass * 9.81 * output<graph::Matrix>("Jcom")(0).row(2).transpose();
-  EXPECT_LT((output<graph::Vector>("gravity")(0) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  EXPECT_LT((output<graph::Vector>("gravity")(0) - expected).cwiseAbs().maxCoeff(),
+            1e-9 * expected.cwiseAbs().maxCoeff());
 }
 
 TEST_F(DynamicOutputsTest, InertiaIsSymmetricPositiveDefinite) {

@@ -31,7 +31,8 @@ TEST(DynamicScriptTest, PaperScriptGivesTheAnklesAndReadsBackThroughGet) {
   std::string printed = interpreter.runText("get dyn2.com\n");
   while (!printed.empty() && printed.back() == '\n') printed.pop_back();
   const auto com = std::get<graph::Vector>(dyn.signal("com").read(engine.time()));
-  EXPECT_EQ(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, printed, &engine.pool())), com) << printed;
+  EXPECT_EQ(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, printed, &engine.pool())), com)
+      << printed;
 }
 
 TEST(DynamicScriptTest, ErrorsCarryTheLineAndLeaveTheGraphUsable) {

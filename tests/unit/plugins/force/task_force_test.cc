@@ -62,8 +62,7 @@ struct Rig {
     sot.push(task);
   }
 
-  template <class T>
-  static T& create(graph::Engine& engine, const std::string& className, const std::string& name) {
+  template <class T> static T& create(graph::Engine& engine, const std::string& className, const std::string& name) {
     return dynamic_cast<T&>(engine.pool().create(className, name));
   }
   static graph::Engine& withPlugins(graph::Engine& engine) {
@@ -299,7 +298,8 @@ TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
          t.Jq.set(J);
        },
        "taskForce.Jq: has a NaN"},
-      {"Jacobian of 5 rows", [](TaskForce& t) { t.Jq.set(graph::Matrix(Problem(11).J.topRows(5))); }, "expected 6 rows"},
+      {"Jacobian of 5 rows", [](TaskForce& t) { t.Jq.set(graph::Matrix(Problem(11).J.topRows(5))); },
+       "expected 6 rows"},
       {"singular arm",
        [](TaskForce& t) {
          graph::Matrix J = Problem(11).J;
@@ -307,11 +307,13 @@ TEST(TaskForce, BadInputGivesZeroControlAStatusAndARestartFromRest) {
          t.Jq.set(J);
        },
        "singular"},
-      {"inertia of the wrong size", [](TaskForce& t) { t.inertia.set(graph::Matrix::Identity(5, 5)); }, "expected 12x12"},
+      {"inertia of the wrong size", [](TaskForce& t) { t.inertia.set(graph::Matrix::Identity(5, 5)); },
+       "expected 12x12"},
       {"indefinite inertia", [](TaskForce& t) { t.inertia.set(graph::Matrix(-graph::Matrix::Identity(kDofs, kDofs))); },
        "not positive definite"},
       {"NaN inertia", [&](TaskForce& t) { t.inertia.set(graph::Matrix::Constant(kDofs, kDofs, nan)); }, "NaN"},
-      {"negative damping", [](TaskForce& t) { t.damping.set(graph::Matrix(-Matrix6::Identity())); }, "B is not positive"},
+      {"negative damping", [](TaskForce& t) { t.damping.set(graph::Matrix(-Matrix6::Identity())); },
+       "B is not positive"},
       {"damping of the wrong size", [](TaskForce& t) { t.damping.set(graph::Matrix::Identity(3, 3)); }, "expected 6x6"},
       {"zero velocity bound", [](TaskForce& t) { t.maxVelocity.set(0.0); }, "maxVelocity: must be"},
       {"NaN position", [&](TaskForce& t) { t.position.set(graph::Homogeneous::Constant(nan)); }, "position: has a NaN"},
@@ -368,7 +370,8 @@ TEST(TaskForce, SteadyStateTickAllocatesNothing) {
   rig.task.forceDeadband.set(1.0);
   for (graph::Time t = 1; t <= 3; ++t) rig.sot.control(t);
   long allocations = 0;
-  graph::Vector push = handReading(rotated(0.3, Eigen::Vector3d(1, 1, 0)).topLeftCorner<3, 3>(), Eigen::Vector3d(4, 0, 0));
+  graph::Vector push =
+      handReading(rotated(0.3, Eigen::Vector3d(1, 1, 0)).topLeftCorner<3, 3>(), Eigen::Vector3d(4, 0, 0));
   for (graph::Time t = 4; t <= 50; ++t) {
     push[0] += 0.01;
     rig.task.force.set(push);  // as a device publishes it; set itself copies into its buffer

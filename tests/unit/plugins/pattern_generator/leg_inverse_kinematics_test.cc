@@ -91,7 +91,8 @@ TEST_F(LegIkTest, WholeBodyIkPutsTheComAndAnklesWhereAsked) {
     const Eigen::Isometry3d rightAnkle = data.framePlacements[model.frameIndex("RLEG_LINK5")];
     const Eigen::Isometry3d leftAnkle = data.framePlacements[model.frameIndex("LLEG_LINK5")];
     // A CoM a few centimetres from the random state's, the waist upright with a yaw.
-    const Eigen::Vector3d com = model::centerOfMass(model, data) + Eigen::Vector3d(uniform(-0.02, 0.02), uniform(-0.02, 0.02), 0);
+    const Eigen::Vector3d com =
+        model::centerOfMass(model, data) + Eigen::Vector3d(uniform(-0.02, 0.02), uniform(-0.02, 0.02), 0);
     const double yaw = target[5] + uniform(-0.2, 0.2);
     Eigen::VectorXd q = start;
     const WholeBodyIk::Result result = ik.solve(com, yaw, rightAnkle, leftAnkle, q);

@@ -38,8 +38,7 @@ class PatternGeneratorTest : public ::testing::Test {
     }
     return "(no error)";
   }
-  template <class T>
-  const T& read(const char* signal) {
+  template <class T> const T& read(const char* signal) {
     return static_cast<graph::Output<T>&>(pg->signal(signal))(engine.time());
   }
   double inprocess() { return read<graph::Vector>("inprocess")[0]; }
@@ -55,17 +54,21 @@ TEST_F(PatternGeneratorTest, BadParsecmdLinesAreErrorsNamingTheFault) {
             "pg.parsecmd: unknown command ':stepsq' — did you mean ':stepseq'? (commands: :samplingperiod "
             ":previewcontroltime :comheight :singlesupporttime :doublesupporttime :stepheight :zmpcorrection "
             ":stepseq :stop)");
-  EXPECT_EQ(error("parsecmd", "singlesupporttime 0.7").rfind("pg.parsecmd: unknown command 'singlesupporttime'", 0), 0u);
-  EXPECT_EQ(error("parsecmd", ":singlesupporttime abc"), "pg.parsecmd :singlesupporttime: expected a number, got 'abc'");
+  EXPECT_EQ(error("parsecmd", "singlesupporttime 0.7").rfind("pg.parsecmd: unknown command 'singlesupporttime'", 0),
+            0u);
+  EXPECT_EQ(error("parsecmd", ":singlesupporttime abc"),
+            "pg.parsecmd :singlesupporttime: expected a number, got 'abc'");
   EXPECT_EQ(error("parsecmd", ":singlesupporttime -1"),
             "pg.parsecmd :singlesupporttime: expected more than 0 and at most 10 s, got '-1'");
   EXPECT_EQ(error("parsecmd", ":singlesupporttime"), "pg.parsecmd :singlesupporttime: expected 1 argument, got 0");
   EXPECT_EQ(error("parsecmd", ":comheight 0.8 0.9"), "pg.parsecmd :comheight: expected 1 argument, got 2");
   EXPECT_EQ(error("parsecmd", ":zmpcorrection 1.5"), "pg.parsecmd :zmpcorrection: expected a whole number, got '1.5'");
-  EXPECT_EQ(error("parsecmd", ":zmpcorrection 7"), "pg.parsecmd :zmpcorrection: expected 0 (off) to 4 correction passes, got '7'");
+  EXPECT_EQ(error("parsecmd", ":zmpcorrection 7"),
+            "pg.parsecmd :zmpcorrection: expected 0 (off) to 4 correction passes, got '7'");
   EXPECT_EQ(error("parsecmd", ":stepseq 0 -0.095"),
             "pg.parsecmd :stepseq: expected triples DX DY DTHETA (the support foot first), got 2 numbers");
-  EXPECT_EQ(error("parsecmd", ":stepseq 0 -0.095 0 0.2 x 0"), "pg.parsecmd :stepseq (step 2): expected a number, got 'x'");
+  EXPECT_EQ(error("parsecmd", ":stepseq 0 -0.095 0 0.2 x 0"),
+            "pg.parsecmd :stepseq (step 2): expected a number, got 'x'");
   EXPECT_EQ(error("parsecmd", ":stop now"), "pg.parsecmd :stop: takes no argument, got 1");
   EXPECT_EQ(error("parsecmd", "").rfind("pg.parsecmd: expected a command", 0), 0u);
   EXPECT_EQ(error("addStep", "0.2 0.19"), "pg.addStep: expected 3 arguments, got 2 (usage: addStep DX DY DTHETA)");
@@ -88,7 +91,8 @@ TEST_F(PatternGeneratorTest, StandingOutputsHoldTheRobotWhereItIs) {
   EXPECT_EQ(read<graph::Vector>("jointref"), q);
   model::forwardKinematics(model, data, q);
   EXPECT_LT((read<graph::Vector>("comref") - model::centerOfMass(model, data)).norm(), 1e-12);
-  EXPECT_TRUE(read<graph::Homogeneous>("leftfootref").isApprox(data.framePlacements[model.frameIndex("LLEG_LINK5")].matrix()));
+  EXPECT_TRUE(
+      read<graph::Homogeneous>("leftfootref").isApprox(data.framePlacements[model.frameIndex("LLEG_LINK5")].matrix()));
   EXPECT_EQ(read<int>("contactphase"), 0);
 }
 
@@ -113,9 +117,11 @@ TEST_F(PatternGeneratorTest, WalksFromStepseqUntilInprocessFalls) {
     model::forwardKinematics(model, data, q);
     worst = std::max(worst, (model::centerOfMass(model, data) - read<graph::Vector>("comref")).norm());
     worst = std::max(worst, (data.framePlacements[rightAnkle].translation() -
-                             read<graph::Homogeneous>("rightfootref").topRightCorner<3, 1>()).norm());
+                             read<graph::Homogeneous>("rightfootref").topRightCorner<3, 1>())
+                                .norm());
     worst = std::max(worst, (data.framePlacements[leftAnkle].translation() -
-                             read<graph::Homogeneous>("leftfootref").topRightCorner<3, 1>()).norm());
+                             read<graph::Homogeneous>("leftfootref").topRightCorner<3, 1>())
+                                .norm());
     EXPECT_EQ(read<graph::Vector>("waistposition"), q.head<3>());
     EXPECT_EQ(read<graph::Vector>("waistattitude"), q.segment<3>(3));
     if (read<int>("contactphase") != 0) ++singleSupportTicks;

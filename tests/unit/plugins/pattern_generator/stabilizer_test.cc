@@ -40,7 +40,8 @@ TEST(AnkleDampingControl, FollowsTheFilteredLeakyIntegratorOfTheMomentError) {
     // τ_y = −x·fz; beyond the dead band: −(x − 0.03)·fz once the filter has settled.
     const double ae = p.gain * (-(copX - p.deadBand) * fz) / (p.weight * p.leverArm);
     if (i > 100) {
-      EXPECT_NEAR(control.rotation(0).y(), leakyResponse(ae, p.filterTime, p.leakTime, t), 2e-3 * std::abs(ae * p.leakTime))
+      EXPECT_NEAR(control.rotation(0).y(), leakyResponse(ae, p.filterTime, p.leakTime, t),
+                  2e-3 * std::abs(ae * p.leakTime))
           << "t = " << t;
     }
   }
@@ -53,7 +54,7 @@ TEST(AnkleDampingControl, DeadBandAndTargetLeaveTheAnkleAlone) {
   AnkleDampingControl control;
   AnkleDampingControl::FootMeasure right, left;
   right.wrench = wrenchWithCop(500, 0.025, -0.02);  // inside the 3 cm dead band
-  left.wrench = wrenchWithCop(300, 0.08, 0.06);      // far off centre, but where it is aimed
+  left.wrench = wrenchWithCop(300, 0.08, 0.06);     // far off centre, but where it is aimed
   left.aimAtTarget = true;
   left.copTarget << 0.08, 0.06;
   for (int i = 0; i < 200; ++i) control.update(0.005, right, left);
@@ -84,11 +85,12 @@ class StabilizerTest : public ::testing::Test {
     set<graph::Homogeneous>("rightfootref", right);
     set<graph::Homogeneous>("leftfootref", left);
   }
-  template <class T>
-  void set(const char* name, const T& value) {
+  template <class T> void set(const char* name, const T& value) {
     static_cast<graph::Input<T>&>(stab->signal(name)).set(value);
   }
-  const graph::Vector& jointref() { return static_cast<graph::Output<graph::Vector>&>(stab->signal("jointref"))(engine.time()); }
+  const graph::Vector& jointref() {
+    return static_cast<graph::Output<graph::Vector>&>(stab->signal("jointref"))(engine.time());
+  }
   graph::Engine engine;
   graph::Entity* stab = nullptr;
 };
@@ -101,16 +103,16 @@ TEST_F(StabilizerTest, OffPassesTheReferenceThrough) {
 
 TEST_F(StabilizerTest, SupportFootAimsAtZmpplanAndOnlyTheAnklesMove) {
   stab->runCommand("on", {});
-  set<int>("contactphase", 2);                                  // right support
+  set<int>("contactphase", 2);                                               // right support
   set<graph::Vector>("zmpplan", Eigen::Vector3d(0.0095 + 0.02, -0.095, 0));  // 2 cm ahead of the right ankle
-  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.02, 0.0));      // the pressure is there: nothing to do
+  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.02, 0.0));            // the pressure is there: nothing to do
   set<graph::Vector>("forceLLEG", wrenchWithCop(0, 0, 0));
   for (int i = 0; i < 100; ++i) {
     engine.tick();
     jointref();
   }
   EXPECT_LT((jointref() - test::halfSitting()).norm(), 1e-12);
-  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.08, 0.0));      // 6 cm ahead of the target
+  set<graph::Vector>("forceRLEG", wrenchWithCop(540, 0.08, 0.0));  // 6 cm ahead of the target
   for (int i = 0; i < 100; ++i) {
     engine.tick();
     jointref();
@@ -119,7 +121,8 @@ TEST_F(StabilizerTest, SupportFootAimsAtZmpplanAndOnlyTheAnklesMove) {
   EXPECT_LT(delta[10], -1e-3);  // right ankle pitch: toe up
   delta[10] = 0;
   EXPECT_LT(delta.norm(), 1e-12);
-  const graph::Vector& offsets = static_cast<graph::Output<graph::Vector>&>(stab->signal("ankleoffsets"))(engine.time());
+  const graph::Vector& offsets =
+      static_cast<graph::Output<graph::Vector>&>(stab->signal("ankleoffsets"))(engine.time());
   EXPECT_NEAR(offsets[0], jointref()[10] - test::halfSitting()[10], 1e-15);
   EXPECT_THROW(stab->runCommand("setLeakTime", std::vector<std::string>{"0"}), graph::GraphError);
 }

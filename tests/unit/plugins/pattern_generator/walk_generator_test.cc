@@ -42,7 +42,7 @@ TEST_F(WalkGeneratorTest, SixForwardStepsLandWherePlannedAndJointrefRealisesTheR
   generator.start(q0, forwardSteps(6, 0.2), WalkParameters{});
   const GaitSchedule& schedule = generator.schedule();
   ASSERT_EQ(schedule.footprints().size(), 8u);  // the support foot, 6 steps, the closing step
-  const double x0 = 0.00949046, y0 = 0.095;      // ankles in half-sitting (the model's FK)
+  const double x0 = 0.00949046, y0 = 0.095;     // ankles in half-sitting (the model's FK)
   for (int i = 1; i <= 7; ++i) {
     const WalkSample& s = generator.sample(schedule.landing(i));
     const Foot foot = schedule.footprints()[i].foot;

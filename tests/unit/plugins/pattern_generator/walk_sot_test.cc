@@ -105,14 +105,16 @@ Outcome walkWithSot(const Walk& walk, const std::string& name) {
     }
   }
   for (int k = 0; k < 200 && !o.fell; ++k) loop.runPeriod();  // one more second standing
-  const graph::Homogeneous right = std::get<graph::Homogeneous>(engine.pool().signal("pg.rightfootref").read(engine.time()));
-  const graph::Homogeneous left = std::get<graph::Homogeneous>(engine.pool().signal("pg.leftfootref").read(engine.time()));
+  const graph::Homogeneous right =
+      std::get<graph::Homogeneous>(engine.pool().signal("pg.rightfootref").read(engine.time()));
+  const graph::Homogeneous left =
+      std::get<graph::Homogeneous>(engine.pool().signal("pg.leftfootref").read(engine.time()));
   const Eigen::Isometry3d rightNow = simulation.framePose("RLEG_LINK5"), leftNow = simulation.framePose("LLEG_LINK5");
   o.footError = std::max((rightNow.translation() - right.topRightCorner<3, 1>()).head<2>().norm(),
                          (leftNow.translation() - left.topRightCorner<3, 1>()).head<2>().norm());
-  o.footYawError =
-      std::max(std::abs(std::remainder(yawOf(rightNow.linear()) - yawOf(right.topLeftCorner<3, 3>()), 2 * std::numbers::pi)),
-               std::abs(std::remainder(yawOf(leftNow.linear()) - yawOf(left.topLeftCorner<3, 3>()), 2 * std::numbers::pi)));
+  o.footYawError = std::max(
+      std::abs(std::remainder(yawOf(rightNow.linear()) - yawOf(right.topLeftCorner<3, 3>()), 2 * std::numbers::pi)),
+      std::abs(std::remainder(yawOf(leftNow.linear()) - yawOf(left.topLeftCorner<3, 3>()), 2 * std::numbers::pi)));
   o.distance = (0.5 * (rightNow.translation() + leftNow.translation() - startRight - startLeft)).head<2>().norm();
   o.waistYaw = simulation.sensors().basePose[5];
   o.rightFootYaw = yawOf(rightNow.linear());

@@ -18,7 +18,7 @@ class DecisionMachine {
  public:
   DecisionMachine(MachineOptions options, Record& record);
   // Runs until a final state (INTERACTING or FAILED), or until a stop is requested.
-  void run(std::stop_token stop);
+  void run(const std::stop_token& stop);
 
  private:
   MachineOptions options_;

@@ -25,14 +25,14 @@ struct MachineOptions {
   // Where the person stands and faces; when absent, read from personSignal [x y yaw(rad)].
   std::optional<PersonPose> person;
   std::string personSignal;
-  double distance = 0.5;                     // m, waist to person at the end of the walk
+  double distance = 0.5;                         // m, waist to person at the end of the walk
   std::string robotStateSignal = "pg.position";  // [x y z roll pitch yaw …]: where the robot stands
   FirstFoot firstFoot = FirstFoot::Auto;
   std::string patternGenerator = "pg";
-  double pollPeriod = 1.0;  // s of robot time between two readings of pg.inprocess
+  double pollPeriod = 1.0;   // s of robot time between two readings of pg.inprocess
   double walkTimeout = 600;  // s of robot time after which a walk still in process is a failure
-  std::string scriptPath;   // for messages
-  std::string scriptText;   // the interaction script, sent whole so that it runs between two ticks
+  std::string scriptPath;    // for messages
+  std::string scriptText;    // the interaction script, sent whole so that it runs between two ticks
   std::chrono::milliseconds connectTimeout{10000};
 };
 

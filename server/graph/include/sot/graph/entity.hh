@@ -96,8 +96,7 @@ class Entity {
   void addCommand(std::string name, std::vector<ArgSpec> args, std::string help,
                   std::function<std::string(const CommandArgs&)> run);
   // Signals created at run time (operational points, coshell signals), owned by the entity.
-  template <class S>
-  S& addDynamicSignal(std::unique_ptr<S> signal) {
+  template <class S> S& addDynamicSignal(std::unique_ptr<S> signal) {
     S& ref = *signal;
     dynamicSignals_.push_back(std::move(signal));
     return ref;

@@ -50,7 +50,8 @@ class ClassRegistration {
 }  // namespace sot::graph
 
 #define SOT_ENTITY_CLASS(Type, Name)                                                   \
-  static const ::sot::graph::ClassRegistration sotClassRegistration_##Type{                   \
-      Name, [](const std::string& entityName) -> std::unique_ptr<::sot::graph::Entity> {      \
-        return std::make_unique<Type>(entityName);                                     \
-      }}
+  static const ::sot::graph::ClassRegistration sotClassRegistration_##Type {           \
+    Name, [](const std::string& entityName) -> std::unique_ptr<::sot::graph::Entity> { \
+      return std::make_unique<Type>(entityName);                                       \
+    }                                                                                  \
+  }

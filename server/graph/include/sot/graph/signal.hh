@@ -110,8 +110,7 @@ class SignalBase {
 };
 
 // The typed read path shared by inputs and outputs: what an input plugged into either calls.
-template <class T>
-class TypedSignal : public SignalBase {
+template <class T> class TypedSignal : public SignalBase {
  public:
   TypedSignal(Entity* owner, std::string name, Direction direction, std::string help)
       : SignalBase(owner, std::move(name), signalTypeOf<T>(), direction, std::move(help)) {}
@@ -119,8 +118,7 @@ class TypedSignal : public SignalBase {
   Value read(Time t) override { return Value(get(t)); }
 };
 
-template <class T>
-class Output final : public TypedSignal<T> {
+template <class T> class Output final : public TypedSignal<T> {
  public:
   using ComputeFn = std::function<void(T& value, Time t)>;
 
@@ -132,8 +130,7 @@ class Output final : public TypedSignal<T> {
     this->invalidate();
     return *this;
   }
-  template <class... Signals>
-  Output& dependsOn(Signals&... upstream) {
+  template <class... Signals> Output& dependsOn(Signals&... upstream) {
     (this->addDependency(upstream), ...);
     return *this;
   }
@@ -183,8 +180,7 @@ class Output final : public TypedSignal<T> {
   bool computed_ = false;
 };
 
-template <class T>
-class Input final : public TypedSignal<T> {
+template <class T> class Input final : public TypedSignal<T> {
  public:
   Input(Entity* owner, std::string name, std::string help)
       : TypedSignal<T>(owner, std::move(name), SignalBase::Direction::Input, std::move(help)) {}
@@ -238,8 +234,7 @@ class Input final : public TypedSignal<T> {
 // Throws the error of assigning a value of the wrong type to `target`.
 [[noreturn]] void throwTypeMismatch(const SignalBase& target, const Value& value);
 
-template <class T>
-void Input<T>::assign(const Value& value) {
+template <class T> void Input<T>::assign(const Value& value) {
   const T* typed = std::get_if<T>(&value);
   if (!typed) throwTypeMismatch(*this, value);
   set(*typed);

@@ -54,8 +54,7 @@ using Value = std::variant<double, int, bool, Vector, Matrix, Homogeneous, Flags
 
 std::string_view typeName(SignalType type);
 
-template <class T>
-constexpr SignalType signalTypeOf();
+template <class T> constexpr SignalType signalTypeOf();
 template <> constexpr SignalType signalTypeOf<double>() { return SignalType::Double; }
 template <> constexpr SignalType signalTypeOf<int>() { return SignalType::Int; }
 template <> constexpr SignalType signalTypeOf<bool>() { return SignalType::Bool; }

@@ -26,8 +26,8 @@ struct Data {
   // jointSpaceInertia (A, nv × nv, symmetric) and inverseDynamics / gravityTorques (nv)
   Eigen::MatrixXd inertia;
   Eigen::VectorXd torques;
-  std::vector<SpatialInertia> bodyInertias;       // world frame, per body
-  std::vector<SpatialInertia> compositeInertias;  // world frame, per subtree
+  std::vector<SpatialInertia> bodyInertias;                 // world frame, per body
+  std::vector<SpatialInertia> compositeInertias;            // world frame, per subtree
   std::vector<Vector6d> jointMotions;                       // S_i = [p_i × a_i; a_i] of each joint
   std::vector<Vector6d> velocities, accelerations, forces;  // world spatial, at the origin; forces
                                                             // of whole subtrees after inverseDynamics

@@ -29,10 +29,10 @@ struct Body {
   bool jointRotationIsIdentity = true;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit joint axis in the body frame
   AxisKind axisKind = AxisKind::Z;
-  double mass = 0;                                        // including merged links
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // body frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // about the CoM, body frame
-  double subtreeMass = 0;                                 // the body and all its descendants
+  double mass = 0;                                    // including merged links
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // body frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, body frame
+  double subtreeMass = 0;                             // the body and all its descendants
 };
 
 // A named frame: every URDF link (movable or merged), fixed to a body.
@@ -45,8 +45,8 @@ struct Frame {
 
 class Model {
  public:
-  std::string source;                 // file the model came from, for messages
-  std::vector<Body> bodies;           // bodies[0] is the root; parents come before children
+  std::string source;        // file the model came from, for messages
+  std::vector<Body> bodies;  // bodies[0] is the root; parents come before children
   std::vector<Frame> frames;
   std::vector<std::string> jointNames;  // movable joints, in state order (rank r -> jointNames[r - 1])
   std::vector<int> bodyOfRank;          // body moved by the joint of each rank (rank 0: the root, 0)

@@ -4,15 +4,17 @@
 namespace sot::core {
 
 Feature::Feature(const std::string& name) : graph::Entity(name) {
-  error.computeWith([this](graph::Vector& e, graph::Time t) {
-         computeError(fullError_, t);
-         selectRows(fullError_, selec(t), e);
-       })
+  error
+      .computeWith([this](graph::Vector& e, graph::Time t) {
+        computeError(fullError_, t);
+        selectRows(fullError_, selec(t), e);
+      })
       .dependsOn(selec, sdes);
-  jacobian.computeWith([this](graph::Matrix& J, graph::Time t) {
-            computeJacobian(fullJacobian_, t);
-            selectRows(fullJacobian_, selec(t), J);
-          })
+  jacobian
+      .computeWith([this](graph::Matrix& J, graph::Time t) {
+        computeJacobian(fullJacobian_, t);
+        selectRows(fullJacobian_, selec(t), J);
+      })
       .dependsOn(selec, sdes);
 }
 
@@ -24,7 +26,8 @@ Feature* Feature::desiredFeature(graph::Time t) {
   graph::Entity* target = sdes(t).entity;
   auto* desired = dynamic_cast<Feature*>(target);
   if (target && !desired) {
-    throw graph::GraphError(this->name() + ".sdes: '" + target->name() + "' is a " + target->className() + ", not a feature");
+    throw graph::GraphError(this->name() + ".sdes: '" + target->name() + "' is a " + target->className() +
+                            ", not a feature");
   }
   if (desired != trackedDesired_) {
     if (trackedDesired_) {
@@ -50,7 +53,7 @@ void Feature::checkDesiredSize(Eigen::Index valueSize, Eigen::Index desiredSize)
   if (valueSize == desiredSize) return;
   const graph::Entity* desired = trackedDesired_;
   throw graph::GraphError(this->name() + ".error: s has " + std::to_string(valueSize) + " rows, s* (from " +
-                   (desired ? desired->name() : std::string("sdes")) + ") has " + std::to_string(desiredSize));
+                          (desired ? desired->name() : std::string("sdes")) + ") has " + std::to_string(desiredSize));
 }
 
 void Feature::onEntityDestroyed(graph::Entity& dying) {

@@ -22,7 +22,8 @@ FeatureJointLimits::FeatureJointLimits(const std::string& name) : Feature(name) 
   error.dependsOn(joint, upperJl, lowerJl);
   jacobian.dependsOn(joint, upperJl, lowerJl);
   addCommand("margin", {{"FRACTION", graph::ArgKind::Number, true}},
-             "print, or set, the fraction of each joint's range kept free at both ends", [this](const graph::CommandArgs& args) {
+             "print, or set, the fraction of each joint's range kept free at both ends",
+             [this](const graph::CommandArgs& args) {
                if (args.has(0)) setMargin(args.number(0));
                return graph::formatNumber(margin_) + "\n";
              });
@@ -30,7 +31,8 @@ FeatureJointLimits::FeatureJointLimits(const std::string& name) : Feature(name) 
 
 void FeatureJointLimits::setMargin(double margin) {
   if (!(margin >= 0 && margin < 0.5)) {
-    throw graph::GraphError(this->name() + ".margin: expected a fraction in [0, 0.5), got " + graph::formatNumber(margin));
+    throw graph::GraphError(this->name() + ".margin: expected a fraction in [0, 0.5), got " +
+                            graph::formatNumber(margin));
   }
   margin_ = margin;
   error.invalidate();
@@ -41,7 +43,7 @@ void FeatureJointLimits::checkSizes(graph::Time t) {
   const auto n = joint(t).size();
   if (upperJl(t).size() != n || lowerJl(t).size() != n) {
     throw graph::GraphError(this->name() + ": joint has " + std::to_string(n) + " entries, upperJl " +
-                     std::to_string(upperJl(t).size()) + ", lowerJl " + std::to_string(lowerJl(t).size()));
+                            std::to_string(upperJl(t).size()) + ", lowerJl " + std::to_string(lowerJl(t).size()));
   }
 }
 

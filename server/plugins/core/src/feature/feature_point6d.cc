@@ -24,13 +24,13 @@ const graph::Homogeneous& FeaturePoint6d::desiredPose(graph::Time t) {
   auto* pointDesired = dynamic_cast<FeaturePoint6d*>(desired);
   if (!pointDesired) {
     throw graph::GraphError(this->name() + ".sdes: '" + desired->name() + "' is a " + desired->className() +
-                     ", not a 6D feature (FeaturePoint6d or FeaturePoint6dRelative)");
+                            ", not a 6D feature (FeaturePoint6d or FeaturePoint6dRelative)");
   }
   return pointDesired->pose(t);
 }
 
 const graph::Matrix& FeaturePoint6d::localJacobian(const graph::Matrix& jacobian, const Eigen::Matrix3d& rotation,
-                                            const char* signal) {
+                                                   const char* signal) {
   if (jacobian.rows() != 6) {
     throw graph::GraphError(this->name() + "." + signal + ": expected 6 rows, got " + std::to_string(jacobian.rows()));
   }

@@ -39,7 +39,7 @@ void FeaturePoint6dRelative::computeJacobian(graph::Matrix& fullJacobian, graph:
   const graph::Matrix& J = localJacobian(Jq(t), R, "Jq");
   if (localRef_.cols() != J.cols()) {
     throw graph::GraphError(this->name() + ".jacobian: Jq has " + std::to_string(J.cols()) + " columns, JqRef has " +
-                     std::to_string(localRef_.cols()));
+                            std::to_string(localRef_.cols()));
   }
   fullJacobian.resize(6, J.cols());
   // ṗ_rel = R_rel·v − v_ref + [p_rel]×·ω_ref, ω_rel = ω − R_relᵀ·ω_ref (local frames).

@@ -15,8 +15,8 @@ void FeaturePosture::computeError(graph::Vector& fullError, graph::Time t) {
     return;
   }
   if (desired->size() != q.size()) {
-    throw graph::GraphError(this->name() + ".error: state has " + std::to_string(q.size()) + " entries, the posture has " +
-                     std::to_string(desired->size()));
+    throw graph::GraphError(this->name() + ".error: state has " + std::to_string(q.size()) +
+                            " entries, the posture has " + std::to_string(desired->size()));
   }
   fullError = q - *desired;
 }

@@ -22,7 +22,7 @@ Eigen::Matrix3d inverseRightJacobian(const Eigen::Vector3d& phi) {
   const Eigen::Matrix3d s = skew(phi);
   // Coefficient of [φ]×²: 1/θ² − (1 + cos θ)/(2θ sin θ), whose series is used near 0.
   const double c = theta < 1e-4 ? 1.0 / 12.0 + theta * theta / 720.0
-                                 : 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+                                : 1.0 / (theta * theta) - (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
   return Eigen::Matrix3d::Identity() + 0.5 * s + c * s * s;
 }
 

@@ -7,26 +7,29 @@ namespace {
 void checkSameSize(const std::string& entity, Eigen::Index first, Eigen::Index second) {
   if (first != second) {
     throw graph::GraphError(entity + ".sout: sin1 has " + std::to_string(first) + " entries, sin2 has " +
-                     std::to_string(second));
+                            std::to_string(second));
   }
 }
 
 }  // namespace
 
-void VectorSum::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out) {
+void VectorSum::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second,
+                        graph::Vector& out) {
   checkSameSize(entity, first.size(), second.size());
   out = first + second;
 }
 
-void VectorDifference::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out) {
+void VectorDifference::compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second,
+                               graph::Vector& out) {
   checkSameSize(entity, first.size(), second.size());
   out = first - second;
 }
 
-void MatrixVectorProduct::compute(const std::string& entity, const graph::Matrix& matrix, const graph::Vector& vector, graph::Vector& out) {
+void MatrixVectorProduct::compute(const std::string& entity, const graph::Matrix& matrix, const graph::Vector& vector,
+                                  graph::Vector& out) {
   if (matrix.cols() != vector.size()) {
     throw graph::GraphError(entity + ".sout: sin1 has " + std::to_string(matrix.cols()) + " columns, sin2 " +
-                     std::to_string(vector.size()) + " entries");
+                            std::to_string(vector.size()) + " entries");
   }
   out.resize(matrix.rows());
   out.noalias() = matrix * vector;
@@ -37,13 +40,13 @@ void HomogeneousProduct::compute(const std::string&, const graph::Homogeneous& l
   out.noalias() = left * right;
 }
 
-void VectorStack::compute(const std::string&, const graph::Vector& upper, const graph::Vector& lower, graph::Vector& out) {
+void VectorStack::compute(const std::string&, const graph::Vector& upper, const graph::Vector& lower,
+                          graph::Vector& out) {
   out.resize(upper.size() + lower.size());
   out << upper, lower;
 }
 
-template <class Operation>
-BinaryOperator<Operation>::BinaryOperator(const std::string& name) : graph::Entity(name) {
+template <class Operation> BinaryOperator<Operation>::BinaryOperator(const std::string& name) : graph::Entity(name) {
   sout.computeWith([this](typename Operation::Result& out, graph::Time t) {
         // Named first so that sin1 is always read before sin2.
         const typename Operation::First& first = sin1(t);

@@ -7,7 +7,8 @@ namespace sot::core {
 Compose::Compose(const std::string& name) : graph::Entity(name) {
   sout.computeWith([this](graph::Homogeneous& out, graph::Time t) {
         const graph::Vector& v = sin(t);
-        if (v.size() != 6) throw graph::GraphError(this->name() + ".sin: expected 6 entries, got " + std::to_string(v.size()));
+        if (v.size() != 6)
+          throw graph::GraphError(this->name() + ".sin: expected 6 entries, got " + std::to_string(v.size()));
         out.setIdentity();
         out.topLeftCorner<3, 3>() = model::rpyToRotation(v.segment<3>(3));
         out.topRightCorner<3, 1>() = v.head<3>();

@@ -24,12 +24,13 @@ MatrixConstant::MatrixConstant(const std::string& name) : graph::Entity(name) {
     setValue(graph::Matrix::Identity(value_.rows(), value_.cols()));
     return std::string();
   });
-  addCommand("set", {{"MATRIX", graph::ArgKind::Rest}}, "the value, e.g. [2,2]((1,0),(0,1))", [this](const graph::CommandArgs& args) {
-    std::string text;
-    for (const std::string& w : args.rest(0)) text += (text.empty() ? "" : " ") + w;
-    setValue(std::get<graph::Matrix>(graph::parseValue(graph::SignalType::Matrix, text, nullptr)));
-    return std::string();
-  });
+  addCommand("set", {{"MATRIX", graph::ArgKind::Rest}}, "the value, e.g. [2,2]((1,0),(0,1))",
+             [this](const graph::CommandArgs& args) {
+               std::string text;
+               for (const std::string& w : args.rest(0)) text += (text.empty() ? "" : " ") + w;
+               setValue(std::get<graph::Matrix>(graph::parseValue(graph::SignalType::Matrix, text, nullptr)));
+               return std::string();
+             });
 }
 
 void MatrixConstant::setValue(const graph::Matrix& value) {

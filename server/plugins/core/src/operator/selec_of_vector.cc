@@ -7,8 +7,8 @@ Selec_of_vector::Selec_of_vector(const std::string& name) : graph::Entity(name) 
         const graph::Vector& v = sin(t);
         const long end = end_ < 0 ? static_cast<long>(v.size()) : end_;
         if (end > v.size()) {
-          throw graph::GraphError(this->name() + ".sout: selecting [" + std::to_string(first_) + ", " + std::to_string(end) +
-                           ") of a vector of " + std::to_string(v.size()) + " entries");
+          throw graph::GraphError(this->name() + ".sout: selecting [" + std::to_string(first_) + ", " +
+                                  std::to_string(end) + ") of a vector of " + std::to_string(v.size()) + " entries");
         }
         out = v.segment(first_, end - first_);
       })
@@ -23,7 +23,7 @@ Selec_of_vector::Selec_of_vector(const std::string& name) : graph::Entity(name) 
 void Selec_of_vector::select(long first, long end) {
   if (first < 0 || end < first) {
     throw graph::GraphError(this->name() + ".selec: expected 0 <= MIN <= MAX, got " + std::to_string(first) + " " +
-                     std::to_string(end));
+                            std::to_string(end));
   }
   first_ = first;
   end_ = end;

@@ -25,10 +25,11 @@ VectorConstant::VectorConstant(const std::string& name) : graph::Entity(name) {
     setValue(graph::Vector::Constant(value_.size(), args.number(0)));
     return std::string();
   });
-  addCommand("set", {{"VECTOR", graph::ArgKind::Rest}}, "the value, e.g. [3](0,0,1)", [this](const graph::CommandArgs& args) {
-    setValue(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, joined(args.rest(0)), nullptr)));
-    return std::string();
-  });
+  addCommand(
+      "set", {{"VECTOR", graph::ArgKind::Rest}}, "the value, e.g. [3](0,0,1)", [this](const graph::CommandArgs& args) {
+        setValue(std::get<graph::Vector>(graph::parseValue(graph::SignalType::Vector, joined(args.rest(0)), nullptr)));
+        return std::string();
+      });
 }
 
 void VectorConstant::setValue(const graph::Vector& value) {

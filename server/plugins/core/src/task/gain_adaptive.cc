@@ -17,14 +17,16 @@ GainAdaptive::GainAdaptive(const std::string& name) : graph::Entity(name) {
                return std::string();
              });
   addCommand("params", {}, "print λ0 λ∞ slope", [this](const graph::CommandArgs&) {
-    return graph::formatNumber(gainAtZero_) + " " + graph::formatNumber(gainAtInfinity_) + " " + graph::formatNumber(slope_) + "\n";
+    return graph::formatNumber(gainAtZero_) + " " + graph::formatNumber(gainAtInfinity_) + " " +
+           graph::formatNumber(slope_) + "\n";
   });
 }
 
 void GainAdaptive::set(double gainAtZero, double gainAtInfinity, double slope) {
   if (!(gainAtZero >= 0) || !(gainAtInfinity >= 0) || !(slope >= 0)) {
-    throw graph::GraphError(this->name() + ".set: λ0, λ∞ and the slope must be ≥ 0, got " + graph::formatNumber(gainAtZero) + " " +
-                     graph::formatNumber(gainAtInfinity) + " " + graph::formatNumber(slope));
+    throw graph::GraphError(this->name() + ".set: λ0, λ∞ and the slope must be ≥ 0, got " +
+                            graph::formatNumber(gainAtZero) + " " + graph::formatNumber(gainAtInfinity) + " " +
+                            graph::formatNumber(slope));
   }
   gainAtZero_ = gainAtZero;
   gainAtInfinity_ = gainAtInfinity;

@@ -17,7 +17,8 @@ StackOfTasks::StackOfTasks(const std::string& name)
     : graph::Entity(name),
       fast_(std::make_unique<solver::HierarchicalSolver>()),
       reference_(std::make_unique<solver::ReferenceSolver>()) {
-  control.computeWith([this](graph::Vector& qdot, graph::Time t) { computeControl(qdot, t); }).dependsOn(damping, weight);
+  control.computeWith([this](graph::Vector& qdot, graph::Time t) { computeControl(qdot, t); })
+      .dependsOn(damping, weight);
 
   auto taskArg = std::vector<graph::ArgSpec>{{"TASK", graph::ArgKind::Entity}};
   addCommand("push", taskArg, "add a task at the lowest priority", [this](const graph::CommandArgs& args) {
@@ -48,12 +49,14 @@ StackOfTasks::StackOfTasks(const std::string& name)
              [this](const graph::CommandArgs&) { return displayText(); });
   addCommand("status", {}, "whether the last control was computed, or which task made it fail",
              [this](const graph::CommandArgs&) { return statusText(); });
-  addCommand("resize", {{"N", graph::ArgKind::Integer}}, "set the number of joints controlled", [this](const graph::CommandArgs& args) {
-    const long n = args.integer(0);
-    if (n < 0 || n > 100000) throw graph::GraphError(args.where() + ": N must be in [0, 100000], got " + args.text(0));
-    setDofCount(static_cast<int>(n));
-    return std::string();
-  });
+  addCommand("resize", {{"N", graph::ArgKind::Integer}}, "set the number of joints controlled",
+             [this](const graph::CommandArgs& args) {
+               const long n = args.integer(0);
+               if (n < 0 || n > 100000)
+                 throw graph::GraphError(args.where() + ": N must be in [0, 100000], got " + args.text(0));
+               setDofCount(static_cast<int>(n));
+               return std::string();
+             });
   addCommand("solver", {{"fast|reference", graph::ArgKind::Text, true}}, "print, or choose, the solver",
              [this](const graph::CommandArgs& args) {
                if (args.has(0)) {
@@ -75,7 +78,7 @@ Task& StackOfTasks::findTask(graph::Entity& entity, const char* command) const {
   auto* task = dynamic_cast<Task*>(&entity);
   if (!task) {
     throw graph::GraphError(this->name() + "." + command + ": '" + entity.name() + "' is a " + entity.className() +
-                     ", not a task");
+                            ", not a task");
   }
   return *task;
 }
@@ -107,8 +110,9 @@ void StackOfTasks::push(Task& task) {
     Eigen::Index expected = dofCount_ > 0 ? dofCount_ : -1;
     for (std::size_t i = 0; expected < 0 && i < tasks_.size(); ++i) expected = widthOf(*tasks_[i]);
     if (expected >= 0 && width != expected) {
-      throw graph::GraphError(this->name() + ".push: task '" + task.name() + "' has a Jacobian of " + std::to_string(width) +
-                       " columns, the stack controls " + std::to_string(expected) + " joints");
+      throw graph::GraphError(this->name() + ".push: task '" + task.name() + "' has a Jacobian of " +
+                              std::to_string(width) + " columns, the stack controls " + std::to_string(expected) +
+                              " joints");
     }
   }
   tasks_.push_back(&task);
@@ -139,7 +143,8 @@ void StackOfTasks::remove(Task& task) {
 
 void StackOfTasks::up(Task& task) {
   auto it = position(task, "up");
-  if (it == tasks_.begin()) throw graph::GraphError(this->name() + ".up: task '" + task.name() + "' already has the highest priority");
+  if (it == tasks_.begin())
+    throw graph::GraphError(this->name() + ".up: task '" + task.name() + "' already has the highest priority");
   std::iter_swap(it, it - 1);
   control.invalidate();
 }
@@ -193,14 +198,16 @@ void StackOfTasks::computeControl(graph::Vector& qdot, graph::Time t) {
       return fail(qdot, t, "task '" + task.name() + "': " + e.what());
     }
     if (J->rows() != rate->size()) {
-      return fail(qdot, t, "task '" + task.name() + "': its Jacobian has " + std::to_string(J->rows()) +
-                               " rows, its error " + std::to_string(rate->size()));
+      return fail(qdot, t,
+                  "task '" + task.name() + "': its Jacobian has " + std::to_string(J->rows()) + " rows, its error " +
+                      std::to_string(rate->size()));
     }
     if (J->rows() == 0) continue;
     if (dofCount_ == 0 && !dofCountFixed_) dofCount_ = static_cast<int>(J->cols());
     if (J->cols() != dofCount_) {
-      return fail(qdot, t, "task '" + task.name() + "': its Jacobian has " + std::to_string(J->cols()) +
-                               " columns, the stack controls " + std::to_string(dofCount_) + " joints");
+      return fail(qdot, t,
+                  "task '" + task.name() + "': its Jacobian has " + std::to_string(J->cols()) +
+                      " columns, the stack controls " + std::to_string(dofCount_) + " joints");
     }
     levels_.push_back(solver::TaskLevel{*J, *rate});
     taskOfLevel_.push_back(static_cast<int>(i));

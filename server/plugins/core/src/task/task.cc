@@ -25,11 +25,12 @@ Task::Task(const std::string& name) : graph::Entity(name) {
       const auto errorRows = f->error(t).size();
       if (fj.rows() != errorRows) {
         throw graph::GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has an error of " +
-                         std::to_string(errorRows) + " rows but a Jacobian of " + std::to_string(fj.rows()));
+                                std::to_string(errorRows) + " rows but a Jacobian of " + std::to_string(fj.rows()));
       }
       if (cols >= 0 && fj.cols() != cols) {
         throw graph::GraphError(this->name() + ".jacobian: feature '" + f->name() + "' has a Jacobian of " +
-                         std::to_string(fj.cols()) + " columns, '" + first->name() + "' of " + std::to_string(cols));
+                                std::to_string(fj.cols()) + " columns, '" + first->name() + "' of " +
+                                std::to_string(cols));
       }
       if (cols < 0) {
         cols = fj.cols();
@@ -48,20 +49,26 @@ Task::Task(const std::string& name) : graph::Entity(name) {
   task.computeWith([this](graph::Vector& rate, graph::Time t) { rate = -controlGain(t) * error(t); })
       .dependsOn(controlGain, error);
 
-  addCommand("add", {{"FEATURE", graph::ArgKind::Entity}}, "add a feature at the end of the task", [this](const graph::CommandArgs& args) {
-    graph::Entity& e = args.entity(0);
-    auto* feature = dynamic_cast<Feature*>(&e);
-    if (!feature) throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
-    addFeature(*feature);
-    return std::string();
-  });
-  addCommand("remove", {{"FEATURE", graph::ArgKind::Entity}}, "remove a feature from the task", [this](const graph::CommandArgs& args) {
-    graph::Entity& e = args.entity(0);
-    auto* feature = dynamic_cast<Feature*>(&e);
-    if (!feature) throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
-    removeFeature(*feature);
-    return std::string();
-  });
+  addCommand(
+      "add", {{"FEATURE", graph::ArgKind::Entity}}, "add a feature at the end of the task",
+      [this](const graph::CommandArgs& args) {
+        graph::Entity& e = args.entity(0);
+        auto* feature = dynamic_cast<Feature*>(&e);
+        if (!feature)
+          throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
+        addFeature(*feature);
+        return std::string();
+      });
+  addCommand(
+      "remove", {{"FEATURE", graph::ArgKind::Entity}}, "remove a feature from the task",
+      [this](const graph::CommandArgs& args) {
+        graph::Entity& e = args.entity(0);
+        auto* feature = dynamic_cast<Feature*>(&e);
+        if (!feature)
+          throw graph::GraphError(args.where() + ": '" + e.name() + "' is a " + e.className() + ", not a feature");
+        removeFeature(*feature);
+        return std::string();
+      });
   addCommand("clear", {}, "remove every feature", [this](const graph::CommandArgs&) {
     clearFeatures();
     return std::string();
@@ -91,7 +98,8 @@ void Task::detach(Feature& feature) {
 
 void Task::removeFeature(Feature& feature) {
   auto it = std::find(features_.begin(), features_.end(), &feature);
-  if (it == features_.end()) throw graph::GraphError(this->name() + ".remove: feature '" + feature.name() + "' is not in the task");
+  if (it == features_.end())
+    throw graph::GraphError(this->name() + ".remove: feature '" + feature.name() + "' is not in the task");
   detach(feature);
   features_.erase(it);
 }

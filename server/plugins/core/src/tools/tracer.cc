@@ -18,10 +18,8 @@ bool isNumeric(graph::SignalType type) {
     case graph::SignalType::Bool:
     case graph::SignalType::Vector:
     case graph::SignalType::Matrix:
-    case graph::SignalType::Homogeneous:
-      return true;
-    default:
-      return false;
+    case graph::SignalType::Homogeneous: return true;
+    default: return false;
   }
 }
 
@@ -67,25 +65,38 @@ Tracer::Tracer(const std::string& name) : graph::Entity(name), writer_(name) {
 void Tracer::add(graph::SignalBase& signal, const std::string& column) {
   if (recording_) throw graph::GraphError(this->name() + ".add: stop recording first");
   if (!isNumeric(signal.type())) {
-    throw graph::GraphError(this->name() + ".add: " + signal.path() + " holds a " + std::string(graph::typeName(signal.type())) +
-                     ", which has no numeric value to record");
+    throw graph::GraphError(this->name() + ".add: " + signal.path() + " holds a " +
+                            std::string(graph::typeName(signal.type())) + ", which has no numeric value to record");
   }
   if (column.empty() || column.find_first_of(",\"\n") != std::string::npos) {
     throw graph::GraphError(this->name() + ".add: '" + column + "' cannot be a CSV column name");
   }
   for (const Trace& trace : traces_) {
-    if (trace.name == column) throw graph::GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
+    if (trace.name == column)
+      throw graph::GraphError(this->name() + ".add: a signal is already recorded as '" + column + "'");
   }
   const std::string inputName = "trace" + std::to_string(inputsMade_++);
   const std::string help = "recorded as " + column + " (" + signal.path() + ")";
   graph::SignalBase* input = nullptr;
   switch (signal.type()) {
-    case graph::SignalType::Double: input = &addDynamicSignal(std::make_unique<graph::Input<double>>(this, inputName, help)); break;
-    case graph::SignalType::Int: input = &addDynamicSignal(std::make_unique<graph::Input<int>>(this, inputName, help)); break;
-    case graph::SignalType::Bool: input = &addDynamicSignal(std::make_unique<graph::Input<bool>>(this, inputName, help)); break;
-    case graph::SignalType::Vector: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Vector>>(this, inputName, help)); break;
-    case graph::SignalType::Matrix: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Matrix>>(this, inputName, help)); break;
-    default: input = &addDynamicSignal(std::make_unique<graph::Input<graph::Homogeneous>>(this, inputName, help)); break;
+    case graph::SignalType::Double:
+      input = &addDynamicSignal(std::make_unique<graph::Input<double>>(this, inputName, help));
+      break;
+    case graph::SignalType::Int:
+      input = &addDynamicSignal(std::make_unique<graph::Input<int>>(this, inputName, help));
+      break;
+    case graph::SignalType::Bool:
+      input = &addDynamicSignal(std::make_unique<graph::Input<bool>>(this, inputName, help));
+      break;
+    case graph::SignalType::Vector:
+      input = &addDynamicSignal(std::make_unique<graph::Input<graph::Vector>>(this, inputName, help));
+      break;
+    case graph::SignalType::Matrix:
+      input = &addDynamicSignal(std::make_unique<graph::Input<graph::Matrix>>(this, inputName, help));
+      break;
+    default:
+      input = &addDynamicSignal(std::make_unique<graph::Input<graph::Homogeneous>>(this, inputName, help));
+      break;
   }
   try {
     input->plug(signal);
@@ -107,7 +118,8 @@ long Tracer::rowCount() const { return ring_ ? ring_->rowsKept() : 0; }
 
 void Tracer::setBufferSize(long rows) {
   if (recording_) throw graph::GraphError(this->name() + ".bufferSize: stop recording first");
-  if (rows < 1 || rows > 100000000) throw graph::GraphError(this->name() + ".bufferSize: expected 1 to 1e8 rows, got " + std::to_string(rows));
+  if (rows < 1 || rows > 100000000)
+    throw graph::GraphError(this->name() + ".bufferSize: expected 1 to 1e8 rows, got " + std::to_string(rows));
   capacity_ = rows;
 }
 
@@ -174,8 +186,7 @@ void Tracer::recordTrace(const Trace& trace, graph::Time t, Eigen::Ref<Eigen::Ve
       for (int r = 0; r < 4; ++r) out.segment<4>(4 * r) = m.row(r).transpose();
       return;
     }
-    default:
-      return;
+    default: return;
   }
 }
 

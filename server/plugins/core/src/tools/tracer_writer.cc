@@ -46,7 +46,7 @@ struct Dump {
 // Empties the file (unless it is a FIFO or a device), writes the dump into it and closes it (when
 // `dump` goes); returns what it wrote. Throws GraphError if it cannot.
 std::string writeDump(Dump dump, const std::string& owner) {
-  struct stat status{};
+  struct stat status {};
   const int fd = fileno(dump.file.get());
   if (fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && ftruncate(fd, 0) != 0) {
     throw graph::GraphError(owner + ".dump: cannot empty '" + dump.path + "'");
@@ -83,28 +83,28 @@ void TracerWriter::queue(const std::string& path, std::string header, std::share
   const long count = ring ? ring->rowsKept() : 0;
   const long first = ring ? ring->rowsPushed() - count : 0;
   Dump dump{std::move(file), path, std::move(header), std::move(ring), first, count};
-  writing_ = std::async(std::launch::async, [dump = std::move(dump), previous = std::move(writing_),
-                                              owner = owner_]() mutable {
-    // In turn: this dump's file may be the one the previous dump writes.
-    std::string report, failures;
-    if (previous.valid()) {
-      try {
-        report = previous.get();
-      } catch (const std::exception& e) {
-        failures = std::string(e.what()) + "\n";
-      }
-    }
-    // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
-    const sched_param idle{};
-    pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
-    try {
-      report += writeDump(std::move(dump), owner);
-    } catch (const std::exception& e) {
-      throw graph::GraphError(failures + report + e.what());
-    }
-    if (!failures.empty()) throw graph::GraphError(failures + report);
-    return report;
-  });
+  writing_ = std::async(std::launch::async,
+                        [dump = std::move(dump), previous = std::move(writing_), owner = owner_]() mutable {
+                          // In turn: this dump's file may be the one the previous dump writes.
+                          std::string report, failures;
+                          if (previous.valid()) {
+                            try {
+                              report = previous.get();
+                            } catch (const std::exception& e) {
+                              failures = std::string(e.what()) + "\n";
+                            }
+                          }
+                          // Idle priority: formatting takes tens of milliseconds of a core the control loop may need.
+                          const sched_param idle{};
+                          pthread_setschedparam(pthread_self(), SCHED_IDLE, &idle);
+                          try {
+                            report += writeDump(std::move(dump), owner);
+                          } catch (const std::exception& e) {
+                            throw graph::GraphError(failures + report + e.what());
+                          }
+                          if (!failures.empty()) throw graph::GraphError(failures + report);
+                          return report;
+                        });
 }
 
 std::string TracerWriter::wait() {

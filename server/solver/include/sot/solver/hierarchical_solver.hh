@@ -1,3 +1,5 @@
+// The fast prioritised solver: the Stack of Tasks control law, one complete orthogonal
+// decomposition per level, preallocated so that solve() does not allocate.
 #pragma once
 
 #include <Eigen/Core>

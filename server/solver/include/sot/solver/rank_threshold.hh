@@ -1,3 +1,4 @@
+// The numerical rank rule every solver of this library applies at each level.
 #pragma once
 
 namespace sot::solver {

@@ -1,3 +1,5 @@
+// The reference solver: the paper's equations taken literally (projectors and an SVD per level),
+// the independent check of the fast one in tests and benchmarks.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// What a solve achieved at each priority level: rank, residual, damping.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// The error a solver throws on input that cannot give a meaningful velocity.
 #pragma once
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// One priority level of a stack, as the solvers take it: a Jacobian and a desired rate.
 #pragma once
 
 #include <Eigen/Core>

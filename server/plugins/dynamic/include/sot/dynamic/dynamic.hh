@@ -50,20 +50,25 @@ class Dynamic final : public graph::Entity {
   void computeOpPointPlacement(OperationalPoint& point, graph::Homogeneous& placement, graph::Time t);
   void computeOpPointJacobian(OperationalPoint& point, graph::Matrix& jacobian, graph::Time t);
 
-  graph::Input<graph::Vector> position{this, "position", "state q = [x y z roll pitch yaw, joints] of the waist and joints"};
+  graph::Input<graph::Vector> position{this, "position",
+                                       "state q = [x y z roll pitch yaw, joints] of the waist and joints"};
   graph::Input<graph::Vector> velocity{this, "velocity", "dq/dt (zeros of the model's size after load)"};
   graph::Input<graph::Vector> acceleration{this, "acceleration", "d2q/dt2 (zeros of the model's size after load)"};
   graph::Output<int> kinematics{this, "kinematics",
-                         "internal: forward kinematics of position, shared by com, Jcom and the op points "
-                         "(value: passes so far)"};
+                                "internal: forward kinematics of position, shared by com, Jcom and the op points "
+                                "(value: passes so far)"};
   graph::Output<graph::Vector> com{this, "com", "centre of mass (3, world)"};
   graph::Output<graph::Matrix> Jcom{this, "Jcom", "3 x nv Jacobian of com, d(com)/dt = Jcom.dq"};
-  graph::Output<graph::Vector> zmp{this, "zmp",
-                     "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
-  graph::Output<graph::Matrix> inertia{this, "inertia", "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
-  graph::Output<graph::Vector> lowerJl{this, "lowerJl", "lower position limit of each state entry (-inf for the free-flyer)"};
-  graph::Output<graph::Vector> upperJl{this, "upperJl", "upper position limit of each state entry (+inf for the free-flyer)"};
-  graph::Output<graph::Vector> gravity{this, "gravity", "gravity torques g(q) (nv): generalised forces that hold the robot still"};
+  graph::Output<graph::Vector> zmp{
+      this, "zmp", "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
+  graph::Output<graph::Matrix> inertia{this, "inertia",
+                                       "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
+  graph::Output<graph::Vector> lowerJl{this, "lowerJl",
+                                       "lower position limit of each state entry (-inf for the free-flyer)"};
+  graph::Output<graph::Vector> upperJl{this, "upperJl",
+                                       "upper position limit of each state entry (+inf for the free-flyer)"};
+  graph::Output<graph::Vector> gravity{this, "gravity",
+                                       "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;
   std::vector<std::unique_ptr<OperationalPoint>> opPoints_;

@@ -56,11 +56,13 @@ class TaskForce : public core::Task {
   graph::Input<graph::Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
   graph::Input<graph::Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
   graph::Input<graph::Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
-  graph::Input<graph::Matrix> damping{this, "damping", "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
-                        graph::Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
+  graph::Input<graph::Matrix> damping{this, "damping",
+                                      "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
+                                      graph::Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
   graph::Input<graph::Homogeneous> sensorPlacement{this, "sensorPlacement", "the sensor frame in r's frame (4x4)",
-                                     graph::Homogeneous::Identity()};
-  graph::Input<double> forceDeadband{this, "forceDeadband", "|f| under this is ignored, above it shortened by it (N)", 1.0};
+                                                   graph::Homogeneous::Identity()};
+  graph::Input<double> forceDeadband{this, "forceDeadband", "|f| under this is ignored, above it shortened by it (N)",
+                                     1.0};
   graph::Input<double> torqueDeadband{this, "torqueDeadband", "the same for |τ| (N·m)", 0.1};
   graph::Input<double> maxVelocity{this, "maxVelocity", "bound on |v*| (m/s)", 0.3};
   graph::Input<double> maxAngularVelocity{this, "maxAngularVelocity", "bound on |ω*| (rad/s)", 1.0};

@@ -13,13 +13,13 @@ namespace sot::pattern_generator {
 class AnkleDampingControl {
  public:
   struct Parameters {
-    double gain = 0.4;          // k, 1/s
-    double deadBand = 0.03;     // on the centre of pressure, m
-    double leakTime = 0.1;      // T_leak, s
-    double filterTime = 0.03;   // low-pass of the measured wrench, s (the simulated CoP rings at ~23 Hz)
-    double weight = 549.72;     // m·g, N
-    double leverArm = 0.1;      // m
-    double maxAngle = 0.2;      // |θ| bound, rad
+    double gain = 0.4;         // k, 1/s
+    double deadBand = 0.03;    // on the centre of pressure, m
+    double leakTime = 0.1;     // T_leak, s
+    double filterTime = 0.03;  // low-pass of the measured wrench, s (the simulated CoP rings at ~23 Hz)
+    double weight = 549.72;    // m·g, N
+    double leverArm = 0.1;     // m
+    double maxAngle = 0.2;     // |θ| bound, rad
   };
   // Wrench exerted by the ground on the foot at the sole point under the ankle, in the foot
   // frame (fx fy fz τx τy τz); `copTarget` is the wanted centre of pressure in that frame (x, y).

@@ -27,10 +27,10 @@ struct RelativeStep {
 };
 
 struct StepLimits {
-  double maxStride = 0.3;        // swing foot from its place beside the support foot, m
-  double maxTurnDegrees = 30.0;  // yaw change per step
-  double minLateralGap = 0.13;   // ankles, across the support foot's axis: the soles are 0.138 m wide
-  double nominalWidth = 0.19;    // ankle to ankle, standing
+  double maxStride = 0.3;                 // swing foot from its place beside the support foot, m
+  double maxTurnDegrees = 30.0;           // yaw change per step
+  double minLateralGap = 0.13;            // ankles, across the support foot's axis: the soles are 0.138 m wide
+  double nominalWidth = 0.19;             // ankle to ankle, standing
   double firstFootprintTolerance = 0.03;  // the first triple must name where a foot stands
 };
 
@@ -51,8 +51,7 @@ Footprint footprintAfter(const Footprint& from, const RelativeStep& step);
 // yaw): the sign of its dy names the support foot (negative: right), which must stand there
 // within the tolerance; it is replaced by where that foot really is. Each next step moves the
 // other foot. Throws StepError for an infeasible step or a first triple naming no foot.
-std::vector<Footprint> planFootprints(const Eigen::Vector3d& waistGround, const Footprint& right,
-                                      const Footprint& left, std::span<const RelativeStep> steps,
-                                      const StepLimits& limits);
+std::vector<Footprint> planFootprints(const Eigen::Vector3d& waistGround, const Footprint& right, const Footprint& left,
+                                      std::span<const RelativeStep> steps, const StepLimits& limits);
 
 }  // namespace sot::pattern_generator

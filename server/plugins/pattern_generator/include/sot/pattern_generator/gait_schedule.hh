@@ -23,10 +23,10 @@ struct GaitTiming {
   double samplingPeriod = 0.005;
   double singleSupport = 0.78;
   double doubleSupport = 0.02;
-  double initialHold = 1.0;  // ZMP kept still first, for the preview controller's anticipation
+  double initialHold = 1.0;           // ZMP kept still first, for the preview controller's anticipation
   double initialDoubleSupport = 1.0;  // then it moves onto the support foot
-  double finalTransition = 0.1;  // ZMP to the middle of the feet after the last landing
-  double finalHold = 2.5;        // from the last landing to the end of the walk
+  double finalTransition = 0.1;       // ZMP to the middle of the feet after the last landing
+  double finalHold = 2.5;             // from the last landing to the end of the walk
   double stepHeight = 0.05;
 };
 
@@ -70,7 +70,6 @@ class GaitSchedule {
   AnklePose initialRight_, initialLeft_;
   Eigen::Vector2d initialZmp_;
   std::vector<Footprint> footprints_;
-  double width_ = 0.19;
   bool closingStep_ = false;
   std::vector<Step> steps_;
   int holdSamples_ = 0, initialSamples_ = 0, singleSamples_ = 0, doubleSamples_ = 0, finalTransitionSamples_ = 0;

@@ -36,7 +36,8 @@ class PatternGenerator final : public graph::Entity {
   graph::Output<graph::Homogeneous> rightfootref{this, "rightfootref", "right ankle frame reference"};
   graph::Output<graph::Vector> waistattitude{this, "waistattitude", "waist roll pitch yaw reference (3)"};
   graph::Output<graph::Vector> waistposition{this, "waistposition", "waist position reference (3)"};
-  graph::Output<graph::Vector> jointref{this, "jointref", "whole-body reference (36): waist and legs from the IK, upper body held"};
+  graph::Output<graph::Vector> jointref{this, "jointref",
+                                        "whole-body reference (36): waist and legs from the IK, upper body held"};
   graph::Output<graph::Vector> zmpplan{this, "zmpplan", "multibody ZMP of jointref (3)"};
   graph::Output<int> contactphase{this, "contactphase", "0 double support, 1 left foot support, 2 right foot support"};
   graph::Output<graph::Vector> inprocess{this, "inprocess", "[1](1) while walking, [1](0) otherwise"};

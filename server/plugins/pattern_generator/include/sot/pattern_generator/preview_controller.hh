@@ -31,8 +31,7 @@ class PreviewController {
   // ZMP of the cart-table for the state.
   double zmp(const AxisState& state) const { return output_.dot(state.x); }
   // One sample: `reference(j)` is the ZMP reference j samples from now, j = 0..previewSteps.
-  template <class Reference>
-  void step(AxisState& state, const Reference& reference) const {
+  template <class Reference> void step(AxisState& state, const Reference& reference) const {
     state.errorSum += zmp(state) - reference(0);
     double jerk = -integralGain_ * state.errorSum - stateGain_.dot(state.x);
     for (int j = 1; j <= parameters_.previewSteps; ++j) jerk -= previewGains_[j - 1] * reference(j);

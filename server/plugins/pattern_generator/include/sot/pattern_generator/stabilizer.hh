@@ -26,7 +26,8 @@ class Stabilizer final : public graph::Entity {
  public:
   explicit Stabilizer(const std::string& name);
 
-  graph::Input<graph::Vector> forceRLEG{this, "forceRLEG", "right ankle wrench (6): ground on foot, at the sole, foot frame"};
+  graph::Input<graph::Vector> forceRLEG{this, "forceRLEG",
+                                        "right ankle wrench (6): ground on foot, at the sole, foot frame"};
   graph::Input<graph::Vector> forceLLEG{this, "forceLLEG", "left ankle wrench (6)"};
   graph::Input<graph::Vector> zmpplan{this, "zmpplan", "ZMP target (3), the plan's multibody ZMP"};
   graph::Input<int> contactphase{this, "contactphase", "0 double support, 1 left support, 2 right support", 0};
@@ -34,7 +35,8 @@ class Stabilizer final : public graph::Entity {
   graph::Input<graph::Homogeneous> leftfootref{this, "leftfootref", "left ankle frame reference"};
   graph::Input<graph::Vector> jointrefIN{this, "jointrefIN", "whole-body reference to correct (36)"};
   graph::Output<graph::Vector> jointref{this, "jointref", "jointrefIN with the ankle corrections"};
-  graph::Output<graph::Vector> ankleoffsets{this, "ankleoffsets", "right pitch, right roll, left pitch, left roll offsets (rad)"};
+  graph::Output<graph::Vector> ankleoffsets{this, "ankleoffsets",
+                                            "right pitch, right roll, left pitch, left roll offsets (rad)"};
 
   static constexpr int kRightAnklePitch = 10, kRightAnkleRoll = 11, kLeftAnklePitch = 16, kLeftAnkleRoll = 17;
 

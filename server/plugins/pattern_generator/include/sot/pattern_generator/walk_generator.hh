@@ -86,7 +86,7 @@ class WalkGenerator {
   Eigen::VectorXd initialState_;
   double groundHeight_ = 0, initialComHeight_ = 0, comHeight_ = 0;
   Eigen::Vector2d initialCom_ = Eigen::Vector2d::Zero();
-  std::vector<Eigen::Vector2d> zmpReferences_;  // of the schedule, per sample
+  std::vector<Eigen::Vector2d> zmpReferences_;   // of the schedule, per sample
   std::vector<double> referenceX_, referenceY_;  // the preview window of one step
   Eigen::VectorXd velocity_, acceleration_;
   WalkSample sample_;

@@ -22,7 +22,8 @@ class Feature : public graph::Entity {
 
   void onEntityDestroyed(graph::Entity& dying) override;
 
-  graph::Input<graph::EntityRef> sdes{this, "sdes", "the desired feature: its value is s* (none: s* = 0)", graph::EntityRef{}};
+  graph::Input<graph::EntityRef> sdes{this, "sdes", "the desired feature: its value is s* (none: s* = 0)",
+                                      graph::EntityRef{}};
   graph::Input<graph::Flags> selec{this, "selec", "rows of the feature to keep (default all)", graph::Flags::all()};
   graph::Output<graph::Vector> error{this, "error", "s - s*, selected rows"};
   graph::Output<graph::Matrix> jacobian{this, "jacobian", "L·M·Jq, selected rows"};

@@ -33,7 +33,8 @@ class FeaturePoint6d : public Feature {
   // The desired pose (identity when sdes is none).
   const graph::Homogeneous& desiredPose(graph::Time t);
   // `jacobian` in the frame of the point, converted from the world frame if need be.
-  const graph::Matrix& localJacobian(const graph::Matrix& jacobian, const Eigen::Matrix3d& rotation, const char* signal);
+  const graph::Matrix& localJacobian(const graph::Matrix& jacobian, const Eigen::Matrix3d& rotation,
+                                     const char* signal);
 
  private:
   JacobianFrame frame_ = JacobianFrame::Local;

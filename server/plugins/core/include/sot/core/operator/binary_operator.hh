@@ -18,7 +18,8 @@ struct VectorSum {
   static constexpr const char* kFirstHelp = "first term";
   static constexpr const char* kSecondHelp = "second term";
   static constexpr const char* kResultHelp = "sin1 + sin2";
-  static void compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out);
+  static void compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second,
+                      graph::Vector& out);
 };
 
 // Registered as "Substract" (dynamic-graph's spelling): sout = sin1 − sin2 (vectors of the same size).
@@ -29,7 +30,8 @@ struct VectorDifference {
   static constexpr const char* kFirstHelp = "the vector to subtract from";
   static constexpr const char* kSecondHelp = "the vector subtracted";
   static constexpr const char* kResultHelp = "sin1 - sin2";
-  static void compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second, graph::Vector& out);
+  static void compute(const std::string& entity, const graph::Vector& first, const graph::Vector& second,
+                      graph::Vector& out);
 };
 
 // Registered as "Multiply_matrix_vector": sout = sin1 · sin2, a matrix times a vector.
@@ -40,7 +42,8 @@ struct MatrixVectorProduct {
   static constexpr const char* kFirstHelp = "the matrix";
   static constexpr const char* kSecondHelp = "the vector";
   static constexpr const char* kResultHelp = "sin1 · sin2";
-  static void compute(const std::string& entity, const graph::Matrix& matrix, const graph::Vector& vector, graph::Vector& out);
+  static void compute(const std::string& entity, const graph::Matrix& matrix, const graph::Vector& vector,
+                      graph::Vector& out);
 };
 
 // Registered as "Multiply_of_homogeneous": sout = sin1 · sin2, the composition of two rigid
@@ -52,7 +55,8 @@ struct HomogeneousProduct {
   static constexpr const char* kFirstHelp = "the left transformation";
   static constexpr const char* kSecondHelp = "the right transformation";
   static constexpr const char* kResultHelp = "sin1 · sin2";
-  static void compute(const std::string& entity, const graph::Homogeneous& left, const graph::Homogeneous& right, graph::Homogeneous& out);
+  static void compute(const std::string& entity, const graph::Homogeneous& left, const graph::Homogeneous& right,
+                      graph::Homogeneous& out);
 };
 
 // Registered as "Stack_of_vector": sout = [sin1; sin2].
@@ -63,11 +67,11 @@ struct VectorStack {
   static constexpr const char* kFirstHelp = "the upper part";
   static constexpr const char* kSecondHelp = "the lower part";
   static constexpr const char* kResultHelp = "[sin1; sin2]";
-  static void compute(const std::string& entity, const graph::Vector& upper, const graph::Vector& lower, graph::Vector& out);
+  static void compute(const std::string& entity, const graph::Vector& upper, const graph::Vector& lower,
+                      graph::Vector& out);
 };
 
-template <class Operation>
-class BinaryOperator : public graph::Entity {
+template <class Operation> class BinaryOperator : public graph::Entity {
  public:
   explicit BinaryOperator(const std::string& name);
 
