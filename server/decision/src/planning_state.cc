@@ -1,5 +1,6 @@
 #include <sot/decision/context.hh>
 #include <sot/decision/planning_state.hh>
+#include <sot/decision/step_sequence.hh>
 
 #include "planner_reference.hh"
 #include "text.hh"
@@ -20,6 +21,13 @@ PathPlanner::FirstFoot idlFoot(FirstFoot f) {
 
 PathPlanner::Pose2D idlPose(const PlanarPose& pose) { return {pose.x, pose.y, pose.yaw}; }
 
+std::vector<PlannedStep> plannedSteps(const PathPlanner::StepSequence& steps) {
+  std::vector<PlannedStep> out;
+  out.reserve(steps.length());
+  for (CORBA::ULong i = 0; i < steps.length(); ++i) out.push_back({steps[i].dx, steps[i].dy, steps[i].dtheta});
+  return out;
+}
+
 }  // namespace
 
 std::optional<Finished> PlanningState::step(Context& context) {
@@ -38,7 +46,8 @@ std::optional<Finished> PlanningState::step(Context& context) {
     context.robotTime();
     return Finished{Outcome::NoStepToMake, "already at " + context.goal + ": no step to make"};
   }
-  const std::string stepseq = plan->stepseq.in();
+  // From the numbers, never from the planner's text: a line break there would be a second command.
+  const std::string stepseq = stepseqArguments(plannedSteps(plan->steps), context.plannerName);
   context.record.setStepseq(stepseq);
   const std::string& pg = options.patternGenerator;
   context.command(pg + ".parsecmd :stepseq " + stepseq);

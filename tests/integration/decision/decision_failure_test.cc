@@ -1,16 +1,66 @@
 // Failures of the decision server and the planner over real processes: a script line or a
-// command the coshell refuses, a planner that is not there, bad requests and bad options.
+// command the coshell refuses, a planner that is not there or whose text carries a script line,
+// bad requests and bad options.
 #include "decision_processes.hh"
 
+#include <sot/coshell/served_object.hh>
+
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace sot::testing {
 namespace {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// The translation (x, y) of a homogeneous matrix as `get` prints it: [4,4]((r,r,r,x),(r,r,r,y),…).
+std::pair<double, double> translationOf(const std::string& printed) {
+  std::string body = printed.substr(printed.find("(("));
+  for (char& c : body) {
+    if (c == '(' || c == ')' || c == ',') c = ' ';
+  }
+  std::istringstream numbers(body);
+  std::vector<double> values;
+  for (double value; numbers >> value;) values.push_back(value);
+  if (values.size() != 16) throw std::runtime_error("not a 4x4 matrix: " + printed);
+  return {values[3], values[7]};
+}
+
+// A planner in this process answering every request with four sane steps 0.2 m long, and a
+// `stepseq` text of another walk (0.1 m) followed by a script line of its own.
+class InjectingPlanner final : public POA_PathPlanner::Planner {
+ public:
+  static constexpr const char* kInjectedLine = "new VectorConstant injected";
+
+  PathPlanner::Plan* planToPose(const PathPlanner::Pose2D&, const PathPlanner::Pose2D&,
+                                PathPlanner::FirstFoot) override {
+    return plan();
+  }
+  PathPlanner::Plan* planToPerson(const PathPlanner::Pose2D&, const PathPlanner::Pose2D&, CORBA::Double,
+                                  PathPlanner::FirstFoot) override {
+    return plan();
+  }
+  int requests() const { return requests_; }
+
+ private:
+  PathPlanner::Plan* plan() {
+    ++requests_;
+    const PathPlanner::Step steps[] = {
+        {0.0095, -0.095, 0}, {0.2, 0.19, 0}, {0.2, -0.19, 0}, {0.2, 0.19, 0}, {0, -0.19, 0}};
+    auto* plan = new PathPlanner::Plan;
+    plan->steps.length(std::size(steps));
+    for (CORBA::ULong i = 0; i < std::size(steps); ++i) plan->steps[i] = steps[i];
+    plan->stepseq = CORBA::string_dup((std::string("0.0095 -0.095 0 0.1 0.19 0 0 -0.19 0\n") + kInjectedLine).c_str());
+    plan->goal = {0.6, 0, 0};
+    return plan;
+  }
+
+  std::atomic<int> requests_{0};
+};
 
 TEST(DecisionFailureTest, AFailingScriptLineStopsItInTheFailedState) {
   auto server = startServer("sot-server", {"--name", "typo/coshell", "--script", fixture("robot.sot")});
@@ -77,6 +127,44 @@ TEST(DecisionFailureTest, ACommandTheCoshellRefusesIsReportedWithTheCommand) {
   // The graph was left alone: taskLegs still in the stack.
   client::CoshellClient coshell = coshellClient("nopg/coshell");
   EXPECT_TRUE(contains(coshell.runAndRead("sot.display"), "1. taskLegs")) << coshell.runAndRead("sot.display");
+}
+
+TEST(DecisionFailureTest, APlannersTextIsNeverRunOnlyItsSteps) {
+  auto server = startServer("sot-server", {"--name", "hostile/coshell", "--script", fixture("robot.sot")});
+  const coshell::OrbArguments serving =
+      coshell::splitOrbArguments({"test", "--naming", sharedNamingService().hostPort()}, coshell::OrbRole::Server);
+  CORBA::ORB_var orb = coshell::initOrb(serving.orb);
+  auto* planner = new InjectingPlanner;
+  coshell::ServedObject served(orb, planner, {"hostile", "planner"}, serving.namingService);
+  auto decisionProcess = startServer(
+      "sot-decision", {"--name", "hostile/decision", "--coshell", "hostile/coshell", "--planner", "hostile/planner",
+                       "--person", "1.1,0,180", "--interaction-script", fixture("interact.sot")});
+  Decision::DecisionServer_var decision = decisionServer("hostile/decision");
+
+  const Decision::StatusReport done = waitForState(decision, Decision::INTERACTING, std::chrono::seconds(60));
+  ASSERT_EQ(done.state, Decision::INTERACTING) << done.message.in() << "\n" << decisionProcess->output();
+  EXPECT_EQ(planner->requests(), 1);
+  EXPECT_STREQ(done.stepseq.in(), "0.0095 -0.095 0 0.2 0.19 0 0.2 -0.19 0 0.2 0.19 0 0 -0.19 0");
+  const std::vector<Decision::Transition> transitions = history(decision);
+  ASSERT_EQ(transitions.size(), 4u);
+  EXPECT_EQ(transitions[1].to, Decision::WALKING);
+  EXPECT_TRUE(contains(transitions[1].reason.in(), "4 steps to (0.600, 0.000, 0.0°)")) << transitions[1].reason.in();
+
+  // The robot walked the steps: both feet 0.6 m ahead, side by side. The line never ran.
+  client::CoshellClient coshell = coshellClient("hostile/coshell");
+  const auto [rightX, rightY] = translationOf(coshell.runAndRead("get pg.rightfootref"));
+  const auto [leftX, leftY] = translationOf(coshell.runAndRead("get pg.leftfootref"));
+  EXPECT_NEAR(rightX, 0.6 + 0.0095, 0.01);
+  EXPECT_NEAR(leftX, 0.6 + 0.0095, 0.01);
+  EXPECT_NEAR(rightY, -0.095, 0.01);
+  EXPECT_NEAR(leftY, 0.095, 0.01);
+  EXPECT_FALSE(contains(coshell.runAndRead("pool.list"), "injected")) << coshell.runAndRead("pool.list");
+  // It is a line the coshell would have run.
+  coshell.runAndRead(InjectingPlanner::kInjectedLine);
+  EXPECT_TRUE(contains(coshell.runAndRead("pool.list"), "injected")) << coshell.runAndRead("pool.list");
+
+  decisionProcess->sendSignal(SIGTERM);
+  EXPECT_EQ(decisionProcess->wait(std::chrono::seconds(10)), 0) << decisionProcess->output();
 }
 
 TEST(DecisionFailureTest, AWalkStillInProcessAfterTheTimeoutIsAFailure) {
