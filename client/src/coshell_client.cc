@@ -78,6 +78,11 @@ struct CoshellClient::Impl {
         return call(server.in());
       } catch (const CorbaServer::CommandFailed& failed) {
         throw CommandError(failed.message.in());
+      } catch (const CORBA::IMP_LIMIT&) {
+        // `run` cannot raise CommandFailed (the IDL is OpenHRP's): this is how it refuses.
+        throw CommandError(
+            "the coshell refused the command: longer than it accepts, or too many commands "
+            "wait for the control loop (the server's log says which)");
       } catch (const coshell::CorbaError& error) {
         lastFailure = error.what();
       } catch (const CORBA::SystemException& error) {

@@ -69,6 +69,7 @@ void SotController::initialize() {
   auto device = std::make_unique<Device>("OpenHRP");
   device->configure(n, robot.lowerPositionLimits, robot.upperPositionLimits, robot.velocityLimits);
   device_ = &static_cast<Device&>(engine_.pool().add(std::move(device), "OpenHRP"));
+  engine_.pool().pin("OpenHRP", "the robot's control loop");
   references_.assign(joints.size(), 0.0);
 
   readSensors();
@@ -78,6 +79,13 @@ void SotController::initialize() {
   for (int i = 0; i < n; ++i) q[6 + i] = s.jointPositions[i];
   device_->resetState(q);
 
+  // The whole init script runs before the coshell is served: a client that finds sot/coshell in
+  // the naming service finds the graph the script built, never half of it.
+  const std::string script = option(io_, "script");
+  if (!script.empty()) {
+    const std::string printed = engine_.execute([&] { return interpreter_.runFile(script); });
+    if (!printed.empty()) std::fputs(printed.c_str(), stdout);
+  }
   const std::string naming = option(io_, "naming");
   if (!naming.empty()) {
     const coshell::OrbArguments orb =
@@ -88,11 +96,6 @@ void SotController::initialize() {
     options.namePath = splitPath(option(io_, "coshell", "sot/coshell"));
     coshell_ = std::make_unique<coshell::CoshellServer>(engine_, interpreter_, options);
     coshell_->start();
-  }
-  const std::string script = option(io_, "script");
-  if (!script.empty()) {
-    const std::string printed = interpreter_.runFile(script);
-    if (!printed.empty()) std::fputs(printed.c_str(), stdout);
   }
 }
 

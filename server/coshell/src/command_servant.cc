@@ -8,9 +8,22 @@
 namespace sot::coshell {
 namespace {
 
-std::string textOf(const CommandServant::CharSeq& chars) {
+// A command's text, or a name, as long as it may be: the longest scripts sent whole are a few
+// kilobytes; a name is looked up (and a near one suggested) only when it is of a name's size.
+constexpr CORBA::ULong kMaxCommandBytes = 1u << 20;
+constexpr CORBA::ULong kMaxNameBytes = 1024;
+
+std::string textOf(const CommandServant::CharSeq& chars, CORBA::ULong limit, const char* what) {
+  if (chars.length() > limit) {
+    throw CorbaServer::CommandFailed(("the " + std::string(what) + " has " + std::to_string(chars.length()) +
+                                      " bytes, more than the " + std::to_string(limit) + " a coshell accepts")
+                                         .c_str());
+  }
   return std::string(reinterpret_cast<const char*>(chars.get_buffer()), chars.length());
 }
+
+std::string commandOf(const CommandServant::CharSeq& chars) { return textOf(chars, kMaxCommandBytes, "command"); }
+std::string nameOf(const CommandServant::CharSeq& chars) { return textOf(chars, kMaxNameBytes, "signal name"); }
 
 bool isOneLine(const std::string& text) {
   const std::size_t newline = text.find('\n');
@@ -31,6 +44,13 @@ CoshellEntity& coshellEntity(graph::Engine& engine, const std::string& name) {
   return *entity;
 }
 
+// `run` raises no CommandFailed (the IDL is OpenHRP's): it refuses with IMP_LIMIT, the reason on
+// the server's log.
+[[noreturn]] void refuseRun(const std::string& why) {
+  std::cerr << "coshell run: refused: " << why << std::endl;
+  throw CORBA::IMP_LIMIT(0, CORBA::COMPLETED_NO);
+}
+
 void copyInto(const graph::Vector& v, CommandServant::DoubleSeq& out) {
   out.length(static_cast<CORBA::ULong>(v.size()));
   if (v.size() > 0) std::memcpy(out.get_buffer(), v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
@@ -42,15 +62,15 @@ CommandServant::CommandServant(graph::Engine& engine, script::Interpreter& inter
                                std::string entityName)
     : engine_(engine), interpreter_(interpreter), wake_(std::move(wake)), entityName_(std::move(entityName)) {}
 
-std::future<std::string> CommandServant::post(graph::Engine::Job job) {
-  std::future<std::string> result = engine_.post(std::move(job));
+std::future<std::string> CommandServant::post(graph::Engine::Job job, std::size_t bytes) {
+  std::future<std::string> result = engine_.post(std::move(job), bytes);
   if (wake_) wake_();
   return result;
 }
 
-std::string CommandServant::onGraph(graph::Engine::Job job, const std::string& commandText) {
+std::string CommandServant::onGraph(graph::Engine::Job job, const std::string& commandText, std::size_t bytes) {
   try {
-    return post(std::move(job)).get();
+    return post(std::move(job), bytes).get();
   } catch (const std::exception& error) {
     throw CorbaServer::CommandFailed(errorText(error, commandText).c_str());
   }
@@ -60,19 +80,32 @@ void CommandServant::run(const CharSeq& cmd) {
   // Nobody waits for this future: the job reports its own failure. The loop is not woken: the
   // command runs, in order, before the next tick or with the next call that wakes the loop.
   // Waking a real-time loop would preempt this thread and make the caller wait for the job.
-  engine_.post([this, text = textOf(cmd)] {
-    try {
-      interpreter_.runText(text, "<coshell>");
-    } catch (const std::exception& error) {
-      std::cerr << "coshell run: " << errorText(error, text) << std::endl;
-    }
-    return std::string();
-  });
+  // The job holds the interpreter, not this servant: it may run after the servant is released.
+  if (cmd.length() > kMaxCommandBytes) {
+    refuseRun("the command has " + std::to_string(cmd.length()) + " bytes, more than the " +
+              std::to_string(kMaxCommandBytes) + " a coshell accepts");
+  }
+  std::string text = commandOf(cmd);
+  const std::size_t bytes = text.size();
+  try {
+    engine_.post(
+        [&interpreter = interpreter_, text = std::move(text)] {
+          try {
+            interpreter.runText(text, "<coshell>");
+          } catch (const std::exception& error) {
+            std::cerr << "coshell run: " << errorText(error, text) << std::endl;
+          }
+          return std::string();
+        },
+        bytes);
+  } catch (const std::exception& busy) {
+    refuseRun(busy.what());
+  }
 }
 
 void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) {
-  const std::string text = textOf(cmd);
-  const std::string output = onGraph([&] { return interpreter_.runText(text, "<coshell>"); }, text);
+  const std::string text = commandOf(cmd);
+  const std::string output = onGraph([&] { return interpreter_.runText(text, "<coshell>"); }, text, text.size());
   auto* stream = new CorbaServer::SOT_Server_Command::StringStreamer(static_cast<CORBA::ULong>(output.size()));
   stream->length(static_cast<CORBA::ULong>(output.size()));
   if (!output.empty()) std::memcpy(stream->get_buffer(), output.data(), output.size());
@@ -80,7 +113,7 @@ void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Comm
 }
 
 void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
-  const std::string name = textOf(signalName);
+  const std::string name = nameOf(signalName);
   DoubleSeq_var result = new DoubleSeq;
   std::shared_ptr<VectorProbes> probes;
   {
@@ -111,7 +144,7 @@ void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Serv
 }
 
 CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCorba) {
-  const std::string name = textOf(signalNameCorba);
+  const std::string name = nameOf(signalNameCorba);
   int rank = -1;
   onGraph([&] {
     rank = coshellEntity(engine_, entityName_).createOutputVectorSignal(name);
@@ -121,7 +154,7 @@ CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCo
 }
 
 CORBA::Long CommandServant::createInputVectorSignal(const CharSeq& signalNameCorba) {
-  const std::string name = textOf(signalNameCorba);
+  const std::string name = nameOf(signalNameCorba);
   int rank = -1;
   onGraph([&] {
     rank = coshellEntity(engine_, entityName_).createInputVectorSignal(name);
@@ -141,6 +174,12 @@ void CommandServant::readInputVectorSignal(CORBA::Long signalRank,
 }
 
 void CommandServant::writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) {
+  constexpr CORBA::ULong kMaxVectorSize = 100000;
+  if (value.length() > kMaxVectorSize) {
+    throw CorbaServer::CommandFailed(("writeOutputVectorSignal: " + std::to_string(value.length()) +
+                                      " values, more than the " + std::to_string(kMaxVectorSize) + " a signal may hold")
+                                         .c_str());
+  }
   const graph::Vector v =
       Eigen::Map<const graph::Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
   onGraph([&] {

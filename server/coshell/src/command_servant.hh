@@ -32,9 +32,10 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   void writeOutputVectorSignal(CORBA::Long signalRank, const DoubleSeq& value) override;
 
  private:
-  std::future<std::string> post(graph::Engine::Job job);
+  std::future<std::string> post(graph::Engine::Job job, std::size_t bytes);
   // Posts, waits, and turns a failure into CommandFailed (located in `commandText` if any).
-  std::string onGraph(graph::Engine::Job job, const std::string& commandText = {});
+  // `bytes`: what the job carries, counted against the loop's queue bound.
+  std::string onGraph(graph::Engine::Job job, const std::string& commandText = {}, std::size_t bytes = 0);
 
   graph::Engine& engine_;
   script::Interpreter& interpreter_;

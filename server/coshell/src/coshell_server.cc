@@ -47,6 +47,7 @@ void CoshellServer::start() {
   const std::string entityName = d.options.entityName;
   std::future<std::string> entityAdded = d.engine.post([&d, entityName] {
     if (!d.engine.pool().find(entityName)) d.engine.pool().add(std::make_unique<CoshellEntity>(entityName), "Coshell");
+    d.engine.pool().pin(entityName, "the coshell server");
     return std::string();
   });
   if (d.options.wake) d.options.wake();
@@ -94,6 +95,10 @@ void CoshellServer::stop() {
     }
   }
   d.destroyPoa();
+  d.engine.execute([&d] {
+    d.engine.pool().unpin(d.options.entityName);
+    return std::string();
+  });
 }
 
 std::string CoshellServer::ior() const {

@@ -28,6 +28,17 @@ class EngineEntity final : public Entity {
                  for (long i = 0; i < n; ++i) engine.tick();
                  return std::string();
                });
+    addCommand("jobBudget", {{"MICROSECONDS", ArgKind::Integer, true}},
+               "print, or set, how long a tick may spend on queued commands before leaving the rest to the next",
+               [&engine](const CommandArgs& args) {
+                 if (args.has(0)) {
+                   const long us = args.integer(0);
+                   if (us < 0 || us > 1000000)
+                     throw GraphError("engine.jobBudget: expected 0 to 1000000 microseconds, got " + args.text(0));
+                   engine.setJobBudget(std::chrono::microseconds(us));
+                 }
+                 return std::to_string(engine.jobBudget().count()) + "\n";
+               });
     addCommand("errors", {}, "print the number of tick errors and the last one", [&engine](const CommandArgs&) {
       return std::to_string(engine.tickErrors()) + (engine.tickErrors() ? ": " + engine.lastTickError() : "") + "\n";
     });
@@ -48,9 +59,25 @@ Engine::~Engine() {
 }
 
 void Engine::setDt(double dt) {
-  if (!(dt > 0) || !std::isfinite(dt))
-    throw GraphError("dt must be a positive number of seconds, got " + formatNumber(dt));
+  static_assert(kMinDt == 1e-4 && kMaxDt == 1.0, "the message below names the bounds");
+  if (!(dt >= kMinDt && dt <= kMaxDt)) {
+    throw GraphError("dt must be in [0.0001, 1] seconds, got " + formatNumber(dt));
+  }
+  if (dt != dt_ && loopOwned()) {
+    throw GraphError("dt is fixed at " + formatNumber(dt_) + " s while a control loop ticks this engine");
+  }
   dt_ = dt;
+}
+
+void Engine::setJobBudget(std::chrono::microseconds budget) {
+  if (budget.count() < 0) throw GraphError("the job budget cannot be negative");
+  std::lock_guard graph(graphMutex_);
+  jobBudget_ = budget;
+}
+
+std::size_t Engine::queuedJobs() const {
+  std::lock_guard queue(queueMutex_);
+  return queue_.size();
 }
 
 void Engine::tick() {
@@ -68,6 +95,9 @@ void Engine::tickOnGraph() {
     } catch (const std::exception& error) {
       ++tickErrors_;
       lastTickError_ = e->name() + " at tick " + std::to_string(t) + ": " + error.what();
+    } catch (...) {
+      ++tickErrors_;
+      lastTickError_ = e->name() + " at tick " + std::to_string(t) + ": an exception that is not a std::exception";
     }
   }
 }
@@ -82,16 +112,25 @@ void Engine::removeTicking(Entity* entity) {
   ticking_.erase(std::remove(ticking_.begin(), ticking_.end(), entity), ticking_.end());
 }
 
-std::future<std::string> Engine::post(Job job) {
+std::future<std::string> Engine::post(Job job, std::size_t bytes) {
   std::list<Pending> item;
-  item.push_back(Pending{std::move(job), {}});
+  item.push_back(Pending{std::move(job), {}, bytes});
   std::future<std::string> queued = item.back().result.get_future();
   std::unique_lock queue(queueMutex_);
-  changes_.fetch_add(1, std::memory_order_acq_rel);
   if (loopOwned_) {
+    if (queue_.size() >= kMaxQueuedJobs || queuedBytes_ + bytes > kMaxQueuedBytes) {
+      const std::size_t jobs = queue_.size(), queuedBytes = queuedBytes_;
+      queue.unlock();
+      throw GraphError("busy: " + std::to_string(jobs) + " jobs (" + std::to_string(queuedBytes) +
+                       " bytes) wait for the control loop, at most " + std::to_string(kMaxQueuedJobs) + " jobs and " +
+                       std::to_string(kMaxQueuedBytes) + " bytes; try again once they are applied");
+    }
+    changes_.fetch_add(1, std::memory_order_acq_rel);
+    queuedBytes_ += bytes;
     queue_.splice(queue_.end(), item);
     return queued;
   }
+  changes_.fetch_add(1, std::memory_order_acq_rel);
   queue.unlock();
   Pending& now = item.back();
   std::lock_guard graph(graphMutex_);
@@ -119,9 +158,24 @@ void Engine::drainQueue(bool tickBegins) {
     }
     if (!drain || queue_.empty()) return;
     draining_.swap(queue_);
+    queuedBytes_ = 0;
   }
   drainingNow_ = true;
-  for (Pending& p : draining_) runJob(p);
+  const auto started = std::chrono::steady_clock::now();
+  auto next = draining_.begin();
+  do {
+    runJob(*next++);
+  } while (next != draining_.end() && std::chrono::steady_clock::now() - started < jobBudget_);
+  if (next != draining_.end()) {
+    std::size_t leftBytes = 0;
+    for (auto it = next; it != draining_.end(); ++it) leftBytes += it->bytes;
+    std::lock_guard queue(queueMutex_);
+    // Ahead of what was posted meanwhile: the jobs keep the order they were posted in.
+    queue_.splice(queue_.begin(), draining_, next, draining_.end());
+    queuedBytes_ += leftBytes;
+    // Values copied at the end of this tick do not show the jobs still waiting.
+    if (tickBegins) tickChanges_ = 0;
+  }
   draining_.clear();
   drainingNow_ = false;
 }
@@ -153,7 +207,9 @@ Engine::LoopOwnership::~LoopOwnership() {
     std::lock_guard queue(engine_.queueMutex_);
     engine_.loopOwned_ = false;
   }
-  engine_.runPending();
+  // Every job still queued, whatever the budget: their posters wait for them. No more come:
+  // from now on a job runs at once.
+  while (engine_.queuedJobs() > 0) engine_.runPending();
 }
 
 }  // namespace sot::graph

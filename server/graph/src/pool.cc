@@ -87,6 +87,7 @@ bool isBuiltIn(const Entity& e) { return e.name() == "pool" || e.className() == 
 
 Pool::~Pool() {
   // User entities first, each telling the others of its end, then the built-in ones.
+  pinned_.clear();
   for (const std::string& name : names()) {
     Entity* e = find(name);
     if (e && !isBuiltIn(*e)) destroy(name);
@@ -136,6 +137,9 @@ void Pool::destroy(const std::string& name) {
   if (isBuiltIn(*it->second)) {
     throw GraphError("entity '" + name + "' is built in and cannot be destroyed");
   }
+  if (auto pin = pinned_.find(name); pin != pinned_.end()) {
+    throw GraphError("entity '" + name + "' cannot be destroyed: " + pin->second + " uses it");
+  }
   Entity& dying = *it->second;
   for (auto& [other, entity] : entities_) {
     if (entity.get() != &dying) entity->onEntityDestroyed(dying);
@@ -145,6 +149,13 @@ void Pool::destroy(const std::string& name) {
   entities_.erase(it);
   owned.reset();
 }
+
+void Pool::pin(const std::string& name, std::string holder) {
+  get(name);
+  pinned_[name] = std::move(holder);
+}
+
+void Pool::unpin(const std::string& name) { pinned_.erase(name); }
 
 Entity* Pool::find(std::string_view name) const {
   auto it = entities_.find(name);

@@ -27,7 +27,10 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 
 std::vector<std::string> nearestNames(std::string_view wrong, const std::vector<std::string>& candidates,
                                       std::size_t limit) {
-  // Close enough to be a typo: a third of the longer name, at least 2 edits.
+  // Close enough to be a typo: a third of the longer name, at least 2 edits. A word longer than
+  // any name is no typo of one, and measuring it would cost its length times every name's.
+  constexpr std::size_t kLongestTypo = 256;
+  if (wrong.size() > kLongestTypo) return {};
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const std::string& c : candidates) {
     const std::size_t d = editDistance(wrong, c);

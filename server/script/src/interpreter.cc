@@ -14,6 +14,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxIncludeDepth = 64;
+// Lines one call may run, includes counted: a command runs whole between two ticks, so this
+// bounds how long it can hold the loop (and ends a chain of includes that multiplies itself).
+constexpr long kMaxLinesPerCall = 20000;
 constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
 constexpr std::size_t kMaxMessage = 2000;
 
@@ -67,6 +70,11 @@ struct Interpreter::Impl {
     while (pos <= text.size()) {
       const std::size_t end = std::min(text.find('\n', pos), text.size());
       PushedFor<SourceLocation> at(chain, SourceLocation{name, number});
+      if (++linesRun > kMaxLinesPerCall) {
+        throw ScriptError("more than " + std::to_string(kMaxLinesPerCall) +
+                              " script lines in one command (includes counted): split it",
+                          chain);
+      }
       try {
         executor.execute(lexLine(text.substr(pos, end - pos)), folder, out);
       } catch (const ScriptError&) {
@@ -100,7 +108,13 @@ struct Interpreter::Impl {
     runLines(text, shown, 1, path.parent_path(), out);
   }
 
+  // Starts the count of lines of one outermost call.
+  void beginCall() {
+    if (chain.empty()) linesRun = 0;
+  }
+
   LineExecutor executor;
+  long linesRun = 0;
   std::vector<SourceLocation> chain;  // the lines being run, outermost first
   std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
 };
@@ -115,6 +129,7 @@ std::string Interpreter::runText(std::string_view text, const std::string& sourc
 
 std::string Interpreter::runText(std::string_view text, const std::string& sourceName, int firstLine) {
   std::string out;
+  impl_->beginCall();
   try {
     impl_->runLines(text, sourceName, firstLine, fs::path(), out);
   } catch (const ScriptError& e) {
@@ -125,6 +140,7 @@ std::string Interpreter::runText(std::string_view text, const std::string& sourc
 
 std::string Interpreter::runFile(const std::string& path) {
   std::string out;
+  impl_->beginCall();
   try {
     impl_->runFile(path, path, out);
   } catch (const ScriptError& e) {

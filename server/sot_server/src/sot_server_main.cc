@@ -93,8 +93,11 @@ int main(int argc, char** argv) {
 
   const int received = shutdownSignals.wait();
   std::cout << "sot-server: " << (received == SIGINT ? "SIGINT" : "SIGTERM") << ", shutting down" << std::endl;
-  coshell.stop();
+  // The loop first: the jobs still queued run as it lets go of the engine, while the servant
+  // that posted them is alive; the calls still in progress then run at once, and stop() waits
+  // for them before it releases the servant.
   loop.stop();
+  coshell.stop();
   sot::coshell::initOrb(args.orb)->destroy();
   return 0;
 }

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <cmath>
+#include <future>
 #include <thread>
+#include <vector>
 
 namespace sot {
 namespace {
@@ -115,6 +119,115 @@ TEST(EngineTest, TickErrorsAreCountedNotThrown) {
   engine.tick();
   EXPECT_EQ(engine.tickErrors(), 2u);
   EXPECT_EQ(engine.lastTickError(), "f at tick 2: sensor lost");
+}
+
+TEST(EngineTest, AnExceptionOfAnyTypeFromATickIsCountedNotThrown) {
+  class ThrowsAnInt final : public graph::Entity {
+   public:
+    using graph::Entity::Entity;
+    int tickPriority() const override { return 0; }
+    void onTick(graph::Time) override { throw 42; }
+  };
+  graph::Engine engine;
+  engine.pool().add(std::make_unique<ThrowsAnInt>("odd"), "ThrowsAnInt");
+  EXPECT_NO_THROW(engine.tick());
+  EXPECT_EQ(engine.tickErrors(), 1u);
+  EXPECT_EQ(engine.lastTickError(), "odd at tick 1: an exception that is not a std::exception");
+}
+
+TEST(EngineTest, DtIsFixedWhileALoopOwnsTheEngine) {
+  graph::Engine engine;
+  engine.setDt(0.005);
+  {
+    graph::Engine::LoopOwnership owner(engine);
+    try {
+      engine.setDt(0.05);
+      ADD_FAILURE() << "dt changed under a loop";
+    } catch (const graph::GraphError& error) {
+      EXPECT_STREQ(error.what(), "dt is fixed at 0.005 s while a control loop ticks this engine");
+    }
+    EXPECT_NO_THROW(engine.setDt(0.005));  // the value it has: accepted
+    EXPECT_DOUBLE_EQ(engine.dt(), 0.005);
+  }
+  engine.setDt(0.001);
+  EXPECT_DOUBLE_EQ(engine.dt(), 0.001);
+  for (double bad : {0.0, 1e-300, 5e-5, 2.0, std::nan(""), -1.0}) EXPECT_THROW(engine.setDt(bad), graph::GraphError);
+  EXPECT_DOUBLE_EQ(engine.dt(), 0.001);
+}
+
+TEST(EngineTest, TheLoopsQueueIsBoundedAndSaysSo) {
+  graph::Engine engine;
+  std::vector<std::future<std::string>> queued;
+  graph::Engine::LoopOwnership owner(engine);
+  for (std::size_t i = 0; i < graph::Engine::kMaxQueuedJobs; ++i) {
+    queued.push_back(engine.post([] { return std::string("ok"); }));
+  }
+  EXPECT_EQ(engine.queuedJobs(), graph::Engine::kMaxQueuedJobs);
+  try {
+    engine.post([] { return std::string("one too many"); });
+    ADD_FAILURE() << "the queue took more than its bound";
+  } catch (const graph::GraphError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("busy: 1024 jobs (0 bytes) wait for the control loop", 0), 0u)
+        << error.what();
+  }
+  engine.setJobBudget(std::chrono::microseconds(1000000));
+  engine.tick();
+  for (auto& result : queued) EXPECT_EQ(result.get(), "ok");
+  // Bytes: one job declaring more than the bound is refused even into an empty queue.
+  EXPECT_THROW(engine.post([] { return std::string(); }, graph::Engine::kMaxQueuedBytes + 1), graph::GraphError);
+  EXPECT_EQ(engine.queuedJobs(), 0u);
+}
+
+TEST(EngineTest, ATickSpendsItsJobBudgetAndLeavesTheRestInOrder) {
+  graph::Engine engine;
+  std::vector<int> ran;
+  const auto post = [&](int i, std::chrono::milliseconds takes) {
+    engine.post([&ran, i, takes] {
+      std::this_thread::sleep_for(takes);
+      ran.push_back(i);
+      return std::string();
+    });
+  };
+  {
+    graph::Engine::LoopOwnership owner(engine);
+    // Jobs longer than the budget: one a tick (a job always runs whole, and at least one runs,
+    // so the queue is never starved), the others wait in the order they were posted.
+    engine.setJobBudget(std::chrono::microseconds(1000));
+    for (int i = 0; i < 5; ++i) post(i, std::chrono::milliseconds(2));
+    engine.tick();
+    EXPECT_EQ(ran, (std::vector<int>{0}));
+    EXPECT_EQ(engine.queuedJobs(), 4u);
+    post(5, std::chrono::milliseconds(0));  // posted later: after those left
+    engine.tick();
+    EXPECT_EQ(ran, (std::vector<int>{0, 1}));
+    // Quick jobs in a large budget: all of them in one tick.
+    engine.setJobBudget(std::chrono::microseconds(1000000));
+    engine.tick();
+    EXPECT_EQ(ran, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+    EXPECT_EQ(engine.queuedJobs(), 0u);
+    engine.setJobBudget(std::chrono::microseconds(0));
+    for (int i = 6; i < 9; ++i) post(i, std::chrono::milliseconds(0));
+  }
+  // The loop let go: whatever the budget, what was left ran, in order.
+  EXPECT_EQ(ran, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_EQ(engine.time(), 3);
+}
+
+TEST(EngineTest, APinnedEntityCannotBeDestroyedUntilUnpinned) {
+  graph::Engine engine;
+  engine.pool().add(std::make_unique<Recorder>("device"), "Recorder");
+  engine.pool().pin("device", "the robot's control loop");
+  try {
+    engine.pool().destroy("device");
+    ADD_FAILURE() << "a pinned entity was destroyed";
+  } catch (const graph::GraphError& error) {
+    EXPECT_STREQ(error.what(), "entity 'device' cannot be destroyed: the robot's control loop uses it");
+  }
+  EXPECT_NE(engine.pool().find("device"), nullptr);
+  EXPECT_THROW(engine.pool().pin("nobody", "x"), graph::GraphError);
+  engine.pool().unpin("device");
+  engine.pool().destroy("device");
+  EXPECT_EQ(engine.pool().find("device"), nullptr);
 }
 
 }  // namespace

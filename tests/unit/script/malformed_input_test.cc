@@ -1,6 +1,7 @@
 // Malformed input of every kind gives a clear, positioned, bounded error and changes nothing.
 #include "script_fixture.hh"
 
+#include <chrono>
 #include <random>
 
 namespace sot::script::test {
@@ -112,6 +113,23 @@ TEST_F(MalformedInputTest, AScriptThatRunsItself) {
   const std::string before = graphState();
   EXPECT_NE(failure("run " + self).find("recursive inclusion"), std::string::npos);
   EXPECT_EQ(graphState(), before);
+}
+
+// Each level runs the next twice: 2^40 lines from a few bytes, were the lines not counted.
+TEST_F(MalformedInputTest, AChainOfIncludesThatMultipliesItselfIsStopped) {
+  TemporaryFolder folder;
+  for (int level = 0; level < 40; ++level) {
+    const std::string next = "level" + std::to_string(level + 1) + ".sot";
+    folder.write("level" + std::to_string(level) + ".sot", "run " + next + "\nrun " + next + "\n");
+  }
+  folder.write("level40.sot", "engine.time\n");
+  const auto started = std::chrono::steady_clock::now();
+  const std::string message = failure("run " + (folder.path() / "level0.sot").string());
+  EXPECT_NE(message.find("more than 20000 script lines in one command (includes counted): split it"), std::string::npos)
+      << message;
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5));
+  // The count is per command: the next one starts from zero.
+  EXPECT_EQ(run("new VectorSource after\ndestroy after"), "");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sot/graph/pool.hh>
 
 #include <atomic>
+#include <chrono>
 #include <list>
 #include <functional>
 #include <future>
@@ -29,7 +30,12 @@ class Engine {
 
   Time time() const { return time_.load(std::memory_order_acquire); }
   double dt() const { return dt_; }
-  void setDt(double dt);  // positive and finite
+  // In [kMinDt, kMaxDt] seconds. Fixed while a loop owns the engine: the loop's real period is
+  // what it is, and integrating with another dt would move the robot faster than its limits.
+  // Setting the value it already has is accepted.
+  void setDt(double dt);
+  static constexpr double kMinDt = 1e-4;
+  static constexpr double kMaxDt = 1.0;
 
   // One control period: applies queued commands, advances the clock, then lets every ticking
   // entity act (in tickPriority order). Errors of entities are counted, never thrown.
@@ -39,7 +45,17 @@ class Engine {
 
   // Runs `job` on the graph: between two ticks when a loop owns the engine, at once (serialised
   // with other posters) when none does. The future carries the result or the job's exception.
-  std::future<std::string> post(Job job);
+  // The loop's queue is bounded: past kMaxQueuedJobs jobs, or kMaxQueuedBytes of the `bytes`
+  // the posters declare (the command text they carry), post throws GraphError "busy: ...".
+  std::future<std::string> post(Job job, std::size_t bytes = 0);
+  static constexpr std::size_t kMaxQueuedJobs = 1024;
+  static constexpr std::size_t kMaxQueuedBytes = std::size_t{64} << 20;
+  std::size_t queuedJobs() const;
+  // How long one tick (or one idle pass of a loop) may spend on queued jobs: once it is spent,
+  // the jobs left wait for the next tick, in order. Each job runs whole, and at least one runs
+  // per pass, so a long job delays its tick but cannot starve the queue. Default 1 ms.
+  void setJobBudget(std::chrono::microseconds budget);
+  std::chrono::microseconds jobBudget() const { return jobBudget_; }
   // Convenience: post and wait.
   std::string execute(Job job);
 
@@ -72,6 +88,7 @@ class Engine {
   struct Pending {
     Job job;
     std::promise<std::string> result;
+    std::size_t bytes = 0;
   };
   void tickOnGraph();
   // Runs a job, its result or exception into its promise (graphMutex_ held).
@@ -96,6 +113,8 @@ class Engine {
   // posting never holds the lock the loop takes.
   std::list<Pending> queue_;
   std::list<Pending> draining_;
+  std::size_t queuedBytes_ = 0;  // of queue_, under queueMutex_
+  std::chrono::microseconds jobBudget_{1000};
   bool drainingNow_ = false;
   bool loopOwned_ = false;
   std::atomic<std::uint64_t> changes_{0};  // changed under queueMutex_, with the queue

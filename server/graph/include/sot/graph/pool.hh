@@ -24,8 +24,13 @@ class Pool {
   // Adds an entity built in code (a device, the coshell), under the given class name.
   Entity& add(std::unique_ptr<Entity> entity, std::string className);
   // Destroys an entity: every input plugged into it is unplugged (a later read says why)
-  // and every entity holding a reference to it drops it.
+  // and every entity holding a reference to it drops it. Refused for the built-in entities and
+  // for a pinned one.
   void destroy(const std::string& name);
+  // Pins an entity that code outside the graph holds on to (the device a control loop drives,
+  // the coshell a server serves): destroying it is refused with `holder` named, until unpin.
+  void pin(const std::string& name, std::string holder);
+  void unpin(const std::string& name);
 
   Entity* find(std::string_view name) const;
   // Throws "unknown entity 'x' — did you mean 'y'?".
@@ -43,6 +48,7 @@ class Pool {
   Entity& insert(std::unique_ptr<Entity> entity, std::string className);
   Engine& engine_;
   std::map<std::string, std::unique_ptr<Entity>, std::less<>> entities_;
+  std::map<std::string, std::string, std::less<>> pinned_;  // name -> who holds it
 };
 
 // Names of entities are identifiers: a letter or '_' then letters, digits, '_' or '-'.
