@@ -19,6 +19,7 @@ sot_library(sot_simulator
     src/reference_guard.cc
     src/person.cc
     src/simulation.cc
+    src/divergence_check.cc
     src/physics_world.cc
     src/robot_body.cc
     src/joint_servos.cc

@@ -5,12 +5,34 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace sot::openhrp {
+namespace {
+
+std::string radians(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+}  // namespace
 
 Device::Device(const std::string& name) : graph::Entity(name) {
-  addCommand("status", {}, "ticks held, saturated and clamped, and why the last hold happened",
+  addCommand("status", {}, "ticks held, saturated and clamped, the largest following error, why the last hold happened",
              [this](const graph::CommandArgs&) { return statusText(); });
+  addCommand("followingErrorLimit", {{"RADIANS", graph::ArgKind::Number, true}},
+             "print, or set, the largest |state - encoders| of a joint before the device holds",
+             [this](const graph::CommandArgs& args) {
+               if (args.has(0)) setFollowingErrorLimit(args.number(0));
+               return graph::formatNumber(followingErrorLimit_) + "\n";
+             });
+  addCommand("resume", {}, "end a following-error hold: the state's joints become the encoders'",
+             [this](const graph::CommandArgs&) {
+               if (!followingErrorHeld_) return this->name() + ": not held by the following-error watchdog\n";
+               resume();
+               return std::string();
+             });
 }
 
 void Device::configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits,
@@ -29,6 +51,33 @@ void Device::configure(int joints, const graph::Vector& lowerLimits, const graph
   sensors_.encoders = graph::Vector::Zero(joints);
   sensors_.jointVelocities = graph::Vector::Zero(joints);
   for (graph::Vector& f : sensors_.forces) f = graph::Vector::Zero(6);
+  jointNames_.clear();
+}
+
+void Device::setJointNames(std::vector<std::string> names) {
+  if (static_cast<int>(names.size()) != joints_) {
+    throw graph::GraphError(name() + ": " + std::to_string(names.size()) + " joint names for " +
+                            std::to_string(joints_) + " joints");
+  }
+  jointNames_ = std::move(names);
+}
+
+void Device::setFollowingErrorLimit(double radians) {
+  if (!(radians > 0)) {
+    throw graph::GraphError(name() + ".followingErrorLimit: expected a positive angle in rad, got " +
+                            graph::formatNumber(radians));
+  }
+  followingErrorLimit_ = radians;
+}
+
+void Device::resume() {
+  q_.tail(joints_) = sensors_.encoders;
+  followingErrorHeld_ = false;
+}
+
+std::string Device::jointLabel(Eigen::Index joint) const {
+  if (jointNames_.empty()) return "encoder " + std::to_string(joint);
+  return jointNames_[static_cast<std::size_t>(joint)];
 }
 
 void Device::resetState(const graph::Vector& q) {
@@ -66,8 +115,29 @@ void Device::hold(const char* reason) {
 
 void Device::hold(const std::string& reason) { hold(reason.c_str()); }
 
+// q's joints are the references sent after the last tick; the encoders were read at the end of
+// the period that followed them.
+void Device::watchFollowingError() {
+  Eigen::Index joint = 0;
+  const double largest = (q_.tail(joints_) - sensors_.encoders).cwiseAbs().maxCoeff(&joint);
+  if (largest > largestFollowingError_) {
+    largestFollowingError_ = largest;
+    largestFollowingErrorJoint_ = joint;
+  }
+  if (largest <= followingErrorLimit_) return;
+  followingErrorHeld_ = true;
+  followingErrorTrip_ = "following error of " + jointLabel(joint) + " " + radians(largest) + " rad over the " +
+                        radians(followingErrorLimit_) + " rad limit";
+  q_.tail(joints_) = sensors_.encoders;
+}
+
 void Device::onTick(graph::Time t) {
+  if (!followingErrorHeld_ && joints_ > 0) watchFollowingError();
   publishAll(t);
+  if (followingErrorHeld_) {
+    hold(followingErrorTrip_.c_str());
+    return;
+  }
   const graph::Vector* command = nullptr;
   try {
     command = &control(t);
@@ -103,6 +173,10 @@ void Device::onTick(graph::Time t) {
 std::string Device::statusText() const {
   std::string text = "held " + std::to_string(heldTicks_) + " ticks, velocity-saturated " +
                      std::to_string(saturatedTicks_) + ", position-clamped " + std::to_string(clampedTicks_) + "\n";
+  text += "following error: largest " + radians(largestFollowingError_) + " rad";
+  if (largestFollowingError_ > 0) text += " (" + jointLabel(largestFollowingErrorJoint_) + ")";
+  text += ", limit " + radians(followingErrorLimit_) + " rad";
+  text += followingErrorHeld_ ? "; holding until " + name() + ".resume\n" : "\n";
   if (!holdReason_.empty()) text += "last hold: " + holdReason_ + "\n";
   return text;
 }

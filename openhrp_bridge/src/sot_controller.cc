@@ -68,6 +68,7 @@ void SotController::initialize() {
   const int n = static_cast<int>(joints.size());
   auto device = std::make_unique<Device>("OpenHRP");
   device->configure(n, robot.lowerPositionLimits, robot.upperPositionLimits, robot.velocityLimits);
+  device->setJointNames(joints);
   device_ = &static_cast<Device&>(engine_.pool().add(std::move(device), "OpenHRP"));
   engine_.pool().pin("OpenHRP", "the robot's control loop");
   references_.assign(joints.size(), 0.0);

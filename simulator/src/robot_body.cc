@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "bullet_conversions.hh"
@@ -64,6 +65,9 @@ RobotBody::RobotBody(const RobotDescription& robot, const Scene& scene, btMultiB
   body_->setHasSelfCollision(false);
   body_->setLinearDamping(0.0);
   body_->setAngularDamping(0.0);
+  // Bullet clamps each velocity coordinate at 100 (rad/s, m/s) in its constraint solves, which
+  // pins a blown-up joint at the clamp instead of showing it to the divergence check.
+  body_->setMaxCoordinateVelocity(std::numeric_limits<btScalar>::infinity());
   world_.addMultiBody(body_.get());
   addColliders(scene);
 }

@@ -1,12 +1,14 @@
 // The simulation as a whole: it puts together the world, the robot's body, the environment, the
 // servos, the external loads and the sensors, and steps them: each physics step drives the
 // servos, applies the loads, steps Bullet and reads the links back; after each control period
-// the sensors are sampled.
+// the sensors are sampled. A physics step whose result diverged ends the stepping for good.
 #include <sot/simulator/simulation.hh>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
+#include "divergence_check.hh"
 #include "external_loads.hh"
 #include "force_sensors.hh"
 #include "joint_servos.hh"
@@ -45,9 +47,11 @@ struct Simulation::Impl {
   ExternalLoads loads;
   SensorState sensors;
   double time = 0.0;
+  std::optional<std::string> divergence;  // PhysicsDiverged's message, once the physics diverged
 
   explicit Impl(const Scene& sceneIn);
-  void physicsStep(double fraction);
+  // False when the step diverged.
+  bool physicsStep(double fraction);
   void sample();
 };
 
@@ -67,12 +71,19 @@ Simulation::Impl::Impl(const Scene& sceneIn)
   sample();
 }
 
-void Simulation::Impl::physicsStep(double fraction) {
+bool Simulation::Impl::physicsStep(double fraction) {
   servos.driveTowards(fraction);
   loads.apply(body, time);
   physics.world().stepSimulation(kPhysicsStep, 0, kPhysicsStep);
   time += kPhysicsStep;
+  if (const std::optional<std::string> what = findDivergence(body.multiBody(), robot)) {
+    char when[64];
+    std::snprintf(when, sizeof when, "the physics diverged at t=%.3f s: ", time);
+    divergence = when + *what;
+    return false;
+  }
   body.advanceLinkStates();
+  return true;
 }
 
 void Simulation::Impl::sample() {
@@ -101,8 +112,11 @@ const std::vector<double>& Simulation::jointReferences() const { return impl_->s
 const ReferenceGuard& Simulation::referenceGuard() const { return impl_->servos.guard(); }
 
 void Simulation::stepControlPeriod() {
+  if (impl_->divergence) throw PhysicsDiverged(*impl_->divergence);
   for (int k = 1; k <= kStepsPerControlPeriod; ++k) {
-    impl_->physicsStep(static_cast<double>(k) / kStepsPerControlPeriod);
+    if (!impl_->physicsStep(static_cast<double>(k) / kStepsPerControlPeriod)) {
+      throw PhysicsDiverged(*impl_->divergence);
+    }
   }
   impl_->servos.endControlPeriod();
   impl_->sample();

@@ -24,6 +24,11 @@ namespace po = boost::program_options;
 using namespace sot::simulator;
 using Clock = std::chrono::steady_clock;
 
+// Exit statuses besides 0 (docs/simulator.md).
+constexpr int kExitError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kExitPhysicsDiverged = 3;
+
 std::atomic<bool> stopRequested{false};
 
 void requestStop(int) { stopRequested = true; }
@@ -108,9 +113,14 @@ int run(const po::variables_map& arguments) {
       }
     }
     loop.stop();
+  } catch (const PhysicsDiverged& diverged) {
+    // The log ends with the last sound period; the controller is stopped as at the end of a run.
+    std::cerr << "sot-simulator: " << diverged.what() << "; stopping\n";
+    status = kExitPhysicsDiverged;
+    loop.stop();
   } catch (const std::exception& error) {
     std::cerr << "sot-simulator: " << error.what() << "\n";
-    status = 1;
+    status = kExitError;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wallStart).count();
   std::printf("sot-simulator: simulated %.3f s in %.3f s wall (%.2fx real time)%s; %s%s\n", simulation.time(), wall,
@@ -125,6 +135,8 @@ int run(const po::variables_map& arguments) {
 int main(int argc, char** argv) {
   po::options_description description(
       "sot-simulator: HRP-2 in Bullet (1 ms physics) driven every 5 ms by an OpenHRP-style controller\n"
+      "Exit status: 0; 1 on an error; 2 on a bad command line; 3 when the physics diverged (the\n"
+      "simulation stops at the first non-finite or absurdly fast base or joint)\n"
       "Options");
   description.add_options()("help,h", "print this help")(
       "scene", po::value<std::string>()->default_value(SOT_SIMULATOR_DEFAULT_SCENE), "scene file")(
@@ -160,12 +172,12 @@ int main(int argc, char** argv) {
     }
   } catch (const po::error& error) {
     std::cerr << "sot-simulator: " << error.what() << "\n" << description << "\n";
-    return 2;
+    return kExitUsage;
   }
   try {
     return run(arguments);
   } catch (const std::exception& error) {
     std::cerr << "sot-simulator: " << error.what() << "\n";
-    return 1;
+    return kExitError;
   }
 }

@@ -1,10 +1,12 @@
 // sot-simulator as a user runs it: options, scene errors, log, summary, signals, refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "../common/corba_processes.hh"
 #include "csv_table.hh"
@@ -42,6 +44,7 @@ TEST_F(CliTest, HelpListsTheOptions) {
                              "--naming", "--remote-controller"}) {
     EXPECT_NE(output.find(option), std::string::npos) << option;
   }
+  EXPECT_NE(output.find("3 when the physics diverged"), std::string::npos) << output;
 }
 
 TEST_F(CliTest, ASceneErrorNamesTheFileAndTheLine) {
@@ -112,6 +115,33 @@ TEST_F(CliTest, RefusesAndReportsBadReferencesFromAController) {
   const CsvTable log(path("run.csv"));
   EXPECT_NEAR(log.last("CHEST_JOINT1"), 0.0, 1e-3);
   EXPECT_NEAR(log.last("HEAD_JOINT0"), 0.785398, 0.01);  // HRP-2's HEAD_JOINT0 upper limit (45 degrees)
+  EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
+}
+
+TEST_F(CliTest, StopsCleanlyWhenThePhysicsDiverges) {
+  // 10 kN m on the right hand from 0.2 s: the wrist spins up by 1e4 rad/s in one 1 ms step.
+  const std::string scene = path("diverging.scene");
+  std::ofstream(scene) << std::ifstream(sot::test::sourceTreePath("simulator/scenes/default.scene")).rdbuf()
+                       << "wrench RARM_LINK6 start 0.2 duration 0.01 force 0 0 0 torque 0 0 1e4\n";
+  std::string output, error;
+  EXPECT_EQ(run({"--scene", scene, "--duration", "1", "--log", path("run.csv"), "--controller",
+                 binary("lib/sot_test_faulty_controller.so")},
+                output, error),
+            3)
+      << error;
+  EXPECT_TRUE(std::regex_search(error, std::regex(R"(sot-simulator: the physics diverged at t=0\.201 s: joint )"
+                                                  R"(RARM_JOINT[0-6] velocity -?[0-9.e+]+ rad/s \(bound 1000\); )"
+                                                  R"(stopping\n)")))
+      << error;
+  EXPECT_NE(error.find("faulty controller: stopped at t=0.200 s"), std::string::npos) << error;
+  EXPECT_NE(output.find("sot-simulator: simulated 0.201 s in "), std::string::npos) << output;
+  // The log is whole up to the last sound period, its rows finite.
+  const CsvTable log(path("run.csv"));
+  ASSERT_EQ(log.rows.size(), 41u);  // t = 0 and 40 periods of 5 ms
+  EXPECT_NEAR(log.last("time"), 0.2, 1e-9);
+  for (const auto& row : log.rows) {
+    for (const double value : row) EXPECT_TRUE(std::isfinite(value));
+  }
   EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
 }
 

@@ -1,6 +1,7 @@
 // A faulty controller for the tests: half-sitting, except a NaN on CHEST_JOINT1 from
-// t = 0.1 s and an out-of-limit HEAD_JOINT0 from t = 0.2 s.
+// t = 0.1 s and an out-of-limit HEAD_JOINT0 from t = 0.2 s. It says when it is stopped.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ class FaultyController final : public sot::simulator::Controller {
     }
     io_.setJointReferences(reference);
   }
-  void stop() override {}
+  void stop() override { std::fprintf(stderr, "faulty controller: stopped at t=%.3f s\n", io_.sensors().time); }
 
  private:
   sot::simulator::RobotIo& io_;

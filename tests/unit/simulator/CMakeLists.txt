@@ -3,6 +3,7 @@ sot_test(test_simulator_reference_guard SOURCES reference_guard_test.cc LIBS Sot
 sot_test(test_simulator_robot_description SOURCES robot_description_test.cc LIBS Sot::sot_simulator LABELS simulator)
 sot_test(test_simulator_person SOURCES person_test.cc LIBS Sot::sot_simulator LABELS simulator)
 sot_test(test_simulator_physics SOURCES simulation_test.cc LIBS Sot::sot_simulator LABELS simulator TIMEOUT 200)
+sot_test(test_simulator_divergence SOURCES divergence_test.cc LIBS Sot::sot_simulator Sot::allocation_counter LABELS simulator)
 sot_test(test_simulator_control_loop SOURCES control_loop_test.cc LIBS Sot::sot_simulator LABELS simulator DEPENDS hold_posture_controller)
 sot_test(test_simulator_csv_log SOURCES csv_log_test.cc LIBS Sot::sot_simulator LABELS simulator)
 # The servo and the solver are private to the simulator: built here from their sources.

@@ -5,6 +5,10 @@
 // that is missing, of the wrong size or not finite is not applied: the device holds its
 // position and records why. A q̇ beyond a velocity limit is scaled down as a whole (its
 // direction kept), and joints are kept within their position limits.
+//
+// A following-error watchdog compares, each tick, the joints of q (the references of the last
+// period) with the encoders: beyond the limit the device holds the encoders' positions of that
+// moment, stops integrating, and stays held until `resume`.
 #pragma once
 
 #include <sot/graph/entity.hh>
@@ -12,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace sot::openhrp {
 
@@ -28,6 +33,10 @@ struct SensorReadings {
 
 class Device final : public graph::Entity {
  public:
+  // rad: 70 times the largest |q - encoders| measured over the case study (walk, then the person
+  // pulling the wrists), 0.0027 rad (RLEG_JOINT3); standing and reaching, 0.001 rad.
+  static constexpr double kDefaultFollowingErrorLimit = 0.2;
+
   explicit Device(const std::string& name);
   Category category() const override { return {"device", "purple"}; }
   // Before the solver's consumers: the device's tick publishes what the graph reads.
@@ -39,6 +48,17 @@ class Device final : public graph::Entity {
                  const graph::Vector& velocityLimits);
   // The state the robot starts from; published at the current tick.
   void resetState(const graph::Vector& q);
+  // The joints' names, for the watchdog's messages (without them a joint is named by its index).
+  void setJointNames(std::vector<std::string> names);
+  void setFollowingErrorLimit(double radians);
+  double followingErrorLimit() const { return followingErrorLimit_; }
+  // Held by the watchdog: the joint references are the encoders at the trip until resume().
+  bool followingErrorHeld() const { return followingErrorHeld_; }
+  // Ends a watchdog hold: q's joints become the current encoders (its free-flyer part, which no
+  // sensor gives, is kept) and integration goes on.
+  void resume();
+  // The largest |q - encoders| seen over the joints since the start (rad).
+  double largestFollowingError() const { return largestFollowingError_; }
   SensorReadings& sensors() { return sensors_; }
   // q after the last tick: what output() sends (its joint part).
   const graph::Vector& integratedState() const { return q_; }
@@ -69,6 +89,8 @@ class Device final : public graph::Entity {
   void publishAll(graph::Time t);
   void hold(const char* reason);
   void hold(const std::string& reason);
+  void watchFollowingError();
+  std::string jointLabel(Eigen::Index joint) const;
 
   int joints_ = 0;
   graph::Vector q_, qdot_, lower_, upper_, velocityLimits_;
@@ -79,6 +101,12 @@ class Device final : public graph::Entity {
   std::uint64_t clampedTicks_ = 0;
   std::string holdReason_;
   bool holding_ = false;  // the last tick held: report only the start of each hold
+  std::vector<std::string> jointNames_;
+  double followingErrorLimit_ = kDefaultFollowingErrorLimit;
+  bool followingErrorHeld_ = false;
+  std::string followingErrorTrip_;  // why the watchdog holds, built once at the trip
+  double largestFollowingError_ = 0;
+  Eigen::Index largestFollowingErrorJoint_ = 0;
 };
 
 }  // namespace sot::openhrp

@@ -3,12 +3,14 @@
 // high-gain position servos, force/torque sensors, a waist IMU, external wrenches and
 // scripted persons. One control period = kStepsPerControlPeriod physics steps of
 // kPhysicsStep; the joint references of a period are interpolated over its steps, and
-// each servo target moves no faster than its joint's velocity limit.
+// each servo target moves no faster than its joint's velocity limit. After each physics step
+// the robot's state is checked for a divergence of the physics (PhysicsDiverged).
 // Not thread-safe: callers from several threads share one lock around it.
 
 #include <Eigen/Geometry>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,13 @@
 #include <sot/simulator/scene.hh>
 
 namespace sot::simulator {
+
+// Bullet blew up: a non-finite or absurdly fast base or joint. what() says what, when, and the
+// value: "the physics diverged at t=3.215 s: joint RARM_JOINT2 velocity 1.2e+05 rad/s (bound 1000)".
+class PhysicsDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class Simulation {
  public:
@@ -42,7 +51,9 @@ class Simulation {
   const std::vector<double>& jointReferences() const;
   const ReferenceGuard& referenceGuard() const;
 
-  // Runs one control period of physics, then samples the sensors.
+  // Runs one control period of physics, then samples the sensors. Throws PhysicsDiverged from
+  // the step where the physics diverged, and at every call after it without stepping: time()
+  // stays there and the sensors keep the readings of the last sound period.
   void stepControlPeriod();
   const SensorState& sensors() const;
 
