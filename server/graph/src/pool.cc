@@ -3,11 +3,35 @@
 #include <sot/graph/pool.hh>
 #include <sot/graph/suggest.hh>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cctype>
-#include <fstream>
+#include <cerrno>
+#include <cstring>
 
 namespace sot::graph {
 namespace {
+
+// Writes `text` to `path`, which must be a regular file or not exist yet. It runs between two
+// ticks, so it must not wait: a FIFO (which would wait for a reader, or for one to read) or a
+// device is refused, and opening never blocks.
+void writeRegularFile(const std::string& path, const std::string& text, const std::string& command) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
+  if (fd < 0) throw GraphError(command + ": cannot write '" + path + "': " + std::strerror(errno));
+  struct stat status {};
+  const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+  bool written = regular && ::ftruncate(fd, 0) == 0;
+  for (std::size_t done = 0; written && done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    written = n > 0;
+    if (written) done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  if (!regular) throw GraphError(command + ": '" + path + "' is not a regular file");
+  if (!written) throw GraphError(command + ": writing '" + path + "' failed");
+}
 
 // The `pool` entity of the paper: the factory's face in scripts.
 class PoolEntity final : public Entity {
@@ -27,10 +51,7 @@ class PoolEntity final : public Entity {
     });
     addCommand("writegraph", {{"FILE", ArgKind::Text}}, "write the graph as Graphviz dot to FILE",
                [&pool](const CommandArgs& args) {
-                 std::ofstream out(args.text(0));
-                 if (!out) throw GraphError("pool.writegraph: cannot write '" + args.text(0) + "'");
-                 out << pool.graphviz();
-                 if (!out.flush()) throw GraphError("pool.writegraph: writing '" + args.text(0) + "' failed");
+                 writeRegularFile(args.text(0), pool.graphviz(), "pool.writegraph");
                  return std::string();
                });
   }

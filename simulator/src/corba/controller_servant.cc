@@ -15,6 +15,9 @@ template <typename Call> void ControllerServant::guarded(const char* operation, 
   } catch (const std::exception& error) {
     std::cerr << "controller " << operation << ": " << error.what() << "\n";
     throw CORBA::UNKNOWN();
+  } catch (...) {
+    std::cerr << "controller " << operation << ": an exception that is not a std::exception\n";
+    throw CORBA::UNKNOWN();
   }
 }
 

@@ -21,6 +21,11 @@ void RemoteRobotIo::setCharacter(const std::string& character) {
   if (CORBA::is_nil(simulator_)) throw std::runtime_error("setModelName before setDynamicsSimulator");
   character_ = character;
   OpenHRP::StringSequence_var names = simulator_->getCharacterJointNames(character.c_str());
+  constexpr CORBA::ULong kMaxJoints = 1000;
+  if (names->length() == 0 || names->length() > kMaxJoints) {
+    throw std::runtime_error("the simulator names " + std::to_string(names->length()) + " joints for " + character +
+                             ": expected 1 to " + std::to_string(kMaxJoints));
+  }
   jointNames_.clear();
   for (CORBA::ULong j = 0; j < names->length(); ++j) jointNames_.emplace_back(names[j].in());
   CORBA::String_var path = simulator_->getCharacterModelPath(character.c_str());
@@ -31,6 +36,14 @@ void RemoteRobotIo::setCharacter(const std::string& character) {
 void RemoteRobotIo::fetchSensors() {
   OpenHRP::SensorState_var state;
   simulator_->getCharacterSensorState(character_.c_str(), state.out());
+  // The sizes come from another process: checked before anything is copied, and a wrong state
+  // leaves the last good one in place.
+  const std::size_t joints = jointNames_.size();
+  if (state->q.length() != joints || state->dq.length() != joints) {
+    throw std::runtime_error("the simulator sent " + std::to_string(state->q.length()) + " joint positions and " +
+                             std::to_string(state->dq.length()) + " velocities for a robot of " +
+                             std::to_string(joints) + " joints; the sensor state is refused");
+  }
   sensors_.time = state->time;
   sensors_.jointPositions.assign(state->q.get_buffer(), state->q.get_buffer() + state->q.length());
   sensors_.jointVelocities.assign(state->dq.get_buffer(), state->dq.get_buffer() + state->dq.length());

@@ -3,6 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -137,6 +143,33 @@ TEST_F(PoolTest, WritegraphIsAcceptedByDot) {
   const std::string png = (dir / "g.png").string();
   ASSERT_EQ(std::system(("dot -Tpng -o " + png + " " + file[0]).c_str()), 0);
   EXPECT_GT(std::filesystem::file_size(png), 100u);
+  std::filesystem::remove_all(dir);
+}
+
+// It runs between two ticks: a FIFO would make it wait for a reader, or for the reader to read.
+TEST_F(PoolTest, WritegraphRefusesWhatIsNotARegularFileAtOnce) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sot-graph-fifo-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string fifo = (dir / "graph.fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto started = std::chrono::steady_clock::now();
+  // No reader: opening fails at once instead of waiting for one.
+  EXPECT_NE(messageOf([&] {
+              pool.get("pool").runCommand("writegraph", std::vector<std::string>{fifo});
+            }).find("pool.writegraph: cannot write '" + fifo + "'"),
+            std::string::npos);
+  // A reader that never reads: refused as a FIFO, nothing written.
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  EXPECT_EQ(messageOf([&] { pool.get("pool").runCommand("writegraph", std::vector<std::string>{fifo}); }),
+            "pool.writegraph: '" + fifo + "' is not a regular file");
+  char byte = 0;
+  EXPECT_LE(::read(reader, &byte, 1), 0);  // nothing was written (EOF, or EAGAIN)
+  ::close(reader);
+  EXPECT_EQ(messageOf([&] { pool.get("pool").runCommand("writegraph", std::vector<std::string>{"/dev/zero"}); }),
+            "pool.writegraph: '/dev/zero' is not a regular file");
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(1));
   std::filesystem::remove_all(dir);
 }
 

@@ -103,6 +103,24 @@ TEST_F(TracerDumpTest, ADumpWritesTheRowsOfItsMomentWhileRecordingGoesOn) {
 
 // Two dumps to one file, the second asked while the first may be writing it: the file ends up
 // the second's, whole (it is emptied only once the first is done).
+// Its ring is allocated by the start command, between two ticks: bounded, with the reason given.
+TEST_F(TracerDumpTest, ARingTooLargeForTheControllersMemoryIsRefusedAtStart) {
+  tracer->runCommand("bufferSize", std::vector<std::string>{"100000000"});
+  try {
+    tracer->runCommand("start", {});
+    ADD_FAILURE() << "a 3.7 GiB ring was allocated";
+  } catch (const graph::GraphError& error) {
+    EXPECT_STREQ(error.what(),
+                 "tracer.start: 100000000 rows of 5 values would take 3814 MiB, more than the 256 MiB a tracer may "
+                 "hold: a smaller bufferSize, or dumps sooner");
+  }
+  EXPECT_EQ(tracer->rowCount(), 0);
+  tracer->runCommand("bufferSize", std::vector<std::string>{"1000"});
+  tracer->runCommand("start", {});
+  tick();
+  EXPECT_EQ(tracer->rowCount(), 1);
+}
+
 TEST_F(TracerDumpTest, ASecondDumpToTheSameFileReplacesTheFirstWhole) {
   tracer->runCommand("start", {});
   for (int i = 0; i < 3000; ++i) tick();

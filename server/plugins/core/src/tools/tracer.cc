@@ -155,6 +155,16 @@ void Tracer::start() {
     }
     width += trace.rows * trace.cols;
   }
+  // The ring is allocated and its pages touched by this command, between two ticks: its size
+  // bounds how long that holds the loop (256 MiB: about a tenth of a second here) and the memory.
+  constexpr double kMaxRingBytes = 256.0 * (1 << 20);
+  const double bytes = double(width + 1) * double(capacity_) * double(sizeof(double));
+  if (bytes > kMaxRingBytes) {
+    throw graph::GraphError(this->name() + ".start: " + std::to_string(capacity_) + " rows of " +
+                            std::to_string(width + 1) + " values would take " +
+                            std::to_string(static_cast<long>(bytes / (1 << 20))) +
+                            " MiB, more than the 256 MiB a tracer may hold: a smaller bufferSize, or dumps sooner");
+  }
   row_.resize(width + 1);
   // A new ring, its pages touched here and not in a tick; a dump still being written keeps the old one.
   ring_ = std::make_shared<TracerRing>(width + 1, capacity_);
