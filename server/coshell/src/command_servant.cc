@@ -8,9 +8,10 @@
 namespace sot::coshell {
 namespace {
 
-// A command's text, or a name, as long as it may be: the longest scripts sent whole are a few
-// kilobytes; a name is looked up (and a near one suggested) only when it is of a name's size.
-constexpr CORBA::ULong kMaxCommandBytes = 1u << 20;
+// A command's text, or a name, as long as it may be. A command runs whole between two ticks, and
+// reading one costs some 10 ns a byte: 256 KiB keeps the longest under 3 ms, and the longest
+// scripts sent whole are a few kilobytes. A name is of a name's size.
+constexpr CORBA::ULong kMaxCommandBytes = 256u << 10;
 constexpr CORBA::ULong kMaxNameBytes = 1024;
 
 std::string textOf(const CommandServant::CharSeq& chars, CORBA::ULong limit, const char* what) {

@@ -5,6 +5,7 @@
 #include <sot/script/interpreter.hh>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -14,9 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxIncludeDepth = 64;
-// Lines one call may run, includes counted: a command runs whole between two ticks, so this
-// bounds how long it can hold the loop (and ends a chain of includes that multiplies itself).
+// Lines one call may run, includes counted (this ends a chain of includes that multiplies
+// itself), and how long a call may hold a control loop: a command runs between two ticks, and
+// one that takes longer than this is stopped at the line it reached. Init scripts, run before a
+// loop owns the engine, have no time limit.
 constexpr long kMaxLinesPerCall = 20000;
+constexpr auto kMaxLoopHold = std::chrono::milliseconds(3);
 constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
 constexpr std::size_t kMaxMessage = 2000;
 
@@ -75,6 +79,11 @@ struct Interpreter::Impl {
                               " script lines in one command (includes counted): split it",
                           chain);
       }
+      if (holdsTheLoop && std::chrono::steady_clock::now() > loopDeadline) {
+        throw ScriptError("this command held the control loop for more than " + std::to_string(kMaxLoopHold.count()) +
+                              " ms: stopped here; split it",
+                          chain);
+      }
       try {
         executor.execute(lexLine(text.substr(pos, end - pos)), folder, out);
       } catch (const ScriptError&) {
@@ -108,13 +117,18 @@ struct Interpreter::Impl {
     runLines(text, shown, 1, path.parent_path(), out);
   }
 
-  // Starts the count of lines of one outermost call.
-  void beginCall() {
-    if (chain.empty()) linesRun = 0;
+  // Starts the count of lines, and the clock, of one outermost call.
+  void beginCall(const graph::Engine& engine) {
+    if (!chain.empty()) return;
+    linesRun = 0;
+    holdsTheLoop = engine.loopOwned();
+    loopDeadline = std::chrono::steady_clock::now() + kMaxLoopHold;
   }
 
   LineExecutor executor;
   long linesRun = 0;
+  bool holdsTheLoop = false;
+  std::chrono::steady_clock::time_point loopDeadline;
   std::vector<SourceLocation> chain;  // the lines being run, outermost first
   std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
 };
@@ -129,7 +143,7 @@ std::string Interpreter::runText(std::string_view text, const std::string& sourc
 
 std::string Interpreter::runText(std::string_view text, const std::string& sourceName, int firstLine) {
   std::string out;
-  impl_->beginCall();
+  impl_->beginCall(engine_);
   try {
     impl_->runLines(text, sourceName, firstLine, fs::path(), out);
   } catch (const ScriptError& e) {
@@ -140,7 +154,7 @@ std::string Interpreter::runText(std::string_view text, const std::string& sourc
 
 std::string Interpreter::runFile(const std::string& path) {
   std::string out;
-  impl_->beginCall();
+  impl_->beginCall(engine_);
   try {
     impl_->runFile(path, path, out);
   } catch (const ScriptError& e) {

@@ -1,9 +1,9 @@
 # Integration tests of the coshell: real omniNames, real sot-server and coshell processes.
-# coshell_server_test measures the tick period under load: alone, so that other tests do not
-# take its cores.
-foreach(_test coshell_server_test coshell_lifecycle_test coshell_cli_test)
+# coshell_server_test and hostile_client_test measure the tick period under load: alone, so
+# that other tests do not take their cores.
+foreach(_test coshell_server_test coshell_lifecycle_test coshell_cli_test hostile_client_test)
   set(_serial)
-  if(_test STREQUAL "coshell_server_test")
+  if(_test MATCHES "^(coshell_server_test|hostile_client_test)$")
     set(_serial RUN_SERIAL)
   endif()
   sot_test(integration_${_test} SOURCES ${_test}.cc LIBS Sot::sot_client Sot::sot_orb GTest::gmock TIMEOUT 240

@@ -228,7 +228,7 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
       // The loop's real period is 5 ms: integrating with another dt would be a lie about time.
       {"engine.dt 0.05", "dt is fixed at 0.005 s while a control loop ticks this engine"},
       {"destroy coshell", "entity 'coshell' cannot be destroyed: the coshell server uses it"},
-      {std::string((1u << 20) + 1, ' '), "the command has 1048577 bytes, more than the 1048576 a coshell accepts"},
+      {std::string((256u << 10) + 1, ' '), "the command has 262145 bytes, more than the 262144 a coshell accepts"},
       {"help no-such-command", "help: no command or entity 'no-such-command'"},
       // The NUL and control bytes included: they make one word, "stuff" a second argument.
       {std::string("get \0\x01\x02 stuff", 13), "get: expected 1 argument, got 2"},
@@ -252,7 +252,7 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
   EXPECT_EQ(client_->runAndRead("engine.dt 0.005"), "0.005\n");
   // run cannot raise CommandFailed (OpenHRP's IDL): an oversized command is refused all the same.
   try {
-    client_->run(std::string((1u << 20) + 1, ' '));
+    client_->run(std::string((256u << 10) + 1, ' '));
     ADD_FAILURE() << "an oversized run must be refused";
   } catch (const CommandError& error) {
     EXPECT_NE(std::string(error.what()).find("the coshell refused the command"), std::string::npos) << error.what();

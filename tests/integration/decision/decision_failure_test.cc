@@ -17,19 +17,6 @@ namespace {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// The translation (x, y) of a homogeneous matrix as `get` prints it: [4,4]((r,r,r,x),(r,r,r,y),…).
-std::pair<double, double> translationOf(const std::string& printed) {
-  std::string body = printed.substr(printed.find("(("));
-  for (char& c : body) {
-    if (c == '(' || c == ')' || c == ',') c = ' ';
-  }
-  std::istringstream numbers(body);
-  std::vector<double> values;
-  for (double value; numbers >> value;) values.push_back(value);
-  if (values.size() != 16) throw std::runtime_error("not a 4x4 matrix: " + printed);
-  return {values[3], values[7]};
-}
-
 // A planner in this process answering every request with four sane steps 0.2 m long, and a
 // `stepseq` text of another walk (0.1 m) followed by a script line of its own.
 class InjectingPlanner final : public POA_PathPlanner::Planner {

@@ -16,6 +16,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
 namespace sot::testing {
 
 inline NamingService& sharedNamingService() {
@@ -40,6 +45,19 @@ inline std::unique_ptr<ChildProcess> startServer(const std::string& program, std
     throw std::runtime_error(program + " did not start:\n" + process->output());
   }
   return process;
+}
+
+// The translation (x, y) of a homogeneous matrix as `get` prints it: [4,4]((r,r,r,x),(r,r,r,y),…).
+inline std::pair<double, double> translationOf(const std::string& printed) {
+  std::string body = printed.substr(printed.find("(("));
+  for (char& c : body) {
+    if (c == '(' || c == ')' || c == ',') c = ' ';
+  }
+  std::istringstream numbers(body);
+  std::vector<double> values;
+  for (double value; numbers >> value;) values.push_back(value);
+  if (values.size() != 16) throw std::runtime_error("not a 4x4 matrix: " + printed);
+  return {values[3], values[7]};
 }
 
 inline client::CoshellClient coshellClient(const std::string& name) {

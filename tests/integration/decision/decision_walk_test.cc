@@ -9,19 +9,6 @@
 namespace sot::testing {
 namespace {
 
-// The translation (x, y) of a homogeneous matrix as `get` prints it: [4,4]((r,r,r,x),(r,r,r,y),…).
-std::pair<double, double> translationOf(const std::string& printed) {
-  std::string body = printed.substr(printed.find("(("));
-  for (char& c : body) {
-    if (c == '(' || c == ')' || c == ',') c = ' ';
-  }
-  std::istringstream numbers(body);
-  std::vector<double> values;
-  for (double value; numbers >> value;) values.push_back(value);
-  if (values.size() != 16) throw std::runtime_error("not a 4x4 matrix: " + printed);
-  return {values[3], values[7]};
-}
-
 TEST(DecisionWalkTest, WalksToThePersonThenSwitchesToInteraction) {
   auto server = startServer("sot-server", {"--name", "walk/coshell", "--script", fixture("robot.sot")});
   auto plannerProcess = startServer("sot-planner", {"--name", "walk/planner"});
