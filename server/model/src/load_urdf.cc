@@ -255,6 +255,17 @@ Model loadUrdfString(const std::string& xml, const std::string& sourceName, cons
 }
 
 Model loadUrdf(const std::string& path) {
+  // A regular file of a URDF's size: a FIFO would wait for a writer, /dev/zero never ends, and
+  // `dyn.load` reads it between two ticks. HRP-2's is 25 kB.
+  constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (!error && fs::exists(status) && !fs::is_regular_file(status)) {
+    throw ModelError("cannot load '" + path + "': not a regular file");
+  }
+  if (!error && fs::is_regular_file(status) && fs::file_size(path, error) > kMaxUrdfBytes) {
+    throw ModelError("cannot load '" + path + "': larger than 16 MiB, which no URDF is");
+  }
   std::ifstream in(path);
   if (!in) throw ModelError("cannot open URDF file '" + path + "'");
   std::ostringstream text;

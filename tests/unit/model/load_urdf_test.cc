@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -180,6 +183,21 @@ TEST(LoadUrdfErrors, JointToAnUnknownLink) {
   const std::string xml = robot(link("a") + joint("j", "revolute", "a", "ghost"));
   EXPECT_NE(errorOf([&] { loadUrdfString(xml, "ghost.urdf"); }).find("joint 'j' refers to link 'ghost'"),
             std::string::npos);
+}
+
+// dyn.load reads it between two ticks: what would never end or would wait is refused at once.
+TEST(LoadUrdf, WhatIsNotARegularFileOfAUrdfsSizeIsRefusedAtOnce) {
+  EXPECT_EQ(errorOf([] { loadUrdf("/dev/zero"); }), "cannot load '/dev/zero': not a regular file");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sot-urdf-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string fifo = (dir / "robot.urdf").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf([&] { loadUrdf(fifo); }), "cannot load '" + fifo + "': not a regular file");
+  const std::string huge = (dir / "huge.urdf").string();
+  std::ofstream(huge).put(0);
+  std::filesystem::resize_file(huge, (16u << 20) + 1);
+  EXPECT_EQ(errorOf([&] { loadUrdf(huge); }), "cannot load '" + huge + "': larger than 16 MiB, which no URDF is");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
