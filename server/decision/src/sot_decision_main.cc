@@ -6,6 +6,7 @@
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 #include <sot/coshell/orb_arguments.hh>
+#include <sot/coshell/server_command_line.hh>
 #include <sot/coshell/served_object.hh>
 #include <sot/coshell/shutdown_signals.hh>
 
@@ -103,12 +104,7 @@ int main(int argc, char** argv) {
       "exit-when-finished", "exit once INTERACTING (status 0) or FAILED (status 1)");
   po::variables_map vm;
   try {
-    args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
-                  .options(options)
-                  .run(),
-              vm);
-    po::notify(vm);
+    args = sot::coshell::parseServerCommandLine(argc, argv, options, vm);
     if (vm.count("help")) {
       std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Server);
       return 0;

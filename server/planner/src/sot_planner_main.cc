@@ -4,6 +4,7 @@
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 #include <sot/coshell/orb_arguments.hh>
+#include <sot/coshell/server_command_line.hh>
 #include <sot/coshell/served_object.hh>
 #include <sot/coshell/shutdown_signals.hh>
 
@@ -64,12 +65,7 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   std::vector<std::string> namePath;
   try {
-    args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
-                  .options(options)
-                  .run(),
-              vm);
-    po::notify(vm);
+    args = sot::coshell::parseServerCommandLine(argc, argv, options, vm);
     namePath = sot::coshell::parseNamePath(name);
     sot::planner::checkParameters(parameters);
   } catch (const std::exception& error) {

@@ -3,6 +3,7 @@
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 #include <sot/coshell/orb_arguments.hh>
+#include <sot/coshell/server_command_line.hh>
 #include <sot/coshell/shutdown_signals.hh>
 #include <sot/coshell/tick_loop.hh>
 
@@ -47,12 +48,7 @@ int main(int argc, char** argv) {
       "SCHED_FIFO priority of the tick loop (0: ordinary scheduling; ignored when not permitted)");
   po::variables_map vm;
   try {
-    args = sot::coshell::splitOrbArguments(argc, argv, sot::coshell::OrbRole::Server);
-    po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
-                  .options(options)
-                  .run(),
-              vm);
-    po::notify(vm);
+    args = sot::coshell::parseServerCommandLine(argc, argv, options, vm);
   } catch (const std::exception& error) {
     std::cerr << "sot-server: " << error.what() << "\n(sot-server --help for usage)" << std::endl;
     return 2;

@@ -139,12 +139,7 @@ TEST(DecisionFailureTest, APlannersTextIsNeverRunOnlyItsSteps) {
 
   // The robot walked the steps: both feet 0.6 m ahead, side by side. The line never ran.
   client::CoshellClient coshell = coshellClient("hostile/coshell");
-  const auto [rightX, rightY] = translationOf(coshell.runAndRead("get pg.rightfootref"));
-  const auto [leftX, leftY] = translationOf(coshell.runAndRead("get pg.leftfootref"));
-  EXPECT_NEAR(rightX, 0.6 + 0.0095, 0.01);
-  EXPECT_NEAR(leftX, 0.6 + 0.0095, 0.01);
-  EXPECT_NEAR(rightY, -0.095, 0.01);
-  EXPECT_NEAR(leftY, 0.095, 0.01);
+  expectFeetSideBySideAt(coshell, 0.6);
   EXPECT_FALSE(contains(coshell.runAndRead("pool.list"), "injected")) << coshell.runAndRead("pool.list");
   // It is a line the coshell would have run.
   coshell.runAndRead(InjectingPlanner::kInjectedLine);

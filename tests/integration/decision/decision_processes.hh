@@ -60,6 +60,16 @@ inline std::pair<double, double> translationOf(const std::string& printed) {
   return {values[3], values[7]};
 }
 
+// pg's feet references: both feet `x` ahead of where the robot started, side by side.
+inline void expectFeetSideBySideAt(client::CoshellClient& coshell, double x) {
+  const auto [rightX, rightY] = translationOf(coshell.runAndRead("get pg.rightfootref"));
+  const auto [leftX, leftY] = translationOf(coshell.runAndRead("get pg.leftfootref"));
+  EXPECT_NEAR(rightX, x + 0.0095, 0.01);
+  EXPECT_NEAR(leftX, x + 0.0095, 0.01);
+  EXPECT_NEAR(rightY, -0.095, 0.01);
+  EXPECT_NEAR(leftY, 0.095, 0.01);
+}
+
 inline client::CoshellClient coshellClient(const std::string& name) {
   const coshell::OrbArguments args = clientArguments();
   return client::CoshellClient({.orbArguments = args.orb,

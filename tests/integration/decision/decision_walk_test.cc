@@ -59,12 +59,7 @@ TEST(DecisionWalkTest, WalksToThePersonThenSwitchesToInteraction) {
   EXPECT_NE(display.find("1. taskForce:"), std::string::npos) << display;
   EXPECT_NE(display.find("2. taskForceLH:"), std::string::npos) << display;
   EXPECT_EQ(coshell.readVector("pg.inprocess"), std::vector<double>{0.0});
-  const auto [rightX, rightY] = translationOf(coshell.runAndRead("get pg.rightfootref"));
-  const auto [leftX, leftY] = translationOf(coshell.runAndRead("get pg.leftfootref"));
-  EXPECT_NEAR(rightX, 0.7 + 0.0095, 0.01);
-  EXPECT_NEAR(leftX, 0.7 + 0.0095, 0.01);
-  EXPECT_NEAR(rightY, -0.095, 0.01);
-  EXPECT_NEAR(leftY, 0.095, 0.01);
+  expectFeetSideBySideAt(coshell, 0.7);
 
   // SIGTERM: both servers unregister and exit cleanly.
   decisionProcess->sendSignal(SIGTERM);
