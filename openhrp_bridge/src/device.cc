@@ -19,14 +19,17 @@ std::string radians(double value) {
 }  // namespace
 
 Device::Device(const std::string& name) : graph::Entity(name) {
-  addCommand("status", {}, "ticks held, saturated and clamped, the largest following error, why the last hold happened",
-             [this](const graph::CommandArgs&) { return statusText(); });
-  addCommand("followingErrorLimit", {{"RADIANS", graph::ArgKind::Number, true}},
-             "print, or set, the largest |state - encoders| of a joint before the device holds",
-             [this](const graph::CommandArgs& args) {
-               if (args.has(0)) setFollowingErrorLimit(args.number(0));
-               return graph::formatNumber(followingErrorLimit_) + "\n";
-             });
+  addCommand(
+      "status", {}, "ticks held, saturated and clamped, the largest following error, why the last hold happened",
+      [this](const graph::CommandArgs&) { return statusText(); }, graph::Effect::Reads);
+  addCommand(
+      "followingErrorLimit", {{"RADIANS", graph::ArgKind::Number, true}},
+      "print, or set, the largest |state - encoders| of a joint before the device holds",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) setFollowingErrorLimit(args.number(0));
+        return graph::formatNumber(followingErrorLimit_) + "\n";
+      },
+      graph::Effect::ReadsWithoutArgs);
   addCommand("resume", {}, "end a following-error hold: the state's joints become the encoders'",
              [this](const graph::CommandArgs&) {
                if (!followingErrorHeld_) return this->name() + ": not held by the following-error watchdog\n";

@@ -1,11 +1,13 @@
 #include <sot/coshell/coshell_server.hh>
 #include <sot/coshell/orb_arguments.hh>
+#include <sot/graph/access_policy.hh>
 #include <sot/model/load_urdf.hh>
 #include <sot/openhrp/sot_controller.hh>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 
@@ -29,6 +31,24 @@ std::vector<std::string> splitPath(const std::string& path) {
     start = slash + 1;
   }
   return parts;
+}
+
+// Options allow-read, allow-write, allow-plugin-path: directories separated by ':'.
+graph::AccessPolicy clientPolicy(const simulator::RobotIo& io) {
+  graph::AccessPolicy policy = graph::AccessPolicy::clientDefaults(std::filesystem::current_path());
+  const auto each = [&io](const std::string& key, auto allow) {
+    const std::string list = option(io, key);
+    std::size_t start = 0;
+    while (start < list.size()) {
+      const std::size_t colon = std::min(list.find(':', start), list.size());
+      if (colon > start) allow(list.substr(start, colon - start));
+      start = colon + 1;
+    }
+  };
+  each("allow-read", [&](const std::string& directory) { policy.allowRead(directory); });
+  each("allow-write", [&](const std::string& directory) { policy.allowWrite(directory); });
+  each("allow-plugin-path", [&](const std::string& directory) { policy.allowPluginPath(directory); });
+  return policy;
 }
 
 // About 3 hours of 5 ms periods: recording never reallocates in a run of any sensible length.
@@ -87,6 +107,7 @@ void SotController::initialize() {
     const std::string printed = engine_.execute([&] { return interpreter_.runFile(script); });
     if (!printed.empty()) std::fputs(printed.c_str(), stdout);
   }
+  engine_.setAccessPolicy(clientPolicy(io_));
   const std::string naming = option(io_, "naming");
   if (!naming.empty()) {
     const coshell::OrbArguments orb =
@@ -94,7 +115,10 @@ void SotController::initialize() {
     coshell::CoshellServerOptions options;
     options.orbArguments = orb.orb;
     options.namingService = orb.namingService;
-    options.namePath = splitPath(option(io_, "coshell", "sot/coshell"));
+    const std::string coshellName = option(io_, "coshell", "sot/coshell");
+    options.namePath = splitPath(coshellName);
+    const std::string observerName = option(io_, "coshell-observer", coshellName + "-observer");
+    options.observerNamePath = observerName == "none" ? std::vector<std::string>{} : splitPath(observerName);
     coshell_ = std::make_unique<coshell::CoshellServer>(engine_, interpreter_, options);
     coshell_->start();
   }

@@ -23,7 +23,10 @@ int main(int argc, char** argv) {
       "endpoint", po::value(&server.endpoint)->default_value(server.endpoint), "where this process listens")(
       "script", po::value(&script), "init script run at initialize (e.g. scripts/hrp2-init.sot)")(
       "coshell", po::value(&coshellName)->default_value("sot/coshell"), "where the coshell is registered")(
-      "no-coshell", "do not serve the coshell");
+      "no-coshell", "do not serve the coshell")("allow-read", po::value<std::string>(),
+                                                "DIR[:DIR...] clients may read besides the working directory")(
+      "allow-write", po::value<std::string>(), "DIR[:DIR...] clients may write besides the working directory's out/")(
+      "allow-plugin-path", po::value<std::string>(), "DIR[:DIR...] clients may load plugins from by path");
   po::variables_map options;
   try {
     po::store(po::parse_command_line(argc, argv, description), options);
@@ -37,6 +40,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!script.empty()) server.options["script"] = script;
+  for (const char* key : {"allow-read", "allow-write", "allow-plugin-path"}) {
+    if (options.count(key)) server.options[key] = options[key].as<std::string>();
+  }
   if (!options.count("no-coshell")) {
     server.options["naming"] = server.naming;
     server.options["coshell"] = coshellName;

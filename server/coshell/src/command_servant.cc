@@ -60,8 +60,12 @@ void copyInto(const graph::Vector& v, CommandServant::DoubleSeq& out) {
 }  // namespace
 
 CommandServant::CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
-                               std::string entityName)
-    : engine_(engine), interpreter_(interpreter), wake_(std::move(wake)), entityName_(std::move(entityName)) {}
+                               std::string entityName, graph::Caller caller)
+    : engine_(engine),
+      interpreter_(interpreter),
+      wake_(std::move(wake)),
+      entityName_(std::move(entityName)),
+      caller_(caller) {}
 
 std::future<std::string> CommandServant::post(graph::Engine::Job job, std::size_t bytes) {
   std::future<std::string> result = engine_.post(std::move(job), bytes);
@@ -71,7 +75,13 @@ std::future<std::string> CommandServant::post(graph::Engine::Job job, std::size_
 
 std::string CommandServant::onGraph(graph::Engine::Job job, const std::string& commandText, std::size_t bytes) {
   try {
-    return post(std::move(job), bytes).get();
+    return post(
+               [this, job = std::move(job)] {
+                 const graph::Engine::CallerScope as(engine_, caller_);
+                 return job();
+               },
+               bytes)
+        .get();
   } catch (const std::exception& error) {
     throw CorbaServer::CommandFailed(errorText(error, commandText).c_str());
   }
@@ -90,7 +100,8 @@ void CommandServant::run(const CharSeq& cmd) {
   const std::size_t bytes = text.size();
   try {
     engine_.post(
-        [&interpreter = interpreter_, text = std::move(text)] {
+        [&engine = engine_, &interpreter = interpreter_, caller = caller_, text = std::move(text)] {
+          const graph::Engine::CallerScope as(engine, caller);
           try {
             interpreter.runText(text, "<coshell>");
           } catch (const std::exception& error) {
@@ -148,6 +159,7 @@ CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCo
   const std::string name = nameOf(signalNameCorba);
   int rank = -1;
   onGraph([&] {
+    engine_.checkMayChange("createOutputVectorSignal");
     rank = coshellEntity(engine_, entityName_).createOutputVectorSignal(name);
     return std::string();
   });
@@ -158,6 +170,7 @@ CORBA::Long CommandServant::createInputVectorSignal(const CharSeq& signalNameCor
   const std::string name = nameOf(signalNameCorba);
   int rank = -1;
   onGraph([&] {
+    engine_.checkMayChange("createInputVectorSignal");
     rank = coshellEntity(engine_, entityName_).createInputVectorSignal(name);
     return std::string();
   });
@@ -184,6 +197,7 @@ void CommandServant::writeOutputVectorSignal(CORBA::Long signalRank, const Doubl
   const graph::Vector v =
       Eigen::Map<const graph::Vector>(value.get_buffer(), static_cast<Eigen::Index>(value.length()));
   onGraph([&] {
+    engine_.checkMayChange("writeOutputVectorSignal");
     coshellEntity(engine_, entityName_).writeOutputVectorSignal(signalRank, v);
     return std::string();
   });

@@ -20,8 +20,9 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   using DoubleSeq = CorbaServer::SOT_Server_Command::DoubleSeq;
   using DoubleSeq_var = CorbaServer::SOT_Server_Command::DoubleSeq_var;
 
+  // `caller`: Operator (sot/coshell) or Observer (sot/coshell-observer), for every command it runs.
   CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
-                 std::string entityName);
+                 std::string entityName, graph::Caller caller = graph::Caller::Operator);
 
   void run(const CharSeq& cmd) override;
   void runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) override;
@@ -43,6 +44,7 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   std::shared_ptr<VectorProbes> probes_;  // the coshell entity's, once a read found it
   std::function<void()> wake_;
   std::string entityName_;
+  graph::Caller caller_;
 };
 
 }  // namespace sot::coshell

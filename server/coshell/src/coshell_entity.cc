@@ -1,4 +1,5 @@
 #include <sot/coshell/coshell_entity.hh>
+#include <sot/graph/access_policy.hh>
 #include <sot/graph/engine.hh>
 #include <sot/graph/pool.hh>
 
@@ -24,17 +25,30 @@ bool VectorProbes::read(const std::string& path, const graph::Engine& engine, gr
 }
 
 CoshellEntity::CoshellEntity(std::string name) : graph::Entity(std::move(name)) {
-  addCommand("probes", {}, "list the signals readVector answers from a copy taken each tick",
-             [this](const graph::CommandArgs&) {
-               std::lock_guard lock(probes_->mutex_);
-               std::string text;
-               for (const VectorProbes::Probe& probe : probes_->probes_) {
-                 text += probe.path + " (" + probe.input->name() + "): " + std::to_string(probe.answered) +
-                         " reads answered from the copy, " + std::to_string(probe.missed) + " through the loop" +
-                         (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
-               }
-               return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
-             });
+  addCommand(
+      "probes", {}, "list the signals readVector answers from a copy taken each tick",
+      [this](const graph::CommandArgs&) {
+        std::lock_guard lock(probes_->mutex_);
+        std::string text;
+        for (const VectorProbes::Probe& probe : probes_->probes_) {
+          text += probe.path + " (" + probe.input->name() + "): " + std::to_string(probe.answered) +
+                  " reads answered from the copy, " + std::to_string(probe.missed) + " through the loop" +
+                  (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
+        }
+        return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
+      },
+      graph::Effect::Reads);
+  addCommand(
+      "policy", {}, "what clients may read, write and load, and what this caller is",
+      [this](const graph::CommandArgs&) {
+        const graph::Caller caller = engine().caller();
+        return engine().accessPolicy().describe() + "this caller: " +
+               (caller == graph::Caller::Observer   ? "an observer (reads only)"
+                : caller == graph::Caller::Operator ? "an operator (bound by the policy)"
+                                                    : "the process itself (not bound by the policy)") +
+               "\n";
+      },
+      graph::Effect::Reads);
 }
 
 CoshellEntity::~CoshellEntity() {

@@ -18,7 +18,15 @@ struct CoshellServer::Impl {
   PortableServer::POA_var poa;
   CosNaming::NamingContext_var naming;
   CORBA::Object_var reference;
+  CORBA::Object_var observerReference;
   bool running = false;
+
+  CORBA::Object_var activate(graph::Caller caller) {
+    auto* servant = new CommandServant(engine, interpreter, options.wake, options.entityName, caller);
+    PortableServer::ObjectId_var id = poa->activate_object(servant);
+    servant->_remove_ref();  // the POA holds it from now on
+    return poa->id_to_reference(id);
+  }
 
   void destroyPoa() {
     if (CORBA::is_nil(poa)) return;
@@ -29,7 +37,7 @@ struct CoshellServer::Impl {
 };
 
 CoshellServer::CoshellServer(graph::Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options)
-    : impl_(new Impl{engine, interpreter, std::move(options), {}, {}, {}, {}, false}) {}
+    : impl_(new Impl{engine, interpreter, std::move(options), {}, {}, {}, {}, {}, false}) {}
 
 CoshellServer::~CoshellServer() {
   try {
@@ -62,10 +70,8 @@ void CoshellServer::start() {
     CORBA::PolicyList noPolicies;
     const std::string poaName = "sot-coshell-" + std::to_string(serverCount++);
     d.poa = root->create_POA(poaName.c_str(), manager, noPolicies);
-    auto* servant = new CommandServant(d.engine, d.interpreter, d.options.wake, entityName);
-    PortableServer::ObjectId_var id = d.poa->activate_object(servant);
-    servant->_remove_ref();  // the POA holds it from now on
-    d.reference = d.poa->id_to_reference(id);
+    d.reference = d.activate(graph::Caller::Operator);
+    if (!d.options.observerNamePath.empty()) d.observerReference = d.activate(graph::Caller::Observer);
     manager->activate();
   } catch (const CORBA::Exception& error) {
     d.destroyPoa();
@@ -75,6 +81,7 @@ void CoshellServer::start() {
     try {
       d.naming = namingRoot(d.orb, d.options.namingService);
       bindName(d.naming, d.options.namePath, d.reference);
+      if (!CORBA::is_nil(d.observerReference)) bindName(d.naming, d.options.observerNamePath, d.observerReference);
     } catch (...) {
       d.destroyPoa();
       throw;
@@ -88,11 +95,16 @@ void CoshellServer::stop() {
   if (!d.running) return;
   d.running = false;
   if (!CORBA::is_nil(d.naming)) {
-    try {
-      unbindNameOf(d.naming, d.options.namePath, d.reference);
-    } catch (const CorbaError& error) {
-      std::cerr << "coshell: " << error.what() << std::endl;
-    }
+    const auto unbind = [&d](const std::vector<std::string>& path, CORBA::Object_ptr reference) {
+      if (CORBA::is_nil(reference)) return;
+      try {
+        unbindNameOf(d.naming, path, reference);
+      } catch (const CorbaError& error) {
+        std::cerr << "coshell: " << error.what() << std::endl;
+      }
+    };
+    unbind(d.options.namePath, d.reference);
+    unbind(d.options.observerNamePath, d.observerReference);
   }
   d.destroyPoa();
   d.engine.execute([&d] {
@@ -101,10 +113,17 @@ void CoshellServer::stop() {
   });
 }
 
-std::string CoshellServer::ior() const {
-  if (CORBA::is_nil(impl_->reference)) return {};
-  CORBA::String_var text = impl_->orb->object_to_string(impl_->reference);
+namespace {
+
+std::string referenceText(CORBA::ORB_ptr orb, CORBA::Object_ptr reference) {
+  if (CORBA::is_nil(reference)) return {};
+  CORBA::String_var text = orb->object_to_string(reference);
   return std::string(text.in());
 }
+
+}  // namespace
+
+std::string CoshellServer::ior() const { return referenceText(impl_->orb, impl_->reference); }
+std::string CoshellServer::observerIor() const { return referenceText(impl_->orb, impl_->observerReference); }
 
 }  // namespace sot::coshell

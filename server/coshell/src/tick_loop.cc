@@ -13,8 +13,9 @@ namespace {
 class LoopEntity final : public graph::Entity {
  public:
   explicit LoopEntity(TickLoop& loop) : graph::Entity("loop") {
-    addCommand("stats", {}, "print the tick periods measured since the last reset (microseconds)",
-               [&loop](const graph::CommandArgs&) { return formatStatistics(loop.statistics()); });
+    addCommand(
+        "stats", {}, "print the tick periods measured since the last reset (microseconds)",
+        [&loop](const graph::CommandArgs&) { return formatStatistics(loop.statistics()); }, graph::Effect::Reads);
     addCommand("resetStats", {}, "start a new measurement of the tick periods", [&loop](const graph::CommandArgs&) {
       loop.resetStatistics();
       return std::string();

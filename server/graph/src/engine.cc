@@ -1,3 +1,4 @@
+#include <sot/graph/access_policy.hh>
 #include <sot/graph/engine.hh>
 #include <sot/graph/value_text.hh>
 
@@ -11,13 +12,16 @@ namespace {
 class EngineEntity final : public Entity {
  public:
   explicit EngineEntity(Engine& engine) : Entity("engine") {
-    addCommand("time", {}, "print the current tick",
-               [&engine](const CommandArgs&) { return std::to_string(engine.time()) + "\n"; });
-    addCommand("dt", {{"SECONDS", ArgKind::Number, true}}, "print, or set, the control period in seconds",
-               [&engine](const CommandArgs& args) {
-                 if (args.has(0)) engine.setDt(args.number(0));
-                 return formatNumber(engine.dt()) + "\n";
-               });
+    addCommand(
+        "time", {}, "print the current tick",
+        [&engine](const CommandArgs&) { return std::to_string(engine.time()) + "\n"; }, Effect::Reads);
+    addCommand(
+        "dt", {{"SECONDS", ArgKind::Number, true}}, "print, or set, the control period in seconds",
+        [&engine](const CommandArgs& args) {
+          if (args.has(0)) engine.setDt(args.number(0));
+          return formatNumber(engine.dt()) + "\n";
+        },
+        Effect::ReadsWithoutArgs);
     addCommand("tick", {{"N", ArgKind::Integer, true}},
                "advance the clock N ticks (default 1); refused while a control loop owns the engine",
                [&engine](const CommandArgs& args) {
@@ -28,26 +32,43 @@ class EngineEntity final : public Entity {
                  for (long i = 0; i < n; ++i) engine.tick();
                  return std::string();
                });
-    addCommand("jobBudget", {{"MICROSECONDS", ArgKind::Integer, true}},
-               "print, or set, how long a tick may spend on queued commands before leaving the rest to the next",
-               [&engine](const CommandArgs& args) {
-                 if (args.has(0)) {
-                   const long us = args.integer(0);
-                   if (us < 0 || us > 1000000)
-                     throw GraphError("engine.jobBudget: expected 0 to 1000000 microseconds, got " + args.text(0));
-                   engine.setJobBudget(std::chrono::microseconds(us));
-                 }
-                 return std::to_string(engine.jobBudget().count()) + "\n";
-               });
-    addCommand("errors", {}, "print the number of tick errors and the last one", [&engine](const CommandArgs&) {
-      return std::to_string(engine.tickErrors()) + (engine.tickErrors() ? ": " + engine.lastTickError() : "") + "\n";
-    });
+    addCommand(
+        "jobBudget", {{"MICROSECONDS", ArgKind::Integer, true}},
+        "print, or set, how long a tick may spend on queued commands before leaving the rest to the next",
+        [&engine](const CommandArgs& args) {
+          if (args.has(0)) {
+            const long us = args.integer(0);
+            if (us < 0 || us > 1000000)
+              throw GraphError("engine.jobBudget: expected 0 to 1000000 microseconds, got " + args.text(0));
+            engine.setJobBudget(std::chrono::microseconds(us));
+          }
+          return std::to_string(engine.jobBudget().count()) + "\n";
+        },
+        Effect::ReadsWithoutArgs);
+    addCommand(
+        "errors", {}, "print the number of tick errors and the last one",
+        [&engine](const CommandArgs&) {
+          return std::to_string(engine.tickErrors()) + (engine.tickErrors() ? ": " + engine.lastTickError() : "") +
+                 "\n";
+        },
+        Effect::Reads);
   }
 };
 
+// Where relative paths are opened from; a deleted working directory allows a client nothing.
+std::filesystem::path workingDirectory() {
+  std::error_code error;
+  std::filesystem::path directory = std::filesystem::current_path(error);
+  return error ? std::filesystem::path("/nonexistent-working-directory") : directory;
+}
+
 }  // namespace
 
-Engine::Engine() : pool_(std::make_unique<Pool>(*this)) { pool_->add(std::make_unique<EngineEntity>(*this), "Engine"); }
+Engine::Engine()
+    : accessPolicy_(std::make_unique<AccessPolicy>(AccessPolicy::clientDefaults(workingDirectory()))),
+      pool_(std::make_unique<Pool>(*this)) {
+  pool_->add(std::make_unique<EngineEntity>(*this), "Engine");
+}
 
 Engine::~Engine() {
   {
@@ -67,6 +88,30 @@ void Engine::setDt(double dt) {
     throw GraphError("dt is fixed at " + formatNumber(dt_) + " s while a control loop ticks this engine");
   }
   dt_ = dt;
+}
+
+void Engine::setAccessPolicy(AccessPolicy policy) {
+  std::lock_guard graph(graphMutex_);
+  *accessPolicy_ = std::move(policy);
+}
+
+void Engine::checkRead(const std::string& path, std::string_view command) const {
+  if (caller_ != Caller::Local) accessPolicy_->checkRead(path, command);
+}
+
+void Engine::checkWrite(const std::string& path, std::string_view command) const {
+  if (caller_ != Caller::Local) accessPolicy_->checkWrite(path, command);
+}
+
+void Engine::checkPluginPath(const std::string& path) const {
+  if (caller_ != Caller::Local) accessPolicy_->checkPluginPath(path);
+}
+
+void Engine::checkMayChange(std::string_view what) const {
+  if (caller_ != Caller::Observer) return;
+  throw GraphError(std::string(what) +
+                   ": an observer only reads (get, help, and the commands that change nothing); commands that change "
+                   "the graph or the robot come from an operator (sot/coshell)");
 }
 
 void Engine::setJobBudget(std::chrono::microseconds budget) {

@@ -20,12 +20,15 @@ std::string Command::usage() const {
 }
 
 Entity::Entity(std::string name) : name_(std::move(name)) {
-  addCommand("help", {}, "list the commands and signals of this entity",
-             [this](const CommandArgs&) { return helpText(); });
-  addCommand("signals", {}, "list the signals with their type and direction",
-             [this](const CommandArgs&) { return signalsText(); });
-  addCommand("print", {}, "print the current value of every signal",
-             [this](const CommandArgs&) { return printText(); });
+  addCommand(
+      "help", {}, "list the commands and signals of this entity", [this](const CommandArgs&) { return helpText(); },
+      Effect::Reads);
+  addCommand(
+      "signals", {}, "list the signals with their type and direction",
+      [this](const CommandArgs&) { return signalsText(); }, Effect::Reads);
+  addCommand(
+      "print", {}, "print the current value of every signal", [this](const CommandArgs&) { return printText(); },
+      Effect::Reads);
 }
 
 Entity::~Entity() {
@@ -62,10 +65,10 @@ const Command* Entity::findCommand(std::string_view name) const {
 }
 
 void Entity::addCommand(std::string name, std::vector<ArgSpec> args, std::string help,
-                        std::function<std::string(const CommandArgs&)> run) {
+                        std::function<std::string(const CommandArgs&)> run, Effect effect) {
   commands_.erase(std::remove_if(commands_.begin(), commands_.end(), [&](const Command& c) { return c.name == name; }),
                   commands_.end());
-  commands_.push_back(Command{std::move(name), std::move(args), std::move(help), std::move(run)});
+  commands_.push_back(Command{std::move(name), std::move(args), std::move(help), std::move(run), effect});
 }
 
 std::string Entity::runCommand(std::string_view name, std::span<const std::string> args) {
@@ -97,6 +100,7 @@ std::string Entity::runCommand(std::string_view name, std::span<const std::strin
                      " argument" + (most == 1 && !unbounded ? "" : "s") + ", got " + std::to_string(args.size()) +
                      " (usage: " + command->usage() + ")");
   }
+  if (inPool() && command->changesWith(args.size())) engine().checkMayChange(where);
   CommandArgs checked(*this, *command, args);
   for (std::size_t i = 0; i < args.size() && i < command->args.size(); ++i) {
     switch (command->args[i].kind) {

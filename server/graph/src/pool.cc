@@ -37,20 +37,30 @@ void writeRegularFile(const std::string& path, const std::string& text, const st
 class PoolEntity final : public Entity {
  public:
   explicit PoolEntity(Pool& pool) : Entity("pool") {
-    addCommand("list", {}, "list every entity with its class", [&pool](const CommandArgs&) {
-      std::string text;
-      for (const Entity* e : pool.entities()) text += e->name() + " (" + e->className() + ")\n";
-      return text;
-    });
-    addCommand("listFeature", {}, "list the features", [&pool](const CommandArgs&) { return listOf(pool, "feature"); });
-    addCommand("listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, "task"); });
-    addCommand("listClasses", {}, "list the entity classes that can be created", [](const CommandArgs&) {
-      std::string text;
-      for (const std::string& c : ClassRegistry::instance().classNames()) text += c + "\n";
-      return text;
-    });
+    addCommand(
+        "list", {}, "list every entity with its class",
+        [&pool](const CommandArgs&) {
+          std::string text;
+          for (const Entity* e : pool.entities()) text += e->name() + " (" + e->className() + ")\n";
+          return text;
+        },
+        Effect::Reads);
+    addCommand(
+        "listFeature", {}, "list the features", [&pool](const CommandArgs&) { return listOf(pool, "feature"); },
+        Effect::Reads);
+    addCommand(
+        "listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, "task"); }, Effect::Reads);
+    addCommand(
+        "listClasses", {}, "list the entity classes that can be created",
+        [](const CommandArgs&) {
+          std::string text;
+          for (const std::string& c : ClassRegistry::instance().classNames()) text += c + "\n";
+          return text;
+        },
+        Effect::Reads);
     addCommand("writegraph", {{"FILE", ArgKind::Text}}, "write the graph as Graphviz dot to FILE",
                [&pool](const CommandArgs& args) {
+                 pool.engine().checkWrite(args.text(0), "pool.writegraph");
                  writeRegularFile(args.text(0), pool.graphviz(), "pool.writegraph");
                  return std::string();
                });

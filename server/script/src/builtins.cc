@@ -115,6 +115,7 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
   const std::size_t count = w.size() - 1;
   if (count < builtin.minArgs || count > builtin.maxArgs) throw graph::GraphError(arityError(builtin, count));
   const std::string_view name = builtin.name;
+  if (name != "get" && name != "help") engine_.checkMayChange(name);
   graph::Pool& pool = engine_.pool();
   if (name == "loadPlugin" || name == "unloadPlugin") {
     constexpr std::size_t kLongestPath = 4096;
@@ -122,6 +123,7 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
       throw graph::GraphError(std::string(name) + ": no plugin " + quotedWord(w[1].text));
     }
     if (name == "loadPlugin") {
+      engine_.checkPluginPath(w[1].text);
       engine_.plugins().load(w[1].text);
     } else {
       engine_.plugins().unload(w[1].text, pool);
@@ -174,6 +176,7 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
     if (w[1].text.empty()) throw graph::GraphError("run: empty file name");
     const bool relative = file.is_relative() && !folder.empty();
     const std::filesystem::path path = relative ? (folder / file).lexically_normal() : file;
+    engine_.checkRead(path.string(), "run");
     runFile_(path, relative ? path.string() : w[1].text, out);
   } else if (name == "help") {
     out += help(w);

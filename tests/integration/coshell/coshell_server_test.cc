@@ -217,7 +217,7 @@ TEST_F(CoshellServerTest, MalformedCommandsAreErrorsAndTheServerLives) {
       {"new VectorSource", "new: expected 2 arguments, got 1"},
       {"new VectorSource 1bad", "invalid entity name '1bad'"},
       {"set literal.value [3](1,2", "bad vector literal '[3](1,2': expected ','"},
-      {"loadPlugin /no/such/plugin.so", "loadPlugin: no file '/no/such/plugin.so'"},
+      {"loadPlugin /no/such/plugin.so", "loadPlugin: a client loads plugins by name, from the plugin directories"},
       {"destroy pool", "entity 'pool' is built in and cannot be destroyed"},
       {"compute", "compute: expected 1 or 2 arguments, got 0"},
       {"get .", "'.' is not a signal: expected ENTITY.SIGNAL"},

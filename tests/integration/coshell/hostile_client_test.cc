@@ -28,12 +28,15 @@ class HostileClientTest : public ::testing::Test {
  protected:
   void SetUp() override {
     name_ = std::string("test/") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    server_ = std::make_unique<SotServerProcess>(name_);
-    client_ = std::make_unique<CoshellClient>(clientOptions(name_));
     folder_ =
         std::filesystem::temp_directory_path() / ("sot-hostile-" + std::to_string(::getpid()) + "-" +
                                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(folder_);
+    std::filesystem::create_directories(folder_ / "allowed");
+    std::filesystem::create_directories(folder_ / "elsewhere");
+    // Clients may read and write the test's folder/allowed, besides the defaults.
+    server_ = std::make_unique<SotServerProcess>(
+        name_, std::vector<std::string>{"--allow-read", allowed(), "--allow-write", allowed()});
+    client_ = std::make_unique<CoshellClient>(clientOptions(name_));
     client_->runAndRead("new VectorSource honest");
   }
   void TearDown() override {
@@ -76,6 +79,9 @@ class HostileClientTest : public ::testing::Test {
     EXPECT_EQ(client_->runAndRead("get honest.out"), value + "\n") << what;
   }
 
+  std::string allowed() const { return (folder_ / "allowed").string(); }
+  std::string elsewhere() const { return (folder_ / "elsewhere").string(); }
+
   std::string name_;
   std::unique_ptr<SotServerProcess> server_;
   std::unique_ptr<CoshellClient> client_;
@@ -111,14 +117,19 @@ TEST_F(HostileClientTest, OversizedInputIsRefusedBeforeItReachesTheLoop) {
 }
 
 TEST_F(HostileClientTest, AFifoOrADeviceIsNeverWrittenFromTheLoop) {
-  const std::string fifo = (folder_ / "graph.fifo").string();
+  const std::string fifo = allowed() + "/graph.fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   expectTheLoopKeptItsPeriodThrough(
       [&] {
+        // In an allowed directory, a FIFO is refused without waiting for a reader...
         EXPECT_NE(refusal("pool.writegraph " + fifo).find("pool.writegraph: cannot write '" + fifo + "'"),
                   std::string::npos);
-        EXPECT_EQ(refusal("pool.writegraph /dev/zero"), "pool.writegraph: '/dev/zero' is not a regular file");
-        EXPECT_NE(refusal("run /dev/zero").find("not a regular file"), std::string::npos);
+        EXPECT_NE(refusal("run " + fifo).find("not a regular file"), std::string::npos);
+        // ...and devices are outside every directory a client may use.
+        EXPECT_EQ(refusal("pool.writegraph /dev/zero")
+                      .rfind("pool.writegraph: '/dev/zero' is outside the directories a client may write", 0),
+                  0u);
+        EXPECT_NE(refusal("run /dev/zero").find("outside the directories a client may read"), std::string::npos);
       },
       "FIFO and devices");
   EXPECT_TRUE(std::filesystem::is_fifo(fifo));
@@ -126,13 +137,13 @@ TEST_F(HostileClientTest, AFifoOrADeviceIsNeverWrittenFromTheLoop) {
 
 TEST_F(HostileClientTest, AChainOfIncludesThatMultipliesItselfIsStopped) {
   for (int level = 0; level < 30; ++level) {
-    std::ofstream(folder_ / ("level" + std::to_string(level) + ".sot"))
+    std::ofstream(folder_ / "allowed" / ("level" + std::to_string(level) + ".sot"))
         << "run level" << level + 1 << ".sot\nrun level" << level + 1 << ".sot\n";
   }
-  std::ofstream(folder_ / "level30.sot") << "engine.time\n";
+  std::ofstream(folder_ / "allowed" / "level30.sot") << "engine.time\n";
   expectTheLoopKeptItsPeriodThrough(
       [&] {
-        const std::string message = refusal("run " + (folder_ / "level0.sot").string());
+        const std::string message = refusal("run " + allowed() + "/level0.sot");
         // Some 10 us a line with its file read: the time it may hold the loop runs out first.
         EXPECT_NE(message.find("this command held the control loop for more than 3 ms: stopped here; split it"),
                   std::string::npos)
@@ -212,6 +223,69 @@ TEST_F(HostileClientTest, AFloodOfRunIsBoundedAndEveryAcceptedCommandApplied) {
   EXPECT_GT(refused.load(), 0) << "the flood never reached the queue's bound";
   RecordProperty("refused", refused.load());
   std::cout << refused.load() << " of " << kClients * kCommands << " run commands refused as busy\n";
+}
+
+TEST_F(HostileClientTest, AnOperatorTouchesOnlyWhatThePolicyAllows) {
+  std::filesystem::create_directory_symlink(folder_ / "elsewhere", folder_ / "allowed" / "link");
+  std::ofstream(folder_ / "elsewhere" / "script.sot") << "new VectorSource intruder\n";
+  expectTheLoopKeptItsPeriodThrough(
+      [&] {
+        for (const std::string& path : {elsewhere() + "/graph.dot", allowed() + "/link/graph.dot",
+                                        allowed() + "/../elsewhere/graph.dot", std::string("/etc/sot-test.dot")}) {
+          EXPECT_NE(refusal("pool.writegraph " + path).find("is outside the directories a client may write"),
+                    std::string::npos)
+              << path;
+        }
+        EXPECT_NE(refusal("run " + elsewhere() + "/script.sot").find("outside the directories a client may read"),
+                  std::string::npos);
+        EXPECT_NE(refusal("run " + allowed() + "/link/script.sot").find("outside the directories a client may read"),
+                  std::string::npos);
+        EXPECT_NE(refusal("loadPlugin " + elsewhere() + "/evil.so").find("a client loads plugins by name"),
+                  std::string::npos);
+      },
+      "access policy");
+  EXPECT_EQ(client_->runAndRead("pool.writegraph " + allowed() + "/graph.dot"), "");
+  EXPECT_TRUE(std::filesystem::is_regular_file(folder_ / "allowed" / "graph.dot"));
+  std::vector<std::string> written;
+  for (const auto& entry : std::filesystem::directory_iterator(folder_ / "elsewhere")) {
+    written.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(written, std::vector<std::string>{"script.sot"})
+      << "nothing may be written outside the allowed directories";
+  EXPECT_FALSE(std::filesystem::exists("/etc/sot-test.dot"));
+  EXPECT_EQ(client_->runAndRead("pool.list").find("intruder"), std::string::npos);
+  const std::string policy = client_->runAndRead("coshell.policy");
+  EXPECT_NE(policy.find("write: "), std::string::npos) << policy;
+  EXPECT_NE(policy.find(allowed()), std::string::npos) << policy;
+  EXPECT_NE(policy.find("this caller: an operator"), std::string::npos) << policy;
+}
+
+TEST_F(HostileClientTest, AnObserverReadsAndChangesNothing) {
+  client_->runAndRead("set honest.value [2](1,2)");
+  CoshellClient observer(clientOptions(name_ + "-observer"));
+  expectTheLoopKeptItsPeriodThrough(
+      [&] {
+        EXPECT_EQ(observer.readVector("honest.out"), (std::vector<double>{1, 2}));
+        EXPECT_EQ(observer.runAndRead("get honest.out"), "[2](1,2)\n");
+        EXPECT_NE(observer.runAndRead("pool.list").find("honest (VectorSource)"), std::string::npos);
+        EXPECT_NE(observer.runAndRead("coshell.policy").find("this caller: an observer"), std::string::npos);
+        for (const std::string& change : {std::string("set honest.value [2](3,4)"), std::string("destroy honest"),
+                                          std::string("new VectorSource x"), std::string("engine.jobBudget 1"),
+                                          std::string("pool.writegraph ") + allowed() + "/observed.dot"}) {
+          try {
+            observer.runAndRead(change);
+            ADD_FAILURE() << change << " was accepted from an observer";
+          } catch (const CommandError& error) {
+            EXPECT_NE(std::string(error.what()).find("an observer only reads"), std::string::npos) << error.what();
+          }
+        }
+        EXPECT_THROW(observer.createOutputVectorSignal("observed"), CommandError);
+        observer.run("destroy honest");  // refused on the server's side: run reports nothing
+      },
+      "observer");
+  // The honest command after it found `honest` (the observer's `destroy` was not applied).
+  EXPECT_EQ(client_->runAndRead("engine.jobBudget"), "1000\n");
+  EXPECT_FALSE(std::filesystem::exists(folder_ / "allowed" / "observed.dot"));
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
                           source("simulator/scenes/case-study.scene"), "--duration", std::to_string(kDuration + 10),
                           "--log", logPath, "--controller", binary("lib/sot-openhrp-controller.so"),
                           "--controller-option", "script=" + source("scripts/case-study.sot"), "--controller-option",
+                          "allow-write=" + directory.path().string(), "--controller-option",
                           "naming=" + naming.hostPort()});
   ChildProcess decision({binary("bin/sot-decision"), "--naming", naming.hostPort(), "--person", "1.2,0,180",
                          "--distance", "0.5", "--interaction-script", source("scripts/interact.sot"),

@@ -30,6 +30,7 @@ TEST(CaseStudyChecks, SeeTheFeetSlideOnASlipperyFloor) {
                           source("tests/scenario/case_study/slippery-floor.scene"), "--duration", "60", "--log",
                           logPath, "--controller", binary("lib/sot-openhrp-controller.so"), "--controller-option",
                           "script=" + source("scripts/case-study.sot"), "--controller-option",
+                          "allow-write=" + directory.path().string(), "--controller-option",
                           "naming=" + naming.hostPort()});
   const coshell::OrbArguments orb =
       coshell::splitOrbArguments({"test", "--naming", naming.hostPort()}, coshell::OrbRole::Client);

@@ -114,8 +114,9 @@ class RemoteControllerScenario : public ::testing::Test {
 };
 
 TEST_F(RemoteControllerScenario, StandsReachesAndOutlivesKilledCoshellClients) {
-  ChildProcess controller(
-      {binary("bin/sot-controller"), "--naming", naming.hostPort(), "--script", source("scripts/hrp2-init.sot")});
+  ChildProcess controller({binary("bin/sot-controller"), "--naming", naming.hostPort(), "--script",
+                           source("scripts/hrp2-init.sot"), "--allow-read",
+                           source("scripts")});  // the client runs scripts/reach-right-wrist.sot
   ASSERT_TRUE(controller.waitForOutput("controller registered as sot/sot-controller", 30s)) << controller.output();
   const std::string logPath = (directory.path() / "run.csv").string();
   ChildProcess simulator({binary("bin/sot-simulator"), "--naming", naming.hostPort(), "--remote-controller",

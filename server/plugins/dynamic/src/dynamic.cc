@@ -1,5 +1,6 @@
 #include <sot/dynamic/dynamic.hh>
 
+#include <sot/graph/engine.hh>
 #include <sot/graph/factory.hh>
 #include <sot/graph/pool.hh>
 #include <sot/graph/suggest.hh>
@@ -113,12 +114,15 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
                destroyOpPoint(args.text(0));
                return std::string();
              });
-  addCommand("opPoints", {}, "list the op points: name, what was asked, frame",
-             [this](const graph::CommandArgs&) { return listOpPoints(); });
-  addCommand("model", {}, "describe the loaded model: file, state size, joints, frames, mass",
-             [this](const graph::CommandArgs&) { return describeModel(); });
-  addCommand("computations", {}, "how many times each output was computed (forward kinematics included)",
-             [this](const graph::CommandArgs&) { return computationCounts(); });
+  addCommand(
+      "opPoints", {}, "list the op points: name, what was asked, frame",
+      [this](const graph::CommandArgs&) { return listOpPoints(); }, graph::Effect::Reads);
+  addCommand(
+      "model", {}, "describe the loaded model: file, state size, joints, frames, mass",
+      [this](const graph::CommandArgs&) { return describeModel(); }, graph::Effect::Reads);
+  addCommand(
+      "computations", {}, "how many times each output was computed (forward kinematics included)",
+      [this](const graph::CommandArgs&) { return computationCounts(); }, graph::Effect::Reads);
 }
 
 Dynamic::~Dynamic() {
@@ -167,7 +171,10 @@ std::string Dynamic::load(const std::string& fileOrModel) {
   const std::string where = name() + ".load: ";
   std::unique_ptr<Robot> loaded;
   try {
-    const std::string file = model::isModelName(fileOrModel) ? model::findModel(fileOrModel) : fileOrModel;
+    // A model by name comes from the model directories, which the process chose; a file is the client's.
+    const bool byName = model::isModelName(fileOrModel);
+    if (!byName && inPool()) engine().checkRead(fileOrModel, name() + ".load");
+    const std::string file = byName ? model::findModel(fileOrModel) : fileOrModel;
     loaded = std::make_unique<Robot>(model::loadUrdf(file));
   } catch (const std::exception& e) {
     throw graph::GraphError(where + e.what() + (robot_ ? "; the previous model is kept" : ""));

@@ -41,11 +41,13 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
                throw graph::GraphError(this->name() +
                                        ".add: a TaskForce has no features; plug force, position, Jq and inertia");
              });
-  addCommand("frame", {{"local|world", graph::ArgKind::Text, true}},
-             "print, or set, the frame in which Jq is expressed", [this](const graph::CommandArgs& args) {
-               if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
-               return core::jacobianFrameText(frame_);
-             });
+  addCommand(
+      "frame", {{"local|world", graph::ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
+        return core::jacobianFrameText(frame_);
+      },
+      graph::Effect::ReadsWithoutArgs);
   addCommand("calibrate", {{"add", graph::ArgKind::Text, true}},
              "take the wrench read now, nothing touching the hand, as the hand's own; with add, as one more sample "
              "(three orientations make its torque exact at every orientation)",
@@ -64,8 +66,9 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
     reset();
     return std::string();
   });
-  addCommand("status", {}, "wrench, velocity, saturation, calibration, or why the last tick failed",
-             [this](const graph::CommandArgs&) { return statusText(); });
+  addCommand(
+      "status", {}, "wrench, velocity, saturation, calibration, or why the last tick failed",
+      [this](const graph::CommandArgs&) { return statusText(); }, graph::Effect::Reads);
 }
 
 void TaskForce::setJacobianFrame(JacobianFrame frame) {

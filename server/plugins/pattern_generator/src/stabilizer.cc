@@ -89,13 +89,16 @@ Stabilizer::Stabilizer(const std::string& name) : graph::Entity(name) {
     ankleoffsets.invalidate();
     return std::string();
   });
-  addCommand("parameters", {}, "the current settings", [this](const graph::CommandArgs&) {
-    const AnkleDampingControl::Parameters& p = control_.parameters();
-    return std::string(on_ ? "on" : "off") + ": gain " + graph::formatNumber(p.gain) + " 1/s, dead band " +
-           graph::formatNumber(p.deadBand) + " m, leak " + graph::formatNumber(p.leakTime) + " s, filter " +
-           graph::formatNumber(p.filterTime) + " s, weight " + graph::formatNumber(p.weight) + " N, max angle " +
-           graph::formatNumber(p.maxAngle) + " rad\n";
-  });
+  addCommand(
+      "parameters", {}, "the current settings",
+      [this](const graph::CommandArgs&) {
+        const AnkleDampingControl::Parameters& p = control_.parameters();
+        return std::string(on_ ? "on" : "off") + ": gain " + graph::formatNumber(p.gain) + " 1/s, dead band " +
+               graph::formatNumber(p.deadBand) + " m, leak " + graph::formatNumber(p.leakTime) + " s, filter " +
+               graph::formatNumber(p.filterTime) + " s, weight " + graph::formatNumber(p.weight) + " N, max angle " +
+               graph::formatNumber(p.maxAngle) + " rad\n";
+      },
+      graph::Effect::Reads);
 }
 
 void Stabilizer::advance(graph::Time t) {

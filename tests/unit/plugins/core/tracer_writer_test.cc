@@ -162,7 +162,8 @@ TEST_F(TracerWriterTest, AFileThatCannotBeOpenedIsAnErrorOfQueue) {
     writer.queue("/nonexistent-folder/t.csv", "time", nullptr);
     FAIL() << "queue did not throw";
   } catch (const graph::GraphError& e) {
-    EXPECT_EQ(std::string(e.what()), "tracer.dump: cannot write '/nonexistent-folder/t.csv'");
+    EXPECT_EQ(std::string(e.what()),
+              "tracer.dump: cannot write '/nonexistent-folder/t.csv': No such file or directory");
   }
   EXPECT_EQ(writer.wait(), "no dump under way\n");
 }

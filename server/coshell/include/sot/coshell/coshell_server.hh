@@ -1,4 +1,5 @@
-// The coshell: the SOT_Server_Command servant over an engine, registered in the naming service.
+// The coshell: the SOT_Server_Command servants over an engine, registered in the naming service:
+// one for operators (sot/coshell), one for observers (sot/coshell-observer, read only).
 //
 // A host process (sot-server, the robot controller) owns one:
 //
@@ -24,8 +25,11 @@ struct CoshellServerOptions {
   std::vector<std::string> orbArguments;
   // Where the naming service is, for messages.
   std::string namingService = "the configured NameService";
-  // Where the servant is bound; empty: not registered (reach it through ior()).
+  // Where the operator servant is bound; empty: not registered (reach it through ior()).
   std::vector<std::string> namePath{"sot", "coshell"};
+  // Where the observer servant is bound: a client there reads (readVector, get, help, lists,
+  // display) and changes nothing. Empty: no observer servant.
+  std::vector<std::string> observerNamePath{"sot", "coshell-observer"};
   // Called after each job is posted, so that the loop owning the engine runs it without waiting
   // for its next tick (TickLoop::wake). May be empty when the loop polls.
   std::function<void()> wake;
@@ -48,8 +52,9 @@ class CoshellServer {
   void stop();
   bool running() const;
 
-  // The servant's reference as text ("IOR:..."), for clients that do not use the naming service.
+  // The servants' references as text ("IOR:..."), for clients that do not use the naming service.
   std::string ior() const;
+  std::string observerIor() const;
 
  private:
   struct Impl;

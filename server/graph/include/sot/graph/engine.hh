@@ -12,9 +12,17 @@
 #include <future>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sot::graph {
+
+class AccessPolicy;
+
+// Whom the graph runs a command for. The process's own scripts (its command line, an init
+// script, sot-shell) may do anything; a coshell client is bound by the engine's access policy,
+// and an observer client also runs only commands that change nothing.
+enum class Caller { Local, Operator, Observer };
 
 class Engine {
  public:
@@ -59,6 +67,31 @@ class Engine {
   // Convenience: post and wait.
   std::string execute(Job job);
 
+  // The policy for operator and observer clients (AccessPolicy::clientDefaults of the working
+  // directory until set). Set it before clients are served.
+  const AccessPolicy& accessPolicy() const { return *accessPolicy_; }
+  void setAccessPolicy(AccessPolicy policy);
+  // Whom the command being run is for (graph thread only); Local outside any CallerScope.
+  Caller caller() const { return caller_; }
+  class CallerScope {
+   public:
+    CallerScope(Engine& engine, Caller caller) : engine_(engine), previous_(engine.caller_) { engine.caller_ = caller; }
+    ~CallerScope() { engine_.caller_ = previous_; }
+    CallerScope(const CallerScope&) = delete;
+    CallerScope& operator=(const CallerScope&) = delete;
+
+   private:
+    Engine& engine_;
+    Caller previous_;
+  };
+  // What a command may touch, for the caller of the moment: each throws GraphError when the
+  // policy forbids it, and does nothing for a Local caller.
+  void checkRead(const std::string& path, std::string_view command) const;
+  void checkWrite(const std::string& path, std::string_view command) const;
+  void checkPluginPath(const std::string& path) const;
+  // Throws for an observer: `what` changes the graph or the robot.
+  void checkMayChange(std::string_view what) const;
+
   // Held by the thread that ticks in a loop; while it lives, posted jobs wait for the next tick.
   class LoopOwnership {
    public:
@@ -99,6 +132,8 @@ class Engine {
   void addTicking(Entity* entity);
   void removeTicking(Entity* entity);
 
+  std::unique_ptr<AccessPolicy> accessPolicy_;
+  Caller caller_ = Caller::Local;
   PluginLoader plugins_;  // declared first: destroyed after the entities of its classes
   std::unique_ptr<Pool> pool_;
   std::atomic<Time> time_{0};

@@ -31,12 +31,24 @@ struct ArgSpec {
   bool optional = false;
 };
 
+// Whether a command may change the graph or the robot: an observer client runs only those that
+// do not (Engine::checkMayChange).
+enum class Effect {
+  Changes,
+  Reads,             // never changes anything (list, display)
+  ReadsWithoutArgs,  // a getter without arguments, a setter with them (engine.dt)
+};
+
 struct Command {
   std::string name;
   std::vector<ArgSpec> args;
   std::string help;  // one line
   std::function<std::string(const CommandArgs&)> run;
+  Effect effect = Effect::Changes;
   std::string usage() const;
+  bool changesWith(std::size_t argumentCount) const {
+    return effect == Effect::Changes || (effect == Effect::ReadsWithoutArgs && argumentCount > 0);
+  }
 };
 
 class Entity {
@@ -94,7 +106,7 @@ class Entity {
 
  protected:
   void addCommand(std::string name, std::vector<ArgSpec> args, std::string help,
-                  std::function<std::string(const CommandArgs&)> run);
+                  std::function<std::string(const CommandArgs&)> run, Effect effect = Effect::Changes);
   // Signals created at run time (operational points, coshell signals), owned by the entity.
   template <class S> S& addDynamicSignal(std::unique_ptr<S> signal) {
     S& ref = *signal;

@@ -21,12 +21,14 @@ double pastSafeBand(double q, double lower, double upper, double margin) {
 FeatureJointLimits::FeatureJointLimits(const std::string& name) : Feature(name) {
   error.dependsOn(joint, upperJl, lowerJl);
   jacobian.dependsOn(joint, upperJl, lowerJl);
-  addCommand("margin", {{"FRACTION", graph::ArgKind::Number, true}},
-             "print, or set, the fraction of each joint's range kept free at both ends",
-             [this](const graph::CommandArgs& args) {
-               if (args.has(0)) setMargin(args.number(0));
-               return graph::formatNumber(margin_) + "\n";
-             });
+  addCommand(
+      "margin", {{"FRACTION", graph::ArgKind::Number, true}},
+      "print, or set, the fraction of each joint's range kept free at both ends",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) setMargin(args.number(0));
+        return graph::formatNumber(margin_) + "\n";
+      },
+      graph::Effect::ReadsWithoutArgs);
 }
 
 void FeatureJointLimits::setMargin(double margin) {

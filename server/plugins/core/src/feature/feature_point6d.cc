@@ -6,11 +6,13 @@ namespace sot::core {
 FeaturePoint6d::FeaturePoint6d(const std::string& name) : Feature(name) {
   error.dependsOn(position);
   jacobian.dependsOn(position, Jq);
-  addCommand("frame", {{"local|world", graph::ArgKind::Text, true}},
-             "print, or set, the frame in which Jq is expressed", [this](const graph::CommandArgs& args) {
-               if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
-               return core::jacobianFrameText(frame_);
-             });
+  addCommand(
+      "frame", {{"local|world", graph::ArgKind::Text, true}}, "print, or set, the frame in which Jq is expressed",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) setJacobianFrame(core::parseJacobianFrame(args));
+        return core::jacobianFrameText(frame_);
+      },
+      graph::Effect::ReadsWithoutArgs);
 }
 
 void FeaturePoint6d::setJacobianFrame(JacobianFrame frame) {

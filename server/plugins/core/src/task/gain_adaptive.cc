@@ -16,10 +16,13 @@ GainAdaptive::GainAdaptive(const std::string& name) : graph::Entity(name) {
                set(args.number(0), args.number(1), args.number(2));
                return std::string();
              });
-  addCommand("params", {}, "print λ0 λ∞ slope", [this](const graph::CommandArgs&) {
-    return graph::formatNumber(gainAtZero_) + " " + graph::formatNumber(gainAtInfinity_) + " " +
-           graph::formatNumber(slope_) + "\n";
-  });
+  addCommand(
+      "params", {}, "print λ0 λ∞ slope",
+      [this](const graph::CommandArgs&) {
+        return graph::formatNumber(gainAtZero_) + " " + graph::formatNumber(gainAtInfinity_) + " " +
+               graph::formatNumber(slope_) + "\n";
+      },
+      graph::Effect::Reads);
 }
 
 void GainAdaptive::set(double gainAtZero, double gainAtInfinity, double slope) {

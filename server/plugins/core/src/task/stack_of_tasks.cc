@@ -45,10 +45,12 @@ StackOfTasks::StackOfTasks(const std::string& name)
     clear();
     return std::string();
   });
-  addCommand("display", {}, "the stack, highest priority first, with each task's size and error norm",
-             [this](const graph::CommandArgs&) { return displayText(); });
-  addCommand("status", {}, "whether the last control was computed, or which task made it fail",
-             [this](const graph::CommandArgs&) { return statusText(); });
+  addCommand(
+      "display", {}, "the stack, highest priority first, with each task's size and error norm",
+      [this](const graph::CommandArgs&) { return displayText(); }, graph::Effect::Reads);
+  addCommand(
+      "status", {}, "whether the last control was computed, or which task made it fail",
+      [this](const graph::CommandArgs&) { return statusText(); }, graph::Effect::Reads);
   addCommand("resize", {{"N", graph::ArgKind::Integer}}, "set the number of joints controlled",
              [this](const graph::CommandArgs& args) {
                const long n = args.integer(0);
@@ -57,19 +59,21 @@ StackOfTasks::StackOfTasks(const std::string& name)
                setDofCount(static_cast<int>(n));
                return std::string();
              });
-  addCommand("solver", {{"fast|reference", graph::ArgKind::Text, true}}, "print, or choose, the solver",
-             [this](const graph::CommandArgs& args) {
-               if (args.has(0)) {
-                 if (args.text(0) == "fast") {
-                   useSolver(SolverKind::Fast);
-                 } else if (args.text(0) == "reference") {
-                   useSolver(SolverKind::Reference);
-                 } else {
-                   throw graph::GraphError(args.where() + ": expected fast or reference, got '" + args.text(0) + "'");
-                 }
-               }
-               return std::string(solverKind_ == SolverKind::Fast ? "fast\n" : "reference\n");
-             });
+  addCommand(
+      "solver", {{"fast|reference", graph::ArgKind::Text, true}}, "print, or choose, the solver",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) {
+          if (args.text(0) == "fast") {
+            useSolver(SolverKind::Fast);
+          } else if (args.text(0) == "reference") {
+            useSolver(SolverKind::Reference);
+          } else {
+            throw graph::GraphError(args.where() + ": expected fast or reference, got '" + args.text(0) + "'");
+          }
+        }
+        return std::string(solverKind_ == SolverKind::Fast ? "fast\n" : "reference\n");
+      },
+      graph::Effect::ReadsWithoutArgs);
 }
 
 StackOfTasks::~StackOfTasks() = default;

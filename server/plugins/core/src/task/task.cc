@@ -73,11 +73,14 @@ Task::Task(const std::string& name) : graph::Entity(name) {
     clearFeatures();
     return std::string();
   });
-  addCommand("list", {}, "the features, in order", [this](const graph::CommandArgs&) {
-    std::string text;
-    for (const Feature* f : features_) text += f->name() + "\n";
-    return text;
-  });
+  addCommand(
+      "list", {}, "the features, in order",
+      [this](const graph::CommandArgs&) {
+        std::string text;
+        for (const Feature* f : features_) text += f->name() + "\n";
+        return text;
+      },
+      graph::Effect::Reads);
 }
 
 void Task::addFeature(Feature& feature) {

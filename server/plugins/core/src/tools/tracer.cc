@@ -3,6 +3,7 @@
 #include <sot/core/tools/tracer_ring.hh>
 #include <sot/graph/engine.hh>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 
@@ -44,13 +45,16 @@ Tracer::Tracer(const std::string& name) : graph::Entity(name), writer_(name) {
     stop();
     return std::string();
   });
-  addCommand("bufferSize", {{"ROWS", graph::ArgKind::Integer, true}}, "print, or set, the number of ticks kept",
-             [this](const graph::CommandArgs& args) {
-               if (args.has(0)) setBufferSize(args.integer(0));
-               return std::to_string(capacity_) + "\n";
-             });
+  addCommand(
+      "bufferSize", {{"ROWS", graph::ArgKind::Integer, true}}, "print, or set, the number of ticks kept",
+      [this](const graph::CommandArgs& args) {
+        if (args.has(0)) setBufferSize(args.integer(0));
+        return std::to_string(capacity_) + "\n";
+      },
+      graph::Effect::ReadsWithoutArgs);
   addCommand("dump", {{"FILE", graph::ArgKind::Text}}, "write the recorded rows as CSV, in the background (see wait)",
              [this](const graph::CommandArgs& args) {
+               engine().checkWrite(args.text(0), this->name() + ".dump");
                const long rows = startDump(args.text(0));
                std::string text = "writing " + std::to_string(rows) + " rows to " + args.text(0) + "\n";
                if (readErrors_ > 0) {
@@ -68,8 +72,18 @@ void Tracer::add(graph::SignalBase& signal, const std::string& column) {
     throw graph::GraphError(this->name() + ".add: " + signal.path() + " holds a " +
                             std::string(graph::typeName(signal.type())) + ", which has no numeric value to record");
   }
-  if (column.empty() || column.find_first_of(",\"\n") != std::string::npos) {
-    throw graph::GraphError(this->name() + ".add: '" + column + "' cannot be a CSV column name");
+  // A column name goes into the CSV file's header as it is: no separator, quote or control
+  // character, nothing a spreadsheet would run (a leading '=', '+', '-' or '@'), and of a name's size.
+  constexpr std::size_t kLongestColumn = 256;
+  const bool printable = std::all_of(column.begin(), column.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f && c != ',' && c != '"';
+  });
+  if (column.empty() || column.size() > kLongestColumn || !printable ||
+      std::string_view("=+-@").find(column[0]) != std::string_view::npos) {
+    throw graph::GraphError(this->name() + ".add: '" +
+                            (column.size() > kLongestColumn ? column.substr(0, 64) + "..." : column) +
+                            "' cannot be a CSV column name (printable, at most 256 characters, no ',' or '\"', not "
+                            "starting with = + - @)");
   }
   for (const Trace& trace : traces_) {
     if (trace.name == column)

@@ -3,7 +3,9 @@
 #include <sot/core/tools/tracer_ring.hh>
 #include <sot/graph/types.hh>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <pthread.h>
 #include <sched.h>
@@ -74,10 +76,15 @@ TracerWriter::~TracerWriter() {
 void TracerWriter::queue(const std::string& path, std::string header, std::shared_ptr<const TracerRing> ring) {
   // Opened here, so that a path that cannot be written is the caller's error, but not emptied: a
   // dump queued before this one may still be writing the same file.
-  const int descriptor = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-  File file(descriptor >= 0 ? fdopen(descriptor, "w") : nullptr, &std::fclose);
+  // Opening never waits: a FIFO with no reader is refused at once instead of holding the opening
+  // thread (the control loop's) until one comes. The rows are written by the writer's thread.
+  const int descriptor = ::open(path.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
+  if (descriptor < 0) throw graph::GraphError(owner_ + ".dump: cannot write '" + path + "': " + std::strerror(errno));
+  const int flags = ::fcntl(descriptor, F_GETFL);
+  File file(flags >= 0 && ::fcntl(descriptor, F_SETFL, flags & ~O_NONBLOCK) == 0 ? fdopen(descriptor, "w") : nullptr,
+            &std::fclose);
   if (!file) {
-    if (descriptor >= 0) ::close(descriptor);
+    ::close(descriptor);
     throw graph::GraphError(owner_ + ".dump: cannot write '" + path + "'");
   }
   const long count = ring ? ring->rowsKept() : 0;
