@@ -2,6 +2,7 @@
 // (compiled in). Must hold: only ScriptError escapes, every entity can still print itself, and
 // the value of every input reads back from its own text.
 #include "interpreter_fuzz.hh"
+#include "script_guard.hh"
 
 #include <sot/graph/value_text.hh>
 #include <sot/script/interpreter.hh>
@@ -15,15 +16,6 @@ namespace {
 constexpr std::string_view kPrelude =
     "new AllTypes all\nnew VectorSum sum\nnew VectorSource src\n"
     "set src.value [2](1,2)\nplug src.out sum.a\nset all.ref sum\n";
-
-// Words that reach outside the process (files written, libraries loaded) or loop for as long as
-// they are told (ticks, repeated scaling): not the interpreter's robustness.
-bool reachesOutside(std::string_view text) {
-  for (std::string_view word : {"writegraph", "Plugin", "tick", "scale"}) {
-    if (text.find(word) != std::string_view::npos) return true;
-  }
-  return false;
-}
 
 [[noreturn]] void broken(const std::string& what) {
   std::fprintf(stderr, "invariant broken: %s\n", what.c_str());
@@ -46,7 +38,7 @@ void checkGraph(sot::graph::Engine& engine) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  if (reachesOutside(text)) return 0;
+  if (sot::fuzz::reachesOutside(text)) return 0;
   sot::graph::Engine engine;
   sot::script::Interpreter interpreter(engine);
   interpreter.runText(kPrelude, "prelude");

@@ -82,8 +82,16 @@ void CoshellEntity::watch(graph::TypedSignal<graph::Vector>& signal) {
   const std::string path = signal.path();
   for (VectorProbes::Probe& probe : probes_->probes_) {
     if (probe.path != path) continue;
-    if (probe.input->source() != &signal) probe.input->plug(signal);  // the entity was made again
     probe.source = &signal;
+    if (probe.input->source() != &signal) {  // the entity was made again, or a script re-plugged the probe
+      try {
+        probe.input->plug(signal);
+      } catch (const graph::GraphError&) {
+        // A script made `signal` read the probe: plugging it back would close a cycle. The read
+        // that called this stands; the probe is not copied (its source is not `signal`).
+        return;
+      }
+    }
     probe.value = signal.get(now);
     probe.lastRead = now;
     return;

@@ -60,7 +60,8 @@ class CoshellEntity final : public graph::Entity {
   int tickPriority() const override { return 2000; }
   void onTick(graph::Time t) override;
   // Called by readVector on the loop thread after a read that went through it: from now on the
-  // signal is copied every tick (unless kMaxProbes are taken, or a reader holds the lock).
+  // signal is copied every tick (unless kMaxProbes are taken, a reader holds the lock, or a
+  // script made the signal read the probe, which then cannot be plugged back into it).
   void watch(graph::TypedSignal<graph::Vector>& signal);
   const std::shared_ptr<VectorProbes>& probes() const { return probes_; }
 
