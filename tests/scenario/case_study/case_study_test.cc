@@ -88,7 +88,8 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
   EXPECT_NE(shell.runAndRead("OpenHRP.status").find("held 0 ticks"), std::string::npos);
   shell.runAndRead("tracer.stop");
   shell.runAndRead("tracer.dump " + signalsPath);
-  shell.runAndRead("tracer.wait");
+  // The loop is not held for the dump: it says "still writing" until it is written.
+  while (shell.runAndRead("tracer.wait").rfind("still writing", 0) == 0) std::this_thread::sleep_for(20ms);
   simulator.sendSignal(SIGTERM);
   EXPECT_EQ(simulator.wait(30s), 0) << simulator.output();
   // The person, waiting with its hands out, takes the wrists once they have rested there 4 s (since

@@ -42,7 +42,8 @@ TEST(CaseStudyChecks, SeeTheFeetSlideOnASlipperyFloor) {
   while (std::stod(shell.runAndRead("get OpenHRP.time")) < kEnd) std::this_thread::sleep_for(20ms);
   shell.runAndRead("tracer.stop");
   shell.runAndRead("tracer.dump " + signalsPath);
-  shell.runAndRead("tracer.wait");
+  // The loop is not held for the dump: it says "still writing" until it is written.
+  while (shell.runAndRead("tracer.wait").rfind("still writing", 0) == 0) std::this_thread::sleep_for(20ms);
   simulator.sendSignal(SIGTERM);
   ASSERT_EQ(simulator.wait(30s), 0) << simulator.output();
 

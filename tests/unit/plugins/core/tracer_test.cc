@@ -198,17 +198,51 @@ TEST_F(TracerDumpTest, AWriterOvertakenByTheRingLeavesOutTheOverwrittenRowsAndSa
   EXPECT_EQ(parseCsvRows(readFile(path("queued.csv"))).size(), 0u);
 }
 
-// Stopped, cleared and destroyed while a dump is written: the file is still whole.
+// Stopped, cleared and destroyed while a dump is written: the file is still whole, written on
+// after the tracer is gone.
 TEST_F(TracerDumpTest, ClearAndDestroyLeaveADumpUnderWayWhole) {
   tracer->runCommand("start", {});
   for (int i = 0; i < 3000; ++i) tick();
   tracer->runCommand("dump", std::vector<std::string>{path("whole.csv")});
   tracer->runCommand("clear", {});
   EXPECT_EQ(tracer->rowCount(), 0);
-  engine.pool().destroy("tracer");  // waits for the file, as a process shutting down must
-  const auto rows = parseCsvRows(readFile(path("whole.csv")));
+  engine.pool().destroy("tracer");
+  // Until the last line is whole: the dump goes on on its own thread.
+  std::vector<std::vector<double>> rows;
+  for (auto deadline = std::chrono::steady_clock::now() + 60s; std::chrono::steady_clock::now() < deadline;
+       std::this_thread::sleep_for(20ms)) {
+    const std::string text = readFile(path("whole.csv"));
+    if (!text.empty() && text.back() == '\n' && (rows = parseCsvRows(text)).size() >= 3000) break;
+  }
   ASSERT_EQ(rows.size(), 3000u);
   for (long k = 1; k <= 3000; ++k) expectRowOfTick(rows[k - 1], k);
+}
+
+// A dump that cannot go on (nobody reads its FIFO) holds neither `wait` in a control loop nor
+// the destruction of its tracer; the rows still arrive once they are read.
+TEST_F(TracerDumpTest, TheLoopWaitsNeitherForADumpNorForTheDestructionOfItsTracer) {
+  const std::string fifo = path("stuck.fifo");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  fcntl(reader, F_SETPIPE_SZ, 4096);
+  tracer->runCommand("start", {});
+  for (int i = 0; i < 3000; ++i) tick();
+  tracer->runCommand("dump", std::vector<std::string>{fifo});
+  auto loop = std::async(std::launch::async, [&] {
+    const graph::Engine::LoopOwnership owned(engine);
+    const std::string answer = tracer->runCommand("wait", {});
+    engine.pool().destroy("tracer");
+    return answer;
+  });
+  ASSERT_EQ(loop.wait_for(20s), std::future_status::ready) << "the loop waited for a dump nobody reads";
+  EXPECT_EQ(loop.get(), "still writing; 'tracer.wait' again says when it is done\n");
+  std::string text;
+  fcntl(reader, F_SETFL, 0);
+  char chunk[65536];
+  for (ssize_t n; (n = read(reader, chunk, sizeof chunk)) > 0;) text.append(chunk, static_cast<size_t>(n));
+  close(reader);
+  EXPECT_EQ(parseCsvRows(text).size(), 3000u);
 }
 
 }  // namespace

@@ -62,7 +62,9 @@ Tracer::Tracer(const std::string& name) : graph::Entity(name), writer_(name) {
                }
                return text;
              });
-  addCommand("wait", {}, "wait until the last dump is written, and say what it wrote",
+  addCommand("wait", {},
+             "say what the last dumps wrote, once written (while a control loop ticks, waits at most 1 ms: "
+             "'still writing' until then)",
              [this](const graph::CommandArgs&) { return waitForDump(); });
 }
 
@@ -249,7 +251,12 @@ long Tracer::startDump(const std::string& path) {
   return rowCount();
 }
 
-std::string Tracer::waitForDump() { return writer_.wait(); }
+std::string Tracer::waitForDump() {
+  // A control loop is not held for a dump: it is told to ask again.
+  if (!inPool() || !engine().loopOwned()) return writer_.wait();
+  const std::optional<std::string> report = writer_.wait(std::chrono::milliseconds(1));
+  return report ? *report : "still writing; '" + name() + ".wait' again says when it is done\n";
+}
 
 long Tracer::dump(const std::string& path) {
   const long rows = startDump(path);

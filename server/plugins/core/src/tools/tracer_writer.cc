@@ -11,6 +11,7 @@
 #include <sched.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <mutex>
 #include <vector>
 
 namespace sot::core {
@@ -69,8 +70,37 @@ std::string writeDump(Dump dump, const std::string& owner) {
 
 TracerWriter::TracerWriter(std::string owner) : owner_(std::move(owner)) {}
 
+namespace {
+
+// The dumps of destroyed writers, until they are written; destroyed (waiting for each) as the
+// process exits or this plugin is unloaded, before the code the dumps run goes away.
+class UnfinishedDumps {
+ public:
+  ~UnfinishedDumps() {
+    for (std::future<std::string>& dump : dumps_) dump.wait();
+  }
+  void adopt(std::future<std::string> dump) {
+    const std::lock_guard lock(mutex_);
+    std::erase_if(dumps_, [](const std::future<std::string>& done) {
+      return done.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    });
+    dumps_.push_back(std::move(dump));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::future<std::string>> dumps_;
+};
+
+UnfinishedDumps& unfinishedDumps() {
+  static UnfinishedDumps dumps;
+  return dumps;
+}
+
+}  // namespace
+
 TracerWriter::~TracerWriter() {
-  if (writing_.valid()) writing_.wait();
+  if (writing_.valid()) unfinishedDumps().adopt(std::move(writing_));
 }
 
 void TracerWriter::queue(const std::string& path, std::string header, std::shared_ptr<const TracerRing> ring) {
@@ -117,6 +147,11 @@ void TracerWriter::queue(const std::string& path, std::string header, std::share
 std::string TracerWriter::wait() {
   if (!writing_.valid()) return "no dump under way\n";
   return writing_.get();
+}
+
+std::optional<std::string> TracerWriter::wait(std::chrono::milliseconds timeout) {
+  if (writing_.valid() && writing_.wait_for(timeout) != std::future_status::ready) return std::nullopt;
+  return wait();
 }
 
 }  // namespace sot::core

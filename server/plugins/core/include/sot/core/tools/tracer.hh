@@ -51,6 +51,7 @@ class Tracer : public graph::Entity {
   // background, after any dump still being written; returns the number of rows. Never waits.
   long startDump(const std::string& path);
   // Waits for the dumps under way, if any, and says what they wrote; throws if writing failed.
+  // While a control loop owns the engine it waits at most 1 ms, then says "still writing".
   std::string waitForDump();
   // Both: writes the CSV and returns the number of rows written.
   long dump(const std::string& path);
@@ -78,7 +79,7 @@ class Tracer : public graph::Entity {
   Eigen::VectorXd row_;               // the row being recorded, before it goes into the ring
   long readErrors_ = 0;
   std::string lastReadError_;
-  TracerWriter writer_;  // its destruction waits for the dumps under way, so that their files are whole
+  TracerWriter writer_;  // the dumps under way outlive it (see ~TracerWriter)
 };
 
 }  // namespace sot::core

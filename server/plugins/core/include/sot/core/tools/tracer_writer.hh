@@ -13,8 +13,10 @@
 // alive until the dump is written.
 #pragma once
 
+#include <chrono>
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace sot::core {
@@ -25,7 +27,9 @@ class TracerWriter {
  public:
   // `owner` begins the messages: "OWNER.dump: cannot write 'PATH'".
   explicit TracerWriter(std::string owner);
-  // Waits for the dumps under way, so that their files are whole.
+  // Does not wait: the dumps under way go on, and the process (or the unloading of this plugin)
+  // waits for them, so that their files are whole but the thread that destroys a tracer (the
+  // control loop's) is not held.
   ~TracerWriter();
 
   // Opens `path` without emptying it (throws GraphError if it cannot) and queues the dump of
@@ -36,6 +40,8 @@ class TracerWriter {
   // way\n" if there were none. Throws GraphError if one failed, with that report, its failure
   // included, as the message.
   std::string wait();
+  // The same, if they are written within `timeout`; nullopt while they are still being written.
+  std::optional<std::string> wait(std::chrono::milliseconds timeout);
 
  private:
   std::string owner_;
