@@ -1,6 +1,7 @@
 # The case study end to end: real omniNames, sot-simulator with the SoT in-process, sot-planner,
-# sot-decision and a coshell client; and its checks shown to fail on a robot whose feet slide.
-foreach(test case_study slippery_floor)
+# sot-decision and a coshell client; its checks shown to fail on a robot whose feet slide; and the
+# robot through faults (the decision server killed mid-walk) and a soak of 16 clients.
+foreach(test case_study slippery_floor faults)
   sot_test(scenario_${test}_test SOURCES ${test}_test.cc LIBS Sot::sot_client Sot::sot_orb
     LABELS scenario TIMEOUT 240 RUN_SERIAL
     DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller sot-trace-kinematics sot-core sot-dynamic
