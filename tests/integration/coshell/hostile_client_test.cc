@@ -288,5 +288,26 @@ TEST_F(HostileClientTest, AnObserverReadsAndChangesNothing) {
   EXPECT_FALSE(std::filesystem::exists(folder_ / "allowed" / "observed.dot"));
 }
 
+// Clients killed (SIGKILL) at every moment of a runAndRead: connecting, sending a 100 KB line,
+// waiting while the loop runs a 19000-line script, receiving the answer. The server answers into a closed
+// connection and goes on.
+TEST_F(HostileClientTest, AClientKilledInTheMiddleOfARunAndReadLeavesTheServerAsItWas) {
+  std::string script;
+  for (int line = 0; line < 19000; ++line) script += "engine.time\n";
+  std::ofstream(folder_ / "allowed" / "long.sot") << script;
+  expectTheLoopKeptItsPeriodThrough(
+      [&] {
+        for (int attempt = 0; attempt < 20; ++attempt) {
+          ChildProcess client({binary("bin/coshell"), "--naming", sharedNamingService().hostPort(), "--name", name_,
+                               "-c", std::string(100000, '#'), "-c", "run " + allowed() + "/long.sot"});
+          std::this_thread::sleep_for(std::chrono::milliseconds(5 * attempt));
+          client.sendSignal(SIGKILL);
+          client.wait(std::chrono::seconds(10));
+          ASSERT_TRUE(server_->process().running()) << "attempt " << attempt << ":\n" << server_->process().output();
+        }
+      },
+      "clients killed mid-call");
+}
+
 }  // namespace
 }  // namespace sot::testing
