@@ -166,12 +166,13 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   const OpenHRP::DblArray3 nowhere{std::nan(""), 0.0, 0.0};
   EXPECT_THROW(dynamics->setPersonTarget("RARM_FORCE_SENSOR", nowhere), OpenHRP::InvalidRequest);
 
-  // A 20 N push on the right hand shows on the right wrist sensor.
+  // A 20 N push on the right hand shows on the right wrist sensor. The push lasts longer than any
+  // stall of this process on a loaded machine (one of 5 s was seen to outlast a push of 5 s).
   OpenHRP::DblSequence_var before;
   dynamics->getCharacterSensorValues("hrp2", "RARM_FORCE_SENSOR", before.out());
   wrench[1] = -20.0;
-  dynamics->setExternalWrench("hrp2", "RARM_LINK6", wrench, 5.0);
   const double pushed = dynamics->currentTime();
+  dynamics->setExternalWrench("hrp2", "RARM_LINK6", wrench, 1000.0);
   while (dynamics->currentTime() < pushed + 0.5) std::this_thread::sleep_for(50ms);
   OpenHRP::DblSequence_var during;
   dynamics->getCharacterSensorValues("hrp2", "RARM_FORCE_SENSOR", during.out());
@@ -182,8 +183,8 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   dynamics->getCharacterLinkData("hrp2", "LARM_FORCE_SENSOR", OpenHRP::ABS_TRANSFORM, wrist.out());
   dynamics->getCharacterSensorValues("hrp2", "LARM_FORCE_SENSOR", leftBefore.out());
   const OpenHRP::DblArray3 above{wrist[0], wrist[1], wrist[2] + 0.02};
-  dynamics->setPersonTarget("LARM_FORCE_SENSOR", above);
   const double held = dynamics->currentTime();
+  dynamics->setPersonTarget("LARM_FORCE_SENSOR", above);
   while (dynamics->currentTime() < held + 0.5) std::this_thread::sleep_for(50ms);
   dynamics->getCharacterSensorValues("hrp2", "LARM_FORCE_SENSOR", leftDuring.out());
   EXPECT_NEAR(distance(leftBefore.in(), leftDuring.in()), 20.0, 1.5);
