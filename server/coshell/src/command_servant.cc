@@ -2,7 +2,10 @@
 
 #include <sot/coshell/coshell_entity.hh>
 
+#include <omniORB4/callHandle.h>
+
 #include <cstring>
+#include <string_view>
 #include <iostream>
 
 namespace sot::coshell {
@@ -60,12 +63,22 @@ void copyInto(const graph::Vector& v, CommandServant::DoubleSeq& out) {
 }  // namespace
 
 CommandServant::CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
-                               std::string entityName, graph::Caller caller)
+                               std::string entityName, graph::Caller caller, std::string requiredEndpoint)
     : engine_(engine),
       interpreter_(interpreter),
       wake_(std::move(wake)),
       entityName_(std::move(entityName)),
-      caller_(caller) {}
+      caller_(caller),
+      requiredEndpoint_(std::move(requiredEndpoint)) {}
+
+CORBA::Boolean CommandServant::_dispatch(omniCallHandle& call) {
+  // An in-process call has no endpoint: it comes from the process itself.
+  const char* endpoint = call.myaddress();
+  if (!requiredEndpoint_.empty() && endpoint && std::string_view(endpoint).rfind(requiredEndpoint_, 0) != 0) {
+    throw CORBA::NO_PERMISSION(0, CORBA::COMPLETED_NO);
+  }
+  return POA_CorbaServer::SOT_Server_Command::_dispatch(call);
+}
 
 std::future<std::string> CommandServant::post(graph::Engine::Job job, std::size_t bytes) {
   std::future<std::string> result = engine_.post(std::move(job), bytes);

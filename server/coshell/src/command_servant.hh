@@ -21,8 +21,13 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   using DoubleSeq_var = CorbaServer::SOT_Server_Command::DoubleSeq_var;
 
   // `caller`: Operator (sot/coshell) or Observer (sot/coshell-observer), for every command it runs.
+  // `requiredEndpoint`: if not empty, calls that did not come through a local endpoint beginning
+  // so ("giop:unix:") are refused with NO_PERMISSION.
   CommandServant(graph::Engine& engine, script::Interpreter& interpreter, std::function<void()> wake,
-                 std::string entityName, graph::Caller caller = graph::Caller::Operator);
+                 std::string entityName, graph::Caller caller = graph::Caller::Operator,
+                 std::string requiredEndpoint = {});
+
+  CORBA::Boolean _dispatch(omniCallHandle& call) override;
 
   void run(const CharSeq& cmd) override;
   void runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) override;
@@ -45,6 +50,7 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   std::function<void()> wake_;
   std::string entityName_;
   graph::Caller caller_;
+  std::string requiredEndpoint_;
 };
 
 }  // namespace sot::coshell

@@ -22,7 +22,10 @@ struct CoshellServer::Impl {
   bool running = false;
 
   CORBA::Object_var activate(graph::Caller caller) {
-    auto* servant = new CommandServant(engine, interpreter, options.wake, options.entityName, caller);
+    const std::string required = caller == graph::Caller::Operator && !options.operatorSocket.empty()
+                                     ? "giop:unix:" + options.operatorSocket
+                                     : std::string();
+    auto* servant = new CommandServant(engine, interpreter, options.wake, options.entityName, caller, required);
     PortableServer::ObjectId_var id = poa->activate_object(servant);
     servant->_remove_ref();  // the POA holds it from now on
     return poa->id_to_reference(id);

@@ -1,6 +1,7 @@
 #include <sot/coshell/orb_arguments.hh>
 
 #include <charconv>
+#include <filesystem>
 #include <stdexcept>
 
 namespace sot::coshell {
@@ -70,6 +71,18 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
 
 OrbArguments splitOrbArguments(int argc, const char* const* argv, OrbRole role) {
   return splitOrbArguments(std::vector<std::string>(argv, argv + argc), role);
+}
+
+void addOperatorSocket(OrbArguments& args, const std::string& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
+  if (std::filesystem::is_socket(status)) {
+    std::filesystem::remove(path, error);
+  } else if (std::filesystem::exists(status)) {
+    throw std::runtime_error("--operator-socket " + path + ": the path exists and is not a socket");
+  }
+  const std::vector<std::string> unix{"-ORBendPoint", "giop:unix:" + path, "-ORBunixTransportPermission", "0600"};
+  args.orb.insert(args.orb.begin() + 1, unix.begin(), unix.end());
 }
 
 std::string orbOptionsHelp(OrbRole role) {

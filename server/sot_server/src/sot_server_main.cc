@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> scripts;
   std::vector<std::string> readDirectories, writeDirectories, pluginDirectories;
   std::string observerName;
+  std::string operatorSocket;
   double dt = 0.005;
   int realtimePriority = 20;
   po::options_description options;
@@ -54,8 +55,10 @@ int main(int argc, char** argv) {
       "where to register in the naming service (CONTEXT/.../OBJECT)")(
       "observer-name", po::value(&observerName),
       "where to register the observer coshell (default: NAME-observer; 'none': no observer coshell)")(
-      "allow-read", po::value(&readDirectories)->composing(),
-      "let clients read files under DIR, beside the working directory (repeatable)")(
+      "operator-socket", po::value(&operatorSocket),
+      "serve operators only through the Unix socket PATH (mode 0600: only this account may command; "
+      "observers stay on TCP)")("allow-read", po::value(&readDirectories)->composing(),
+                                "let clients read files under DIR, beside the working directory (repeatable)")(
       "allow-write", po::value(&writeDirectories)->composing(),
       "let clients write files under DIR, beside the working directory's out/ (repeatable)")(
       "allow-plugin-path", po::value(&pluginDirectories)->composing(),
@@ -75,6 +78,14 @@ int main(int argc, char** argv) {
   if (vm.count("help")) {
     std::cout << kUsageText << options << sot::coshell::orbOptionsHelp(sot::coshell::OrbRole::Server);
     return 0;
+  }
+  if (!operatorSocket.empty()) {
+    try {
+      sot::coshell::addOperatorSocket(args, operatorSocket);
+    } catch (const std::exception& error) {
+      std::cerr << "sot-server: " << error.what() << std::endl;
+      return 1;
+    }
   }
 
   sot::graph::Engine engine;
@@ -105,6 +116,7 @@ int main(int argc, char** argv) {
                                        .namingService = args.namingService,
                                        .namePath = namePath,
                                        .observerNamePath = observerNamePath,
+                                       .operatorSocket = operatorSocket,
                                        .wake = [&loop] { loop.wake(); }});
   try {
     coshell.start();

@@ -309,5 +309,38 @@ TEST_F(HostileClientTest, AClientKilledInTheMiddleOfARunAndReadLeavesTheServerAs
       "clients killed mid-call");
 }
 
+// With --operator-socket, commanding takes opening the socket (mode 0600: this account only): a
+// client that comes over TCP is refused, observers are still served there.
+TEST(OperatorSocket, OnlyAClientThatOpensTheSocketCommands) {
+  TemporaryDirectory directory;
+  const std::string socket = (directory.path() / "operator.sock").string();
+  const std::string name = "test/operator-socket";
+  auto server = std::make_unique<SotServerProcess>(name, std::vector<std::string>{"--operator-socket", socket});
+  struct stat status {};
+  ASSERT_EQ(::stat(socket.c_str(), &status), 0);
+  EXPECT_TRUE(S_ISSOCK(status.st_mode));
+  EXPECT_EQ(status.st_mode & 0777, 0600u);
+
+  CoshellClient local(clientOptions(name));  // omniORB takes the Unix socket when it can
+  EXPECT_EQ(local.runAndRead("new VectorSource mine"), "");
+  const auto overTcp = [&](const std::string& target, const std::string& command) {
+    ChildProcess client({binary("bin/coshell"), "--naming", sharedNamingService().hostPort(), "--name", target,
+                         "-ORBclientTransportRule", "* tcp", "-c", command});
+    const int status = client.wait(std::chrono::seconds(20));
+    return std::pair{status, client.output()};
+  };
+  const auto [refused, refusal] = overTcp(name, "new VectorSource intruder");
+  EXPECT_NE(refused, 0) << refusal;
+  EXPECT_NE(refusal.find("NO_PERMISSION"), std::string::npos) << refusal;
+  const auto [observed, listing] = overTcp(name + "-observer", "pool.list");
+  EXPECT_EQ(observed, 0) << listing;
+  EXPECT_NE(listing.find("mine (VectorSource)"), std::string::npos) << listing;
+  EXPECT_EQ(local.runAndRead("pool.list").find("intruder"), std::string::npos);
+
+  server->process().sendSignal(SIGTERM);
+  EXPECT_EQ(server->process().wait(std::chrono::seconds(10)), 0) << server->process().output();
+  EXPECT_FALSE(std::filesystem::exists(socket)) << "the socket is removed at shutdown";
+}
+
 }  // namespace
 }  // namespace sot::testing

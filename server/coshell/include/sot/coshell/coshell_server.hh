@@ -30,6 +30,10 @@ struct CoshellServerOptions {
   // Where the observer servant is bound: a client there reads (readVector, get, help, lists,
   // display) and changes nothing. Empty: no observer servant.
   std::vector<std::string> observerNamePath{"sot", "coshell-observer"};
+  // If not empty, the operator servant answers only calls that come through this Unix socket
+  // (the ORB must listen on giop:unix:PATH, see operatorSocketArguments): its file permissions
+  // decide who may command the robot. Observers are served on every endpoint.
+  std::string operatorSocket{};
   // Called after each job is posted, so that the loop owning the engine runs it without waiting
   // for its next tick (TickLoop::wake). May be empty when the loop polls.
   std::function<void()> wake;

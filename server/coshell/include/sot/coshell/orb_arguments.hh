@@ -26,6 +26,11 @@ OrbArguments splitOrbArguments(int argc, const char* const* argv, OrbRole role);
 // The --help line for the -ORB options, the same in every program; a server says its default endpoint.
 std::string orbOptionsHelp(OrbRole role);
 
+// Makes a server's ORB also listen on the Unix socket `path`, first (so local clients take it),
+// created with mode 0600. A stale socket left there by a server that died is removed; anything
+// else at `path` is an error (std::runtime_error).
+void addOperatorSocket(OrbArguments& args, const std::string& path);
+
 // "HOST:PORT" → "corbaname::HOST:PORT"; throws std::invalid_argument when it is not HOST:PORT.
 std::string corbanameOf(const std::string& hostPort);
 
