@@ -49,7 +49,7 @@ sot_library(sot_simulator_corba
     src/corba/controller_servant.cc
     src/corba/controller_server.cc
   PUBLIC_LIBS Sot::sot_simulator
-  PRIVATE_LIBS Sot::idl_OpenHRP)
+  PRIVATE_LIBS Sot::idl_OpenHRP Sot::sot_orb)
 target_include_directories(sot_simulator_corba PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 add_executable(sot-simulator src/sot_simulator_main.cc)

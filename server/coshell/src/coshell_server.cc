@@ -1,5 +1,6 @@
 #include <sot/coshell/coshell_entity.hh>
 #include <sot/coshell/coshell_server.hh>
+#include <sot/coshell/name_keeper.hh>
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 
@@ -19,6 +20,7 @@ struct CoshellServer::Impl {
   CosNaming::NamingContext_var naming;
   CORBA::Object_var reference;
   CORBA::Object_var observerReference;
+  std::unique_ptr<NameKeeper> keeper;  // keeps the names bound while the coshell serves
   bool running = false;
 
   CORBA::Object_var activate(graph::Caller caller) {
@@ -40,7 +42,7 @@ struct CoshellServer::Impl {
 };
 
 CoshellServer::CoshellServer(graph::Engine& engine, script::Interpreter& interpreter, CoshellServerOptions options)
-    : impl_(new Impl{engine, interpreter, std::move(options), {}, {}, {}, {}, {}, false}) {}
+    : impl_(new Impl{engine, interpreter, std::move(options), {}, {}, {}, {}, {}, {}, false}) {}
 
 CoshellServer::~CoshellServer() {
   try {
@@ -89,6 +91,12 @@ void CoshellServer::start() {
       d.destroyPoa();
       throw;
     }
+    // Unbinding at stop must not hang on a naming service that went away.
+    omniORB::setClientCallTimeout(d.naming, 1000);
+    d.keeper = std::make_unique<NameKeeper>(d.orb, d.options.namingService);
+    d.keeper->keep(d.options.namePath, d.reference);
+    if (!CORBA::is_nil(d.observerReference)) d.keeper->keep(d.options.observerNamePath, d.observerReference);
+    d.keeper->start();
   }
   d.running = true;
 }
@@ -97,6 +105,7 @@ void CoshellServer::stop() {
   Impl& d = *impl_;
   if (!d.running) return;
   d.running = false;
+  d.keeper.reset();  // stopped before the names are unbound, or it would bind them again
   if (!CORBA::is_nil(d.naming)) {
     const auto unbind = [&d](const std::vector<std::string>& path, CORBA::Object_ptr reference) {
       if (CORBA::is_nil(reference)) return;

@@ -54,21 +54,20 @@ CosNaming::NamingContext_var namingRoot(CORBA::ORB_ptr orb, const std::string& n
 void bindName(CosNaming::NamingContext_ptr root, const std::vector<std::string>& path, CORBA::Object_ptr object) {
   if (path.empty()) throw std::invalid_argument("bindName: empty name path");
   try {
-    CosNaming::NamingContext_var context = CosNaming::NamingContext::_duplicate(root);
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-      const CosNaming::Name part = toName({path[i]}, 1);
-      CosNaming::NamingContext_var next;
+    for (std::size_t depth = 1; depth < path.size(); ++depth) {
       try {
-        next = context->bind_new_context(part);
+        CosNaming::NamingContext_var created = root->bind_new_context(toName(path, depth));
       } catch (const CosNaming::NamingContext::AlreadyBound&) {
-        CORBA::Object_var existing = context->resolve(part);
-        next = CosNaming::NamingContext::_narrow(existing);
-        if (CORBA::is_nil(next))
-          throw CorbaError("'" + path[i] + "' is bound in the naming service but is not a context");
+        // A context already, or the next call says it is not one.
       }
-      context = next;
     }
-    context->rebind(toName({path.back()}, 1), object);
+    root->rebind(toName(path, path.size()), object);
+  } catch (const CosNaming::NamingContext::NotFound& notFound) {
+    if (notFound.why == CosNaming::NamingContext::not_context && notFound.rest_of_name.length() > 0) {
+      throw CorbaError("'" + std::string(notFound.rest_of_name[0].id.in()) +
+                       "' is bound in the naming service but is not a context");
+    }
+    throw CorbaError("cannot bind '" + formatNamePath(path) + "' in the naming service: " + describe(notFound));
   } catch (const CORBA::Exception& e) {
     throw CorbaError("cannot bind '" + formatNamePath(path) + "' in the naming service: " + describe(e));
   }
@@ -93,6 +92,16 @@ CORBA::Object_var resolveName(CosNaming::NamingContext_ptr root, const std::vect
     return root->resolve(toName(path, path.size()));
   } catch (const CosNaming::NamingContext::NotFound&) {
     throw CorbaError("nothing is bound as '" + formatNamePath(path) + "' in the naming service");
+  } catch (const CORBA::Exception& e) {
+    throw CorbaError("cannot resolve '" + formatNamePath(path) + "' in the naming service: " + describe(e));
+  }
+}
+
+CORBA::Object_var findName(CosNaming::NamingContext_ptr root, const std::vector<std::string>& path) {
+  try {
+    return root->resolve(toName(path, path.size()));
+  } catch (const CosNaming::NamingContext::NotFound&) {
+    return CORBA::Object::_nil();
   } catch (const CORBA::Exception& e) {
     throw CorbaError("cannot resolve '" + formatNamePath(path) + "' in the naming service: " + describe(e));
   }

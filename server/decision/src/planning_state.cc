@@ -21,6 +21,12 @@ PathPlanner::FirstFoot idlFoot(FirstFoot f) {
 
 PathPlanner::Pose2D idlPose(const PlanarPose& pose) { return {pose.x, pose.y, pose.yaw}; }
 
+// The planner's process is gone (restarting, say): a planner bound under its name later is asked.
+bool plannerAway(const CORBA::SystemException& error) {
+  return CORBA::TRANSIENT::_downcast(&error) || CORBA::OBJECT_NOT_EXIST::_downcast(&error) ||
+         CORBA::COMM_FAILURE::_downcast(&error);
+}
+
 std::vector<PlannedStep> plannedSteps(const PathPlanner::StepSequence& steps) {
   std::vector<PlannedStep> out;
   out.reserve(steps.length());
@@ -32,14 +38,32 @@ std::vector<PlannedStep> plannedSteps(const PathPlanner::StepSequence& steps) {
 
 std::optional<Finished> PlanningState::step(Context& context) {
   const MachineOptions& options = context.options;
+  PlannerReference& planner = *context.planner;
   PathPlanner::Plan_var plan;
+  std::string away;
   try {
-    plan = context.planner->planner->planToPerson(idlPose(context.robotStart), idlPose(context.person),
-                                                  options.distance, idlFoot(options.firstFoot));
+    if (CORBA::is_nil(planner.planner)) planner.planner = findPlanner(planner.orb, context);
+    // Planning changes nothing in the planner: asking again one that may have had the request is harmless.
+    plan = planner.planner->planToPerson(idlPose(context.robotStart), idlPose(context.person), options.distance,
+                                         idlFoot(options.firstFoot));
   } catch (const PathPlanner::PlanningFailed& refused) {
     throw Failure("the planner refused: " + std::string(refused.message.in()));
+  } catch (const coshell::CorbaError& error) {
+    away = error.what();
+  } catch (const CORBA::SystemException& error) {
+    const std::string failed = "the planner " + context.plannerName + " failed: " + coshell::describe(error);
+    if (!plannerAway(error)) throw Failure(failed);
+    planner.planner = PathPlanner::Planner::_nil();
+    away = failed;
   } catch (const CORBA::Exception& error) {
     throw Failure("the planner " + context.plannerName + " failed: " + coshell::describe(error));
+  }
+  if (!away.empty()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!planner.lookUntil) planner.lookUntil = now + options.connectTimeout;
+    if (now >= *planner.lookUntil) throw Failure(away);
+    context.record.setMessage("looking for the planner " + context.plannerName + " again: " + away);
+    return std::nullopt;
   }
   context.goal = describePose(plan->goal.x, plan->goal.y, plan->goal.yaw);
   if (plan->steps.length() == 0) {

@@ -4,7 +4,6 @@
 #include "planner_reference.hh"
 #include "text.hh"
 
-#include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 
 #include <numbers>
@@ -31,17 +30,9 @@ std::optional<Finished> StartingState::step(Context& context) {
   const MachineOptions& options = context.options;
   std::string why;
   try {
-    CosNaming::NamingContext_var root = coshell::namingRoot(orb_, options.namingService);
-    CORBA::Object_var object = coshell::resolveName(root, options.plannerPath);
-    PathPlanner::Planner_var planner = PathPlanner::Planner::_narrow(object);
-    if (CORBA::is_nil(planner)) {
-      throw Failure("'" + context.plannerName + "' in the naming service is not a PathPlanner::Planner");
-    }
-    context.planner = std::make_unique<PlannerReference>(PlannerReference{planner});
+    context.planner = std::make_unique<PlannerReference>(PlannerReference{orb_, findPlanner(orb_, context), {}});
   } catch (const coshell::CorbaError& error) {
     why = error.what();
-  } catch (const CORBA::Exception& error) {
-    why = "'" + context.plannerName + "' does not answer: " + coshell::describe(error);
   }
   if (!why.empty()) {
     if (std::chrono::steady_clock::now() >= deadline_) throw Failure("cannot find the planner: " + why);

@@ -4,19 +4,24 @@
 #include "corba/dynamics_simulator_servant.hh"
 #include "corba/remote_controller.hh"
 
+#include <sot/coshell/name_keeper.hh>
+#include <sot/coshell/naming.hh>
+
 #include <iostream>
 
 namespace sot::simulator::corba {
 
-// The servant outlives the ORB: the context (declared after it) shuts the ORB down first.
+// The servant outlives the ORB: the context (declared after it) shuts the ORB down first, once
+// the keeper (declared after the context) has stopped.
 struct SimulatorServer::Impl {
   DynamicsSimulatorServant servant;
   CorbaContext context;
+  coshell::NameKeeper keeper;
   PortableServer::ObjectId_var id;
   OpenHRP::DynamicsSimulator_var reference;
 
   Impl(Simulation& simulation, std::mutex& mutex, const std::string& naming, const std::string& endpoint)
-      : servant(simulation, mutex), context(naming, endpoint) {}
+      : servant(simulation, mutex), context(naming, endpoint), keeper(context.orb(), "corbaname::" + naming) {}
 };
 
 SimulatorServer::SimulatorServer(Simulation& simulation, std::mutex& simulationMutex, const std::string& naming,
@@ -29,9 +34,12 @@ SimulatorServer::SimulatorServer(Simulation& simulation, std::mutex& simulationM
     throw std::runtime_error("cannot serve the DynamicsSimulator: " + describe(error));
   }
   impl_->context.bind(registeredName, impl_->reference.in());
+  impl_->keeper.keep(coshell::parseNamePath(registeredName), impl_->reference.in());
+  impl_->keeper.start();
 }
 
 SimulatorServer::~SimulatorServer() {
+  impl_->keeper.stop();  // before the context unbinds the name
   impl_->reference = OpenHRP::DynamicsSimulator::_nil();
   try {
     impl_->context.poa()->deactivate_object(impl_->id.in());

@@ -5,6 +5,7 @@
 //   sot::testing::NamingService naming;                  // omniNames, answering
 //   sot::testing::ChildProcess server({sot::testing::binary("bin/sot-server"), "--naming", naming.hostPort()});
 //   ASSERT_TRUE(server.waitForOutput("serving", std::chrono::seconds(10))) << server.output();
+//   naming.restart();                                    // a new, empty omniNames on the same port
 #pragma once
 
 #include <arpa/inet.h>
@@ -239,18 +240,7 @@ class NamingService {
     std::string failures;
     for (int attempt = 0; attempt < 5; ++attempt) {
       port_ = freeLoopbackPort();
-      const std::string port = std::to_string(port_);
-      process_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-          "/usr/bin/omniNames", "-start", port, "-always", "-datadir", data_.path().string(), "-errlog",
-          (data_.path() / "errors.log").string(), "-ORBendPoint", "giop:tcp:127.0.0.1:" + port});
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-      while (process_->running() && !listensOn(process_->pid(), port_) && std::chrono::steady_clock::now() < deadline) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-      if (process_->running() && listensOn(process_->pid(), port_)) return;
-      failures += "omniNames did not start on port " + port + ": " + process_->output() + "\n";
-      process_.reset();
-      for (const auto& file : std::filesystem::directory_iterator(data_.path())) std::filesystem::remove_all(file);
+      if (start(failures)) return;
     }
     throw std::runtime_error(failures);
   }
@@ -259,7 +249,34 @@ class NamingService {
   std::string corbaname() const { return "corbaname::" + hostPort(); }
   ChildProcess& process() { return *process_; }
 
+  // Kills omniNames (SIGKILL: it unbinds nothing) and, `away` later, starts a new one on the same
+  // port with an empty data directory, so with no name bound; answering once it returns. Throws if
+  // the port was taken meanwhile.
+  void restart(std::chrono::milliseconds away = std::chrono::milliseconds(0)) {
+    process_.reset();
+    std::this_thread::sleep_for(away);
+    std::string failure;
+    if (!start(failure)) throw std::runtime_error(failure);
+  }
+
  private:
+  // On port_, from an empty data directory; false (and why in `failures`) if it does not listen.
+  bool start(std::string& failures) {
+    for (const auto& file : std::filesystem::directory_iterator(data_.path())) std::filesystem::remove_all(file);
+    const std::string port = std::to_string(port_);
+    process_ = std::make_unique<ChildProcess>(std::vector<std::string>{
+        "/usr/bin/omniNames", "-start", port, "-always", "-datadir", data_.path().string(), "-errlog",
+        (data_.path() / "errors.log").string(), "-ORBendPoint", "giop:tcp:127.0.0.1:" + port});
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (process_->running() && !listensOn(process_->pid(), port_) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (process_->running() && listensOn(process_->pid(), port_)) return true;
+    failures += "omniNames did not start on port " + port + ": " + process_->output() + "\n";
+    process_.reset();
+    return false;
+  }
+
   TemporaryDirectory data_;
   int port_ = 0;
   std::unique_ptr<ChildProcess> process_;

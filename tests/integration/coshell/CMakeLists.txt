@@ -12,3 +12,7 @@ endforeach()
 sot_test(coshell_orb_arguments_test SOURCES orb_arguments_test.cc LIBS Sot::sot_orb)
 sot_test(integration_coshell_sot_core_test SOURCES coshell_sot_core_test.cc LIBS Sot::sot_client Sot::sot_orb
   TIMEOUT 120 LABELS integration DEPENDS sot-server sot-core)
+# Kills and restarts omniNames under sot-server, sot-planner and sot-simulator, with a 2 s budget:
+# alone.
+sot_test(integration_coshell_naming_restart_test SOURCES naming_restart_test.cc LIBS Sot::sot_client Sot::sot_orb
+  TIMEOUT 120 LABELS integration DEPENDS sot-server sot-planner sot-simulator coshell RUN_SERIAL)

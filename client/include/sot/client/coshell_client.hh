@@ -4,10 +4,14 @@
 //   client::CoshellClient shell({.orbArguments = args.orb, .namingService = args.namingService});
 //   std::cout << shell.runAndRead("pool.list");
 //
-// A call that finds the server gone (restarted, or not yet up) resolves the name again and
-// retries until reconnectTimeout. A command (run, runAndRead) that the server may have received
-// before it died is not sent twice: that call throws ConnectionError and the next one reconnects.
-// Signal reads, writes and creations are repeated, since repeating them changes nothing.
+// A call that finds the server gone (TRANSIENT, COMM_FAILURE, OBJECT_NOT_EXIST: restarted, or not
+// yet up) resolves the name again, from the naming service's root each time, and retries until
+// reconnectTimeout; so does a call that finds the name unbound or the naming service away (it may
+// be restarting: the servers bind their names again within 0.5 s, see NameKeeper). A command
+// (run, runAndRead) that the server may have received before it died is not sent twice: that call
+// throws ConnectionError and the next one reconnects. Signal reads, writes and creations are
+// repeated, since repeating them changes nothing. A client holding a server that still answers
+// does not notice a restart of the naming service.
 // One instance serves one thread at a time.
 #pragma once
 

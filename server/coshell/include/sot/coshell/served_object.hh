@@ -2,10 +2,11 @@
 // beside the coshell (sot-planner, sot-decision):
 //
 //   ServedObject served(orb, new PlannerServant(parameters), {"sot", "planner"}, args.namingService);
-//   ...                 // the name is bound, calls are served
+//   ...                 // the name is bound (again, should the naming service restart), calls are served
 //   served.stop();      // the name is unbound (if still ours), the calls in progress have returned
 #pragma once
 
+#include <sot/coshell/name_keeper.hh>
 #include <sot/coshell/naming.hh>
 #include <sot/coshell/orb.hh>
 
@@ -23,7 +24,7 @@ class ServedObject {
   // leaves nothing activated.
   ServedObject(CORBA::ORB_ptr orb, PortableServer::ServantBase* servant, std::vector<std::string> namePath,
                const std::string& namingService)
-      : namePath_(std::move(namePath)) {
+      : namePath_(std::move(namePath)), keeper_(orb, namingService) {
     try {
       CORBA::Object_var rootObject = orb->resolve_initial_references("RootPOA");
       PortableServer::POA_var root = PortableServer::POA::_narrow(rootObject);
@@ -45,6 +46,9 @@ class ServedObject {
       destroyPoa();
       throw;
     }
+    omniORB::setClientCallTimeout(naming_, 1000);  // unbinding at stop must not hang on a dead naming service
+    keeper_.keep(namePath_, reference_);
+    keeper_.start();
   }
   ~ServedObject() { stop(); }
   ServedObject(const ServedObject&) = delete;
@@ -52,6 +56,7 @@ class ServedObject {
 
   void stop() {
     if (CORBA::is_nil(poa_)) return;
+    keeper_.stop();
     try {
       unbindNameOf(naming_, namePath_, reference_);
     } catch (const CorbaError& error) {
@@ -72,6 +77,7 @@ class ServedObject {
   PortableServer::POA_var poa_;
   CosNaming::NamingContext_var naming_;
   CORBA::Object_var reference_;
+  NameKeeper keeper_;
 };
 
 }  // namespace sot::coshell
