@@ -1,7 +1,7 @@
 sot_library(sot_graph
   SOURCES
     src/types.cc src/signal.cc src/entity.cc src/pool.cc src/factory.cc
-    src/plugin_loader.cc src/engine.cc src/suggest.cc src/value_text.cc src/access_policy.cc
+    src/plugin_loader.cc src/engine.cc src/suggest.cc src/value_text.cc src/access_policy.cc src/tick_profile.cc
   PUBLIC_LIBS Eigen3::Eigen Threads::Threads
   PRIVATE_LIBS ${CMAKE_DL_LIBS})
 target_compile_definitions(sot_graph PRIVATE

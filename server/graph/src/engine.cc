@@ -1,5 +1,6 @@
 #include <sot/graph/access_policy.hh>
 #include <sot/graph/engine.hh>
+#include <sot/graph/tick_profile.hh>
 #include <sot/graph/value_text.hh>
 
 #include <algorithm>
@@ -46,6 +47,24 @@ class EngineEntity final : public Entity {
         },
         Effect::ReadsWithoutArgs);
     addCommand(
+        "profile", {{"on|off|reset", ArgKind::Text, true}},
+        "print each entity's time per tick (self time: p50, p99, max, share), or start, stop or reset the profile",
+        [&engine](const CommandArgs& args) {
+          if (!args.has(0)) return engine.profile().table(engine.pool());
+          const std::string& what = args.text(0);
+          if (what == "on") {
+            engine.profile().start(engine.pool());
+          } else if (what == "off") {
+            engine.profile().stop();
+          } else if (what == "reset") {
+            engine.profile().reset(engine.pool());
+          } else {
+            throw GraphError("engine.profile: expected on, off or reset, got '" + what + "'");
+          }
+          return std::string();
+        },
+        Effect::ReadsWithoutArgs);
+    addCommand(
         "errors", {}, "print the number of tick errors and the last one",
         [&engine](const CommandArgs&) {
           return std::to_string(engine.tickErrors()) + (engine.tickErrors() ? ": " + engine.lastTickError() : "") +
@@ -66,6 +85,7 @@ std::filesystem::path workingDirectory() {
 
 Engine::Engine()
     : accessPolicy_(std::make_unique<AccessPolicy>(AccessPolicy::clientDefaults(workingDirectory()))),
+      profile_(std::make_unique<TickProfile>()),
       pool_(std::make_unique<Pool>(*this)) {
   pool_->add(std::make_unique<EngineEntity>(*this), "Engine");
 }
@@ -134,7 +154,13 @@ void Engine::tick() {
 void Engine::tickOnGraph() {
   const Time t = time_.load(std::memory_order_relaxed) + 1;
   time_.store(t, std::memory_order_release);
+  TickProfile* profile = profile_->on() ? profile_.get() : nullptr;
+  if (profile) {
+    profile->beginTick();
+    setEvaluationProfile(profile);
+  }
   for (Entity* e : ticking_) {
+    if (profile) profile->enter(*e);
     try {
       e->onTick(t);
     } catch (const std::exception& error) {
@@ -144,6 +170,11 @@ void Engine::tickOnGraph() {
       ++tickErrors_;
       lastTickError_ = e->name() + " at tick " + std::to_string(t) + ": an exception that is not a std::exception";
     }
+    if (profile) profile->leave();
+  }
+  if (profile) {
+    setEvaluationProfile(nullptr);
+    profile->endTick();
   }
 }
 
@@ -163,8 +194,8 @@ std::future<std::string> Engine::post(Job job, std::size_t bytes) {
   std::future<std::string> queued = item.back().result.get_future();
   std::unique_lock queue(queueMutex_);
   if (loopOwned_) {
-    if (queue_.size() >= kMaxQueuedJobs || queuedBytes_ + bytes > kMaxQueuedBytes) {
-      const std::size_t jobs = queue_.size(), queuedBytes = queuedBytes_;
+    const std::size_t jobs = queue_.size() + drainingJobs_, queuedBytes = queuedBytes_ + drainingBytes_;
+    if (jobs >= kMaxQueuedJobs || queuedBytes + bytes > kMaxQueuedBytes) {
       queue.unlock();
       throw GraphError("busy: " + std::to_string(jobs) + " jobs (" + std::to_string(queuedBytes) +
                        " bytes) wait for the control loop, at most " + std::to_string(kMaxQueuedJobs) + " jobs and " +
@@ -203,6 +234,10 @@ void Engine::drainQueue(bool tickBegins) {
     }
     if (!drain || queue_.empty()) return;
     draining_.swap(queue_);
+    // Still counted against the bound while they run: a client must not fill the queue again
+    // behind the jobs the budget may leave for the next tick.
+    drainingJobs_ = draining_.size();
+    drainingBytes_ = queuedBytes_;
     queuedBytes_ = 0;
   }
   drainingNow_ = true;
@@ -211,15 +246,19 @@ void Engine::drainQueue(bool tickBegins) {
   do {
     runJob(*next++);
   } while (next != draining_.end() && std::chrono::steady_clock::now() - started < jobBudget_);
-  if (next != draining_.end()) {
-    std::size_t leftBytes = 0;
-    for (auto it = next; it != draining_.end(); ++it) leftBytes += it->bytes;
+  std::size_t leftBytes = 0;
+  for (auto it = next; it != draining_.end(); ++it) leftBytes += it->bytes;
+  {
     std::lock_guard queue(queueMutex_);
-    // Ahead of what was posted meanwhile: the jobs keep the order they were posted in.
-    queue_.splice(queue_.begin(), draining_, next, draining_.end());
-    queuedBytes_ += leftBytes;
-    // Values copied at the end of this tick do not show the jobs still waiting.
-    if (tickBegins) tickChanges_ = 0;
+    if (next != draining_.end()) {
+      // Ahead of what was posted meanwhile: the jobs keep the order they were posted in.
+      queue_.splice(queue_.begin(), draining_, next, draining_.end());
+      queuedBytes_ += leftBytes;
+      // Values copied at the end of this tick do not show the jobs still waiting.
+      if (tickBegins) tickChanges_ = 0;
+    }
+    drainingJobs_ = 0;
+    drainingBytes_ = 0;
   }
   draining_.clear();
   drainingNow_ = false;

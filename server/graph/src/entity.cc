@@ -2,6 +2,7 @@
 #include <sot/graph/entity.hh>
 #include <sot/graph/pool.hh>
 #include <sot/graph/suggest.hh>
+#include <sot/graph/tick_profile.hh>
 #include <sot/graph/value_text.hh>
 
 #include <algorithm>

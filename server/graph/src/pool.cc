@@ -2,6 +2,7 @@
 #include <sot/graph/factory.hh>
 #include <sot/graph/pool.hh>
 #include <sot/graph/suggest.hh>
+#include <sot/graph/tick_profile.hh>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -155,6 +156,7 @@ Entity& Pool::insert(std::unique_ptr<Entity> entity, std::string className) {
   try {
     ref.onAddedToPool();
     if (ref.tickPriority() != Entity::kNoTick) engine_.addTicking(&ref);
+    if (engine_.profile_->on()) engine_.profile_->track(ref, entities_.size());
   } catch (...) {
     entities_.erase(ref.name());
     throw;

@@ -1,6 +1,7 @@
 #include <sot/graph/engine.hh>
 #include <sot/graph/entity.hh>
 #include <sot/graph/signal.hh>
+#include <sot/graph/tick_profile.hh>
 
 #include <algorithm>
 #include <array>
@@ -16,8 +17,8 @@ constexpr int kMaxEvaluationDepth = 512;
 // (under a controller plugin), so the initial-exec model is not available to it.
 // Constant-initialised, so that an access needs no guard of a dynamic initialisation.
 struct EvaluationStack {
+  EvaluationCursor cursor;
   std::array<const SignalBase*, kMaxEvaluationDepth> signals{};
-  int depth = 0;
 };
 constinit thread_local EvaluationStack evaluation{};
 
@@ -137,15 +138,22 @@ void SignalBase::eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s) 
   list.erase(std::remove(list.begin(), list.end(), s), list.end());
 }
 
-int& SignalBase::beginEvaluation() {
+EvaluationCursor& SignalBase::beginEvaluation() {
   EvaluationStack& stack = evaluation;
-  if (evaluating_ || stack.depth == kMaxEvaluationDepth) [[unlikely]] {
-    throwEvaluationError(stack.signals.data(), stack.depth);
+  EvaluationCursor& cursor = stack.cursor;
+  if (evaluating_ || cursor.depth == kMaxEvaluationDepth) [[unlikely]] {
+    throwEvaluationError(stack.signals.data(), cursor.depth);
   }
   evaluating_ = true;
-  stack.signals[stack.depth++] = this;
-  return stack.depth;
+  stack.signals[cursor.depth++] = this;
+  if (cursor.profile) [[unlikely]]
+    cursor.profile->enter(*owner_);
+  return cursor;
 }
+
+void SignalBase::leaveProfiled(TickProfile& profile) { profile.leave(); }
+
+void setEvaluationProfile(TickProfile* profile) { evaluation.cursor.profile = profile; }
 
 void SignalBase::throwEvaluationError(const SignalBase* const* chain, int depth) const {
   if (evaluating_) {

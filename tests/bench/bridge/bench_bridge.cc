@@ -63,15 +63,22 @@ struct RunFigures {
   std::uint64_t heldTicks = 0;
   double wristError = -1;  // distance to the target 3 s after the push; -1 without a push
   double waistTilt = 0;    // largest angle between the waist's z axis and the vertical (rad)
+  std::string profile;     // engine.profile's table, for a profiled run
 };
 
-RunFigures runStanding(double seconds, bool pushWristTask) {
+RunFigures runStanding(double seconds, bool pushWristTask, bool profiled = false) {
   const simulator::Scene scene = simulator::loadScene(sourcePath("simulator/scenes/default.scene"));
   Simulation simulation(scene);
   simulator::SimulatedRobotIo io(simulation, {{"script", sourcePath("scripts/hrp2-init.sot")}});
   openhrp::SotController controller(io);
   std::mutex mutex;
   simulator::ControlLoop loop(simulation, mutex, &controller, &io);
+  // Before the loop owns the engine, after it lets go: the commands then run at once.
+  const auto profile = [&](std::vector<std::string> args) {
+    return controller.engine().execute(
+        [&] { return controller.engine().pool().get("engine").runCommand("profile", args); });
+  };
+  if (profiled) profile({"on"});
   loop.start();
 
   const int periods = static_cast<int>(seconds / Simulation::kControlPeriod + 0.5);
@@ -112,6 +119,7 @@ RunFigures runStanding(double seconds, bool pushWristTask) {
   }
   if (pushed) pushed->get();
   loop.stop();
+  if (profiled) figures.profile = profile({});
   figures.controller = controller.periodTimes();
   figures.heldTicks = controller.device().heldTicks();
   return figures;
@@ -159,7 +167,16 @@ int main(int argc, char** argv) {
   }
   std::printf("bench_bridge: machine load (1 min) %s on %u cores\n", loadAverage().c_str(),
               std::max(1u, std::thread::hardware_concurrency()));
-  std::size_t misses = report("standing", seconds, runStanding(seconds, false));
+  const RunFigures standing = runStanding(seconds, false);
+  std::size_t misses = report("standing", seconds, standing);
   misses += report("standing, right-wrist task pushed at 0.5 s", seconds, runStanding(seconds, true));
+  // The same standing run with engine.profile on: its cost beside the run above.
+  const RunFigures profiled = runStanding(seconds, false, true);
+  misses += report("standing, engine.profile on", seconds, profiled);
+  const double plain = percentile(standing.controllerCpuMicroseconds, 50);
+  const double withProfile = percentile(profiled.controllerCpuMicroseconds, 50);
+  std::printf("  controller cpu p50 with the profile on / off: %.1f / %.1f us = %.3f (the goal: under 1.02)\n",
+              withProfile, plain, plain > 0 ? withProfile / plain : 0.0);
+  std::printf("%s", profiled.profile.c_str());
   return misses == 0 ? 0 : 1;
 }

@@ -86,6 +86,19 @@ void BM_Tick40_Graph(benchmark::State& state) {
 }
 BENCHMARK(BM_Tick40_Graph);
 
+// The same tick with `engine.profile on`: the profile's cost is this minus BM_Tick40_Graph, for
+// 41 entities that each do next to nothing (the worst case: a real entity computes for longer).
+void BM_Tick40_GraphProfiled(benchmark::State& state) {
+  Chain chain(40);
+  chain.engine.pool().get("engine").runCommand("profile", std::vector<std::string>{"on"});
+  chain.engine.tick();
+  const test::AllocationScope scope;
+  for (auto _ : state) chain.engine.tick();
+  state.counters["allocs_per_tick"] = double(scope.allocations()) / double(state.iterations());
+  if (chain.sink->last != 40.0) state.SkipWithError("wrong value at the end of the chain");
+}
+BENCHMARK(BM_Tick40_GraphProfiled);
+
 }  // namespace
 }  // namespace sot
 
@@ -93,7 +106,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::printf(
       "reference: the paper's graph overhead per control iteration is 300 ns (HRP-2, 2009);\n"
-      "           graph overhead here = BM_Tick40_Graph - BM_Tick40_Handwritten (same run)\n");
+      "           graph overhead here = BM_Tick40_Graph - BM_Tick40_Handwritten (same run);\n"
+      "           the profile's cost per tick = BM_Tick40_GraphProfiled - BM_Tick40_Graph\n");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -178,6 +178,29 @@ TEST(EngineTest, TheLoopsQueueIsBoundedAndSaysSo) {
   EXPECT_EQ(engine.queuedJobs(), 0u);
 }
 
+// The jobs a tick is running still count: a client cannot queue another full bound behind them
+// while they run (the budget may leave most of them for the next tick).
+TEST(EngineTest, TheJobsBeingAppliedCountAgainstTheQueuesBound) {
+  graph::Engine engine;
+  graph::Engine::LoopOwnership owner(engine);
+  std::string whileDraining;
+  engine.post([&] {
+    try {
+      engine.post([] { return std::string(); });
+      whileDraining = "accepted";
+    } catch (const graph::GraphError& error) {
+      whileDraining = error.what();
+    }
+    return std::string();
+  });
+  for (std::size_t i = 1; i < graph::Engine::kMaxQueuedJobs; ++i) engine.post([] { return std::string(); });
+  engine.setJobBudget(std::chrono::microseconds(0));  // one job a tick: the first
+  engine.tick();
+  EXPECT_EQ(whileDraining.rfind("busy: 1024 jobs", 0), 0u) << whileDraining;
+  EXPECT_EQ(engine.queuedJobs(), graph::Engine::kMaxQueuedJobs - 1);
+  EXPECT_NO_THROW(engine.post([] { return std::string(); }));  // room for one again
+}
+
 TEST(EngineTest, ATickSpendsItsJobBudgetAndLeavesTheRestInOrder) {
   graph::Engine engine;
   std::vector<int> ran;

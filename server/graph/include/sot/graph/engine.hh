@@ -18,6 +18,7 @@
 namespace sot::graph {
 
 class AccessPolicy;
+class TickProfile;
 
 // Whom the graph runs a command for. The process's own scripts (its command line, an init
 // script, sot-shell) may do anything; a coshell client is bound by the engine's access policy,
@@ -49,6 +50,8 @@ class Engine {
   // entity act (in tickPriority order). Errors of entities are counted, never thrown.
   void tick();
   std::uint64_t tickErrors() const { return tickErrors_; }
+  // Per-entity timing of the ticks (`engine.profile`); off until started.
+  TickProfile& profile() { return *profile_; }
   const std::string& lastTickError() const { return lastTickError_; }
 
   // Runs `job` on the graph: between two ticks when a loop owns the engine, at once (serialised
@@ -134,7 +137,8 @@ class Engine {
 
   std::unique_ptr<AccessPolicy> accessPolicy_;
   Caller caller_ = Caller::Local;
-  PluginLoader plugins_;  // declared first: destroyed after the entities of its classes
+  PluginLoader plugins_;                  // declared first: destroyed after the entities of its classes
+  std::unique_ptr<TickProfile> profile_;  // before pool_: the pool tells it of each entity added
   std::unique_ptr<Pool> pool_;
   std::atomic<Time> time_{0};
   double dt_ = 0.005;
@@ -149,6 +153,9 @@ class Engine {
   std::list<Pending> queue_;
   std::list<Pending> draining_;
   std::size_t queuedBytes_ = 0;  // of queue_, under queueMutex_
+  // Of draining_ while it runs, under queueMutex_: counted against the queue's bound.
+  std::size_t drainingJobs_ = 0;
+  std::size_t drainingBytes_ = 0;
   std::chrono::microseconds jobBudget_{1000};
   bool drainingNow_ = false;
   bool loopOwned_ = false;

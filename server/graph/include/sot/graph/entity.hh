@@ -15,6 +15,8 @@ namespace sot::graph {
 class Engine;
 class Pool;
 class CommandArgs;
+class TickProfile;
+struct EntityTiming;
 
 // What an argument of an entity command must be; checked before the command runs.
 enum class ArgKind {
@@ -121,6 +123,7 @@ class Entity {
  private:
   friend class SignalBase;
   friend class Pool;
+  friend class TickProfile;
   void registerSignal(SignalBase* s);
   void unregisterSignal(SignalBase* s);
 
@@ -130,6 +133,7 @@ class Entity {
   std::vector<SignalBase*> signals_;
   std::vector<std::unique_ptr<SignalBase>> dynamicSignals_;
   std::vector<Command> commands_;
+  std::unique_ptr<EntityTiming> timing_;  // while the engine profiles its ticks (TickProfile)
 };
 
 // The checked arguments of a command, with typed accessors.

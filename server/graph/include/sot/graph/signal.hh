@@ -20,6 +20,15 @@
 
 namespace sot::graph {
 
+class TickProfile;
+
+// This thread's depth of nested computations and, during a profiled tick, the profile that
+// times them (set by the engine around the tick).
+struct EvaluationCursor {
+  int depth = 0;
+  TickProfile* profile = nullptr;
+};
+
 class SignalBase {
  public:
   enum class Direction { Input, Output };
@@ -68,14 +77,17 @@ class SignalBase {
  protected:
   void addDependency(SignalBase& upstream);
   void removeDependency(SignalBase& upstream);
-  // Bracket a computation: detects a cycle (naming its signals) and runaway depth. begin
-  // returns this thread's evaluation depth, which end decrements: one thread-local look-up
-  // per computation, not two.
-  int& beginEvaluation();
-  void endEvaluation(int& depth) {
+  // Bracket a computation: detects a cycle (naming its signals) and runaway depth, and times it
+  // for a profiled tick. begin returns this thread's cursor, which end updates: one
+  // thread-local look-up per computation, not two.
+  EvaluationCursor& beginEvaluation();
+  void endEvaluation(EvaluationCursor& cursor) {
     evaluating_ = false;
-    --depth;
+    --cursor.depth;
+    if (cursor.profile) [[unlikely]]
+      leaveProfiled(*cursor.profile);
   }
+  static void leaveProfiled(TickProfile& profile);
   void markComputed(Time t) {
     lastTime_ = t;
     dirty_ = false;
@@ -167,8 +179,8 @@ template <class T> class Output final : public TypedSignal<T> {
   void evaluate(Time t) {
     struct End {
       Output* self;
-      int& depth;
-      ~End() { self->endEvaluation(depth); }
+      EvaluationCursor& cursor;
+      ~End() { self->endEvaluation(cursor); }
     } end{this, this->beginEvaluation()};
     compute_(value_, t);
     computed_ = true;
