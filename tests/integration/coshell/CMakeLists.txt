@@ -7,7 +7,7 @@ foreach(_test coshell_server_test coshell_lifecycle_test coshell_cli_test hostil
     set(_serial RUN_SERIAL)
   endif()
   sot_test(integration_${_test} SOURCES ${_test}.cc LIBS Sot::sot_client Sot::sot_orb GTest::gmock TIMEOUT 240
-    LABELS integration DEPENDS sot-server coshell sot-test-entities ${_serial})
+    LABELS integration DEPENDS sot-server coshell sot-test-entities sot-dynamic ${_serial})
 endforeach()
 sot_test(coshell_orb_arguments_test SOURCES orb_arguments_test.cc LIBS Sot::sot_orb)
 sot_test(integration_coshell_sot_core_test SOURCES coshell_sot_core_test.cc LIBS Sot::sot_client Sot::sot_orb

@@ -288,6 +288,23 @@ TEST_F(HostileClientTest, AnObserverReadsAndChangesNothing) {
   EXPECT_FALSE(std::filesystem::exists(folder_ / "allowed" / "observed.dot"));
 }
 
+// What would read a file for longer than a period is refused while the loop ticks: a model load
+// (6 ms for HRP-2's, and it changes every Jacobian under the robot), a script over 256 KiB.
+TEST_F(HostileClientTest, NothingReadsForLongerThanAPeriodWhileTheLoopTicks) {
+  std::ofstream(folder_ / "allowed" / "large.sot") << std::string(300000, '#') << "\nnew VectorSource large\n";
+  client_->runAndRead("loadPlugin sot-dynamic\nnew Dynamic dyn");
+  expectTheLoopKeptItsPeriodThrough(
+      [&] {
+        EXPECT_EQ(refusal("dyn.load hrp2"),
+                  "dyn.load: refused while a control loop ticks: a model is loaded by the init script, before the "
+                  "robot is controlled");
+        EXPECT_NE(refusal("run " + allowed() + "/large.sot").find("more than the 262144 bytes a client's script"),
+                  std::string::npos);
+      },
+      "model load and large script");
+  EXPECT_EQ(client_->runAndRead("pool.list").find("large (VectorSource)"), std::string::npos);
+}
+
 // Clients killed (SIGKILL) at every moment of a runAndRead: connecting, sending a 100 KB line,
 // waiting while the loop runs a 19000-line script, receiving the answer. The server answers into a closed
 // connection and goes on.

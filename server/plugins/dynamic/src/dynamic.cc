@@ -169,6 +169,14 @@ const graph::Vector& Dynamic::state(graph::Input<graph::Vector>& input, graph::T
 
 std::string Dynamic::load(const std::string& fileOrModel) {
   const std::string where = name() + ".load: ";
+  // Reading and parsing a model takes milliseconds (6 ms for HRP-2's), longer than a control
+  // period, and a new model changes every task's Jacobians at once under a moving robot: a
+  // client loads it before the loop runs (an init script), not while it ticks.
+  if (inPool() && engine().loopOwned() && engine().caller() != graph::Caller::Local) {
+    throw graph::GraphError(where +
+                            "refused while a control loop ticks: a model is loaded by the init script, "
+                            "before the robot is controlled");
+  }
   std::unique_ptr<Robot> loaded;
   try {
     // A model by name comes from the model directories, which the process chose; a file is the client's.
