@@ -85,6 +85,11 @@ struct CoshellClient::Impl {
             "wait for the control loop (the server's log says which)");
       } catch (const coshell::CorbaError& error) {
         lastFailure = error.what();
+      } catch (const CORBA::NO_PERMISSION&) {
+        // The server serves operators through a Unix socket this client did not come through.
+        throw ConnectionError("cannot reach " + target() +
+                              ": NO_PERMISSION: this coshell takes commands only through its Unix socket on the "
+                              "robot's host (sot-server --operator-socket); observers use NAME-observer");
       } catch (const CORBA::SystemException& error) {
         server = Command::_nil();
         lastFailure = "the call failed: " + coshell::describe(error);
