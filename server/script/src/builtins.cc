@@ -177,16 +177,6 @@ void LineExecutor::runBuiltin(const BuiltinInfo& builtin, const LexedLine& line,
     const bool relative = file.is_relative() && !folder.empty();
     const std::filesystem::path path = relative ? (folder / file).lexically_normal() : file;
     engine_.checkRead(path.string(), "run");
-    // A client's script is read whole between two ticks: of a command's size at most.
-    constexpr std::uintmax_t kLongestClientScript = 256u << 10;
-    std::error_code error;
-    if (engine_.caller() != graph::Caller::Local && engine_.loopOwned() &&
-        std::filesystem::is_regular_file(path, error) &&
-        std::filesystem::file_size(path, error) > kLongestClientScript) {
-      throw graph::GraphError("run: " + path.string() +
-                              " has more than the 262144 bytes a client's script may have "
-                              "while a control loop ticks (split it, or run it from the init script)");
-    }
     runFile_(path, relative ? path.string() : w[1].text, out);
   } else if (name == "help") {
     out += help(w);

@@ -22,6 +22,8 @@ constexpr std::size_t kMaxIncludeDepth = 64;
 constexpr long kMaxLinesPerCall = 20000;
 constexpr auto kMaxLoopHold = std::chrono::milliseconds(3);
 constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
+// A client's script is read whole between two ticks while a loop ticks: of a command's size.
+constexpr std::uintmax_t kMaxClientScriptBytesInLoop = 256u << 10;
 constexpr std::size_t kMaxMessage = 2000;
 
 std::string boundedMessage(const char* what) {
@@ -42,13 +44,19 @@ template <class T> class PushedFor {
   std::vector<T>& stack_;
 };
 
-std::string readScript(const fs::path& path, const std::string& shown) {
+// `forClientInLoop`: a client's script while a control loop ticks, bounded as a command is.
+std::string readScript(const fs::path& path, const std::string& shown, bool forClientInLoop) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   const std::string cannot = "cannot run '" + shownText(shown) + "': ";
   if (ec || !fs::exists(status)) throw graph::GraphError(cannot + "no such file");
   if (!fs::is_regular_file(status)) throw graph::GraphError(cannot + "not a regular file");
   const std::uintmax_t size = fs::file_size(path, ec);
+  if (forClientInLoop && !ec && size > kMaxClientScriptBytesInLoop) {
+    throw graph::GraphError(cannot + "more than the " + std::to_string(kMaxClientScriptBytesInLoop) +
+                            " bytes a client's script may have while a control loop ticks (split it, or run it "
+                            "from the init script)");
+  }
   if (ec || size > kMaxScriptBytes) {
     throw graph::GraphError(cannot + "larger than " + std::to_string(kMaxScriptBytes >> 20) + " MB");
   }
@@ -63,7 +71,7 @@ std::string readScript(const fs::path& path, const std::string& shown) {
 
 struct Interpreter::Impl {
   explicit Impl(graph::Engine& engine)
-      : executor(engine, [this](const fs::path& path, const std::string& shown, std::string& out) {
+      : engine(engine), executor(engine, [this](const fs::path& path, const std::string& shown, std::string& out) {
           runFile(path, shown, out);
         }) {}
 
@@ -112,7 +120,7 @@ struct Interpreter::Impl {
     if (files.size() >= kMaxIncludeDepth) {
       throw graph::GraphError("run: scripts nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
     }
-    const std::string text = readScript(path, shown);
+    const std::string text = readScript(path, shown, engine.caller() != graph::Caller::Local && engine.loopOwned());
     PushedFor<fs::path> running(files, identity);
     runLines(text, shown, 1, path.parent_path(), out);
   }
@@ -125,6 +133,7 @@ struct Interpreter::Impl {
     loopDeadline = std::chrono::steady_clock::now() + kMaxLoopHold;
   }
 
+  graph::Engine& engine;
   LineExecutor executor;
   long linesRun = 0;
   bool holdsTheLoop = false;

@@ -53,7 +53,7 @@ class Tracer : public graph::Entity {
   // Waits for the dumps under way, if any, and says what they wrote; throws if writing failed.
   // While a control loop owns the engine it waits at most 1 ms, then says "still writing".
   std::string waitForDump();
-  // Both: writes the CSV and returns the number of rows written.
+  // Both: writes the CSV (waiting as waitForDump does) and returns the number of rows.
   long dump(const std::string& path);
   // The rows a dump would write now: those recorded since start, at most the buffer's size.
   long rowCount() const;
