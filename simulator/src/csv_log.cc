@@ -11,18 +11,19 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& jointNam
   for (const char* sensor : kForceSensorNames) {
     for (const char* axis : {"fx", "fy", "fz", "tx", "ty", "tz"}) file_ << ',' << sensor << '_' << axis;
   }
-  file_ << '\n';
+  file_ << ",solver_residual,solver_complementarity,solver_factorisations,solver_unconverged\n";
   file_.precision(9);
 }
 
-void CsvLog::write(const SensorState& state) {
+void CsvLog::write(const SensorState& state, const ContactSolveStatistics& solve) {
   file_ << state.time;
   for (const double value : state.basePose) file_ << ',' << value;
   for (const double value : state.jointPositions) file_ << ',' << value;
   for (const auto& wrench : state.forceSensors) {
     for (const double value : wrench) file_ << ',' << value;
   }
-  file_ << '\n';
+  file_ << ',' << solve.residual << ',' << solve.complementarity << ',' << solve.factorisations << ','
+        << solve.unconverged << '\n';
 }
 
 }  // namespace sot::simulator

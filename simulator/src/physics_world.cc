@@ -11,12 +11,25 @@ namespace {
 // the boxes carry 1, the feet the scene's coefficient, so that a contact has exactly that one.
 constexpr double kEnvironmentFriction = 1.0;
 
+btMultiBodyConstraintSolver* chooseSolver(const Scene& scene, std::unique_ptr<MultiBodyLcpSolver>& lcp,
+                                          std::unique_ptr<MultiBodyPgsSolver>& pgs) {
+  if (scene.solver == Scene::Solver::kLcp) {
+    ContactCompliance compliance;
+    compliance.normalStiffness = scene.contactStiffness;
+    lcp = std::make_unique<MultiBodyLcpSolver>(compliance);
+    return lcp.get();
+  }
+  pgs = std::make_unique<MultiBodyPgsSolver>();
+  return pgs.get();
+}
+
 }  // namespace
 
-PhysicsWorld::PhysicsWorld(int solverIterations, double gravity) {
+PhysicsWorld::PhysicsWorld(const Scene& scene, double gravity)
+    : world_(&dispatcher_, &broadphase_, chooseSolver(scene, lcp_, pgs_), &collisionConfiguration_) {
   world_.setGravity(btVector3(0, 0, -gravity));
   btContactSolverInfo& info = world_.getSolverInfo();
-  info.m_numIterations = solverIterations;
+  info.m_numIterations = scene.solverIterations;
   info.m_erp = 0.2;
   info.m_erp2 = 0.2;
   info.m_globalCfm = 0.0;

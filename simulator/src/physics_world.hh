@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "multi_body_lcp_solver.hh"
 #include "multi_body_pgs_solver.hh"
 #include <sot/simulator/scene.hh>
 
@@ -21,20 +22,24 @@ inline constexpr int kInertGroup = 1 << 10;
 
 class PhysicsWorld {
  public:
-  PhysicsWorld(int solverIterations, double gravity);
+  // The scene's solver, its iterations (pgs) or contact stiffness (lcp).
+  PhysicsWorld(const Scene& scene, double gravity);
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   btMultiBodyDynamicsWorld& world() { return world_; }
   btDefaultCollisionConfiguration& collisionConfiguration() { return collisionConfiguration_; }
   const btCollisionDispatcher& dispatcher() const { return dispatcher_; }
+  // The last physics step's contact solve, with the lcp solver; null with pgs.
+  const ContactSolveReport* lastContactSolve() const { return lcp_ ? &lcp_->lastReport() : nullptr; }
 
  private:
   btDefaultCollisionConfiguration collisionConfiguration_;
   btCollisionDispatcher dispatcher_{&collisionConfiguration_};
   btDbvtBroadphase broadphase_;
-  MultiBodyPgsSolver solver_;
-  btMultiBodyDynamicsWorld world_{&dispatcher_, &broadphase_, &solver_, &collisionConfiguration_};
+  std::unique_ptr<MultiBodyLcpSolver> lcp_;
+  std::unique_ptr<MultiBodyPgsSolver> pgs_;
+  btMultiBodyDynamicsWorld world_;
 };
 
 // The scene's ground and boxes. Made after the robot's colliders: the order of the collision

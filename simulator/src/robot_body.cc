@@ -102,6 +102,11 @@ void RobotBody::addColliders(const Scene& scene) {
       collider->setCollisionShape(compound.get());
       shapes_.push_back(std::move(compound));
       collider->setFriction(scene.friction);
+      // The converged solve makes a sole a spring in every direction: a contact point keeps
+      // where it first touched while it sticks, and its friction rows pull it back there.
+      if (scene.solver == Scene::Solver::kLcp) {
+        collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+      }
       world_.addCollisionObject(collider.get(), kFootGroup, kEnvironmentGroup);
     } else {
       // Bullet silently skips motors of links without a collider: give every link one.

@@ -122,6 +122,12 @@ Scene parseScene(const std::string& text, const std::string& path) {
         reader.fail("solver_iterations: an integer between 1 and 10000 expected");
       }
       scene.solverIterations = static_cast<int>(iterations);
+    } else if (key == "solver") {
+      const std::string value = reader.word("lcp or pgs");
+      if (value != "lcp" && value != "pgs") reader.fail("solver: 'lcp' or 'pgs' expected, got '" + value + "'");
+      scene.solver = value == "lcp" ? Scene::Solver::kLcp : Scene::Solver::kPgs;
+    } else if (key == "contact_stiffness") {
+      scene.contactStiffness = reader.positive("stiffness");
     } else if (key == "friction") {
       scene.friction = reader.positive("friction coefficient");
     } else if (key == "servo_gains") {

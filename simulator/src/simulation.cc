@@ -5,6 +5,7 @@
 #include <sot/simulator/simulation.hh>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -46,6 +47,9 @@ struct Simulation::Impl {
   ForceSensors forceSensors;
   ExternalLoads loads;
   SensorState sensors;
+  ContactSolveStatistics contactSolve;
+  ResidualHistogram residuals;
+  std::size_t unconverged = 0;
   double time = 0.0;
   std::optional<std::string> divergence;  // PhysicsDiverged's message, once the physics diverged
 
@@ -59,7 +63,7 @@ Simulation::Impl::Impl(const Scene& sceneIn)
     : robot(loadRobotDescription(sceneIn.robot)),
       scene(withKnownPostureJoints(sceneIn, robot)),
       jointNames(jointNamesOf(robot)),
-      physics(scene.solverIterations, kGravity),
+      physics(scene, kGravity),
       body(robot, scene, physics.world()),
       environment(physics, scene),
       servos(robot, scene, physics.world(), body, kPhysicsStep),
@@ -76,6 +80,13 @@ bool Simulation::Impl::physicsStep(double fraction) {
   loads.apply(body, time);
   physics.world().stepSimulation(kPhysicsStep, 0, kPhysicsStep);
   time += kPhysicsStep;
+  if (const ContactSolveReport* solve = physics.lastContactSolve()) {
+    contactSolve.residual = std::max(contactSolve.residual, solve->residual);
+    contactSolve.complementarity = std::max(contactSolve.complementarity, solve->complementarity);
+    contactSolve.factorisations = std::max(contactSolve.factorisations, solve->factorisations);
+    if (!solve->converged) ++contactSolve.unconverged, ++unconverged;
+    if (solve->rows > 0) residuals.add(solve->residual);
+  }
   if (const std::optional<std::string> what = findDivergence(body.multiBody(), robot)) {
     char when[64];
     std::snprintf(when, sizeof when, "the physics diverged at t=%.3f s: ", time);
@@ -113,6 +124,7 @@ const ReferenceGuard& Simulation::referenceGuard() const { return impl_->servos.
 
 void Simulation::stepControlPeriod() {
   if (impl_->divergence) throw PhysicsDiverged(*impl_->divergence);
+  impl_->contactSolve = ContactSolveStatistics{};
   for (int k = 1; k <= kStepsPerControlPeriod; ++k) {
     if (!impl_->physicsStep(static_cast<double>(k) / kStepsPerControlPeriod)) {
       throw PhysicsDiverged(*impl_->divergence);
@@ -123,6 +135,29 @@ void Simulation::stepControlPeriod() {
 }
 
 const SensorState& Simulation::sensors() const { return impl_->sensors; }
+const ContactSolveStatistics& Simulation::contactSolve() const { return impl_->contactSolve; }
+const ResidualHistogram& Simulation::contactSolveResiduals() const { return impl_->residuals; }
+std::size_t Simulation::unconvergedContactSolves() const { return impl_->unconverged; }
+
+void ResidualHistogram::add(double residual) {
+  const double decades = std::log10(std::max(residual, 1e-18)) - kLowestDecade;
+  const int bin = std::clamp(static_cast<int>(decades * kBinsPerDecade), 0, static_cast<int>(bins_.size()) - 1);
+  ++bins_[bin];
+  ++count_;
+}
+
+double ResidualHistogram::quantile(double q) const {
+  if (count_ == 0) return 0;
+  const auto rank = static_cast<std::size_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_)));
+  std::size_t seen = 0;
+  for (std::size_t bin = 0; bin < bins_.size(); ++bin) {
+    seen += bins_[bin];
+    if (seen >= std::max<std::size_t>(rank, 1)) {
+      return std::pow(10.0, kLowestDecade + (static_cast<double>(bin) + 0.5) / kBinsPerDecade);
+    }
+  }
+  return std::pow(10.0, kLowestDecade + kDecades);
+}
 
 Eigen::Isometry3d Simulation::framePose(const std::string& name) const {
   const auto [link, offset] = locateFrame(impl_->robot, name);

@@ -83,13 +83,13 @@ int run(const po::variables_map& arguments) {
   const Clock::time_point wallStart = Clock::now();
   try {
     loop.start();
-    if (log) log->write(simulation.sensors());
+    if (log) log->write(simulation.sensors(), simulation.contactSolve());
     Clock::time_point deadline = wallStart;
     std::vector<std::string> awaitedPersons;
     for (const ScenePerson& person : scene.persons) awaitedPersons.push_back(person.frame);
     while (!stopRequested && simulation.time() < duration - 1e-9) {
       loop.runPeriod();
-      if (log) log->write(simulation.sensors());
+      if (log) log->write(simulation.sensors(), simulation.contactSolve());
       std::erase_if(awaitedPersons, [&](const std::string& frame) {
         const std::optional<double> since = simulation.personHoldStart(frame);
         if (since) {
@@ -123,10 +123,18 @@ int run(const po::variables_map& arguments) {
     status = kExitError;
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wallStart).count();
-  std::printf("sot-simulator: simulated %.3f s in %.3f s wall (%.2fx real time)%s; %s%s\n", simulation.time(), wall,
+  std::string contacts;
+  if (const ResidualHistogram& residuals = simulation.contactSolveResiduals(); residuals.count() > 0) {
+    char line[160];
+    std::snprintf(line, sizeof line, "; contact solve residual median %.1e, p99 %.1e m/s, %zu of %zu steps unsettled",
+                  residuals.quantile(0.5), residuals.quantile(0.99), simulation.unconvergedContactSolves(),
+                  residuals.count());
+    contacts = line;
+  }
+  std::printf("sot-simulator: simulated %.3f s in %.3f s wall (%.2fx real time)%s; %s%s%s\n", simulation.time(), wall,
               wall > 0.0 ? simulation.time() / wall : 0.0, stopRequested ? ", stopped by signal" : "",
               simulation.referenceGuard().summary().c_str(),
-              realtime ? ("; " + std::to_string(overruns) + " overruns").c_str() : "");
+              realtime ? ("; " + std::to_string(overruns) + " overruns").c_str() : "", contacts.c_str());
   return status;
 }
 

@@ -1,7 +1,8 @@
 // Simulated seconds per wall second (and per CPU second of this thread) for HRP-2 at 1 kHz
-// physics with the 200 Hz controller bridge, beside the physics alone, in the same run, for
-// several solver iteration counts; with the standing and squat quality of each count.
-//   bench_simulator [SECONDS] [ITERATIONS...]     (defaults: 10 s; 50 20 15 10)
+// physics with the 200 Hz controller bridge, beside the physics alone, in the same run: the
+// converged contact solve (lcp), then Bullet's projected Gauss-Seidel at several iteration
+// counts; with the standing and squat quality of each.
+//   bench_simulator [SECONDS] [ITERATIONS...]     (defaults: 10 s; pgs at 50 20 15 10)
 #include <time.h>
 
 #include <chrono>
@@ -54,9 +55,11 @@ template <typename Step> Speed timed(Simulation& sim, double seconds, Step&& ste
   return {seconds / wall, seconds / (threadCpuSeconds() - cpuStart)};
 }
 
+// iterations 0: the lcp solver; otherwise pgs with that many.
 Scene sceneWith(int iterations) {
   Scene scene = loadScene(SOT_DEFAULT_SCENE);
-  scene.solverIterations = iterations;
+  scene.solver = iterations == 0 ? Scene::Solver::kLcp : Scene::Solver::kPgs;
+  if (iterations > 0) scene.solverIterations = iterations;
   return scene;
 }
 
@@ -124,11 +127,12 @@ int main(int argc, char** argv) {
   std::vector<int> counts;
   for (int i = 2; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
   if (counts.empty()) counts = {50, 20, 15, 10};
+  counts.insert(counts.begin(), 0);
   std::printf(
       "HRP-2, 1 ms physics, 5 ms control, %.1f simulated s per run; ratios = simulated s per wall s (per CPU s)\n",
       seconds);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  std::printf("%5s | %17s | %17s | %-44s | %s\n", "iters", "physics alone", "with controller",
+  std::printf("%9s | %17s | %17s | %-44s | %s\n", "solver", "physics alone", "with controller",
               "standing (whole run): waist dz, tilt, slide, sum Fz error", "squat 2 s: max joint error, tilt, slide");
   for (const int iterations : counts) {
     const Speed alone = physicsAlone(iterations, seconds);
@@ -136,12 +140,12 @@ int main(int argc, char** argv) {
     const Speed controlled = withController(iterations, seconds, standing);
     const Squat squatted = squat(iterations);
     std::printf(
-        "%5d | %6.2fx (%6.2fx) | %6.2fx (%6.2fx) | %7.4f mm %7.4f deg %7.4f mm %6.3f%%     | %.5f rad %.4f deg %.4f "
+        "%9s | %6.2fx (%6.2fx) | %6.2fx (%6.2fx) | %7.4f mm %7.4f deg %7.4f mm %6.3f%%     | %.5f rad %.4f deg %.4f "
         "mm\n",
-        iterations, alone.wallRatio, alone.cpuRatio, controlled.wallRatio, controlled.cpuRatio,
-        1e3 * standing.waistDrift, standing.tilt * 180.0 / std::numbers::pi, 1e3 * standing.slide,
-        100.0 * standing.forceError, squatted.trackingError, squatted.tilt * 180.0 / std::numbers::pi,
-        1e3 * squatted.slide);
+        iterations == 0 ? "lcp" : ("pgs " + std::to_string(iterations)).c_str(), alone.wallRatio, alone.cpuRatio,
+        controlled.wallRatio, controlled.cpuRatio, 1e3 * standing.waistDrift, standing.tilt * 180.0 / std::numbers::pi,
+        1e3 * standing.slide, 100.0 * standing.forceError, squatted.trackingError,
+        squatted.tilt * 180.0 / std::numbers::pi, 1e3 * squatted.slide);
   }
   if (std::FILE* load = std::fopen("/proc/loadavg", "r")) {
     double oneMinute = 0.0;

@@ -73,7 +73,7 @@ TEST_F(CliTest, LogsEveryControlPeriodAndPrintsASummary) {
   std::string output, error;
   ASSERT_EQ(run({"--duration", "0.5", "--log", path("run.csv")}, output, error), 0) << error;
   const CsvTable log(path("run.csv"));
-  ASSERT_EQ(log.header.size(), 1u + 6u + 30u + 24u);
+  ASSERT_EQ(log.header.size(), 1u + 6u + 30u + 24u + 4u);
   EXPECT_EQ(log.header[7], "RLEG_JOINT0");
   EXPECT_EQ(log.header[36], "LARM_JOINT6");
   ASSERT_EQ(log.rows.size(), 101u);  // t = 0 and 100 periods of 5 ms
@@ -81,6 +81,12 @@ TEST_F(CliTest, LogsEveryControlPeriodAndPrintsASummary) {
   EXPECT_NEAR(log.last("base_z"), 0.6487, 0.005);
   EXPECT_NEAR(log.last("RLEG_JOINT3"), 0.872665, 1e-3);
   EXPECT_NEAR(log.last("RLEG_FORCE_SENSOR_fz") + log.last("LLEG_FORCE_SENSOR_fz"), 56.037 * 9.81, 0.02 * 56.037 * 9.81);
+  // Standing, each step's contact solve settles to rounding.
+  EXPECT_LT(log.last("solver_residual"), 1e-12);
+  EXPECT_GE(log.last("solver_factorisations"), 1);
+  EXPECT_EQ(log.last("solver_unconverged"), 0);
+  EXPECT_NE(output.find("contact solve residual median "), std::string::npos) << output;
+  EXPECT_NE(output.find(", 0 of 500 steps unsettled"), std::string::npos) << output;
   EXPECT_NE(output.find("sot-simulator: simulated 0.500 s in "), std::string::npos) << output;
   EXPECT_NE(output.find("x real time"), std::string::npos) << output;
 }

@@ -26,9 +26,12 @@ TEST(CsvLogTest, WritesAHeaderThenOneRowPerState) {
   for (int s = 0; s < 4; ++s) {
     for (int k = 0; k < 6; ++k) state.forceSensors[s][k] = 10 * s + k;
   }
+  ContactSolveStatistics solve;
+  solve.residual = 1e-12;
+  solve.factorisations = 3;
   {
     CsvLog log(path, {"A", "B"});
-    log.write(state);
+    log.write(state, solve);
   }
   std::ifstream file(path);
   std::string header, row, extra;
@@ -37,18 +40,22 @@ TEST(CsvLogTest, WritesAHeaderThenOneRowPerState) {
   EXPECT_FALSE(std::getline(file, extra));
   std::filesystem::remove(path);
   const std::vector<std::string> names = split(header);
-  ASSERT_EQ(names.size(), 1u + 6u + 2u + 24u);
+  ASSERT_EQ(names.size(), 1u + 6u + 2u + 24u + 4u);
   EXPECT_EQ(names[0], "time");
   EXPECT_EQ(names[6], "base_yaw");
   EXPECT_EQ(names[8], "B");
   EXPECT_EQ(names[9], "RLEG_FORCE_SENSOR_fx");
   EXPECT_EQ(names[32], "LARM_FORCE_SENSOR_tz");
+  EXPECT_EQ(names[33], "solver_residual");
+  EXPECT_EQ(names[35], "solver_factorisations");
   const std::vector<std::string> values = split(row);
   ASSERT_EQ(values.size(), names.size());
   EXPECT_EQ(std::stod(values[0]), 0.25);
   EXPECT_EQ(std::stod(values[3]), 3.0);
   EXPECT_EQ(std::stod(values[7]), 0.5);
   EXPECT_EQ(std::stod(values[9 + 6 * 3 + 5]), 35.0);
+  EXPECT_EQ(std::stod(values[33]), 1e-12);
+  EXPECT_EQ(std::stod(values[35]), 3.0);
 }
 
 TEST(CsvLogTest, AnUnwritablePathIsAnError) {

@@ -76,7 +76,12 @@ struct Scene {
   Eigen::Vector3d baseRpy = Eigen::Vector3d::Zero();
   std::map<std::string, double> posture;    // joint name -> rad; unnamed joints start at 0
   std::map<std::string, int> postureLines;  // joint name -> line of its last posture entry
+  // The contact and servo solve: "lcp", converged every step (multi_body_lcp_solver.hh), or
+  // "pgs", Bullet's projected Gauss-Seidel for solverIterations.
+  enum class Solver { kLcp, kPgs };
+  Solver solver = Solver::kLcp;
   int solverIterations = 50;
+  double contactStiffness = 2e6;  // N/m per contact point, with the lcp solver
   double friction = 1.0;
   double servoPositionGain = 1.0;  // Bullet motor kp (dead-beat at 1)
   double servoVelocityGain = 1.0;  // Bullet motor kd

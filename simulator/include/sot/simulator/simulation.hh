@@ -8,6 +8,7 @@
 // Not thread-safe: callers from several threads share one lock around it.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -26,6 +27,32 @@ namespace sot::simulator {
 class PhysicsDiverged : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// How well the contact and servo rows were solved over the last control period's physics steps
+// (the scene's lcp solver; all zero with pgs, whose iterations stop at their count).
+struct ContactSolveStatistics {
+  double residual = 0;         // largest violation of the rows' conditions, m/s or rad/s
+  double complementarity = 0;  // largest |impulse × velocity| of a contact normal, N·s·m/s
+  int factorisations = 0;      // most active-set iterations of a step
+  int unconverged = 0;         // steps whose active set did not settle
+};
+
+// The residuals of every physics step's contact solve since the start, as a histogram of 20 bins
+// a decade: quantiles are exact to 12 %.
+class ResidualHistogram {
+ public:
+  void add(double residual);
+  std::size_t count() const { return count_; }
+  // The q-quantile (0 ≤ q ≤ 1) of the residuals added; 0 if none.
+  double quantile(double q) const;
+
+ private:
+  static constexpr int kBinsPerDecade = 20;
+  static constexpr int kLowestDecade = -18;  // residuals under 1e-18 count as 1e-18
+  static constexpr int kDecades = 22;
+  std::array<std::size_t, kBinsPerDecade * kDecades> bins_{};
+  std::size_t count_ = 0;
 };
 
 class Simulation {
@@ -56,6 +83,10 @@ class Simulation {
   // stays there and the sensors keep the readings of the last sound period.
   void stepControlPeriod();
   const SensorState& sensors() const;
+  const ContactSolveStatistics& contactSolve() const;
+  // Every step's residual since the start, and how many steps did not settle (lcp solver).
+  const ResidualHistogram& contactSolveResiduals() const;
+  std::size_t unconvergedContactSolves() const;
 
   // World pose of a link's or fixed frame's URDF frame; throws on an unknown name.
   Eigen::Isometry3d framePose(const std::string& name) const;

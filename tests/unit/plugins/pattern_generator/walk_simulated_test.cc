@@ -96,7 +96,9 @@ TEST(WalkSimulated, FourSidewaysSteps) { expectOnPlan(walkOf(sidewaysSteps(4, 0.
 TEST(WalkSimulated, StabilizedNominalWalkStaysOnPlan) { expectOnPlan(walkOf(forwardSteps(6, 0.2), true), 1.2); }
 
 // The same disturbed walks open loop make HRP-2 fall (`fell`: the waist tilted past 0.5 rad or
-// dropped under 0.45 m), so the stabilizer is what keeps it up.
+// dropped under 0.45 m) or stumble off the plan (on the compliant soles of the converged contact
+// solve it mostly stumbles: a foot ends 10-15 cm off and the waist tilts 0.05-0.14 rad), so the
+// stabilizer is what keeps it up and on its steps.
 TEST(WalkSimulated, StabilizedSurvivesATileAndAPush) {
   SimulatedWalk tile = walkOf(forwardSteps(6, 0.2), true);
   tile.tileHeight = 0.005;
@@ -113,9 +115,14 @@ TEST(WalkSimulated, StabilizedSurvivesATileAndAPush) {
 
   tile.stabilized = push.stabilized = false;
   const WalkOutcome onTileOpenLoop = runSimulatedWalk(tile, sourceDir());
-  EXPECT_TRUE(onTileOpenLoop.fell) << "max tilt " << onTileOpenLoop.maxTilt << " rad";
+  const auto derailed = [](const WalkOutcome& o) { return o.fell || o.footError > 0.05; };
+  EXPECT_TRUE(derailed(onTileOpenLoop)) << "max tilt " << onTileOpenLoop.maxTilt << " rad, foot "
+                                        << onTileOpenLoop.footError << " m off";
+  EXPECT_LT(onTile.footError, 0.025);
   const WalkOutcome pushedOpenLoop = runSimulatedWalk(push, sourceDir());
-  EXPECT_TRUE(pushedOpenLoop.fell) << "max tilt " << pushedOpenLoop.maxTilt << " rad";
+  EXPECT_TRUE(derailed(pushedOpenLoop)) << "max tilt " << pushedOpenLoop.maxTilt << " rad, foot "
+                                        << pushedOpenLoop.footError << " m off";
+  EXPECT_LT(pushed.footError, 0.025);
   std::printf("max tilt (rad), stabilized against open loop: tile %.4f against %.4f%s, push %.4f against %.4f%s\n",
               onTile.maxTilt, onTileOpenLoop.maxTilt, onTileOpenLoop.fell ? " (fell)" : "", pushed.maxTilt,
               pushedOpenLoop.maxTilt, pushedOpenLoop.fell ? " (fell)" : "");

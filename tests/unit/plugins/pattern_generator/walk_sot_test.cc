@@ -159,7 +159,9 @@ TEST(WalkWithSot, FourSidewaysSteps) {
 }
 
 // The same disturbed walks open loop make HRP-2 fall (`fell`: the waist tilted past 0.5 rad or
-// dropped under 0.45 m), so the stabilizer is what keeps it up.
+// dropped under 0.45 m) or stumble off the plan (on the compliant soles of the converged contact
+// solve it mostly stumbles: a foot ends 10-15 cm off and the waist tilts 0.05-0.14 rad), so the
+// stabilizer is what keeps it up and on its steps.
 TEST(WalkWithSot, StabilizedSurvivesATileAndAPush) {
   Walk tile{kSixForward, true, 0.005};
   tile.tileCentre << 0.0095 + 0.6 + 0.015, 0.095 + 0.01;  // under the third step (left foot, 0.6 m)
@@ -175,9 +177,14 @@ TEST(WalkWithSot, StabilizedSurvivesATileAndAPush) {
 
   tile.stabilized = push.stabilized = false;
   const Outcome onTileOpenLoop = walkWithSot(tile, "tile-open-loop");
-  EXPECT_TRUE(onTileOpenLoop.fell) << "max tilt " << onTileOpenLoop.maxTilt << " rad";
+  const auto derailed = [](const Outcome& o) { return o.fell || o.footError > 0.05; };
+  EXPECT_TRUE(derailed(onTileOpenLoop)) << "max tilt " << onTileOpenLoop.maxTilt << " rad, foot "
+                                        << onTileOpenLoop.footError << " m off";
+  EXPECT_LT(onTile.footError, 0.025);
   const Outcome pushedOpenLoop = walkWithSot(push, "push-open-loop");
-  EXPECT_TRUE(pushedOpenLoop.fell) << "max tilt " << pushedOpenLoop.maxTilt << " rad";
+  EXPECT_TRUE(derailed(pushedOpenLoop)) << "max tilt " << pushedOpenLoop.maxTilt << " rad, foot "
+                                        << pushedOpenLoop.footError << " m off";
+  EXPECT_LT(pushed.footError, 0.025);
 }
 
 }  // namespace

@@ -1,0 +1,144 @@
+#include "case_study_run.hh"
+
+#include <sot/graph/engine.hh>
+#include <sot/graph/pool.hh>
+#include <sot/graph/signal.hh>
+#include <sot/openhrp/sot_controller.hh>
+#include <sot/planner/footstep_planner.hh>
+#include <sot/simulator/control_loop.hh>
+#include <sot/simulator/simulated_robot_io.hh>
+#include <sot/simulator/simulation.hh>
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include "source_tree.hh"
+
+namespace sot::testing {
+namespace {
+
+using simulator::Simulation;
+
+double processCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// The ZMP on the ground from the two ankle sensors: where the moment of their wrenches has no
+// horizontal part.
+std::array<double, 2> measuredZmp(const Simulation& simulation) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (int s = 0; s < 2; ++s) {
+    const Eigen::Isometry3d pose = simulation.framePose(simulator::kForceSensorNames[s]);
+    const auto& w = simulation.sensors().forceSensors[s];
+    const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(w[0], w[1], w[2]);
+    const Eigen::Vector3d m = pose.linear() * Eigen::Vector3d(w[3], w[4], w[5]);
+    force += f;
+    moment += m + pose.translation().cross(f);
+  }
+  if (force.z() <= 1.0) return {0.0, 0.0};
+  return {-moment.y() / force.z(), moment.x() / force.z()};
+}
+
+}  // namespace
+
+CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Scene&)>& adjust) {
+  simulator::Scene scene = simulator::loadScene(test::sourceTreePath("simulator/scenes/case-study.scene"));
+  if (adjust) adjust(scene);
+  Simulation simulation(scene);
+  simulator::SimulatedRobotIo io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}});
+  openhrp::SotController controller(io);
+  std::mutex mutex;
+  simulator::ControlLoop loop(simulation, mutex, &controller, &io);
+
+  // What sot-decision is told in scripts/demo: the person at (1.2, 0) facing the robot, 0.5 m.
+  const planner::Pose2d goal = planner::poseInFrontOf({1.2, 0.0, std::numbers::pi}, 0.5);
+  const std::vector<planner::Step> steps = planner::planFootsteps({0, 0, 0}, goal, std::nullopt);
+  const std::string stepseq = "pg.parsecmd :stepseq " + planner::stepseqArguments(steps);
+  const auto walking = [&controller] {
+    auto& inprocess =
+        static_cast<graph::Output<graph::Vector>&>(controller.engine().pool().get("pg").signal("inprocess"));
+    return std::string(inprocess(controller.engine().time())[0] != 0.0 ? "walking" : "standing");
+  };
+
+  CaseStudyRun run;
+  const int periods = static_cast<int>(seconds / Simulation::kControlPeriod + 0.5);
+  run.periods.reserve(static_cast<std::size_t>(periods));
+  const auto wallStart = std::chrono::steady_clock::now();
+  const double cpuStart = processCpuSeconds();
+  loop.start();
+  std::optional<std::future<std::string>> sent, interaction;
+  std::optional<std::future<std::string>> polled;
+  double nextPoll = 0;
+  for (int period = 0; period < periods; ++period) {
+    const double t = simulation.time();
+    if (!sent && t >= 0.05) {
+      sent = controller.engine().post([&] { return controller.interpreter().runText(stepseq); });
+      nextPoll = t + 1.0;
+    }
+    if (sent && !interaction && !polled && t >= nextPoll) {
+      polled = controller.engine().post(walking);
+      nextPoll += 1.0;
+    }
+    loop.runPeriod();
+    if (polled && polled->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      if (polled->get() == "standing") {
+        interaction = controller.engine().post(
+            [&] { return controller.interpreter().runFile(test::sourceTreePath("scripts/interact.sot")); });
+        run.switchTime = simulation.time();
+      }
+      polled.reset();
+    }
+    CaseStudyPeriod& row = run.periods.emplace_back();
+    row.time = simulation.time();
+    row.wrenches = simulation.sensors().forceSensors;
+    row.zmp = measuredZmp(simulation);
+    row.residual = simulation.contactSolve().residual;
+    row.unconverged = simulation.contactSolve().unconverged;
+    if (simulation.framePose("BODY").translation().z() < 0.5) run.fell = true;
+  }
+  loop.stop();
+  run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  run.cpuSeconds = processCpuSeconds() - cpuStart;
+  if (sent) sent->get();
+  if (interaction) interaction->get();
+  return run;
+}
+
+double sampleToSampleRms(const CaseStudyRun& run, int sensor, int axis, double from, double to) {
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 1; i < run.periods.size(); ++i) {
+    const CaseStudyPeriod& a = run.periods[i - 1];
+    if (a.time < from || a.time >= to) continue;
+    const double change = run.periods[i].wrenches[sensor][axis] - a.wrenches[sensor][axis];
+    sum += change * change;
+    ++count;
+  }
+  if (count == 0) throw std::invalid_argument("no period in the interval");
+  return std::sqrt(sum / count);
+}
+
+double zmpSwing(const CaseStudyRun& run, double from, double to, double window) {
+  const auto half = static_cast<std::ptrdiff_t>(window / Simulation::kControlPeriod / 2 + 0.5);
+  const auto n = static_cast<std::ptrdiff_t>(run.periods.size());
+  double largest = 0;
+  for (std::ptrdiff_t i = half; i + half < n; ++i) {
+    if (run.periods[i].time < from || run.periods[i].time >= to) continue;
+    std::array<double, 2> mean{};
+    for (std::ptrdiff_t k = i - half; k <= i + half; ++k) {
+      for (int a = 0; a < 2; ++a) mean[a] += run.periods[k].zmp[a] / static_cast<double>(2 * half + 1);
+    }
+    largest = std::max(largest, std::hypot(run.periods[i].zmp[0] - mean[0], run.periods[i].zmp[1] - mean[1]));
+  }
+  return largest;
+}
+
+}  // namespace sot::testing

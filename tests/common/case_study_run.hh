@@ -1,0 +1,43 @@
+#pragma once
+// The case study in one process, with no CORBA: the scene of scripts/demo, the SoT running
+// scripts/case-study.sot in the controller bridge, and what sot-planner and sot-decision do
+// (the footsteps to 0.5 m in front of the person, sent to pg; pg.inprocess polled each second of
+// robot time; scripts/interact.sot once the walk is over). For the tests and benchmarks that
+// look at the simulated robot through a whole run: each control period's sensors and truth.
+#include <sot/simulator/scene.hh>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sot::testing {
+
+struct CaseStudyPeriod {
+  double time = 0;
+  std::array<std::array<double, 6>, 4> wrenches{};  // the four force sensors, sensor frames
+  std::array<double, 2> zmp{};                      // from the ankle sensors, world, m
+  double residual = 0;                              // of the period's contact solves
+  int unconverged = 0;
+};
+
+struct CaseStudyRun {
+  std::vector<CaseStudyPeriod> periods;
+  double switchTime = -1;  // when interact.sot ran (robot time, s); -1 if it did not
+  double wallSeconds = 0, cpuSeconds = 0;
+  bool fell = false;  // the waist below 0.5 m
+};
+
+// `scene` is loaded from simulator/scenes/case-study.scene and may be changed by `adjust` (e.g.
+// the solver); `seconds` of robot time, unpaced.
+CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Scene&)>& adjust = {});
+
+// The root-mean-square change of sensor `sensor`'s axis `axis` from one period to the next,
+// over the periods with from ≤ t < to.
+double sampleToSampleRms(const CaseStudyRun& run, int sensor, int axis, double from, double to);
+
+// The largest distance of the measured ZMP from its own moving average over `window` s, over
+// from ≤ t < to: how much it swings about where the robot's balance puts it.
+double zmpSwing(const CaseStudyRun& run, double from, double to, double window = 0.1);
+
+}  // namespace sot::testing
