@@ -27,6 +27,7 @@ sot_library(sot_simulator
     src/force_sensors.cc
     src/waist_imu.cc
     src/joint_servo.cc
+    src/joint_space_inverse_inertia.cc
     src/multi_body_lcp_solver.cc
     src/multi_body_pgs_solver.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen

@@ -65,7 +65,11 @@ void JointServo::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   btScalar* jacobian = &data.m_jacobians[row.m_jacAindex];
   for (int i = 0; i < dofs; ++i) jacobian[i] = jacobianA(0)[i];
   btScalar* response = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
-  m_bodyA->calcAccelerationDeltasMultiDof(jacobian, response, data.scratch_r, data.scratch_v);
+  if (responseComputed_) {
+    m_bodyA->calcAccelerationDeltasMultiDof(jacobian, response, data.scratch_r, data.scratch_v);
+  } else {
+    for (int i = 0; i < dofs; ++i) response[i] = 0;
+  }
 
   // The joint velocity the servo asks for at the end of the step; the solver's right-hand side
   // is the change to it over the row's inverse effective mass. Computed in the order
@@ -73,7 +77,7 @@ void JointServo::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   const btScalar velocity = m_bodyA->getJointVel(m_linkA);
   const btScalar target = positionGain_ * ((position_ - m_bodyA->getJointPos(m_linkA)) / info.m_timeStep) + velocity +
                           velocityGain_ * (velocity_ - velocity);
-  row.m_jacDiagABInv = response[dof] > SIMD_EPSILON ? 1 / response[dof] : 0;
+  row.m_jacDiagABInv = !responseComputed_ ? 1 : response[dof] > SIMD_EPSILON ? 1 / response[dof] : 0;
   row.m_rhs = (target - velocity) * row.m_jacDiagABInv;
   row.m_lowerLimit = -m_maxAppliedImpulse;
   row.m_upperLimit = m_maxAppliedImpulse;

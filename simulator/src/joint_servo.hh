@@ -20,6 +20,11 @@ class JointServo final : public btMultiBodyConstraint {
   // setPositionTarget / setVelocityTarget (1 and 1: dead-beat).
   void setTargets(btScalar position, btScalar positionGain, btScalar velocity, btScalar velocityGain);
 
+  // Without its response (M^-1 of a unit torque at the joint, an articulated-body pass per row
+  // and step) for a solver that takes the joint-space inverse inertia whole: the row then
+  // carries its target velocity change itself (its rhs in m/s over a unit jacDiagABInv).
+  void setResponseComputed(bool computed) { responseComputed_ = computed; }
+
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
   int getIslandIdB() const override { return getIslandIdA(); }
@@ -29,6 +34,7 @@ class JointServo final : public btMultiBodyConstraint {
 
  private:
   btScalar position_ = 0, positionGain_ = 1, velocity_ = 0, velocityGain_ = 1;
+  bool responseComputed_ = true;
 };
 
 }  // namespace sot::simulator

@@ -35,6 +35,10 @@ class JointServos {
 
   // Before the physics step at `fraction` of the control period: the servo targets.
   void driveTowards(double fraction);
+  // See JointServo::setResponseComputed.
+  void setResponsesComputed(bool computed) {
+    for (auto& motor : motors_) motor->setResponseComputed(computed);
+  }
   // At the end of a control period: its references are where the next one starts.
   void endControlPeriod() { previousReferences_ = references_; }
 

@@ -31,11 +31,16 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 MultiBodyLcpSolver::MultiBodyLcpSolver(const ContactCompliance& compliance) : compliance_(compliance) {}
 
+void MultiBodyLcpSolver::setJointSpaceInverseInertia(const btMultiBody* body, const double* matrix) {
+  inverseInertiaBody_ = body;
+  inverseInertia_ = matrix;
+}
+
 int MultiBodyLcpSolver::bodyIndex(btMultiBody* body, int block) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     if (bodies_[b].body == body) return static_cast<int>(b);
   }
-  bodies_.push_back({body, block});
+  bodies_.push_back({body, block, body == inverseInertiaBody_ ? inverseInertia_ : nullptr});
   return static_cast<int>(bodies_.size()) - 1;
 }
 
@@ -141,9 +146,13 @@ void MultiBodyLcpSolver::buildSystem(double timeStep) {
   target_.resize(n);
   const auto product = [&](const Side& a, const Side& b) {
     if (a.body != b.body) return 0.0;
+    const Body& body = bodies_[a.body];
+    const int dofs = body.body->getNumDofs() + 6;
+    if (a.unitDof >= 0 && b.unitDof >= 0 && body.jointInverseInertia) {
+      return body.jointInverseInertia[static_cast<std::size_t>(b.unitDof) * dofs + a.unitDof];
+    }
     if (a.unitDof >= 0) return b.response[a.unitDof];
     if (b.unitDof >= 0) return a.response[b.unitDof];
-    const int dofs = bodies_[a.body].body->getNumDofs() + 6;
     return Eigen::Map<const Eigen::VectorXd>(a.jacobian, dofs).dot(Eigen::Map<const Eigen::VectorXd>(b.response, dofs));
   };
   for (int j = 0; j < n; ++j) {
@@ -226,14 +235,24 @@ void MultiBodyLcpSolver::solve() {
   report();
 }
 
-// μ λn for the friction rows (0 under a normal that does not push); true if one moved.
+// μ λn for the friction rows (0 under a normal that does not push); true if the solution no
+// longer fits them: a row at its bound whose bound moved, a sticking row now outside its bound,
+// a row that is held at 0 or let go.
 bool MultiBodyLcpSolver::updateFrictionBounds() {
   bool moved = false;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     const Row& row = rows_[i];
     if (row.kind != Kind::kFriction) continue;
     const double bound = row.constraint->m_friction * std::max(impulse_[row.normal], 0.0);
-    if (std::abs(bound - upper_[i]) > kFrictionBoundTolerance * (bound + kImpulseFloor)) moved = true;
+    const double tolerance = kFrictionBoundTolerance * (bound + kImpulseFloor);
+    const bool wasHeld = upper_[i] == 0, held = bound == 0;
+    if (wasHeld != held) {
+      moved = true;
+    } else if (state_[i] == State::kFree) {
+      moved = moved || std::abs(impulse_[i]) > bound + tolerance;
+    } else {
+      moved = moved || std::abs(bound - upper_[i]) > tolerance;
+    }
     lower_[i] = -bound;
     upper_[i] = bound;
   }
@@ -374,23 +393,30 @@ void MultiBodyLcpSolver::report() {
   report_.complementarity = complementarity;
 }
 
-// Each body's velocity change, Σ response_j (λ_j - λ_j at setup), applied once.
+// Each body's velocity change, M⁻¹ Σ J_jᵀ (λ_j - λ_j at setup): one articulated-body pass for
+// the generalised impulse of all the rows.
 void MultiBodyLcpSolver::applySolution() {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     btMultiBody* body = bodies_[b].body;
     const int dofs = body->getNumDofs() + 6;
+    bodyImpulse_.assign(dofs, 0.0);
     bodyDelta_.assign(dofs, 0.0);
-    Eigen::Map<Eigen::VectorXd> delta(bodyDelta_.data(), dofs);
+    Eigen::Map<Eigen::VectorXd> impulse(bodyImpulse_.data(), dofs);
     for (std::size_t i = 0; i < rows_.size(); ++i) {
       const Row& row = rows_[i];
       const double change = impulse_[i] - row.initialImpulse;
       if (change == 0) continue;
       for (int s = 0; s < row.sideCount; ++s) {
-        if (row.sides[s].body == static_cast<int>(b)) {
-          delta += Eigen::Map<const Eigen::VectorXd>(row.sides[s].response, dofs) * change;
+        const Side& side = row.sides[s];
+        if (side.body != static_cast<int>(b)) continue;
+        if (side.unitDof >= 0) {
+          impulse[side.unitDof] += change;
+        } else {
+          impulse += Eigen::Map<const Eigen::VectorXd>(side.jacobian, dofs) * change;
         }
       }
     }
+    body->calcAccelerationDeltasMultiDof(bodyImpulse_.data(), bodyDelta_.data(), m_data.scratch_r, m_data.scratch_v);
     body->applyDeltaVeeMultiDof2(bodyDelta_.data(), 1);
     body->setPosUpdated(false);
   }

@@ -53,6 +53,12 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   // The last step's solve (rows 0 when there was nothing to solve or Bullet iterated).
   const ContactSolveReport& lastReport() const { return report_; }
 
+  // The joint block of `body`'s inverse inertia, kept up to date by the caller before each step
+  // ((ndof + 6)², column-major, Bullet's velocity indices): the Delassus entries between two
+  // servo rows are read there, so that the servos need no response of their own
+  // (JointServo::setResponseComputed(false)).
+  void setJointSpaceInverseInertia(const btMultiBody* body, const double* matrix);
+
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                         int numManifolds, btTypedConstraint** constraints, int numConstraints,
@@ -84,6 +90,7 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   struct Body {
     btMultiBody* body;
     int block;  // its offset in m_data.m_deltaVelocities
+    const double* jointInverseInertia = nullptr;
   };
 
   bool collectRows(const btContactSolverInfo& info);
@@ -116,7 +123,9 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   std::vector<int> unknowns_;
   std::vector<double> reduced_;  // the active rows' matrix, factorised in place
   std::vector<double> reducedRhs_;
-  std::vector<double> bodyDelta_;
+  std::vector<double> bodyImpulse_, bodyDelta_;
+  const btMultiBody* inverseInertiaBody_ = nullptr;
+  const double* inverseInertia_ = nullptr;
   ContactSolveReport report_;
 };
 

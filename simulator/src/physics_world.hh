@@ -32,6 +32,7 @@ class PhysicsWorld {
   const btCollisionDispatcher& dispatcher() const { return dispatcher_; }
   // The last physics step's contact solve, with the lcp solver; null with pgs.
   const ContactSolveReport* lastContactSolve() const { return lcp_ ? &lcp_->lastReport() : nullptr; }
+  MultiBodyLcpSolver* lcpSolver() { return lcp_.get(); }
 
  private:
   btDefaultCollisionConfiguration collisionConfiguration_;

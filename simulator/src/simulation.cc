@@ -13,6 +13,7 @@
 #include "external_loads.hh"
 #include "force_sensors.hh"
 #include "joint_servos.hh"
+#include "joint_space_inverse_inertia.hh"
 #include "physics_world.hh"
 #include "robot_body.hh"
 #include "waist_imu.hh"
@@ -46,6 +47,7 @@ struct Simulation::Impl {
   JointServos servos;
   ForceSensors forceSensors;
   ExternalLoads loads;
+  std::optional<JointSpaceInverseInertia> inverseInertia;  // with the lcp solver
   SensorState sensors;
   ContactSolveStatistics contactSolve;
   ResidualHistogram residuals;
@@ -70,6 +72,11 @@ Simulation::Impl::Impl(const Scene& sceneIn)
       forceSensors(robot, body),
       loads(robot, scene) {
   body.place(servos.references(), scene.basePosition, scene.baseRpy);
+  if (MultiBodyLcpSolver* lcp = physics.lcpSolver()) {
+    inverseInertia.emplace(robot, body);
+    lcp->setJointSpaceInverseInertia(&body.multiBody(), inverseInertia->data());
+    servos.setResponsesComputed(false);
+  }
   sensors.jointPositions.resize(robot.joints.size());
   sensors.jointVelocities.resize(robot.joints.size());
   sample();
@@ -78,6 +85,7 @@ Simulation::Impl::Impl(const Scene& sceneIn)
 bool Simulation::Impl::physicsStep(double fraction) {
   servos.driveTowards(fraction);
   loads.apply(body, time);
+  if (inverseInertia) inverseInertia->update(body);
   physics.world().stepSimulation(kPhysicsStep, 0, kPhysicsStep);
   time += kPhysicsStep;
   if (const ContactSolveReport* solve = physics.lastContactSolve()) {

@@ -18,7 +18,6 @@ sot_test(test_simulator_multi_body_pgs_solver
   LIBS PkgConfig::BULLET Eigen3::Eigen LABELS simulator)
 target_include_directories(test_simulator_multi_body_pgs_solver PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
 sot_test(test_simulator_contact_solve
-  SOURCES contact_solve_test.cc ${PROJECT_SOURCE_DIR}/simulator/src/multi_body_lcp_solver.cc
-          ${PROJECT_SOURCE_DIR}/simulator/src/joint_servo.cc
-  LIBS PkgConfig::BULLET Eigen3::Eigen Sot::sot_simulator LABELS simulator)
+  SOURCES contact_solve_test.cc
+  LIBS PkgConfig::BULLET Eigen3::Eigen Sot::sot_simulator Sot::sot_model LABELS simulator)
 target_include_directories(test_simulator_contact_solve PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)

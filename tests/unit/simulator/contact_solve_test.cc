@@ -3,7 +3,10 @@
 // centre, dropped it comes to rest, pushed it sticks or slides as Coulomb says, on a slope it
 // stays), and HRP-2 standing while an arm swings (the ankle sensors quiet, their ZMP where the
 // CoM's motion puts it).
+#include "joint_space_inverse_inertia.hh"
 #include "multi_body_lcp_solver.hh"
+#include "physics_world.hh"
+#include "robot_body.hh"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -221,6 +224,44 @@ TEST(ContactSolveTest, QuietStandingWithASwingingArmKeepsTheAnkleSensorsQuiet) {
   }
   EXPECT_LT(worstZmp, 0.005);
   EXPECT_LT(worstWeight, 0.005);
+}
+
+// The servos' Delassus block from sot_model's composite rigid bodies against Bullet's
+// articulated-body pass, a unit torque at each joint in turn, in a posture away from symmetry.
+TEST(ContactSolveTest, TheJointBlockOfTheInverseInertiaIsBulletsOwn) {
+  Scene scene = loadScene(std::string(std::getenv("SOT_SOURCE_DIR")) + "/simulator/scenes/default.scene");
+  scene.baseRpy = Eigen::Vector3d(0.1, -0.2, 0.3);
+  const RobotDescription robot = loadRobotDescription(scene.robot);
+  PhysicsWorld physics(scene, kGravity);
+  RobotBody body(robot, scene, physics.world());
+  std::vector<double> posture(robot.joints.size());
+  for (std::size_t j = 0; j < posture.size(); ++j) posture[j] = 0.3 * std::sin(1.7 * static_cast<double>(j));
+  body.place(posture, scene.basePosition, scene.baseRpy);
+  JointSpaceInverseInertia inverse(robot, body);
+  inverse.update(body);
+  btMultiBody& multiBody = body.multiBody();
+  const int dofs = multiBody.getNumDofs() + 6;
+  ASSERT_EQ(inverse.size(), dofs);
+  btAlignedObjectArray<btScalar> scratchR;
+  btAlignedObjectArray<btVector3> scratchV;
+  btAlignedObjectArray<btMatrix3x3> scratchM;
+  // Bullet's articulated inertias, for the posture (it updates them so at each step).
+  multiBody.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.001, scratchR, scratchV, scratchM, false, false,
+                                                                 false);
+  std::vector<double> torque(dofs), response(dofs);
+  double largest = 0, worst = 0;
+  for (int k = 6; k < dofs; ++k) {
+    std::fill(torque.begin(), torque.end(), 0.0);
+    torque[k] = 1;
+    multiBody.calcAccelerationDeltasMultiDof(torque.data(), response.data(), scratchR, scratchV);
+    for (int i = 6; i < dofs; ++i) {
+      const double ours = inverse.data()[static_cast<std::size_t>(k) * dofs + i];
+      largest = std::max(largest, std::abs(response[i]));
+      worst = std::max(worst, std::abs(ours - response[i]));
+    }
+  }
+  EXPECT_GT(largest, 1.0);
+  EXPECT_LT(worst, 1e-9 * largest);
 }
 
 }  // namespace
