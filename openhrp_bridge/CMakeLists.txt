@@ -2,9 +2,9 @@
 # the controller (engine + interpreter + coshell), the module sot-simulator loads, and
 # sot-controller, which serves the same controller to a remote simulator over CORBA.
 sot_library(sot_openhrp
-  SOURCES src/device.cc src/sot_controller.cc
-  PUBLIC_LIBS Sot::sot_graph Sot::sot_script Sot::sot_controller_api
-  PRIVATE_LIBS Sot::sot_model Sot::sot_coshell)
+  SOURCES src/device.cc src/leg_odometry.cc src/sot_controller.cc
+  PUBLIC_LIBS Sot::sot_graph Sot::sot_script Sot::sot_controller_api Sot::sot_model
+  PRIVATE_LIBS Sot::sot_coshell)
 
 add_library(sot-openhrp-controller MODULE src/controller_plugin.cc)
 set_target_properties(sot-openhrp-controller PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)

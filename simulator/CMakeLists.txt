@@ -30,6 +30,7 @@ sot_library(sot_simulator
     src/joint_space_inverse_inertia.cc
     src/multi_body_lcp_solver.cc
     src/multi_body_pgs_solver.cc
+    src/sensor_model.cc
   PUBLIC_LIBS Sot::sot_controller_api Eigen3::Eigen
   PRIVATE_LIBS Sot::sot_model PkgConfig::BULLET PkgConfig::URDFDOM)
 target_sources(sot_simulator PRIVATE

@@ -2,6 +2,7 @@
 #include <sot/graph/value_text.hh>
 #include <sot/model/free_flyer.hh>
 #include <sot/openhrp/device.hh>
+#include <sot/openhrp/leg_odometry.hh>
 
 #include <cmath>
 #include <cstdio>
@@ -38,6 +39,17 @@ Device::Device(const std::string& name) : graph::Entity(name) {
              });
 }
 
+Device::~Device() = default;
+
+void Device::setOdometryModel(const model::Model& model, const std::string& rightFoot, const std::string& leftFoot) {
+  if (model.nq != static_cast<int>(q_.size())) {
+    throw graph::GraphError(name() + ": the odometry's model has " + std::to_string(model.nq) +
+                            " state coordinates, the device " + std::to_string(q_.size()));
+  }
+  odometry_ = std::make_unique<LegOdometry>(model, rightFoot, leftFoot);
+  odometry_->reset(q_);
+}
+
 void Device::configure(int joints, const graph::Vector& lowerLimits, const graph::Vector& upperLimits,
                        const graph::Vector& velocityLimits) {
   const int n = 6 + joints;
@@ -51,6 +63,8 @@ void Device::configure(int joints, const graph::Vector& lowerLimits, const graph
   upper_ = upperLimits;
   velocityLimits_ = velocityLimits;
   rotation_ = graph::Matrix::Identity(3, 3);
+  measuredState_ = graph::Vector::Zero(n);
+  waistPose_ = graph::Vector::Zero(6);
   sensors_.encoders = graph::Vector::Zero(joints);
   sensors_.jointVelocities = graph::Vector::Zero(joints);
   for (graph::Vector& f : sensors_.forces) f = graph::Vector::Zero(6);
@@ -89,6 +103,7 @@ void Device::resetState(const graph::Vector& q) {
                             std::to_string(q_.size()));
   }
   q_ = q;
+  if (odometry_) odometry_->reset(q_);
   publishAll(inPool() ? engine().time() : 0);
 }
 
@@ -104,6 +119,14 @@ void Device::publishAll(graph::Time t) {
   attitude.publish(rotation_, t);
   gyrometer.publish(sensors_.gyrometer, t);
   accelerometer.publish(sensors_.accelerometer, t);
+  if (odometry_) {
+    odometry_->update(sensors_.attitude, sensors_.encoders, sensors_.forces[0][2], sensors_.forces[1][2], waistPose_);
+    measuredState_.head<6>() = waistPose_;
+  } else {
+    measuredState_.head<6>() = q_.head<6>();
+  }
+  measuredState_.tail(joints_) = sensors_.encoders;
+  robotState.publish(measuredState_, t);
   time.publish(sensors_.time, t);
 }
 

@@ -89,6 +89,7 @@ void SotController::initialize() {
   auto device = std::make_unique<Device>("OpenHRP");
   device->configure(n, robot.lowerPositionLimits, robot.upperPositionLimits, robot.velocityLimits);
   device->setJointNames(joints);
+  device->setOdometryModel(robot, "RLEG_FORCE_SENSOR", "LLEG_FORCE_SENSOR");
   device_ = &static_cast<Device&>(engine_.pool().add(std::move(device), "OpenHRP"));
   engine_.pool().pin("OpenHRP", "the robot's control loop");
   references_.assign(joints.size(), 0.0);

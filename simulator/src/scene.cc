@@ -1,8 +1,11 @@
 #include <sot/simulator/scene.hh>
 
+#include <sot/simulator/controller.hh>
+
 #include <sot/model/model_error.hh>
 #include <sot/model/model_path.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +46,12 @@ class LineReader {
   double positive(const char* what) {
     const double value = number(what);
     if (value <= 0.0) fail(words_[0] + ": " + what + " must be positive");
+    return value;
+  }
+
+  double nonNegative(const char* what) {
+    const double value = number(what);
+    if (value < 0.0) fail(words_[0] + ": " + what + " must not be negative");
     return value;
   }
 
@@ -128,6 +137,31 @@ Scene parseScene(const std::string& text, const std::string& path) {
       scene.solver = value == "lcp" ? Scene::Solver::kLcp : Scene::Solver::kPgs;
     } else if (key == "contact_stiffness") {
       scene.contactStiffness = reader.positive("stiffness");
+    } else if (key == "force_sensor_filter") {
+      scene.sensorModel.forceFilterHz = reader.positive("cutoff frequency");
+      if (scene.sensorModel.forceFilterHz >= 500) reader.fail("force_sensor_filter: the cutoff must be under 500 Hz");
+    } else if (key == "force_sensor_noise") {
+      scene.sensorModel.forceNoise = reader.nonNegative("force noise");
+      scene.sensorModel.torqueNoise = reader.nonNegative("torque noise");
+    } else if (key == "force_sensor_bias") {
+      const std::string sensor = reader.word("sensor name");
+      const auto found = std::find_if(kForceSensorNames.begin(), kForceSensorNames.end(),
+                                      [&](const char* name) { return sensor == name; });
+      if (found == kForceSensorNames.end()) {
+        reader.fail("force_sensor_bias: no sensor '" + sensor +
+                    "' (RLEG_FORCE_SENSOR, LLEG_FORCE_SENSOR, "
+                    "RARM_FORCE_SENSOR or LARM_FORCE_SENSOR)");
+      }
+      auto& bias = scene.sensorModel.forceBias[found - kForceSensorNames.begin()];
+      for (double& value : bias) value = reader.number("bias");
+    } else if (key == "imu_noise") {
+      scene.sensorModel.gyroNoise = reader.nonNegative("gyro noise");
+      scene.sensorModel.accelerometerNoise = reader.nonNegative("accelerometer noise");
+      scene.sensorModel.attitudeNoise = reader.nonNegative("attitude noise");
+    } else if (key == "sensor_seed") {
+      const double seed = reader.nonNegative("seed");
+      if (seed != std::floor(seed) || seed > 1e15) reader.fail("sensor_seed: a whole number expected");
+      scene.sensorModel.seed = static_cast<std::uint64_t>(seed);
     } else if (key == "friction") {
       scene.friction = reader.positive("friction coefficient");
     } else if (key == "servo_gains") {

@@ -16,6 +16,7 @@
 #include "joint_space_inverse_inertia.hh"
 #include "physics_world.hh"
 #include "robot_body.hh"
+#include "sensor_model.hh"
 #include "waist_imu.hh"
 
 namespace sot::simulator {
@@ -48,7 +49,8 @@ struct Simulation::Impl {
   ForceSensors forceSensors;
   ExternalLoads loads;
   std::optional<JointSpaceInverseInertia> inverseInertia;  // with the lcp solver
-  SensorState sensors;
+  SensorModel sensorModel;
+  SensorState sensors, everyStep;  // everyStep: the force sensors read after each physics step
   ContactSolveStatistics contactSolve;
   ResidualHistogram residuals;
   std::size_t unconverged = 0;
@@ -70,7 +72,8 @@ Simulation::Impl::Impl(const Scene& sceneIn)
       environment(physics, scene),
       servos(robot, scene, physics.world(), body, kPhysicsStep),
       forceSensors(robot, body),
-      loads(robot, scene) {
+      loads(robot, scene),
+      sensorModel(scene.sensorModel, kPhysicsStep) {
   body.place(servos.references(), scene.basePosition, scene.baseRpy);
   if (MultiBodyLcpSolver* lcp = physics.lcpSolver()) {
     inverseInertia.emplace(robot, body);
@@ -102,6 +105,10 @@ bool Simulation::Impl::physicsStep(double fraction) {
     return false;
   }
   body.advanceLinkStates();
+  if (sensorModel.readsEveryStep()) {
+    forceSensors.measure(body, loads, physics.dispatcher(), everyStep);
+    sensorModel.filterStep(everyStep.forceSensors);
+  }
   return true;
 }
 
@@ -114,6 +121,7 @@ void Simulation::Impl::sample() {
   }
   forceSensors.measure(body, loads, physics.dispatcher(), sensors);
   sampleWaistImu(body, sensors);
+  sensorModel.finish(sensors);
 }
 
 Simulation::Simulation(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}

@@ -3,6 +3,7 @@
 #include <sot/graph/engine.hh>
 #include <sot/graph/pool.hh>
 #include <sot/graph/signal.hh>
+#include <sot/openhrp/device.hh>
 #include <sot/openhrp/sot_controller.hh>
 #include <sot/planner/footstep_planner.hh>
 #include <sot/simulator/control_loop.hh>
@@ -49,9 +50,10 @@ std::array<double, 2> measuredZmp(const Simulation& simulation) {
 
 }  // namespace
 
-CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Scene&)>& adjust) {
+CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
   simulator::Scene scene = simulator::loadScene(test::sourceTreePath("simulator/scenes/case-study.scene"));
-  if (adjust) adjust(scene);
+  if (options.adjust) options.adjust(scene);
+  const double seconds = options.seconds;
   Simulation simulation(scene);
   simulator::SimulatedRobotIo io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}});
   openhrp::SotController controller(io);
@@ -79,7 +81,7 @@ CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Sc
   double nextPoll = 0;
   for (int period = 0; period < periods; ++period) {
     const double t = simulation.time();
-    if (!sent && t >= 0.05) {
+    if (!sent && options.walkStart >= 0 && t >= options.walkStart) {
       sent = controller.engine().post([&] { return controller.interpreter().runText(stepseq); });
       nextPoll = t + 1.0;
     }
@@ -100,6 +102,9 @@ CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Sc
     row.time = simulation.time();
     row.wrenches = simulation.sensors().forceSensors;
     row.zmp = measuredZmp(simulation);
+    row.waist = simulation.sensors().basePose;
+    const graph::Vector& measured = controller.device().robotState(controller.engine().time());
+    for (int k = 0; k < 6; ++k) row.estimated[k] = measured[k];
     row.residual = simulation.contactSolve().residual;
     row.unconverged = simulation.contactSolve().unconverged;
     if (simulation.framePose("BODY").translation().z() < 0.5) run.fell = true;

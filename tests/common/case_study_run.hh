@@ -9,6 +9,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sot::testing {
@@ -17,6 +18,8 @@ struct CaseStudyPeriod {
   double time = 0;
   std::array<std::array<double, 6>, 4> wrenches{};  // the four force sensors, sensor frames
   std::array<double, 2> zmp{};                      // from the ankle sensors, world, m
+  std::array<double, 6> waist{};                    // the simulator's truth: x y z roll pitch yaw
+  std::array<double, 6> estimated{};                // OpenHRP.robotState's waist part (leg odometry)
   double residual = 0;                              // of the period's contact solves
   int unconverged = 0;
 };
@@ -28,9 +31,17 @@ struct CaseStudyRun {
   bool fell = false;  // the waist below 0.5 m
 };
 
-// `scene` is loaded from simulator/scenes/case-study.scene and may be changed by `adjust` (e.g.
-// the solver); `seconds` of robot time, unpaced.
-CaseStudyRun runCaseStudy(double seconds, const std::function<void(simulator::Scene&)>& adjust = {});
+struct CaseStudyOptions {
+  double seconds = 20;      // of robot time, unpaced
+  double walkStart = 0.05;  // when the steps are sent (sot-decision: its first tick); < 0: never
+  // Changes to the scene loaded from simulator/scenes/case-study.scene (e.g. the solver).
+  std::function<void(simulator::Scene&)> adjust;
+};
+
+CaseStudyRun runCaseStudy(const CaseStudyOptions& options);
+inline CaseStudyRun runCaseStudy(double seconds, std::function<void(simulator::Scene&)> adjust = {}) {
+  return runCaseStudy(CaseStudyOptions{seconds, 0.05, std::move(adjust)});
+}
 
 // The root-mean-square change of sensor `sensor`'s axis `axis` from one period to the next,
 // over the periods with from ≤ t < to.

@@ -4,6 +4,8 @@
 // each: simulated seconds per wall and CPU second, the residual of each step's solve, the ankle
 // fz change from one 5 ms sample to the next by phase, and the measured ZMP's swing about its
 // 0.1 s average during the interaction.
+// The sensor model of the scene (noise, filter, bias) is off for these; a third run, the converged
+// solve with it as scripts/demo has it, gives its speed and what its ankle sensors read.
 //   bench_contacts [SECONDS]     (default 20, the length of scripts/demo's run)
 #include <algorithm>
 #include <cstdio>
@@ -23,9 +25,13 @@ struct Figures {
   int unconverged = 0;
 };
 
-Figures measure(Scene::Solver solver, double seconds) {
+// The physics alone (the sensor model off) unless `sensors`.
+Figures measure(Scene::Solver solver, double seconds, bool sensors = false) {
   Figures figures;
-  figures.run = sot::testing::runCaseStudy(seconds, [solver](Scene& scene) { scene.solver = solver; });
+  figures.run = sot::testing::runCaseStudy(seconds, [solver, sensors](Scene& scene) {
+    scene.solver = solver;
+    if (!sensors) scene.sensorModel = {};
+  });
   std::vector<double> residuals;
   for (const auto& period : figures.run.periods) {
     residuals.push_back(period.residual);
@@ -64,6 +70,7 @@ int main(int argc, char** argv) {
   std::printf("the case study, %.0f simulated s, SoT in process, unpaced\n", seconds);
   const Figures lcp = measure(Scene::Solver::kLcp, seconds);
   const Figures pgs = measure(Scene::Solver::kPgs, seconds);
+  const Figures demo = measure(Scene::Solver::kLcp, seconds, true);
   std::printf("%-42s %14s %14s %8s\n", "", "lcp (new)", "pgs 50 (old)", "ratio");
   const auto row = [](const char* what, double a, double b, const char* format) {
     char left[32], right[32];
@@ -97,5 +104,10 @@ int main(int argc, char** argv) {
   row("measured ZMP swing, interaction (mm)", 1e3 * sot::testing::zmpSwing(lcp.run, from, to),
       1e3 * sot::testing::zmpSwing(pgs.run, from, to), "%.2f");
   std::printf("interaction: from %.2f s (the later switch of the two runs) to %.1f s\n", from, to);
+  std::printf(
+      "with the case study's sensor model (lcp): %.2fx real time (wall), ankle fz change rms %.3f N and "
+      "%.3f N in the interaction, %.2f N in single support\n",
+      seconds / demo.run.wallSeconds, sot::testing::sampleToSampleRms(demo.run, 0, 2, from, to),
+      sot::testing::sampleToSampleRms(demo.run, 1, 2, from, to), singleSupportRms(demo.run));
   return 0;
 }

@@ -7,3 +7,6 @@ foreach(test case_study slippery_floor faults)
     DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller sot-trace-kinematics sot-core sot-dynamic
       sot-pattern-generator sot-force)
 endforeach()
+# The same case study in one process, several times (tests/common/case_study_run.hh).
+sot_test(scenario_case_study_contacts_test SOURCES contacts_test.cc LIBS Sot::case_study_run
+  LABELS scenario TIMEOUT 300 DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)

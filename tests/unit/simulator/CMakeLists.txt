@@ -21,3 +21,4 @@ sot_test(test_simulator_contact_solve
   SOURCES contact_solve_test.cc
   LIBS PkgConfig::BULLET Eigen3::Eigen Sot::sot_simulator Sot::sot_model LABELS simulator)
 target_include_directories(test_simulator_contact_solve PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
+sot_test(test_simulator_sensor_model SOURCES sensor_model_test.cc LIBS Sot::sot_simulator LABELS simulator)

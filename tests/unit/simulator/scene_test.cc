@@ -27,6 +27,13 @@ TEST(SceneTest, ReadsEverySetting) {
       "posture A 0.5 B -0.25\n"
       "posture C 1\n"
       "solver_iterations 20\n"
+      "solver pgs\n"
+      "contact_stiffness 1e6\n"
+      "force_sensor_filter 50\n"
+      "force_sensor_noise 0.5 0.02\n"
+      "force_sensor_bias RARM_FORCE_SENSOR 1 2 3 0.1 0.2 0.3\n"
+      "imu_noise 0.01 0.02 0.003\n"
+      "sensor_seed 7\n"
       "friction 0.8\n"
       "servo_gains 0.5 1\n"
       "ground off\n"
@@ -43,6 +50,14 @@ TEST(SceneTest, ReadsEverySetting) {
   EXPECT_EQ(scene.posture.size(), 3u);
   EXPECT_EQ(scene.posture.at("B"), -0.25);
   EXPECT_EQ(scene.solverIterations, 20);
+  EXPECT_EQ(scene.solver, Scene::Solver::kPgs);
+  EXPECT_EQ(scene.contactStiffness, 1e6);
+  EXPECT_EQ(scene.sensorModel.forceFilterHz, 50);
+  EXPECT_EQ(scene.sensorModel.torqueNoise, 0.02);
+  EXPECT_EQ(scene.sensorModel.forceBias[2][5], 0.3);
+  EXPECT_EQ(scene.sensorModel.forceBias[0][0], 0.0);
+  EXPECT_EQ(scene.sensorModel.accelerometerNoise, 0.02);
+  EXPECT_EQ(scene.sensorModel.seed, 7u);
   EXPECT_EQ(scene.friction, 0.8);
   EXPECT_EQ(scene.servoPositionGain, 0.5);
   EXPECT_FALSE(scene.ground);
@@ -78,6 +93,17 @@ TEST(SceneTest, ErrorsNameTheFileAndTheLine) {
             "/scenes/test.scene:4: waypoint: times must increase");
   EXPECT_EQ(errorOf("robot r.urdf\nfriction 1 2\n"), "/scenes/test.scene:2: friction: unexpected '2'");
   EXPECT_EQ(errorOf("friction 1\n"), "/scenes/test.scene:1: no 'robot' line");
+  EXPECT_EQ(errorOf("robot r.urdf\nsolver exact\n"),
+            "/scenes/test.scene:2: solver: 'lcp' or 'pgs' expected, got 'exact'");
+  EXPECT_EQ(errorOf("robot r.urdf\nforce_sensor_bias WRIST 0 0 0 0 0 0\n"),
+            "/scenes/test.scene:2: force_sensor_bias: no sensor 'WRIST' (RLEG_FORCE_SENSOR, LLEG_FORCE_SENSOR, "
+            "RARM_FORCE_SENSOR or LARM_FORCE_SENSOR)");
+  EXPECT_EQ(errorOf("robot r.urdf\nforce_sensor_noise -1 0\n"),
+            "/scenes/test.scene:2: force_sensor_noise: force noise must not be negative");
+  EXPECT_EQ(errorOf("robot r.urdf\nforce_sensor_filter 500\n"),
+            "/scenes/test.scene:2: force_sensor_filter: the cutoff must be under 500 Hz");
+  EXPECT_EQ(errorOf("robot r.urdf\ncontact_stiffness 0\n"),
+            "/scenes/test.scene:2: contact_stiffness: stiffness must be positive");
   EXPECT_EQ(errorOf("robot r.urdf\nperson H stiffness -1 damping 0 start 0\n"),
             "/scenes/test.scene:2: person: stiffness must be positive");
 }

@@ -15,10 +15,17 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+namespace sot::model {
+struct Model;
+}
+
 namespace sot::openhrp {
+
+class LegOdometry;
 
 // The sensors of one control period, in the device's own buffers (no allocation per tick).
 struct SensorReadings {
@@ -38,6 +45,7 @@ class Device final : public graph::Entity {
   static constexpr double kDefaultFollowingErrorLimit = 0.2;
 
   explicit Device(const std::string& name);
+  ~Device() override;
   Category category() const override { return {"device", "purple"}; }
   // Before the solver's consumers: the device's tick publishes what the graph reads.
   int tickPriority() const override { return 0; }
@@ -48,6 +56,10 @@ class Device final : public graph::Entity {
                  const graph::Vector& velocityLimits);
   // The state the robot starts from; published at the current tick.
   void resetState(const graph::Vector& q);
+  // The robot's model, for robotState's leg odometry on these two foot frames (the ankle sensors'
+  // frames on HRP-2); without it robotState's waist part is state's. Throws model::ModelError if
+  // a frame is missing.
+  void setOdometryModel(const model::Model& model, const std::string& rightFoot, const std::string& leftFoot);
   // The joints' names, for the watchdog's messages (without them a joint is named by its index).
   void setJointNames(std::vector<std::string> names);
   void setFollowingErrorLimit(double radians);
@@ -83,6 +95,10 @@ class Device final : public graph::Entity {
   graph::Output<graph::Matrix> attitude{this, "attitude", "waist orientation measured by the IMU (3x3 rotation)"};
   graph::Output<graph::Vector> gyrometer{this, "gyrometer", "waist angular velocity, waist frame (rad/s)"};
   graph::Output<graph::Vector> accelerometer{this, "accelerometer", "waist specific force, waist frame (m/s^2)"};
+  graph::Output<graph::Vector> robotState{
+      this, "robotState",
+      "the measured state: [x y z roll pitch yaw] of the waist from the IMU's attitude and the supporting foot (leg "
+      "odometry), then the encoders"};
   graph::Output<double> time{this, "time", "robot time (s)"};
 
  private:
@@ -96,6 +112,8 @@ class Device final : public graph::Entity {
   graph::Vector q_, qdot_, lower_, upper_, velocityLimits_;
   graph::Matrix rotation_;
   SensorReadings sensors_;
+  std::unique_ptr<LegOdometry> odometry_;
+  graph::Vector measuredState_, waistPose_;
   std::uint64_t heldTicks_ = 0;
   std::uint64_t saturatedTicks_ = 0;
   std::uint64_t clampedTicks_ = 0;

@@ -3,6 +3,8 @@
 // The file format is documented in simulator/scenes/README.md.
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <optional>
@@ -69,6 +71,19 @@ struct SceneWrench {
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
 };
 
+// What the sensors add to the physics, as on the real robot (all off by default: the readings
+// are then the physics itself). The force/torque sensors are read every 1 ms physics step, with
+// Gaussian noise, through a first-order low-pass (HRP-2's are read at 1 kHz and filtered), and
+// offset by a constant bias; the IMU's readings of each control period get Gaussian noise.
+struct SceneSensorModel {
+  double forceFilterHz = 0;                                         // low-pass cutoff, Hz; 0: none
+  double forceNoise = 0, torqueNoise = 0;                           // standard deviation per 1 kHz sample, N, N·m
+  std::array<std::array<double, 6>, 4> forceBias{};                 // per sensor (kForceSensorNames order)
+  double gyroNoise = 0, accelerometerNoise = 0, attitudeNoise = 0;  // rad/s, m/s², rad
+  std::uint64_t seed = 1;                                           // of the noise: runs repeat
+  bool forceModelled() const { return forceFilterHz > 0 || forceNoise > 0 || torqueNoise > 0; }
+};
+
 struct Scene {
   std::string path;
   std::string robot;  // absolute URDF path
@@ -86,6 +101,7 @@ struct Scene {
   double servoPositionGain = 1.0;  // Bullet motor kp (dead-beat at 1)
   double servoVelocityGain = 1.0;  // Bullet motor kd
   bool ground = true;
+  SceneSensorModel sensorModel;
   std::vector<SceneFoot> feet;
   std::vector<SceneBox> boxes;
   std::vector<ScenePerson> persons;
