@@ -142,6 +142,7 @@ btScalar MultiBodyLcpSolver::solveGroupCacheFriendlyIterations(btCollisionObject
 // row's response.
 void MultiBodyLcpSolver::buildSystem(double timeStep) {
   const int n = static_cast<int>(rows_.size());
+  factorValid_ = false;
   matrix_.assign(static_cast<std::size_t>(n) * n, 0.0);
   target_.resize(n);
   const auto product = [&](const Side& a, const Side& b) {
@@ -210,6 +211,14 @@ void MultiBodyLcpSolver::warmStart() {
       if (point && point->getLifeTime() > 1) {
         impulse_[i] = std::max(point->m_appliedImpulse, 0.0);
         if (impulse_[i] == 0) state_[i] = State::kLower;
+        // A friction row that was at its bound (the point slid along it) starts there.
+        const double bound = rows_[row.normal].constraint->m_friction * impulse_[i];
+        for (const int f : {row.normal, row.normal + 1}) {
+          const double previous = f == row.normal ? point->m_appliedImpulseLateral1 : point->m_appliedImpulseLateral2;
+          if (bound > 0 && std::abs(previous) >= bound * (1 - kFrictionBoundTolerance)) {
+            state_[f] = previous > 0 ? State::kUpper : State::kLower;
+          }
+        }
       }
     }
   }
@@ -265,7 +274,6 @@ bool MultiBodyLcpSolver::updateFrictionBounds() {
 bool MultiBodyLcpSolver::solveBoxProblem() {
   for (int iteration = 0; iteration < kMaxActiveSetIterations; ++iteration) {
     solveActiveSet();
-    ++report_.factorisations;
     computeVelocityErrors();
     if (!updateActiveSet(iteration >= kBlockPivotingIterations)) return true;
   }
@@ -290,6 +298,9 @@ void MultiBodyLcpSolver::solveActiveSet() {
   const int m = static_cast<int>(unknowns_.size());
   if (m == 0) return;
   const auto at = [&](int i, int j) { return matrix_[static_cast<std::size_t>(j) * n + i]; };
+  // The same free rows as the last factorisation of this step (only bounds moved): its factor
+  // serves again.
+  const bool refactor = !factorValid_ || unknowns_ != factoredUnknowns_;
   reduced_.resize(static_cast<std::size_t>(m) * m);
   reducedRhs_.resize(m);
   for (const int i : unknowns_) impulse_[i] = 0;
@@ -298,12 +309,21 @@ void MultiBodyLcpSolver::solveActiveSet() {
     double rhs = target_[i];
     for (int j = 0; j < n; ++j) rhs -= at(i, j) * impulse_[j];
     reducedRhs_[a] = rhs;
-    for (int b = 0; b < m; ++b) reduced_[static_cast<std::size_t>(b) * m + a] = at(i, unknowns_[b]);
+    if (refactor) {
+      for (int b = 0; b < m; ++b) reduced_[static_cast<std::size_t>(b) * m + a] = at(i, unknowns_[b]);
+    }
   }
   Eigen::Map<Eigen::MatrixXd> reduced(reduced_.data(), m, m);
   Eigen::Map<Eigen::VectorXd> solution(reducedRhs_.data(), m);
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factorisation(reduced);
-  factorisation.solveInPlace(solution);
+  if (refactor) {
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> factorisation(reduced);
+    ++report_.factorisations;
+    factoredUnknowns_ = unknowns_;
+    factorValid_ = true;
+  }
+  // L Lᵀ x = rhs, L in the lower triangle.
+  reduced.triangularView<Eigen::Lower>().solveInPlace(solution);
+  reduced.triangularView<Eigen::Lower>().transpose().solveInPlace(solution);
   for (int a = 0; a < m; ++a) impulse_[unknowns_[a]] = solution[a];
 }
 

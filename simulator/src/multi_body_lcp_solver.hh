@@ -35,7 +35,7 @@ namespace sot::simulator {
 // What one solve achieved, in the units of the rows (m/s, rad/s; impulses in N·s, N·m·s).
 struct ContactSolveReport {
   int rows = 0;
-  int factorisations = 0;  // active-set iterations
+  int factorisations = 0;  // Cholesky factorisations (a new set of free rows each)
   bool converged = true;
   double residual = 0;         // largest violation of the solved system's conditions, velocity units
   double complementarity = 0;  // largest |λ w| over the contact normals, N·s·m/s
@@ -120,7 +120,8 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   std::vector<double> velocityError_;  // w = (D + R) λ - b
   std::vector<State> state_;
   std::vector<double> lower_, upper_;  // the bounds of the box problem being solved
-  std::vector<int> unknowns_;
+  std::vector<int> unknowns_, factoredUnknowns_;
+  bool factorValid_ = false;
   std::vector<double> reduced_;  // the active rows' matrix, factorised in place
   std::vector<double> reducedRhs_;
   std::vector<double> bodyImpulse_, bodyDelta_;

@@ -107,6 +107,7 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
     for (int k = 0; k < 6; ++k) row.estimated[k] = measured[k];
     row.residual = simulation.contactSolve().residual;
     row.unconverged = simulation.contactSolve().unconverged;
+    row.factorisations = simulation.contactSolve().factorisations;
     if (simulation.framePose("BODY").translation().z() < 0.5) run.fell = true;
   }
   loop.stop();

@@ -21,6 +21,7 @@ struct CaseStudyPeriod {
   std::array<double, 6> waist{};                    // the simulator's truth: x y z roll pitch yaw
   std::array<double, 6> estimated{};                // OpenHRP.robotState's waist part (leg odometry)
   double residual = 0;                              // of the period's contact solves
+  int factorisations = 0;                           // the most of a step of the period
   int unconverged = 0;
 };
 
