@@ -20,9 +20,8 @@ using simulator::testing::CsvTable;
 
 // The bounds the case study is held to, also those of scripts/case-study-report's verdict.
 inline constexpr double kFeetOnPlanBound = 0.01;  // m, horizontal, once the walk is over
-// m, while the person pulls. A standing foot of the simulated robot creeps: 0.03 mm in one run of
-// the case study, 1.3 mm in another (0.4 mm of it before the person takes hold), the contact
-// solve not being converged; the controller's model shows 0 in both.
+// m, while the person pulls. A standing foot of the simulated robot moves about 0.01 mm (with the
+// projected Gauss-Seidel solve used before: up to 1.3 mm); the controller's model shows 0.
 inline constexpr double kFeetStillBound = 3e-3;
 
 // The HRP-2 frames the checks look at, as sot-trace-kinematics columns (ankles as dyn's rleg and
