@@ -20,7 +20,7 @@
 #include <vector>
 
 namespace sot::model {
-struct Model;
+class Model;
 }
 
 namespace sot::openhrp {
