@@ -36,11 +36,11 @@ void MultiBodyLcpSolver::setJointSpaceInverseInertia(const btMultiBody* body, co
   inverseInertia_ = matrix;
 }
 
-int MultiBodyLcpSolver::bodyIndex(btMultiBody* body, int block) {
+int MultiBodyLcpSolver::bodyIndex(btMultiBody* body) {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     if (bodies_[b].body == body) return static_cast<int>(b);
   }
-  bodies_.push_back({body, block, body == inverseInertiaBody_ ? inverseInertia_ : nullptr});
+  bodies_.push_back({body, body == inverseInertiaBody_ ? inverseInertia_ : nullptr});
   return static_cast<int>(bodies_.size()) - 1;
 }
 
@@ -73,7 +73,7 @@ bool MultiBodyLcpSolver::collectRows(const btContactSolverInfo& info) {
     btMultiBody* body = first ? constraint.m_multiBodyA : constraint.m_multiBodyB;
     if (body) {
       const int jacobian = first ? constraint.m_jacAindex : constraint.m_jacBindex;
-      out.body = bodyIndex(body, first ? constraint.m_deltaVelAindex : constraint.m_deltaVelBindex);
+      out.body = bodyIndex(body);
       out.jacobian = &m_data.m_jacobians[jacobian];
       out.response = &m_data.m_deltaVelocitiesUnitImpulse[jacobian];
       out.unitDof = unitDof;

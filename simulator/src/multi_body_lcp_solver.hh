@@ -2,25 +2,28 @@
 // A contact and servo solve that converges every physics step, in place of Bullet's projected
 // Gauss-Seidel iterations. Bullet builds the rows as usual (servos, contact normals, two
 // friction directions per contact point: Jacobians, responses, right-hand sides); this solver
-// forms their dense Delassus matrix D = J M^-1 J^T from the responses Bullet computed, adds the
-// soles' compliance on the contact rows, and solves
+// forms their dense Delassus matrix D = J M^-1 J^T (the contact rows' products from Bullet's
+// responses, the servo block from the caller's joint-space inverse inertia), adds the soles'
+// compliance on the contact rows, and solves
 //
 //   (D + R) λ - b = w,  servo rows: |λ| ≤ effort limit × h, w = 0 inside the bounds;
 //                       normal rows: λ ≥ 0, w ≥ 0, λ w = 0;
-//                       friction pairs: |λt| ≤ μ λn (a circular cone), w = 0 when sticking,
-//                       λt opposite to the slip velocity when sliding,
+//                       friction rows: |λ| ≤ μ λn each (a pyramid along the ground's axes),
+//                       w = 0 inside the bound, w against λ at it,
 //
-// by an active-set method: the equalities of the current active set are solved exactly (a
-// Cholesky factorisation), rows that violate their bounds or complementarity are moved, again,
-// until none does. The active set starts from the previous step's (the contact points' and
-// servos' last impulses), so that most steps need a single factorisation.
+// by active sets: with the friction bounds held, the equalities of the free rows are solved
+// exactly (Cholesky), rows that violate a bound or a sign are moved, again, until none does; then
+// the friction bounds are taken from the new normal impulses, until they settle. The active set
+// starts from the previous step's (the servos' and contact points' last impulses), so that most
+// steps need a single factorisation. Where it does not settle, projected Gauss-Seidel sweeps on
+// the same system finish the step, and the report says so.
 //
 // Why R: two soles and thirty position servos over-constrain the robot's 36 velocities, so
 // with rigid rows the split of the load between the feet and between a sole's points is not
 // determined, and an iterative solve that stops early picks a different split from one step to
-// the next. A compliant sole (a spring of the scene's stiffness per contact point, damped
-// critically by the contact ERP) makes the solution unique and continuous in the state;
-// friction rows get a small regularisation of the same kind for the same reason.
+// the next. A compliant sole (a spring of the given stiffness per contact point, across and, with
+// Bullet's friction anchors, along the ground, damped by the contact ERP) makes the solution
+// unique and continuous in the state.
 //
 // Rows it does not handle (a dynamic rigid body, rolling or spinning friction, one friction
 // direction) make it hand the step to Bullet's own iterations.
@@ -89,7 +92,6 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   };
   struct Body {
     btMultiBody* body;
-    int block;  // its offset in m_data.m_deltaVelocities
     const double* jointInverseInertia = nullptr;
   };
 
@@ -107,7 +109,7 @@ class MultiBodyLcpSolver final : public btMultiBodyConstraintSolver {
   void computeVelocityErrors();
   void report();
   void applySolution();
-  int bodyIndex(btMultiBody* body, int block);
+  int bodyIndex(btMultiBody* body);
 
   ContactCompliance compliance_;
   double erp_ = 0.2;

@@ -59,6 +59,10 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
   openhrp::SotController controller(io);
   std::mutex mutex;
   simulator::ControlLoop loop(simulation, mutex, &controller, &io);
+  // interact.sot takes 0.3-0.6 ms; on a machine loaded by other tests a preemption can stretch
+  // it past the 3 ms a call may hold the loop. This harness drives the loop from its own thread:
+  // what it measures is the robot, not that limit.
+  controller.interpreter().setLoopHoldLimit(std::chrono::milliseconds(100));
 
   // What sot-decision is told in scripts/demo: the person at (1.2, 0) facing the robot, 0.5 m.
   const planner::Pose2d goal = planner::poseInFrontOf({1.2, 0.0, std::numbers::pi}, 0.5);

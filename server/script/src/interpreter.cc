@@ -20,7 +20,7 @@ constexpr std::size_t kMaxIncludeDepth = 64;
 // one that takes longer than this is stopped at the line it reached. Init scripts, run before a
 // loop owns the engine, have no time limit.
 constexpr long kMaxLinesPerCall = 20000;
-constexpr auto kMaxLoopHold = std::chrono::milliseconds(3);
+constexpr std::chrono::microseconds kMaxLoopHold{3000};
 constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
 // A client's script is read whole between two ticks while a loop ticks: of a command's size.
 constexpr std::uintmax_t kMaxClientScriptBytesInLoop = 256u << 10;
@@ -88,8 +88,7 @@ struct Interpreter::Impl {
                           chain);
       }
       if (holdsTheLoop && std::chrono::steady_clock::now() > loopDeadline) {
-        throw ScriptError("this command held the control loop for more than " + std::to_string(kMaxLoopHold.count()) +
-                              " ms: stopped here; split it",
+        throw ScriptError("this command held the control loop for more than " + holdText() + ": stopped here; split it",
                           chain);
       }
       try {
@@ -130,19 +129,27 @@ struct Interpreter::Impl {
     if (!chain.empty()) return;
     linesRun = 0;
     holdsTheLoop = engine.loopOwned();
-    loopDeadline = std::chrono::steady_clock::now() + kMaxLoopHold;
+    loopDeadline = std::chrono::steady_clock::now() + loopHold;
+  }
+
+  std::string holdText() const {
+    const auto micro = loopHold.count();
+    return micro % 1000 == 0 ? std::to_string(micro / 1000) + " ms" : std::to_string(micro) + " us";
   }
 
   graph::Engine& engine;
   LineExecutor executor;
   long linesRun = 0;
   bool holdsTheLoop = false;
+  std::chrono::microseconds loopHold = kMaxLoopHold;
   std::chrono::steady_clock::time_point loopDeadline;
   std::vector<SourceLocation> chain;  // the lines being run, outermost first
   std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
 };
 
 Interpreter::Interpreter(graph::Engine& engine) : engine_(engine), impl_(new Impl(engine)) {}
+
+void Interpreter::setLoopHoldLimit(std::chrono::microseconds limit) { impl_->loopHold = limit; }
 
 Interpreter::~Interpreter() { delete impl_; }
 

@@ -14,6 +14,7 @@
 
 #include <sot/graph/engine.hh>
 
+#include <chrono>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +59,11 @@ class Interpreter {
   std::string runText(std::string_view text, const std::string& sourceName, int firstLine);
   // Runs a script file (relative `run FILE` inside it resolve against its folder).
   std::string runFile(const std::string& path);
+
+  // How long one call may hold a running control loop (3 ms by default): past it, the call stops
+  // at the next line with a ScriptError asking to split it. For a harness that drives the loop
+  // from its own thread on a machine loaded by other work, not for clients.
+  void setLoopHoldLimit(std::chrono::microseconds limit);
 
   // Completions of the last word of `line` (builtins, entity names, ENTITY.signal, ENTITY.command).
   std::vector<std::string> complete(std::string_view line) const;
