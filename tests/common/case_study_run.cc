@@ -18,6 +18,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 
 #include "source_tree.hh"
 
@@ -77,8 +78,14 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
   CaseStudyRun run;
   const int periods = static_cast<int>(seconds / Simulation::kControlPeriod + 0.5);
   run.periods.reserve(static_cast<std::size_t>(periods));
+  const auto profile = [&](std::vector<std::string> args) {
+    return controller.engine().execute(
+        [&] { return controller.engine().pool().get("engine").runCommand("profile", args); });
+  };
+  if (options.profile) profile({"on"});
   const auto wallStart = std::chrono::steady_clock::now();
   const double cpuStart = processCpuSeconds();
+  auto deadline = wallStart;
   loop.start();
   std::optional<std::future<std::string>> sent, interaction;
   std::optional<std::future<std::string>> polled;
@@ -94,6 +101,11 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
       nextPoll += 1.0;
     }
     loop.runPeriod();
+    if (options.periodSeconds > 0) {
+      deadline += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(options.periodSeconds));
+      std::this_thread::sleep_until(deadline);
+    }
     if (polled && polled->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
       if (polled->get() == "standing") {
         interaction = controller.engine().post(
@@ -115,6 +127,10 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
     if (simulation.framePose("BODY").translation().z() < 0.5) run.fell = true;
   }
   loop.stop();
+  if (options.profile) run.profile = profile({});
+  const std::vector<float>& times = controller.periodTimes().microseconds;
+  for (std::size_t i = 0; i < run.periods.size() && i < times.size(); ++i)
+    run.periods[i].controllerMicroseconds = times[i];
   run.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   run.cpuSeconds = processCpuSeconds() - cpuStart;
   if (sent) sent->get();

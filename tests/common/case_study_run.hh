@@ -22,6 +22,7 @@ struct CaseStudyPeriod {
   std::array<double, 6> estimated{};                // OpenHRP.robotState's waist part (leg odometry)
   double residual = 0;                              // of the period's contact solves
   int factorisations = 0;                           // the most of a step of the period
+  double controllerMicroseconds = 0;                // input + control + output, wall time
   int unconverged = 0;
 };
 
@@ -29,7 +30,8 @@ struct CaseStudyRun {
   std::vector<CaseStudyPeriod> periods;
   double switchTime = -1;  // when interact.sot ran (robot time, s); -1 if it did not
   double wallSeconds = 0, cpuSeconds = 0;
-  bool fell = false;  // the waist below 0.5 m
+  bool fell = false;    // the waist below 0.5 m
+  std::string profile;  // engine.profile's table at the end, when asked for
 };
 
 struct CaseStudyOptions {
@@ -37,6 +39,10 @@ struct CaseStudyOptions {
   double walkStart = 0.05;  // when the steps are sent (sot-decision: its first tick); < 0: never
   // Changes to the scene loaded from simulator/scenes/case-study.scene (e.g. the solver).
   std::function<void(simulator::Scene&)> adjust;
+  // Each control period lasts at least this long (the rest slept, as a real loop waits for its
+  // next period and its caches go cold meanwhile); 0: unpaced.
+  double periodSeconds = 0;
+  bool profile = false;  // engine.profile on from the start, its table kept in the run
 };
 
 CaseStudyRun runCaseStudy(const CaseStudyOptions& options);

@@ -15,6 +15,7 @@ sot_library(sot_core
     src/task/task.cc
     src/task/gain_adaptive.cc
     src/task/stack_of_tasks.cc
+    src/tools/entity_time.cc
     src/tools/tracer.cc
     src/tools/tracer_ring.cc
     src/tools/tracer_writer.cc

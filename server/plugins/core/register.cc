@@ -15,6 +15,7 @@
 #include <sot/core/task/gain_adaptive.hh>
 #include <sot/core/task/stack_of_tasks.hh>
 #include <sot/core/task/task.hh>
+#include <sot/core/tools/entity_time.hh>
 #include <sot/core/tools/tracer.hh>
 
 #include <sot/graph/factory.hh>
@@ -40,6 +41,7 @@ SOT_ENTITY_CLASS(FeaturePosture, "FeaturePosture");
 SOT_ENTITY_CLASS(Task, "Task");
 SOT_ENTITY_CLASS(GainAdaptive, "GainAdaptive");
 SOT_ENTITY_CLASS(StackOfTasks, "SOT");
+SOT_ENTITY_CLASS(EntityTime, "EntityTime");
 static const graph::ClassRegistration registrationVectorSum{"Add", makeBinaryOperator<VectorSum>};
 static const graph::ClassRegistration registrationVectorDifference{"Substract", makeBinaryOperator<VectorDifference>};
 static const graph::ClassRegistration registrationMatrixVectorProduct{"Multiply_matrix_vector",

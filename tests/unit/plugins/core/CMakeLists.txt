@@ -15,3 +15,4 @@ sot_test(core_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_core Sot:
 sot_test(core_tracer_test SOURCES tracer_test.cc LIBS Sot::sot_core DEPENDS sot-core)
 sot_test(core_tracer_ring_test SOURCES tracer_ring_test.cc LIBS Sot::sot_core Sot::allocation_counter)
 sot_test(core_tracer_writer_test SOURCES tracer_writer_test.cc LIBS Sot::sot_core)
+sot_test(core_entity_time_test SOURCES entity_time_test.cc LIBS Sot::sot_core)
