@@ -47,6 +47,9 @@ std::map<std::string, std::string> parseControllerOptions(const std::vector<std:
 
 int run(const po::variables_map& arguments) {
   Scene scene = loadScene(arguments["scene"].as<std::string>());
+  if (arguments.count("solver")) {
+    scene.solver = arguments["solver"].as<std::string>() == "pgs" ? Scene::Solver::kPgs : Scene::Solver::kLcp;
+  }
   if (arguments.count("solver-iterations")) scene.solverIterations = arguments["solver-iterations"].as<int>();
   Simulation simulation(scene);
   std::mutex simulationMutex;
@@ -159,7 +162,9 @@ int main(int argc, char** argv) {
       "CORBA endpoint to listen on (loopback by default)")(
       "remote-controller", po::value<std::string>(),
       "name of a remote OpenHRP::Controller in the naming service (needs --naming)")(
-      "solver-iterations", po::value<int>(), "override the scene's solver iteration count");
+      "solver", po::value<std::string>(),
+      "lcp or pgs: override the scene's contact solve (lcp converges every step; pgs is Bullet's projected "
+      "Gauss-Seidel)")("solver-iterations", po::value<int>(), "override the scene's pgs iteration count");
   po::variables_map arguments;
   try {
     po::store(po::parse_command_line(argc, argv, description), arguments);
@@ -175,6 +180,10 @@ int main(int argc, char** argv) {
       throw po::error("--remote-controller needs --naming HOST:PORT");
     }
     parseControllerOptions(arguments["controller-option"].as<std::vector<std::string>>());
+    if (arguments.count("solver") && arguments["solver"].as<std::string>() != "lcp" &&
+        arguments["solver"].as<std::string>() != "pgs") {
+      throw po::error("--solver expects lcp or pgs, got '" + arguments["solver"].as<std::string>() + "'");
+    }
     if (arguments.count("solver-iterations") && arguments["solver-iterations"].as<int>() < 1) {
       throw po::error("--solver-iterations must be at least 1");
     }

@@ -61,6 +61,18 @@ TEST_F(CliTest, AWrongOptionIsAUsageError) {
   EXPECT_NE(error.find("KEY=VALUE"), std::string::npos) << error;
   EXPECT_EQ(run({"--remote-controller", "sot/x"}, output, error), 2);
   EXPECT_NE(error.find("needs --naming"), std::string::npos) << error;
+  EXPECT_EQ(run({"--solver", "exact", "--duration", "0.1"}, output, error), 2);
+  EXPECT_NE(error.find("--solver expects lcp or pgs, got 'exact'"), std::string::npos) << error;
+}
+
+// Bullet's projected Gauss-Seidel on request: no contact solve of ours, so no residual to report.
+TEST_F(CliTest, TheSolverCanBeChosen) {
+  std::string output, error;
+  ASSERT_EQ(run({"--duration", "0.1", "--solver", "pgs", "--log", path("pgs.csv")}, output, error), 0) << error;
+  EXPECT_EQ(output.find("contact solve residual"), std::string::npos) << output;
+  EXPECT_EQ(CsvTable(path("pgs.csv")).last("solver_factorisations"), 0);
+  ASSERT_EQ(run({"--duration", "0.1", "--solver", "lcp"}, output, error), 0) << error;
+  EXPECT_NE(output.find("contact solve residual"), std::string::npos) << output;
 }
 
 TEST_F(CliTest, AnUnreachableNamingServiceIsAClearError) {
