@@ -223,9 +223,10 @@ TEST(ContactSolveTest, QuietStandingWithASwingingArmKeepsTheAnkleSensorsQuiet) {
     worstZmp = std::max(worstZmp, (zmp[k] - model).norm());
     worstWeight = std::max(worstWeight, std::abs(sumFz[k] - weight) / weight);
   }
-  std::printf("swinging arm: ankle fz changes at most %.3f N a sample, the ZMP within %.2f mm of the CoM's, "
-              "sum Fz within %.3f %% of m g\n",
-              largestChange, 1e3 * worstZmp, 100 * worstWeight);
+  std::printf(
+      "swinging arm: ankle fz changes at most %.3f N a sample, the ZMP within %.2f mm of the CoM's, "
+      "sum Fz within %.3f %% of m g\n",
+      largestChange, 1e3 * worstZmp, 100 * worstWeight);
   EXPECT_LT(worstZmp, 0.005);
   EXPECT_LT(worstWeight, 0.005);
 }
