@@ -7,6 +7,7 @@ foreach(test case_study slippery_floor faults)
     DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller sot-trace-kinematics sot-core sot-dynamic
       sot-pattern-generator sot-force)
 endforeach()
-# The same case study in one process, several times (tests/common/case_study_run.hh).
+# The same case study in one process, several times (tests/common/case_study_run.hh). Serial:
+# it keeps a core busy for 15 s, which would take it from the tests that time a control loop.
 sot_test(scenario_case_study_contacts_test SOURCES contacts_test.cc LIBS Sot::case_study_run
-  LABELS scenario TIMEOUT 300 DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)
+  LABELS scenario TIMEOUT 300 RUN_SERIAL DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)
