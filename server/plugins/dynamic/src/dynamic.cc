@@ -88,6 +88,15 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
         ++computations_.inertia;
       })
       .dependsOn(position);
+  inertiaCholesky
+      .computeWith([this](graph::Matrix& L, graph::Time t) {
+        inertiaFactor_.compute(inertia(t));
+        if (inertiaFactor_.info() != Eigen::Success) {
+          throw graph::GraphError(inertiaCholesky.path() + ": A is not positive definite");
+        }
+        L = inertiaFactor_.matrixL();
+      })
+      .dependsOn(inertia);
   gravity
       .computeWith([this](graph::Vector& g, graph::Time t) {
         g = model::gravityTorques(robot_->model, robot_->dynamics, state(position, t));

@@ -158,6 +158,7 @@ void TaskForce::computeJacobian(graph::Matrix& J, graph::Time t) {
 }
 
 const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::Time t) {
+  if (inertiaCholesky.isPlugged() || inertiaCholesky.hasValue()) return inverseApparentInertiaFromFactor(J, t);
   const graph::Matrix& A = inertia(t);
   if (A.rows() != J.cols() || A.cols() != J.cols()) {
     throw graph::GraphError(inertia.path() + ": expected " + std::to_string(J.cols()) + "x" + std::to_string(J.cols()) +
@@ -170,12 +171,34 @@ const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::
   inverseInertiaJt_ = J.transpose();
   inertiaFactor_.solveInPlace(inverseInertiaJt_);
   inverseLambda_.noalias() = J * inverseInertiaJt_;
+  return checkedInverseLambda();
+}
+
+const Matrix6& TaskForce::checkedInverseLambda() const {
   const double ratio = eigenvalueRatio(inverseLambda_);
   if (ratio < kSingularEigenvalueRatio) {
     throw graph::GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
                             "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
   }
   return inverseLambda_;
+}
+
+// The same with the factor shared by dyn: J A⁻¹ Jᵀ = Yᵀ Y and A⁻¹ Jᵀ = L⁻ᵀ Y, Y = L⁻¹ Jᵀ.
+const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& J, graph::Time t) {
+  const graph::Matrix& L = inertiaCholesky(t);
+  if (L.rows() != J.cols() || L.cols() != J.cols()) {
+    throw graph::GraphError(inertiaCholesky.path() + ": expected " + std::to_string(J.cols()) + "x" +
+                            std::to_string(J.cols()) + " (the Jacobian's width), got " + std::to_string(L.rows()) +
+                            "x" + std::to_string(L.cols()));
+  }
+  if (!L.allFinite() || !(L.diagonal().array() > 0).all()) {
+    throw graph::GraphError(inertiaCholesky.path() + ": not a Cholesky factor (a diagonal entry is not positive)");
+  }
+  inverseInertiaJt_ = J.transpose();
+  L.triangularView<Eigen::Lower>().solveInPlace(inverseInertiaJt_);
+  inverseLambda_.noalias() = inverseInertiaJt_.transpose() * inverseInertiaJt_;
+  L.triangularView<Eigen::Lower>().transpose().solveInPlace(inverseInertiaJt_);
+  return checkedInverseLambda();
 }
 
 const Matrix6& TaskForce::checkedDamping(graph::Time t) {

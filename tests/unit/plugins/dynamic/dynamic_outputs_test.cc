@@ -135,6 +135,17 @@ TEST_F(DynamicOutputsTest, InertiaIsSymmetricPositiveDefinite) {
   EXPECT_EQ(Eigen::LLT<graph::Matrix>(A).info(), Eigen::Success);
 }
 
+// L from inertiaCholesky: lower triangular, positive diagonal, L Lᵀ = A.
+TEST_F(DynamicOutputsTest, InertiaCholeskyIsTheFactorOfInertia) {
+  input("position").set(randomState(7));
+  const graph::Matrix A = output<graph::Matrix>("inertia")(0);
+  const graph::Matrix& L = output<graph::Matrix>("inertiaCholesky")(0);
+  ASSERT_EQ(L.rows(), 36);
+  EXPECT_EQ(L.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().norm(), 0.0);
+  EXPECT_GT(L.diagonal().minCoeff(), 0.0);
+  EXPECT_LT((L * L.transpose() - A).norm(), 1e-10 * A.norm());
+}
+
 TEST_F(DynamicOutputsTest, StaticZmpIsTheGroundProjectionOfTheCom) {
   // Velocity and acceleration default to zeros after load.
   input("position").set(randomState(6));

@@ -9,6 +9,8 @@
 #include <sot/graph/engine.hh>
 #include <sot/model/joint_space_inertia.hh>
 
+#include <Eigen/Cholesky>
+
 #include <allocation_counter.hh>
 
 #include <gtest/gtest.h>
@@ -120,6 +122,44 @@ TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
   EXPECT_LT(velocity.norm(), 1e-4 * steadyVelocity.norm());
   EXPECT_LT(feetDrift, 1e-6);
   EXPECT_LT(comDrift, 1e-5);
+}
+
+// dyn.inertiaCholesky plugged in: the task takes A's factor instead of factoring A itself, and
+// the stack's q̇ is the same, tick after tick of a push.
+TEST(Hrp2Force, TheSharedInertiaFactorGivesTheSameVelocities) {
+  graph::Engine ownEngine, sharedEngine;
+  graph::Vector q = halfSitting();
+  Hrp2ForceStack own(ownEngine, q), shared(sharedEngine, q);
+  const Eigen::Vector3d f(6, -2, 3);
+  double worst = 0, largest = 0;
+  for (int k = 1; k <= 200; ++k) {
+    for (Hrp2ForceStack* stack : {&own, &shared}) {
+      stack->setState(q);
+      stack->push(k <= 100 ? f : Eigen::Vector3d::Zero());
+    }
+    shared.taskForce.inertiaCholesky.set(model::jointSpaceInertia(hrp2(), shared.data, q).llt().matrixL());
+    const graph::Vector expected = own.sot.control(k);
+    const graph::Vector& qdot = shared.sot.control(k);
+    ASSERT_EQ(shared.sot.failure(), "") << "tick " << k;
+    worst = std::max(worst, (qdot - expected).cwiseAbs().maxCoeff());
+    largest = std::max(largest, expected.cwiseAbs().maxCoeff());
+    q += expected * ownEngine.dt();
+  }
+  EXPECT_GT(largest, 1e-3);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(Hrp2Force, AFactorThatIsNotOneIsRefused) {
+  graph::Engine engine;
+  Hrp2ForceStack stack(engine, halfSitting());
+  stack.push(Eigen::Vector3d(5, 0, 0));
+  stack.taskForce.inertiaCholesky.set(graph::Matrix::Identity(36, 36) * -1.0);
+  stack.sot.control(1);
+  EXPECT_NE(stack.sot.failure().find("taskForce.inertiaCholesky: not a Cholesky factor"), std::string::npos)
+      << stack.sot.failure();
+  stack.taskForce.inertiaCholesky.set(graph::Matrix::Identity(3, 3));
+  stack.sot.control(2);
+  EXPECT_NE(stack.sot.failure().find("expected 36x36"), std::string::npos) << stack.sot.failure();
 }
 
 TEST(Hrp2Force, JacobianIsTheWristsWorldJacobianAndTheTickAllocatesNothing) {

@@ -15,6 +15,8 @@
 
 #include <sot/graph/entity.hh>
 
+#include <Eigen/Cholesky>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +65,10 @@ class Dynamic final : public graph::Entity {
       this, "zmp", "multibody ZMP (3, world, on the ground z = 0) from position, velocity, acceleration"};
   graph::Output<graph::Matrix> inertia{this, "inertia",
                                        "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
+  graph::Output<graph::Matrix> inertiaCholesky{
+      this, "inertiaCholesky",
+      "lower Cholesky factor L of inertia (A = L.L', zeros above the diagonal): one factorisation a tick for the "
+      "entities that solve with A (TaskForce)"};
   graph::Output<graph::Vector> lowerJl{this, "lowerJl",
                                        "lower position limit of each state entry (-inf for the free-flyer)"};
   graph::Output<graph::Vector> upperJl{this, "upperJl",
@@ -71,6 +77,7 @@ class Dynamic final : public graph::Entity {
                                        "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;
+  Eigen::LLT<graph::Matrix> inertiaFactor_;
   std::vector<std::unique_ptr<OperationalPoint>> opPoints_;
   Computations computations_;
 };

@@ -56,6 +56,9 @@ class TaskForce : public core::Task {
   graph::Input<graph::Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
   graph::Input<graph::Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
   graph::Input<graph::Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
+  graph::Input<graph::Matrix> inertiaCholesky{
+      this, "inertiaCholesky",
+      "optional: A's lower Cholesky factor L (dyn.inertiaCholesky); given, A is not factored again here"};
   graph::Input<graph::Matrix> damping{this, "damping",
                                       "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
                                       graph::Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};
@@ -73,6 +76,8 @@ class TaskForce : public core::Task {
   void computeJacobian(graph::Matrix& J, graph::Time t);
   void computeVelocity(graph::Vector& velocity, graph::Time t);
   const Matrix6& inverseApparentInertia(const graph::Matrix& J, graph::Time t);
+  const Matrix6& inverseApparentInertiaFromFactor(const graph::Matrix& J, graph::Time t);
+  const Matrix6& checkedInverseLambda() const;
   const Matrix6& checkedDamping(graph::Time t);
   double checkedLimit(graph::Input<double>& limit, graph::Time t);
   Eigen::Matrix3d sensorRotation(graph::Time t);
