@@ -143,7 +143,7 @@ btScalar MultiBodyLcpSolver::solveGroupCacheFriendlyIterations(btCollisionObject
 void MultiBodyLcpSolver::buildSystem(double timeStep) {
   const int n = static_cast<int>(rows_.size());
   factorValid_ = false;
-  matrix_.assign(static_cast<std::size_t>(n) * n, 0.0);
+  matrix_.resize(static_cast<std::size_t>(n) * n);  // every entry is written below
   target_.resize(n);
   const auto product = [&](const Side& a, const Side& b) {
     if (a.body != b.body) return 0.0;
@@ -158,12 +158,10 @@ void MultiBodyLcpSolver::buildSystem(double timeStep) {
   };
   for (int j = 0; j < n; ++j) {
     const Row& column = rows_[j];
-    if (!column.enabled) continue;
     for (int i = 0; i <= j; ++i) {
       const Row& row = rows_[i];
-      if (!row.enabled) continue;
       double value = 0;
-      for (int s = 0; s < row.sideCount; ++s) {
+      for (int s = 0; s < row.sideCount && row.enabled && column.enabled; ++s) {
         for (int t = 0; t < column.sideCount; ++t) value += product(row.sides[s], column.sides[t]);
       }
       matrix_[static_cast<std::size_t>(j) * n + i] = value;
@@ -250,9 +248,8 @@ void MultiBodyLcpSolver::solve() {
 bool MultiBodyLcpSolver::updateFrictionBounds() {
   bool moved = false;
   for (std::size_t i = 0; i < rows_.size(); ++i) {
-    const Row& row = rows_[i];
-    if (row.kind != Kind::kFriction) continue;
-    const double bound = row.constraint->m_friction * std::max(impulse_[row.normal], 0.0);
+    if (rows_[i].kind != Kind::kFriction || !rows_[i].enabled) continue;
+    const double bound = liveBounds(static_cast<int>(i)).second;
     const double tolerance = kFrictionBoundTolerance * (bound + kImpulseFloor);
     const bool wasHeld = upper_[i] == 0, held = bound == 0;
     if (wasHeld != held) {

@@ -223,4 +223,19 @@ std::optional<double> Simulation::personHoldStart(const std::string& frame) cons
   return impl_->loads.personHoldStart(frame);
 }
 
+AnkleLoad ankleLoad(const Simulation& simulation) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const Eigen::Isometry3d pose = simulation.framePose(kForceSensorNames[sensor]);
+    const auto& w = simulation.sensors().forceSensors[sensor];
+    const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(w[0], w[1], w[2]);
+    force += f;
+    moment += pose.linear() * Eigen::Vector3d(w[3], w[4], w[5]) + pose.translation().cross(f);
+  }
+  AnkleLoad load;
+  load.verticalForce = force.z();
+  if (force.z() > 1.0) load.centreOfPressure = Eigen::Vector2d(-moment.y() / force.z(), moment.x() / force.z());
+  return load;
+}
+
 }  // namespace sot::simulator

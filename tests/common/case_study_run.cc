@@ -33,22 +33,6 @@ double processCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// The ZMP on the ground from the two ankle sensors: where the moment of their wrenches has no
-// horizontal part.
-std::array<double, 2> measuredZmp(const Simulation& simulation) {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  for (int s = 0; s < 2; ++s) {
-    const Eigen::Isometry3d pose = simulation.framePose(simulator::kForceSensorNames[s]);
-    const auto& w = simulation.sensors().forceSensors[s];
-    const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(w[0], w[1], w[2]);
-    const Eigen::Vector3d m = pose.linear() * Eigen::Vector3d(w[3], w[4], w[5]);
-    force += f;
-    moment += m + pose.translation().cross(f);
-  }
-  if (force.z() <= 1.0) return {0.0, 0.0};
-  return {-moment.y() / force.z(), moment.x() / force.z()};
-}
-
 }  // namespace
 
 CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
@@ -117,7 +101,8 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
     CaseStudyPeriod& row = run.periods.emplace_back();
     row.time = simulation.time();
     row.wrenches = simulation.sensors().forceSensors;
-    row.zmp = measuredZmp(simulation);
+    const Eigen::Vector2d zmp = simulator::ankleLoad(simulation).centreOfPressure;
+    row.zmp = {zmp.x(), zmp.y()};
     row.waist = simulation.sensors().basePose;
     const graph::Vector& measured = controller.device().robotState(controller.engine().time());
     for (int k = 0; k < 6; ++k) row.estimated[k] = measured[k];

@@ -200,19 +200,15 @@ TEST(ContactSolveTest, QuietStandingWithASwingingArmKeepsTheAnkleSensorsQuiet) {
     sim.stepControlPeriod();
     ASSERT_EQ(sim.contactSolve().unconverged, 0);
     ASSERT_LT(sim.contactSolve().residual, 1e-9);
-    Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
     for (int s = 0; s < 2; ++s) {
-      const auto& w = sim.sensors().forceSensors[s];
-      largestChange = std::max(largestChange, std::abs(w[2] - previousFz[s]));
-      previousFz[s] = w[2];
-      const Eigen::Isometry3d pose = sim.framePose(kForceSensorNames[s]);
-      const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(w[0], w[1], w[2]);
-      force += f;
-      moment += pose.linear() * Eigen::Vector3d(w[3], w[4], w[5]) + pose.translation().cross(f);
+      const double fz = sim.sensors().forceSensors[s][2];
+      largestChange = std::max(largestChange, std::abs(fz - previousFz[s]));
+      previousFz[s] = fz;
     }
+    const AnkleLoad load = ankleLoad(sim);
     com.push_back(sim.centerOfMass());
-    zmp.emplace_back(-moment.y() / force.z(), moment.x() / force.z());
-    sumFz.push_back(force.z());
+    zmp.push_back(load.centreOfPressure);
+    sumFz.push_back(load.verticalForce);
   }
   EXPECT_LT(largestChange, 1.0);
   // The ZMP of a point mass at the CoM, its acceleration by central differences of 5 ms samples.

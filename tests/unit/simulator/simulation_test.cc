@@ -24,20 +24,6 @@ Eigen::Vector3d worldForce(const Simulation& sim, int sensor) {
 
 double verticalAnkleForce(const Simulation& sim) { return worldForce(sim, 0).z() + worldForce(sim, 1).z(); }
 
-// The centre of pressure of both feet from the ankle sensors' wrenches (world frame).
-Eigen::Vector2d centreOfPressure(const Simulation& sim) {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
-  for (int sensor = 0; sensor < 2; ++sensor) {
-    const Eigen::Isometry3d pose = sim.framePose(kForceSensorNames[sensor]);
-    const auto& reading = sim.sensors().forceSensors[sensor];
-    const Eigen::Vector3d f = pose.linear() * Eigen::Vector3d(reading[0], reading[1], reading[2]);
-    const Eigen::Vector3d tau = pose.linear() * Eigen::Vector3d(reading[3], reading[4], reading[5]);
-    force += f;
-    moment += pose.translation().cross(f) + tau;
-  }
-  return {-moment.y() / force.z(), moment.x() / force.z()};
-}
-
 TEST(SimulationTest, StartsInHalfSittingWithTheSolesOnTheGround) {
   Simulation sim(loadScene(defaultScenePath()));
   EXPECT_NEAR(sim.robot().totalMass(), 56.037, 0.01);
@@ -62,7 +48,7 @@ TEST(SimulationTest, HoldsHalfSittingForTenSeconds) {
     worstTilt = std::max(worstTilt, tiltOf(sim.framePose("BODY")));
     if (sim.time() > 9.0) {
       forceSum += verticalAnkleForce(sim);
-      pressureSum += centreOfPressure(sim);
+      pressureSum += ankleLoad(sim).centreOfPressure;
       ++forceSamples;
     }
   }

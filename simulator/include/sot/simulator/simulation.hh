@@ -113,4 +113,13 @@ class Simulation {
   std::unique_ptr<Impl> impl_;
 };
 
+// What the two ankle sensors read, in the world: their vertical force and the centre of pressure
+// on the ground (the measured ZMP), each reading placed at its sensor frame on the simulated
+// robot. The centre is (0, 0) when they carry 1 N or less.
+struct AnkleLoad {
+  Eigen::Vector2d centreOfPressure = Eigen::Vector2d::Zero();
+  double verticalForce = 0;
+};
+AnkleLoad ankleLoad(const Simulation& simulation);
+
 }  // namespace sot::simulator
