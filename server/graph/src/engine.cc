@@ -85,8 +85,10 @@ std::filesystem::path workingDirectory() {
 
 Engine::Engine()
     : accessPolicy_(std::make_unique<AccessPolicy>(AccessPolicy::clientDefaults(workingDirectory()))),
+      evaluation_(std::make_unique<EvaluationContext>()),
       profile_(std::make_unique<TickProfile>()),
       pool_(std::make_unique<Pool>(*this)) {
+  evaluation_->plans = true;
   pool_->add(std::make_unique<EngineEntity>(*this), "Engine");
 }
 
@@ -157,7 +159,7 @@ void Engine::tickOnGraph() {
   TickProfile* profile = profile_->on() ? profile_.get() : nullptr;
   if (profile) {
     profile->beginTick();
-    setEvaluationProfile(profile);
+    evaluation_->profile = profile;
   }
   for (Entity* e : ticking_) {
     if (profile) profile->enter(*e);
@@ -173,7 +175,7 @@ void Engine::tickOnGraph() {
     if (profile) profile->leave();
   }
   if (profile) {
-    setEvaluationProfile(nullptr);
+    evaluation_->profile = nullptr;
     profile->endTick();
   }
 }

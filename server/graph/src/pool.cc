@@ -152,6 +152,9 @@ Entity& Pool::insert(std::unique_ptr<Entity> entity, std::string className) {
   Entity& ref = *entity;
   ref.className_ = std::move(className);
   ref.pool_ = this;
+  ref.evaluation_ = engine_.evaluation_.get();
+  for (SignalBase* signal : ref.signals_) signal->context_ = ref.evaluation_;
+  ++ref.evaluation_->structure;
   entities_.emplace(ref.name(), std::move(entity));
   try {
     ref.onAddedToPool();

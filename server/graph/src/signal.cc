@@ -4,32 +4,25 @@
 #include <sot/graph/tick_profile.hh>
 
 #include <algorithm>
-#include <array>
 #include <unordered_set>
 
 namespace sot::graph {
 namespace {
 
-// The chain of outputs being computed on this thread: names a cycle when one closes, and
-// bounds the depth so that a runaway chain is an error, not a stack overflow.
-constexpr int kMaxEvaluationDepth = 512;
-// One thread-local record (one TLS look-up per access): the library may be loaded by dlopen
-// (under a controller plugin), so the initial-exec model is not available to it.
-// Constant-initialised, so that an access needs no guard of a dynamic initialisation.
-struct EvaluationStack {
-  EvaluationCursor cursor;
-  std::array<const SignalBase*, kMaxEvaluationDepth> signals{};
-};
-constinit thread_local EvaluationStack evaluation{};
+// For entities in no pool. Constant-initialised: an access needs no guard of an initialisation.
+constinit thread_local EvaluationContext unpooledEvaluation{};
 
 }  // namespace
 
 SignalBase::SignalBase(Entity* owner, std::string name, SignalType type, Direction direction, std::string help)
     : owner_(owner), name_(std::move(name)), type_(type), direction_(direction), help_(std::move(help)) {
   owner_->registerSignal(this);
+  context_ = owner_->evaluationContext();
+  structureChanged();
 }
 
 SignalBase::~SignalBase() {
+  structureChanged();
   detachSource();
   for (SignalBase* up : dependencies_) eraseFrom(up->dependents_, this);
   const std::string gone = path();
@@ -72,6 +65,7 @@ void SignalBase::plug(SignalBase& source) {
                      path() + ", so the plug would close a cycle");
   }
   detachSource();
+  structureChanged();
   source_ = &source;
   source.dependents_.push_back(this);
   lostSource_.clear();
@@ -88,6 +82,7 @@ void SignalBase::unplug() {
 
 void SignalBase::detachSource() {
   if (!source_) return;
+  structureChanged();
   eraseFrom(source_->dependents_, this);
   source_ = nullptr;
   sourceChanged();
@@ -123,12 +118,14 @@ void SignalBase::invalidate() {
 
 void SignalBase::addDependency(SignalBase& upstream) {
   if (std::find(dependencies_.begin(), dependencies_.end(), &upstream) != dependencies_.end()) return;
+  structureChanged();
   dependencies_.push_back(&upstream);
   upstream.dependents_.push_back(this);
   invalidate();
 }
 
 void SignalBase::removeDependency(SignalBase& upstream) {
+  structureChanged();
   eraseFrom(dependencies_, &upstream);
   eraseFrom(upstream.dependents_, this);
   invalidate();
@@ -138,24 +135,40 @@ void SignalBase::eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s) 
   list.erase(std::remove(list.begin(), list.end(), s), list.end());
 }
 
-EvaluationCursor& SignalBase::beginEvaluation() {
-  EvaluationStack& stack = evaluation;
-  EvaluationCursor& cursor = stack.cursor;
-  if (evaluating_ || cursor.depth == kMaxEvaluationDepth) [[unlikely]] {
-    throwEvaluationError(stack.signals.data(), cursor.depth);
+EvaluationContext& SignalBase::threadContext() { return unpooledEvaluation; }
+
+void SignalBase::evaluateRoot(EvaluationContext& context, Time t) {
+  if (planStructure_ == context.structure) {
+    context.replaying = true;
+    try {
+      for (SignalBase* output : plan_) output->refresh(t);
+    } catch (...) {
+      planStructure_ = kNoPlan;
+    }
+    context.replaying = false;
+    evaluateNow(context, t);
+    return;
   }
-  evaluating_ = true;
-  stack.signals[cursor.depth++] = this;
-  if (cursor.profile) [[unlikely]]
-    cursor.profile->enter(*owner_);
-  return cursor;
+  const std::uint64_t structure = context.structure;
+  context.recorded.clear();
+  context.recording = true;
+  struct StopRecording {
+    EvaluationContext& context;
+    ~StopRecording() { context.recording = false; }
+  } stop{context};
+  evaluateNow(context, t);
+  // The root finished last; a computation that changed the structure leaves no plan.
+  plan_.assign(context.recorded.begin(), context.recorded.end() - 1);
+  planStructure_ = structure == context.structure ? structure : kNoPlan;
 }
+
+void SignalBase::enterProfiled(TickProfile& profile) const { profile.enter(*owner_); }
 
 void SignalBase::leaveProfiled(TickProfile& profile) { profile.leave(); }
 
-void setEvaluationProfile(TickProfile* profile) { evaluation.cursor.profile = profile; }
-
-void SignalBase::throwEvaluationError(const SignalBase* const* chain, int depth) const {
+void SignalBase::throwEvaluationError(const EvaluationContext& context) const {
+  const SignalBase* const* chain = context.signals.data();
+  const int depth = context.depth;
   if (evaluating_) {
     std::string cycle;
     int from = depth - 1;
@@ -164,7 +177,7 @@ void SignalBase::throwEvaluationError(const SignalBase* const* chain, int depth)
     cycle += path();
     throw GraphError("dependency cycle: " + cycle);
   }
-  throw GraphError("evaluating " + path() + ": more than " + std::to_string(kMaxEvaluationDepth) +
+  throw GraphError("evaluating " + path() + ": more than " + std::to_string(EvaluationContext::kMaxDepth) +
                    " signals deep; the chain starts at " + chain[0]->path());
 }
 

@@ -4,6 +4,7 @@ sot_test(graph_pool_test SOURCES pool_test.cc LIBS Sot::sot_graph DEPENDS sot-te
 sot_test(graph_engine_test SOURCES engine_test.cc LIBS Sot::sot_graph)
 sot_test(graph_allocation_test SOURCES allocation_test.cc LIBS Sot::sot_graph Sot::allocation_counter)
 sot_test(graph_profile_test SOURCES profile_test.cc LIBS Sot::sot_graph Sot::allocation_counter)
+sot_test(graph_plan_test SOURCES plan_test.cc LIBS Sot::sot_graph)
 
 # A plugin built by a third party against the exported package, then loaded by the engine.
 set(_example_build ${PROJECT_BINARY_DIR}/example_plugin)

@@ -137,8 +137,9 @@ class Engine {
 
   std::unique_ptr<AccessPolicy> accessPolicy_;
   Caller caller_ = Caller::Local;
-  PluginLoader plugins_;                  // declared first: destroyed after the entities of its classes
-  std::unique_ptr<TickProfile> profile_;  // before pool_: the pool tells it of each entity added
+  PluginLoader plugins_;                           // declared first: destroyed after the entities of its classes
+  std::unique_ptr<EvaluationContext> evaluation_;  // of the entities of pool_
+  std::unique_ptr<TickProfile> profile_;           // before pool_: the pool tells it of each entity added
   std::unique_ptr<Pool> pool_;
   std::atomic<Time> time_{0};
   double dt_ = 0.005;

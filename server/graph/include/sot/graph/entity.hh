@@ -105,6 +105,8 @@ class Entity {
   // The engine whose pool holds this entity; an error before it is added to a pool.
   Engine& engine() const;
   bool inPool() const { return pool_ != nullptr; }
+  // Where its signals' computations are chained: its engine's, nullptr in no pool.
+  EvaluationContext* evaluationContext() const { return evaluation_; }
 
  protected:
   void addCommand(std::string name, std::vector<ArgSpec> args, std::string help,
@@ -130,6 +132,7 @@ class Entity {
   std::string name_;
   std::string className_;
   Pool* pool_ = nullptr;
+  EvaluationContext* evaluation_ = nullptr;
   std::vector<SignalBase*> signals_;
   std::vector<std::unique_ptr<SignalBase>> dynamicSignals_;
   std::vector<Command> commands_;

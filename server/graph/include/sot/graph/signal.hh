@@ -13,6 +13,8 @@
 
 #include <sot/graph/types.hh>
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -20,13 +22,36 @@
 
 namespace sot::graph {
 
+class SignalBase;
 class TickProfile;
 
-// This thread's depth of nested computations and, during a profiled tick, the profile that
-// times them (set by the engine around the tick).
-struct EvaluationCursor {
+// The chain of outputs being computed, innermost last: names a cycle when one closes, and bounds
+// the depth so that a runaway chain is an error, not a stack overflow. During a profiled tick,
+// also the profile that times the computations (set by the engine around the tick). An engine
+// has one for its entities (its graph is computed by one thread at a time, under its lock):
+// reaching it costs a load, where a thread-local record of a library that may be loaded by
+// dlopen costs a call to __tls_get_addr. Entities in no pool share their thread's.
+//
+// An engine's context also keeps, for each output read from outside any computation (a root:
+// what a device or a tracer reads in its tick, a script's get), the outputs its last computation
+// computed, in the order they finished: its plan. While the graph's structure stays the same
+// (no plug, unplug, dependency, compute function or signal added or removed), the next
+// computation of the root first brings its plan up to date in that order, each output one call
+// deep since what it reads is fresh already, then computes the root. A chain of 40 then costs
+// 40 calls one after the other instead of 80 nested calls, whose returns the processor cannot
+// predict past a few tens. The values are those of the lazy pull; an output computed last time
+// by a branch not taken now is computed all the same, and an error while replaying drops the
+// plan, so that the pull which follows meets the error where it would have.
+struct EvaluationContext {
+  static constexpr int kMaxDepth = 512;
   int depth = 0;
   TickProfile* profile = nullptr;
+  std::array<const SignalBase*, kMaxDepth> signals{};
+  bool plans = false;           // an engine's context: roots keep plans
+  bool replaying = false;       // a root's plan is being brought up to date
+  bool recording = false;       // a root is being computed lazily: the outputs it computes are noted
+  std::uint64_t structure = 0;  // counts the changes that can change a plan
+  std::vector<SignalBase*> recorded;
 };
 
 class SignalBase {
@@ -77,16 +102,34 @@ class SignalBase {
  protected:
   void addDependency(SignalBase& upstream);
   void removeDependency(SignalBase& upstream);
+  EvaluationContext& context() const { return context_ ? *context_ : threadContext(); }
+  // The graph's structure changed: every plan of this signal's context is out of date.
+  void structureChanged() const { ++context().structure; }
+  // Computes this output (stale) as a root: by its plan when it has a current one, else lazily,
+  // recording its plan (evaluateNow does the computation).
+  void evaluateRoot(EvaluationContext& context, Time t);
+  virtual void evaluateNow(EvaluationContext& context, Time t) = 0;
+  // An output: computes if stale (for a plan being replayed).
+  virtual void refresh(Time t) = 0;
   // Bracket a computation: detects a cycle (naming its signals) and runaway depth, and times it
-  // for a profiled tick. begin returns this thread's cursor, which end updates: one
-  // thread-local look-up per computation, not two.
-  EvaluationCursor& beginEvaluation();
-  void endEvaluation(EvaluationCursor& cursor) {
-    evaluating_ = false;
-    --cursor.depth;
-    if (cursor.profile) [[unlikely]]
-      leaveProfiled(*cursor.profile);
+  // for a profiled tick.
+  void beginEvaluation(EvaluationContext& context) {
+    if (evaluating_ || context.depth == EvaluationContext::kMaxDepth) [[unlikely]] {
+      throwEvaluationError(context);
+    }
+    evaluating_ = true;
+    context.signals[context.depth++] = this;
+    if (context.profile) [[unlikely]]
+      enterProfiled(*context.profile);
   }
+  void endEvaluation(EvaluationContext& context) {
+    evaluating_ = false;
+    --context.depth;
+    if (context.profile) [[unlikely]]
+      leaveProfiled(*context.profile);
+  }
+  static EvaluationContext& threadContext();
+  void enterProfiled(TickProfile& profile) const;
   static void leaveProfiled(TickProfile& profile);
   void markComputed(Time t) {
     lastTime_ = t;
@@ -94,8 +137,8 @@ class SignalBase {
   }
   bool stale(Time t) const { return dirty_ || t > lastTime_; }
   [[noreturn]] void throwNoValue() const;
-  // The error of beginEvaluation: a cycle through this signal, or `chain` too deep.
-  [[noreturn]] void throwEvaluationError(const SignalBase* const* chain, int depth) const;
+  // The error of beginEvaluation: a cycle through this signal, or the chain too deep.
+  [[noreturn]] void throwEvaluationError(const EvaluationContext& context) const;
   // The owner's engine time, or the last computation's when the owner is not in a pool.
   Time currentTime() const;
   // Called by plug/unplug so typed inputs can keep their typed source pointer.
@@ -104,9 +147,16 @@ class SignalBase {
 
  private:
   friend class Entity;
+  friend class Pool;
   bool isUpstreamOf(const SignalBase& other) const;
   static void eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s);
 
+  // What a computation touches first, beside the vtable pointer: one cache line.
+  Time lastTime_ = std::numeric_limits<Time>::min();
+  // The owner's engine's, or nullptr (the thread's) while the owner is in no pool.
+  EvaluationContext* context_ = nullptr;
+  bool dirty_ = true;
+  bool evaluating_ = false;
   Entity* owner_;
   std::string name_;
   SignalType type_;
@@ -116,9 +166,9 @@ class SignalBase {
   std::string lostSource_;  // why an input lost its source, for the error of a later read
   std::vector<SignalBase*> dependencies_;
   std::vector<SignalBase*> dependents_;
-  Time lastTime_ = std::numeric_limits<Time>::min();
-  bool dirty_ = true;
-  bool evaluating_ = false;
+  std::vector<SignalBase*> plan_;  // for a root: the outputs to bring up to date first
+  std::uint64_t planStructure_ = kNoPlan;
+  static constexpr std::uint64_t kNoPlan = ~std::uint64_t{0};
 };
 
 // The typed read path shared by inputs and outputs: what an input plugged into either calls.
@@ -139,6 +189,7 @@ template <class T> class Output final : public TypedSignal<T> {
 
   Output& computeWith(ComputeFn fn) {
     compute_ = std::move(fn);
+    this->structureChanged();
     this->invalidate();
     return *this;
   }
@@ -177,19 +228,33 @@ template <class T> class Output final : public TypedSignal<T> {
 
  private:
   void evaluate(Time t) {
+    EvaluationContext& context = this->context();
+    if (context.depth == 0 && context.plans && !context.replaying) {
+      this->evaluateRoot(context, t);
+    } else {
+      evaluateNow(context, t);
+    }
+  }
+  void evaluateNow(EvaluationContext& context, Time t) override {
+    this->beginEvaluation(context);  // before End: a computation it refuses has nothing to end
     struct End {
       Output* self;
-      EvaluationCursor& cursor;
-      ~End() { self->endEvaluation(cursor); }
-    } end{this, this->beginEvaluation()};
+      EvaluationContext& context;
+      ~End() { self->endEvaluation(context); }
+    } end{this, context};
     compute_(value_, t);
     computed_ = true;
     this->markComputed(t);
+    if (context.recording) [[unlikely]]
+      context.recorded.push_back(this);
+  }
+  void refresh(Time t) override {
+    if (this->stale(t) || !computed_) evaluateNow(this->context(), t);
   }
 
+  bool computed_ = false;
   ComputeFn compute_;
   T value_{};
-  bool computed_ = false;
 };
 
 template <class T> class Input final : public TypedSignal<T> {
@@ -202,6 +267,7 @@ template <class T> class Input final : public TypedSignal<T> {
         hasConstant_(true) {}
 
   const T& operator()(Time t) {
+    if (sourceOutput_) return (*sourceOutput_)(t);
     if (typedSource_) return typedSource_->get(t);
     if (!hasConstant_) this->throwNoValue();
     return value_;
@@ -236,9 +302,16 @@ template <class T> class Input final : public TypedSignal<T> {
   bool hasValue() const override { return typedSource_ ? typedSource_->hasValue() : hasConstant_; }
 
  private:
-  void sourceChanged() override { typedSource_ = static_cast<TypedSignal<T>*>(this->source()); }
+  // An input computes nothing: it is never a root nor in a plan.
+  void evaluateNow(EvaluationContext&, Time) override {}
+  void refresh(Time) override {}
+  void sourceChanged() override {
+    typedSource_ = static_cast<TypedSignal<T>*>(this->source());
+    sourceOutput_ = typedSource_ && !typedSource_->isInput() ? static_cast<Output<T>*>(typedSource_) : nullptr;
+  }
 
   TypedSignal<T>* typedSource_ = nullptr;
+  Output<T>* sourceOutput_ = nullptr;  // typedSource_ when it is an output: read without a virtual call
   T value_{};
   bool hasConstant_ = false;
 };

@@ -77,7 +77,4 @@ class TickProfile {
   std::int64_t startNanoseconds_ = 0;
 };
 
-// For the engine: the profile that times this thread's computations (nullptr: none).
-void setEvaluationProfile(TickProfile* profile);
-
 }  // namespace sot::graph
