@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace sot::solver {
+namespace {
+
+// sqrt(a² + b²): the plain formula where it cannot overflow or underflow (every entry of a
+// control law), std::hypot (several times slower) elsewhere.
+double radiusOf(double a, double b) {
+  const double squared = a * a + b * b;
+  if (squared > 1e-300 && squared < 1e300) [[likely]]
+    return std::sqrt(squared);
+  return std::hypot(a, b);
+}
+
+}  // namespace
 
 void DampedTriangle::reserve(int maxSize) {
   if (triangle_.rows() < maxSize) {
@@ -47,7 +59,7 @@ void DampedTriangle::solveLoaded(Eigen::Index size, double damping) {
     for (Eigen::Index j = i; j < size; ++j) {
       const double entry = dampingRow_[j];
       if (entry == 0) continue;
-      const double radius = std::hypot(triangle(j, j), entry);
+      const double radius = radiusOf(triangle(j, j), entry);
       const double c = triangle(j, j) / radius;
       const double s = entry / radius;
       double* pivotRow = &triangle(j, j);
