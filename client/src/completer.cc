@@ -40,13 +40,25 @@ std::vector<std::string> entityNamesOf(std::string_view poolList) {
   return names;
 }
 
-// "in  name (type)..." or "out name (type)...".
+// "in  name (type): help" or "out name (type): help".
+std::vector<SignalEntry> signalEntriesOf(std::string_view signalsText) {
+  std::vector<SignalEntry> entries;
+  for (const std::string& line : lines(signalsText)) {
+    const bool input = startsWith(line, "in ");
+    if (!input && !startsWith(line, "out ")) continue;
+    const std::string_view rest = std::string_view(line).substr(line.find(' '));
+    SignalEntry entry{firstWord(rest), input, {}};
+    const std::size_t open = line.find(" (");
+    const std::size_t close = line.find(')', open);
+    if (open != std::string::npos && close != std::string::npos) entry.type = line.substr(open + 2, close - open - 2);
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
 std::vector<std::string> signalNamesOf(std::string_view signalsText) {
   std::vector<std::string> names;
-  for (const std::string& line : lines(signalsText)) {
-    if (startsWith(line, "in ") || startsWith(line, "out "))
-      names.push_back(firstWord(std::string_view(line).substr(line.find(' '))));
-  }
+  for (SignalEntry& entry : signalEntriesOf(signalsText)) names.push_back(std::move(entry.name));
   return names;
 }
 

@@ -12,6 +12,12 @@ namespace sot::client {
 
 // Parsers of the server's answers to `pool.list`, `E.signals` and `E.help`.
 std::vector<std::string> entityNamesOf(std::string_view poolList);
+struct SignalEntry {
+  std::string name;
+  bool input = false;
+  std::string type;  // as the script language names it: "vector", "matrix", "double", ...
+};
+std::vector<SignalEntry> signalEntriesOf(std::string_view signalsText);
 std::vector<std::string> signalNamesOf(std::string_view signalsText);
 std::vector<std::string> commandNamesOf(std::string_view helpText);
 
