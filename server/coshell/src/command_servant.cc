@@ -1,12 +1,15 @@
 #include "command_servant.hh"
 
 #include <sot/coshell/coshell_entity.hh>
+#include <sot/graph/value_text.hh>
 
 #include <omniORB4/callHandle.h>
 
+#include <cctype>
 #include <cstring>
-#include <string_view>
 #include <iostream>
+#include <optional>
+#include <string_view>
 
 namespace sot::coshell {
 namespace {
@@ -32,6 +35,33 @@ std::string nameOf(const CommandServant::CharSeq& chars) { return textOf(chars, 
 bool isOneLine(const std::string& text) {
   const std::size_t newline = text.find('\n');
   return newline == std::string::npos || newline + 1 == text.size();
+}
+
+// "E.SIG" when `text` is exactly `get E.SIG` (one line, blanks around the words, no comment, no
+// quotes): the one command answered from the tick's copy without going through the loop.
+std::optional<std::string> plainGet(const std::string& text) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  std::size_t at = 0;
+  while (at < text.size() && blank(text[at])) ++at;
+  if (text.compare(at, 4, "get ") != 0 && text.compare(at, 4, "get\t") != 0) return std::nullopt;
+  at += 4;
+  while (at < text.size() && blank(text[at])) ++at;
+  std::size_t end = at;
+  bool dot = false;
+  for (; end < text.size(); ++end) {
+    const char c = text[end];
+    if (c == '.') {
+      if (dot || end == at) return std::nullopt;
+      dot = true;
+    } else if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
+      break;
+    }
+  }
+  if (!dot || text[end - 1] == '.') return std::nullopt;
+  std::size_t rest = end;
+  while (rest < text.size() && blank(text[rest])) ++rest;
+  if (rest < text.size() && !(text[rest] == '\n' && rest + 1 == text.size())) return std::nullopt;
+  return text.substr(at, end - at);
 }
 
 // A one-line command needs no "<coshell>:1: " in front of its error; a script sent whole does.
@@ -130,7 +160,27 @@ void CommandServant::run(const CharSeq& cmd) {
 
 void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Command::StringStreamer_out os) {
   const std::string text = commandOf(cmd);
-  const std::string output = onGraph([&] { return interpreter_.runText(text, "<coshell>"); }, text, text.size());
+  // `get E.SIG` of a vector the tick copies is answered from the copy while it is current, as
+  // readVector is: nothing posted since (by any client) and no tick begun, so it shows every
+  // command sent before it, and the loop never waits for it. Anything else, and a first `get`
+  // (which asks for the copy), go through the loop.
+  const std::optional<std::string> getPath = plainGet(text);
+  std::string output;
+  if (graph::Vector copy; getPath && readCopy(*getPath, copy)) {
+    output = graph::formatValue(copy) + "\n";
+  } else {
+    output = onGraph(
+        [&] {
+          std::string printed = interpreter_.runText(text, "<coshell>");
+          if (getPath) {  // it printed: the signal exists
+            graph::SignalBase& signal = engine_.pool().signal(*getPath);
+            if (signal.type() == graph::SignalType::Vector)
+              watch(static_cast<graph::TypedSignal<graph::Vector>&>(signal));
+          }
+          return printed;
+        },
+        text, text.size());
+  }
   auto* stream = new CorbaServer::SOT_Server_Command::StringStreamer(static_cast<CORBA::ULong>(output.size()));
   stream->length(static_cast<CORBA::ULong>(output.size()));
   if (!output.empty()) std::memcpy(stream->get_buffer(), output.data(), output.size());
@@ -140,12 +190,7 @@ void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Comm
 void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
   const std::string name = nameOf(signalName);
   DoubleSeq_var result = new DoubleSeq;
-  std::shared_ptr<VectorProbes> probes;
-  {
-    std::lock_guard lock(probesMutex_);
-    probes = probes_;
-  }
-  if (graph::Vector copy; probes && probes->read(name, engine_, copy)) {
+  if (graph::Vector copy; readCopy(name, copy)) {
     copyInto(copy, result.inout());
     value = result._retn();
     return;
@@ -158,14 +203,27 @@ void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Serv
     }
     auto& vectorSignal = static_cast<graph::TypedSignal<graph::Vector>&>(signal);
     copyInto(vectorSignal.get(engine_.time()), result.inout());
-    if (auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_))) {
-      entity->watch(vectorSignal);
-      std::lock_guard lock(probesMutex_);
-      probes_ = entity->probes();
-    }
+    watch(vectorSignal);
     return std::string();
   });
   value = result._retn();
+}
+
+bool CommandServant::readCopy(const std::string& path, graph::Vector& out) {
+  std::shared_ptr<VectorProbes> probes;
+  {
+    std::lock_guard lock(probesMutex_);
+    probes = probes_;
+  }
+  return probes && probes->read(path, engine_, out);
+}
+
+void CommandServant::watch(graph::TypedSignal<graph::Vector>& signal) {
+  if (auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_))) {
+    entity->watch(signal);
+    std::lock_guard lock(probesMutex_);
+    probes_ = entity->probes();
+  }
 }
 
 CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCorba) {

@@ -42,6 +42,10 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   // Posts, waits, and turns a failure into CommandFailed (located in `commandText` if any).
   // `bytes`: what the job carries, counted against the loop's queue bound.
   std::string onGraph(graph::Engine::Job job, const std::string& commandText = {}, std::size_t bytes = 0);
+  // From now on the tick copies `signal` for readVector and `get` (graph thread).
+  void watch(graph::TypedSignal<graph::Vector>& signal);
+  // The current copy of vector signal `path`, if the tick holds one (any thread).
+  bool readCopy(const std::string& path, graph::Vector& out);
 
   graph::Engine& engine_;
   script::Interpreter& interpreter_;

@@ -157,6 +157,19 @@ const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> leve
   Workspace& ws = *workspace_;
   ws.ensureCapacity(levels);
   ws.stack.load(levels, damping, weight);
+  return solveLoaded(levels, damping);
+}
+
+const Eigen::VectorXd& HierarchicalSolver::solveFactored(std::span<const TaskLevel> levels, double damping,
+                                                         const Eigen::MatrixXd& weightFactor) {
+  Workspace& ws = *workspace_;
+  ws.ensureCapacity(levels);
+  ws.stack.load(levels, damping, nullptr, &weightFactor);
+  return solveLoaded(levels, damping);
+}
+
+const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel> levels, double damping) {
+  Workspace& ws = *workspace_;
   ws.report.begin(levels);
 
   const Eigen::MatrixXd& jacobians = ws.stack.jacobians();

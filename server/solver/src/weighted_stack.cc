@@ -67,13 +67,26 @@ void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not positive definite");
 }
 
+void WeightedStack::checkWeightFactor(const Eigen::MatrixXd& factor) const {
+  if (factor.rows() != dofCount_ || factor.cols() != dofCount_)
+    throw SolverInputError(Reason::WrongSize, -1,
+                           "weight factor is " + sizeText(factor.rows(), factor.cols()) + " but the solver has " +
+                               std::to_string(dofCount_) + " degrees of freedom (expected " +
+                               sizeText(dofCount_, dofCount_) + ")");
+  if (!factor.allFinite()) throw SolverInputError(Reason::NotFinite, -1, "weight factor has a NaN or infinite entry");
+  if (!(factor.diagonal().array() > 0).all())
+    throw SolverInputError(Reason::NotPositiveDefinite, -1,
+                           "weight factor is not a Cholesky factor (a diagonal entry is not positive)");
+}
+
 void WeightedStack::grow(std::span<const TaskLevel> levels) {
   Eigen::Index maxRows = 0;
   for (const TaskLevel& level : levels) maxRows = std::max(maxRows, level.jacobian.rows());
   reserve(dofCount_, static_cast<int>(maxRows), static_cast<int>(levels.size()));
 }
 
-void WeightedStack::load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight) {
+void WeightedStack::load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight,
+                         const Eigen::MatrixXd* weightFactor) {
   if (!std::isfinite(damping)) throw SolverInputError(Reason::NotFinite, -1, "damping is not finite");
   if (damping < 0)
     throw SolverInputError(Reason::NegativeDamping, -1, "damping must be >= 0, got " + std::to_string(damping));
@@ -82,8 +95,13 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     checkLevel(static_cast<int>(i), levels[i]);
     totalRows += levels[i].jacobian.rows();
   }
-  weighted_ = weight != nullptr;
-  if (weighted_) checkWeight(*weight);
+  weighted_ = weight != nullptr || weightFactor != nullptr;
+  factor_ = weightFactor;
+  if (weightFactor) {
+    checkWeightFactor(*weightFactor);
+  } else if (weight) {
+    checkWeight(*weight);
+  }
 
   if (totalRows > jacobians_.rows() || levels.size() > thresholds_.size()) grow(levels);
   levelCount_ = static_cast<int>(levels.size());
@@ -94,7 +112,10 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     jacobians_.middleRows(offsets_[i], rows) = level.jacobian;
     rates_.segment(offsets_[i], rows) = level.desiredRate;
   }
-  if (weighted_) {
+  if (factor_) {
+    // J̃ Mᵀ = J, Mᵀ lower triangular.
+    factor_->triangularView<Eigen::Upper>().transpose().solveInPlace<Eigen::OnTheRight>(jacobians_.topRows(totalRows));
+  } else if (weighted_) {
     auto stacked = jacobians_.topRows(totalRows);
     stacked.rowwise().reverseInPlace();
     cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(stacked);
@@ -111,6 +132,10 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
 
 void WeightedStack::toJointVelocity(Eigen::VectorXd& velocity) const {
   if (!weighted_) return;
+  if (factor_) {
+    factor_->triangularView<Eigen::Upper>().transpose().solveInPlace(velocity);
+    return;
+  }
   velocity.reverseInPlace();
   cholesky_.matrixU().solveInPlace(velocity);
   velocity.reverseInPlace();

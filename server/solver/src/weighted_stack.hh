@@ -20,8 +20,10 @@ class WeightedStack {
   void reserve(int dofCount, int maxRowsPerLevel, int maxLevels);
   int dofCount() const { return dofCount_; }
 
-  /// Checks every size and value (throws SolverInputError), then fills the stack.
-  void load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight);
+  /// Checks every size and value (throws SolverInputError), then fills the stack. W is given
+  /// by `weight`, or by its upper factor M (`weightFactor`, W = M Mᵀ), or is the identity.
+  void load(std::span<const TaskLevel> levels, double damping, const Eigen::MatrixXd* weight,
+            const Eigen::MatrixXd* weightFactor = nullptr);
 
   int levelCount() const { return levelCount_; }
   int rowOffset(int level) const { return offsets_[level]; }
@@ -40,13 +42,15 @@ class WeightedStack {
  private:
   void checkLevel(int index, const TaskLevel& level) const;
   void checkWeight(const Eigen::MatrixXd& weight);
+  void checkWeightFactor(const Eigen::MatrixXd& factor) const;
   void grow(std::span<const TaskLevel> levels);
 
   int dofCount_ = 0;
   int levelCount_ = 0;
   bool weighted_ = false;
-  Eigen::MatrixXd reversedWeight_;        // P W P, P the order-reversing permutation
-  Eigen::LLT<Eigen::MatrixXd> cholesky_;  // of P W P = L Lᵀ, so that M = P L P
+  Eigen::MatrixXd reversedWeight_;           // P W P, P the order-reversing permutation
+  Eigen::LLT<Eigen::MatrixXd> cholesky_;     // of P W P = L Lᵀ, so that M = P L P
+  const Eigen::MatrixXd* factor_ = nullptr;  // M itself when the caller gave it (during a solve)
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;
   std::vector<int> offsets_{0};

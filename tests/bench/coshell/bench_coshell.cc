@@ -93,6 +93,14 @@ void callRunAndRead(Command::_ptr_type target) {
   benchmark::DoNotOptimize(output->length());
 }
 
+// `get` of the same 36 values through runAndRead: answered from the tick's copy, as readVector.
+void callRunAndReadGet(Command::_ptr_type target) {
+  static const Command::CharSeq cmd = charSeqOf("get state.out");
+  Command::StringStreamer_var output;
+  target->runAndRead(cmd, output.out());
+  benchmark::DoNotOptimize(output->length());
+}
+
 void callReadVector(Command::_ptr_type target) {
   static const Command::CharSeq name = charSeqOf("state.out");
   Command::DoubleSeq_var value;
@@ -208,8 +216,10 @@ int main(int argc, char** argv) {
   echo = Command::_narrow(CORBA::Object_var(
       orb->string_to_object(iors.substr(newline + 1, iors.find('\n', newline + 1) - newline - 1).c_str())));
 
-  for (const auto& [op, call] : std::vector<std::pair<const char*, Call>>{
-           {"run", callRun}, {"runAndRead", callRunAndRead}, {"readVector_36", callReadVector}}) {
+  for (const auto& [op, call] : std::vector<std::pair<const char*, Call>>{{"run", callRun},
+                                                                          {"runAndRead", callRunAndRead},
+                                                                          {"runAndRead_get_36", callRunAndReadGet},
+                                                                          {"readVector_36", callReadVector}}) {
     benchmark::RegisterBenchmark(op, BM_Pair, call)
         ->Unit(benchmark::kMicrosecond)
         ->UseRealTime()
@@ -218,10 +228,10 @@ int main(int argc, char** argv) {
         ->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
-  // The idle reference: the loop alone for as long as the benchmarks will take (3 operations,
+  // The idle reference: the loop alone for as long as the benchmarks will take (4 operations,
   // 3 repetitions of at least 1 s each).
   resetLoopStatistics();
-  std::this_thread::sleep_for(std::chrono::seconds(9));
+  std::this_thread::sleep_for(std::chrono::seconds(12));
   const std::map<std::string, double> idle = loopStatistics();
   resetLoopStatistics();
   RatioReporter reporter;

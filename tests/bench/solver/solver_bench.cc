@@ -5,11 +5,13 @@
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstdio>
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sample_stacks.hh"
@@ -22,31 +24,45 @@ using sot::solver::HierarchicalSolver;
 using sot::solver::ReferenceSolver;
 using sot::solver::test::SampleStack;
 
+// W given to the fast solver: none, W itself (factored in the solve), or its upper factor U
+// (W = U Uᵀ, factored once a tick elsewhere: Dynamic's inertiaCholesky). The reference solver
+// always takes W.
+enum class Weight { None, Matrix, Factor };
+
 struct Case {
   std::string name;
   SampleStack stack;
   double damping;
-  bool weighted;
+  Weight weight;
 };
 
 std::vector<Case> cases() {
   std::mt19937 rng(2009);
   std::vector<Case> result;
-  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, false});
-  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, false});
-  result.push_back({"interaction, weighted", sot::solver::test::hrp2InteractionStack(rng), 1e-3, true});
-  result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3, false});
+  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, Weight::None});
+  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, Weight::None});
+  const SampleStack weighted = sot::solver::test::hrp2InteractionStack(rng);
+  result.push_back({"interaction, weighted", weighted, 1e-3, Weight::Matrix});
+  result.push_back({"interaction, W's factor", weighted, 1e-3, Weight::Factor});
+  result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3, Weight::None});
   return result;
 }
 
-template <typename Solver> void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& weight) {
+template <typename Solver>
+void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& weight, const Eigen::MatrixXd& factor) {
   const auto levels = sample.stack.levels();
   Solver solver;
   solver.reserve(36, 36, static_cast<int>(levels.size()));
-  const Eigen::MatrixXd* w = sample.weighted ? &weight : nullptr;
+  const Eigen::MatrixXd* w = sample.weight == Weight::None ? nullptr : &weight;
   for (auto _ : state) {
-    const Eigen::VectorXd& velocity = solver.solve(levels, sample.damping, w);
-    benchmark::DoNotOptimize(velocity.data());
+    const Eigen::VectorXd* velocity = nullptr;
+    if constexpr (std::is_same_v<Solver, HierarchicalSolver>) {
+      velocity = sample.weight == Weight::Factor ? &solver.solveFactored(levels, sample.damping, factor)
+                                                 : &solver.solve(levels, sample.damping, w);
+    } else {
+      velocity = &solver.solve(levels, sample.damping, w);
+    }
+    benchmark::DoNotOptimize(velocity->data());
     benchmark::ClobberMemory();
   }
 }
@@ -82,11 +98,13 @@ int main(int argc, char** argv) {
   const std::vector<Case> samples = cases();
   std::mt19937 rng(7);
   const Eigen::MatrixXd weight = sot::solver::test::symmetricPositiveDefinite(36, rng);
+  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weight.reverse())).matrixL();
+  factor.reverseInPlace();
   for (const Case& sample : samples) {
-    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample, weight)
+    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample, weight, factor)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
-    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>, sample, weight)
+    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>, sample, weight, factor)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
   }

@@ -109,6 +109,40 @@ TEST_F(CoshellServerTest, ReadVectorAnswersFromTheTicksCopyAndStillSeesEveryComm
   EXPECT_THROW(client_->readVector("probed.out"), CommandError);
 }
 
+// `get E.SIG` of a vector through runAndRead: answered from the tick's copy like readVector, and
+// still after every command sent before it, by this client or another.
+TEST_F(CoshellServerTest, GetOfAVectorAnswersFromTheTicksCopyAndStillSeesEveryCommandBeforeIt) {
+  client_->runAndRead("new VectorSource probedGet\nset probedGet.value [2](0,0)");
+  CoshellClient other(clientOptions(name_));
+  for (int k = 1; k <= 40; ++k) {
+    const std::string expected = "[2](" + std::to_string(k) + ",-1)\n";
+    other.run("set probedGet.value [2](" + std::to_string(k) + ",-1)");
+    EXPECT_EQ(client_->runAndRead("get probedGet.out"), expected) << "read " << k;
+    std::this_thread::sleep_for(std::chrono::milliseconds(12));
+    EXPECT_EQ(client_->runAndRead("get probedGet.out"), expected) << "read " << k;
+    EXPECT_EQ(client_->runAndRead("  get\tprobedGet.out \n"), expected) << "read " << k;
+  }
+  const std::string probes = client_->runAndRead("coshell.probes");
+  long fromCopy = -1, throughLoop = -1;
+  const std::size_t at = probes.find("probedGet.out (probe");
+  ASSERT_NE(at, std::string::npos) << probes;
+  ASSERT_EQ(std::sscanf(probes.c_str() + probes.find("): ", at), "): %ld reads answered from the copy, %ld through",
+                        &fromCopy, &throughLoop),
+            2)
+      << probes;
+  EXPECT_GE(throughLoop, 19) << probes;  // the read after each command (the first one asked for the copy)
+  EXPECT_GE(fromCopy, 40) << probes;
+  RecordProperty("gets_answered_from_the_copy", std::to_string(fromCopy));
+
+  // Anything but a lone `get` goes through the loop: here the `set` after it is applied.
+  EXPECT_EQ(client_->runAndRead("get probedGet.out\nset probedGet.value [2](7,7)"), "[2](40,-1)\n");
+  EXPECT_EQ(client_->runAndRead("get probedGet.out"), "[2](7,7)\n");
+  EXPECT_EQ(client_->runAndRead("get probedGet.out # a comment"), "[2](7,7)\n");
+  // Its source destroyed: the read is an error again, not the last copy.
+  client_->runAndRead("destroy probedGet");
+  EXPECT_THROW(client_->runAndRead("get probedGet.out"), CommandError);
+}
+
 TEST_F(CoshellServerTest, OutputSignalsFeedTheGraph) {
   EXPECT_EQ(client_->createOutputVectorSignal("reference"), 0);
   EXPECT_EQ(client_->createOutputVectorSignal("offset"), 1);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <random>
 
@@ -60,6 +61,15 @@ TEST(SolverAllocation, ReservedSolveAllocatesNothing) {
         EXPECT_TRUE(velocity.allFinite());
       }
     }
+  }
+  // W given by its upper factor (what the SOT's weightCholesky passes).
+  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weight.reverse())).matrixL();
+  factor.reverseInPlace();
+  for (const auto* levels : {&interactionLevels, &walkingLevels}) {
+    const sot::test::AllocationScope scope;
+    const Eigen::VectorXd& velocity = solver.solveFactored(*levels, 1e-3, factor);
+    EXPECT_EQ(scope.allocations(), 0) << "factored";
+    EXPECT_TRUE(velocity.allFinite());
   }
 }
 

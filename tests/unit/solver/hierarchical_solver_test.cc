@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <random>
 
@@ -37,6 +38,16 @@ void expectSameAsReference(const SampleStack& stack, const Variant& variant, con
     const int level = static_cast<int>(i);
     EXPECT_EQ(fast.report().rank(level), reference.report().rank(level)) << "level " << level;
   }
+  if (!weight) return;
+  // W by its upper factor U (W = U Uᵀ), with garbage below the diagonal, which must not be read.
+  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weight->reverse())).matrixL();
+  factor.reverseInPlace();
+  factor.triangularView<Eigen::StrictlyLower>().setConstant(1e6);
+  HierarchicalSolver factored;
+  factored.reserve(stack.dofCount, 8, 2);
+  const Eigen::VectorXd& viaFactor = factored.solveFactored(levels, variant.damping, factor);
+  EXPECT_LE((viaFactor - expected).norm(), agreementTolerance(expected))
+      << "factored " << viaFactor.transpose() << "\nreference " << expected.transpose();
 }
 
 TEST(HierarchicalSolver, AgreesWithReferenceOnRandomStacks) {

@@ -89,12 +89,14 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
       })
       .dependsOn(position);
   inertiaCholesky
-      .computeWith([this](graph::Matrix& L, graph::Time t) {
-        inertiaFactor_.compute(inertia(t));
+      .computeWith([this](graph::Matrix& U, graph::Time t) {
+        reversedInertia_ = inertia(t).reverse();
+        inertiaFactor_.compute(reversedInertia_);
         if (inertiaFactor_.info() != Eigen::Success) {
           throw graph::GraphError(inertiaCholesky.path() + ": A is not positive definite");
         }
-        L = inertiaFactor_.matrixL();
+        U = inertiaFactor_.matrixL();
+        U.reverseInPlace();
       })
       .dependsOn(inertia);
   gravity

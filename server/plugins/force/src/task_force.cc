@@ -183,21 +183,21 @@ const Matrix6& TaskForce::checkedInverseLambda() const {
   return inverseLambda_;
 }
 
-// The same with the factor shared by dyn: J A⁻¹ Jᵀ = Yᵀ Y and A⁻¹ Jᵀ = L⁻ᵀ Y, Y = L⁻¹ Jᵀ.
+// The same with the factor shared by dyn, A = U Uᵀ: J A⁻¹ Jᵀ = Yᵀ Y and A⁻¹ Jᵀ = U⁻ᵀ Y, Y = U⁻¹ Jᵀ.
 const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& J, graph::Time t) {
-  const graph::Matrix& L = inertiaCholesky(t);
-  if (L.rows() != J.cols() || L.cols() != J.cols()) {
+  const graph::Matrix& U = inertiaCholesky(t);
+  if (U.rows() != J.cols() || U.cols() != J.cols()) {
     throw graph::GraphError(inertiaCholesky.path() + ": expected " + std::to_string(J.cols()) + "x" +
-                            std::to_string(J.cols()) + " (the Jacobian's width), got " + std::to_string(L.rows()) +
-                            "x" + std::to_string(L.cols()));
+                            std::to_string(J.cols()) + " (the Jacobian's width), got " + std::to_string(U.rows()) +
+                            "x" + std::to_string(U.cols()));
   }
-  if (!L.allFinite() || !(L.diagonal().array() > 0).all()) {
+  if (!U.allFinite() || !(U.diagonal().array() > 0).all()) {
     throw graph::GraphError(inertiaCholesky.path() + ": not a Cholesky factor (a diagonal entry is not positive)");
   }
   inverseInertiaJt_ = J.transpose();
-  L.triangularView<Eigen::Lower>().solveInPlace(inverseInertiaJt_);
+  U.triangularView<Eigen::Upper>().solveInPlace(inverseInertiaJt_);
   inverseLambda_.noalias() = inverseInertiaJt_.transpose() * inverseInertiaJt_;
-  L.triangularView<Eigen::Lower>().transpose().solveInPlace(inverseInertiaJt_);
+  U.triangularView<Eigen::Upper>().transpose().solveInPlace(inverseInertiaJt_);
   return checkedInverseLambda();
 }
 

@@ -135,15 +135,26 @@ TEST_F(DynamicOutputsTest, InertiaIsSymmetricPositiveDefinite) {
   EXPECT_EQ(Eigen::LLT<graph::Matrix>(A).info(), Eigen::Success);
 }
 
-// L from inertiaCholesky: lower triangular, positive diagonal, L Lᵀ = A.
-TEST_F(DynamicOutputsTest, InertiaCholeskyIsTheFactorOfInertia) {
+// U from inertiaCholesky: upper triangular, positive diagonal, U Uᵀ = A; and where two joints are
+// on different branches of the tree (A's entry is zero), U's entry is zero too: no fill-in. (Within
+// the free-flyer's 6×6 block A has zeros that U fills: that is one joint, not two branches.)
+TEST_F(DynamicOutputsTest, InertiaCholeskyIsTheUpperFactorOfInertiaAndKeepsTheTreesZeros) {
   input("position").set(randomState(7));
   const graph::Matrix A = output<graph::Matrix>("inertia")(0);
-  const graph::Matrix& L = output<graph::Matrix>("inertiaCholesky")(0);
-  ASSERT_EQ(L.rows(), 36);
-  EXPECT_EQ(L.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().norm(), 0.0);
-  EXPECT_GT(L.diagonal().minCoeff(), 0.0);
-  EXPECT_LT((L * L.transpose() - A).norm(), 1e-10 * A.norm());
+  const graph::Matrix& U = output<graph::Matrix>("inertiaCholesky")(0);
+  ASSERT_EQ(U.rows(), 36);
+  EXPECT_EQ(U.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 0.0);
+  EXPECT_GT(U.diagonal().minCoeff(), 0.0);
+  EXPECT_LT((U * U.transpose() - A).norm(), 1e-10 * A.norm());
+  int branchZeros = 0;
+  for (int i = 6; i < 36; ++i) {
+    for (int j = i + 1; j < 36; ++j) {
+      if (A(i, j) != 0) continue;
+      ++branchZeros;
+      EXPECT_EQ(U(i, j), 0.0) << i << ", " << j;
+    }
+  }
+  EXPECT_GT(branchZeros, 300);  // the legs, the arms and the head do not share joints
 }
 
 TEST_F(DynamicOutputsTest, StaticZmpIsTheGroundProjectionOfTheCom) {

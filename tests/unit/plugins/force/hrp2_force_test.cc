@@ -124,6 +124,14 @@ TEST(Hrp2Force, WristCompliesWithAPushWhileFeetAndCoMHold) {
   EXPECT_LT(comDrift, 1e-5);
 }
 
+// U with A = U Uᵀ, upper triangular: the Cholesky factor of A in the reversed order of its rows
+// and columns, as dyn.inertiaCholesky computes it.
+graph::Matrix upperFactor(const graph::Matrix& A) {
+  graph::Matrix U = Eigen::LLT<graph::Matrix>(graph::Matrix(A.reverse())).matrixL();
+  U.reverseInPlace();
+  return U;
+}
+
 // dyn.inertiaCholesky plugged in: the task takes A's factor instead of factoring A itself, and
 // the stack's q̇ is the same, tick after tick of a push.
 TEST(Hrp2Force, TheSharedInertiaFactorGivesTheSameVelocities) {
@@ -137,7 +145,7 @@ TEST(Hrp2Force, TheSharedInertiaFactorGivesTheSameVelocities) {
       stack->setState(q);
       stack->push(k <= 100 ? f : Eigen::Vector3d::Zero());
     }
-    shared.taskForce.inertiaCholesky.set(model::jointSpaceInertia(hrp2(), shared.data, q).llt().matrixL());
+    shared.taskForce.inertiaCholesky.set(upperFactor(model::jointSpaceInertia(hrp2(), shared.data, q)));
     const graph::Vector expected = own.sot.control(k);
     const graph::Vector& qdot = shared.sot.control(k);
     ASSERT_EQ(shared.sot.failure(), "") << "tick " << k;
@@ -147,6 +155,53 @@ TEST(Hrp2Force, TheSharedInertiaFactorGivesTheSameVelocities) {
   }
   EXPECT_GT(largest, 1e-3);
   EXPECT_LT(worst, 1e-10);
+}
+
+// The SOT given W = A by its factor (sot.weightCholesky, as scripts/interact.sot plugs it)
+// instead of A itself: the same q̇, tick after tick of a push, and by the reference solver too.
+TEST(Hrp2Force, TheSotWeightedByTheFactorGivesTheSameVelocities) {
+  graph::Engine ownEngine, sharedEngine;
+  graph::Vector q = halfSitting();
+  Hrp2ForceStack own(ownEngine, q), shared(sharedEngine, q);
+  const Eigen::Vector3d f(-4, 5, 2);
+  double worst = 0, largest = 0;
+  for (int k = 1; k <= 200; ++k) {
+    for (Hrp2ForceStack* stack : {&own, &shared}) {
+      stack->setState(q);
+      stack->push(k <= 100 ? f : Eigen::Vector3d::Zero());
+    }
+    const graph::Matrix U = upperFactor(model::jointSpaceInertia(hrp2(), shared.data, q));
+    shared.sot.weightCholesky.set(U);
+    shared.sot.weight.set(graph::Matrix::Identity(36, 36));  // not read while the factor is given
+    const graph::Vector expected = own.sot.control(k);
+    const graph::Vector& qdot = shared.sot.control(k);
+    ASSERT_EQ(shared.sot.failure(), "") << "tick " << k;
+    worst = std::max(worst, (qdot - expected).cwiseAbs().maxCoeff());
+    largest = std::max(largest, expected.cwiseAbs().maxCoeff());
+    q += expected * ownEngine.dt();
+  }
+  EXPECT_GT(largest, 1e-3);
+  EXPECT_LT(worst, 1e-10);
+
+  shared.sot.runCommand("solver", std::vector<std::string>{"reference"});
+  own.sot.runCommand("solver", std::vector<std::string>{"reference"});
+  const graph::Vector expected = own.sot.control(201);
+  const graph::Vector& qdot = shared.sot.control(201);
+  ASSERT_EQ(shared.sot.failure(), "");
+  EXPECT_LT((qdot - expected).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Hrp2Force, AWeightFactorThatIsNotOneIsRefused) {
+  graph::Engine engine;
+  Hrp2ForceStack stack(engine, halfSitting());
+  stack.push(Eigen::Vector3d(5, 0, 0));
+  stack.sot.weightCholesky.set(graph::Matrix::Identity(36, 36) * -1.0);
+  stack.sot.control(1);
+  EXPECT_NE(stack.sot.failure().find("weight factor is not a Cholesky factor"), std::string::npos)
+      << stack.sot.failure();
+  stack.sot.weightCholesky.set(graph::Matrix::Identity(3, 3));
+  stack.sot.control(2);
+  EXPECT_NE(stack.sot.failure().find("weight factor is 3x3"), std::string::npos) << stack.sot.failure();
 }
 
 TEST(Hrp2Force, AFactorThatIsNotOneIsRefused) {

@@ -18,7 +18,7 @@ StackOfTasks::StackOfTasks(const std::string& name)
       fast_(std::make_unique<solver::HierarchicalSolver>()),
       reference_(std::make_unique<solver::ReferenceSolver>()) {
   control.computeWith([this](graph::Vector& qdot, graph::Time t) { computeControl(qdot, t); })
-      .dependsOn(damping, weight);
+      .dependsOn(damping, weight, weightCholesky);
 
   auto taskArg = std::vector<graph::ArgSpec>{{"TASK", graph::ArgKind::Entity}};
   addCommand("push", taskArg, "add a task at the lowest priority", [this](const graph::CommandArgs& args) {
@@ -219,9 +219,14 @@ void StackOfTasks::computeControl(graph::Vector& qdot, graph::Time t) {
   }
   double lambda = 0;
   const graph::Matrix* W = nullptr;
+  const graph::Matrix* U = nullptr;
   try {
     lambda = damping(t);
-    W = &weight(t);
+    U = &weightCholesky(t);
+    if (U->size() == 0) {
+      U = nullptr;
+      W = &weight(t);
+    }
   } catch (const std::exception& e) {
     return fail(qdot, t, e.what());
   }
@@ -234,9 +239,18 @@ void StackOfTasks::computeControl(graph::Vector& qdot, graph::Time t) {
     reference_->reserve(dofCount_, reservedRows_, reservedLevels_);
   }
   try {
-    const graph::Matrix* weightOrNull = W->size() > 0 ? W : nullptr;
-    qdot = solverKind_ == SolverKind::Fast ? fast_->solve(levels_, lambda, weightOrNull)
-                                           : reference_->solve(levels_, lambda, weightOrNull);
+    if (U && solverKind_ == SolverKind::Fast) {
+      qdot = fast_->solveFactored(levels_, lambda, *U);
+    } else if (U) {
+      // The reference solver takes W itself: U Uᵀ (this path is for checking, not for speed).
+      const graph::Matrix upper = U->triangularView<Eigen::Upper>();
+      referenceWeight_.noalias() = upper * upper.transpose();
+      qdot = reference_->solve(levels_, lambda, &referenceWeight_);
+    } else {
+      const graph::Matrix* weightOrNull = W->size() > 0 ? W : nullptr;
+      qdot = solverKind_ == SolverKind::Fast ? fast_->solve(levels_, lambda, weightOrNull)
+                                             : reference_->solve(levels_, lambda, weightOrNull);
+    }
   } catch (const solver::SolverInputError& e) {
     const int level = e.level();
     const std::string where = level >= 0 && level < levelCount

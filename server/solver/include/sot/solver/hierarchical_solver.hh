@@ -43,12 +43,20 @@ class HierarchicalSolver {
   /// result is then left untouched. An empty stack gives q̇ = 0.
   const Eigen::VectorXd& solve(std::span<const TaskLevel> levels, double damping,
                                const Eigen::MatrixXd* weight = nullptr);
+  /// The same with W given by its factor: `weightFactor` is the n×n upper triangular U with
+  /// W = U Uᵀ (the Cholesky factor of W in the reversed order of its rows and columns, as
+  /// Dynamic's inertiaCholesky gives it), so that W is not factored again. Only its upper
+  /// triangle is read.
+  const Eigen::VectorXd& solveFactored(std::span<const TaskLevel> levels, double damping,
+                                       const Eigen::MatrixXd& weightFactor);
 
   /// The result of the last successful `solve`.
   const Eigen::VectorXd& velocity() const;
   const SolveReport& report() const;
 
  private:
+  // The solve once the stack is loaded.
+  const Eigen::VectorXd& solveLoaded(std::span<const TaskLevel> levels, double damping);
   struct Workspace;
   std::unique_ptr<Workspace> workspace_;
 };

@@ -67,8 +67,9 @@ class Dynamic final : public graph::Entity {
                                        "joint-space inertia A(q) (nv x nv), kinetic energy = dq'.A.dq / 2"};
   graph::Output<graph::Matrix> inertiaCholesky{
       this, "inertiaCholesky",
-      "lower Cholesky factor L of inertia (A = L.L', zeros above the diagonal): one factorisation a tick for the "
-      "entities that solve with A (TaskForce)"};
+      "upper factor U of inertia (A = U.U', zeros below the diagonal: the Cholesky factor of A in the reversed order "
+      "of its joints, which keeps the tree's zeros): one factorisation a tick for the entities that solve with A "
+      "(TaskForce, the SOT's weightCholesky)"};
   graph::Output<graph::Vector> lowerJl{this, "lowerJl",
                                        "lower position limit of each state entry (-inf for the free-flyer)"};
   graph::Output<graph::Vector> upperJl{this, "upperJl",
@@ -77,7 +78,8 @@ class Dynamic final : public graph::Entity {
                                        "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;
-  Eigen::LLT<graph::Matrix> inertiaFactor_;
+  graph::Matrix reversedInertia_;            // P A P, P the order-reversing permutation
+  Eigen::LLT<graph::Matrix> inertiaFactor_;  // of P A P = L Lᵀ: U = P L P
   std::vector<std::unique_ptr<OperationalPoint>> opPoints_;
   Computations computations_;
 };

@@ -58,7 +58,7 @@ class TaskForce : public core::Task {
   graph::Input<graph::Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
   graph::Input<graph::Matrix> inertiaCholesky{
       this, "inertiaCholesky",
-      "optional: A's lower Cholesky factor L (dyn.inertiaCholesky); given, A is not factored again here"};
+      "optional: A's upper factor U, A = U.U' (dyn.inertiaCholesky); given, A is not factored again here"};
   graph::Input<graph::Matrix> damping{this, "damping",
                                       "the 6x6 damping B of eq. 11, world axes at r (N·s/m, N·m·s/rad)",
                                       graph::Matrix(Vector6(100, 100, 100, 2, 2, 2).asDiagonal())};

@@ -56,6 +56,11 @@ class StackOfTasks : public graph::Entity {
 
   graph::Input<double> damping{this, "damping", "damping λ of the pseudo-inverses", 0.0};
   graph::Input<graph::Matrix> weight{this, "weight", "n×n weight W of eq. 12 (empty: the identity)", graph::Matrix()};
+  graph::Input<graph::Matrix> weightCholesky{
+      this, "weightCholesky",
+      "optional: W's upper factor U, W = U.U' (dyn.inertiaCholesky for W = A); given, it is used instead of weight, "
+      "which is not factored again here",
+      graph::Matrix()};
   graph::Output<graph::Vector> control{this, "control", "the joint velocities q̇"};
 
  private:
@@ -72,6 +77,7 @@ class StackOfTasks : public graph::Entity {
   SolverKind solverKind_ = SolverKind::Fast;
   std::unique_ptr<solver::HierarchicalSolver> fast_;
   std::unique_ptr<solver::ReferenceSolver> reference_;
+  graph::Matrix referenceWeight_;  // U Uᵀ for the reference solver, given weightCholesky
   std::vector<solver::TaskLevel> levels_;
   std::vector<int> taskOfLevel_;
   int reservedDofs_ = -1;
