@@ -7,6 +7,7 @@ add_library(sot_walking STATIC
   src/leg_inverse_kinematics.cc
   src/whole_body_ik.cc
   src/walk_generator.cc
+  src/velocity_steps.cc
   src/ankle_damping_control.cc)
 target_include_directories(sot_walking PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sot_walking PUBLIC Sot::sot_model Eigen3::Eigen)

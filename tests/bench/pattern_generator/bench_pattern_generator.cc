@@ -3,6 +3,7 @@
 // and a whole walk sample by sample, beside a plain Newton IK on the model's Jacobians solving
 // the same references in the same run. The earlier prototype's preview + IK per tick
 // (docs/walking.md) was not measured here: the summary quotes it as a goal.
+#include <sot/pattern_generator/velocity_steps.hh>
 #include <sot/pattern_generator/walk_generator.hh>
 
 #include <sot/model/center_of_mass.hh>
@@ -177,6 +178,38 @@ void BM_WalkPerTick(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkPerTick)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// The same number of ticks walked on line (`:velocity`): the steps not begun chosen again from
+// the velocity at each swing's start (0.2 m/s forward, then 10 °/s of turn added, alternately),
+// three steps ahead; the walk's length grows as it goes, as an on-line walk's does.
+void BM_OnlineWalkPerTick(benchmark::State& state) {
+  WalkGenerator generator(hrp2());
+  const WalkParameters parameters;
+  const double stepPeriod = parameters.timing.singleSupport + parameters.timing.doubleSupport;
+  generator.start(halfSitting(), sixSteps(), parameters);
+  const int ticks = generator.length();
+  const WalkVelocity velocities[2] = {{0.2, 0, 0}, {0.2, 0, 10}};
+  long samples = 0;
+  for (auto _ : state) {
+    std::vector<RelativeStep> steps{sixSteps()[0]};
+    const std::vector<RelativeStep> ahead = stepsFor(velocities[0], Foot::Right, 3, stepPeriod, parameters.limits);
+    steps.insert(steps.end(), ahead.begin(), ahead.end());
+    generator.start(halfSitting(), steps, parameters);
+    int decided = 0;
+    for (int k = 0; k < ticks; ++k) {
+      const int begun = generator.stepsBegun(k);
+      if (begun > decided) {
+        decided = begun;
+        const Foot support = generator.schedule().footprints()[begun].foot;
+        generator.replaceSteps(k, stepsFor(velocities[begun % 2], support, 3, stepPeriod, parameters.limits));
+      }
+      benchmark::DoNotOptimize(generator.sample(k).q.data());
+    }
+    samples += ticks;
+  }
+  state.counters["ticks"] = benchmark::Counter(double(samples), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_OnlineWalkPerTick)->Unit(benchmark::kMillisecond);
+
 // Keeps each run's CPU time per iteration (µs) and its counters for the summary.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
@@ -226,6 +259,12 @@ void printSummary(const std::map<std::string, RecordingReporter::Figures>& figur
     const double ticks = walk->counters.at("ticks");
     const std::string label = "whole walk, " + passes + " ZMP correction passes";
     std::printf("  %-36s %8.2f us per tick (%.0f ticks)\n", label.c_str(), walk->cpuMicroseconds / ticks, ticks);
+  }
+  const auto* planned = figure("BM_WalkPerTick/0");
+  if (const auto* online = figure("BM_OnlineWalkPerTick"); online && planned) {
+    const double perTick = online->cpuMicroseconds / online->counters.at("ticks");
+    std::printf("  %-36s %8.2f us per tick, %.2fx the planned walk's\n", "on-line walk (:velocity), 0 passes", perTick,
+                perTick / (planned->cpuMicroseconds / planned->counters.at("ticks")));
   }
   std::printf(
       "goal, quoted (not measured here): preview + whole-body IK about 25 us per tick, measured by an\n"

@@ -81,6 +81,7 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
            throw graph::GraphError(at + ": expected triples DX DY DTHETA (the support foot first), got " +
                                    std::to_string(args.size()) + " number" + (args.size() == 1 ? "" : "s"));
          }
+         if (pg.online_) throw graph::GraphError(at + ": on-line walking is on (':velocity off' first)");
          if (pg.walkingNow())
            throw graph::GraphError(at + ": already walking; use '" + pg.name() + ".addStep' or ':stop'");
          std::vector<RelativeStep> steps;
@@ -94,10 +95,36 @@ const std::vector<PatternGenerator::ParsecmdCommand>& PatternGenerator::parsecmd
       {":stop", "",
        [](PatternGenerator& pg, const std::string& at, Args args) {
          if (!args.empty()) throw graph::GraphError(at + ": takes no argument, got " + std::to_string(args.size()));
-         if (!pg.walkingNow()) return;
-         const double index = pg.sampleIndex(pg.engine().time());
-         pg.generator_->stop(static_cast<int>(std::floor(index)));
-         pg.invalidateOutputs();
+         pg.stopWalk();
+       }},
+      {":velocity", "VX VY OMEGA | on | off",
+       [](PatternGenerator& pg, const std::string& at, Args args) {
+         const bool onOff = args.size() == 1 && (args[0] == "on" || args[0] == "off");
+         if (!onOff && args.size() != 3) {
+           throw graph::GraphError(at + ": expected VX VY (m/s) OMEGA (degrees/s), 'on' (follow the input " +
+                                   pg.velocity.path() + ") or 'off', got " + std::to_string(args.size()) + " argument" +
+                                   (args.size() == 1 ? "" : "s"));
+         }
+         if (onOff && args[0] == "off") {
+           pg.stopWalk();
+           return;
+         }
+         if (!pg.online_ && pg.walkingNow()) {
+           throw graph::GraphError(at + ": a :stepseq walk is under way (wait for its end or ':stop' it)");
+         }
+         if (onOff && !pg.velocity.hasValue()) {
+           throw graph::GraphError(at + ": " + pg.velocity.path() + " has no value (plug it, or give VX VY OMEGA)");
+         }
+         if (!onOff) {
+           graph::Vector v(3);
+           const char* names[3] = {" (VX)", " (VY)", " (OMEGA)"};
+           for (int i = 0; i < 3; ++i) {
+             v[i] = graph::parseNumber(args[i], at + names[i]);
+             if (!std::isfinite(v[i])) throw graph::GraphError(at + names[i] + ": expected a finite number");
+           }
+           pg.velocity.set(v);
+         }
+         pg.online_ = true;
        }},
   };
   return commands;
@@ -136,6 +163,7 @@ PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name
              {{"DX", graph::ArgKind::Number}, {"DY", graph::ArgKind::Number}, {"DTHETA", graph::ArgKind::Number}},
              "one more footprint relative to the last one (θ in degrees); starts a walk when standing",
              [this](const graph::CommandArgs& args) {
+               if (online_) throw graph::GraphError(args.where() + ": on-line walking is on (':velocity off' first)");
                const RelativeStep step{args.number(0), args.number(1), args.number(2)};
                addSteps(std::span(&step, 1));
                return std::string();
@@ -192,8 +220,8 @@ std::string PatternGenerator::parseCommand(std::span<const std::string> words) {
 
 bool PatternGenerator::walkingNow() const { return generator_ && walkingAt(engine().time()); }
 
-graph::Vector PatternGenerator::readPosition() {
-  const graph::Vector q = position(engine().time());
+graph::Vector PatternGenerator::readPosition(graph::Time t) {
+  const graph::Vector q = position(t);
   WalkGenerator& g = generator();
   if (q.size() != g.model().nq) {
     throw graph::GraphError(position.path() + ": expected the robot state of " + std::to_string(g.model().nq) +
@@ -203,7 +231,11 @@ graph::Vector PatternGenerator::readPosition() {
 }
 
 void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
-  const graph::Vector q = readPosition();
+  planWalk(readPosition(engine().time()), steps);
+  invalidateOutputs();
+}
+
+void PatternGenerator::planWalk(const graph::Vector& q, std::span<const RelativeStep> steps) {
   try {
     generator_->start(q, steps, parameters_);
   } catch (const std::exception& e) {
@@ -211,7 +243,62 @@ void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
   }
   commandTime_ = engine().time();
   walkStart_ = commandTime_ + 1;
+  stepsDecided_ = 0;
+}
+
+void PatternGenerator::stopWalk() {
+  online_ = false;
+  if (!walkingNow()) return;
+  generator_->stop(static_cast<int>(std::floor(sampleIndex(engine().time()))));
   invalidateOutputs();
+}
+
+RelativeStep PatternGenerator::supportTriple(const graph::Vector& q, Foot support) {
+  Eigen::Isometry3d right, left;
+  generator_->ankles(q, right, left);
+  const Eigen::Isometry3d& foot = support == Foot::Right ? right : left;
+  const Eigen::Vector2d relative = Eigen::Rotation2Dd(q[5]).inverse() * (foot.translation().head<2>() - q.head<2>());
+  return {relative.x(), relative.y(), 0};
+}
+
+WalkVelocity PatternGenerator::commandedVelocity(graph::Time t) {
+  const graph::Vector& v = velocity(t);
+  if (v.size() != 3 || !v.allFinite()) {
+    throw graph::GraphError(velocity.path() + ": expected 3 finite numbers (vx vy in m/s, omega in degrees/s), got " +
+                            graph::formatValue(v));
+  }
+  return saturate({v[0], v[1], v[2]}, velocityLimits_);
+}
+
+void PatternGenerator::steer(graph::Time t) {
+  const WalkVelocity v = commandedVelocity(t);
+  const bool still = isStill(v, velocityLimits_);
+  const GaitTiming& timing = parameters_.timing;
+  const double stepPeriod = timing.singleSupport + timing.doubleSupport;
+  // Enough steps ahead that the preview never sees the walk end while the velocity asks to go on.
+  const int horizon = static_cast<int>(std::ceil(parameters_.previewTime / stepPeriod)) + 1;
+  if (!walkingAt(t)) {
+    if (still) return;
+    // The foot on the side of the motion (or of the turn) moves first; forward, the left one.
+    const bool rightFirst = v.lateral < -1e-9 || (std::abs(v.lateral) <= 1e-9 && v.turnDegrees < 0);
+    const Foot support = rightFirst ? Foot::Left : Foot::Right;
+    const graph::Vector q = readPosition(t);
+    std::vector<RelativeStep> steps{supportTriple(q, support)};
+    const std::vector<RelativeStep> ahead = stepsFor(v, support, horizon, stepPeriod, parameters_.limits);
+    steps.insert(steps.end(), ahead.begin(), ahead.end());
+    planWalk(q, steps);
+    return;
+  }
+  if (t < walkStart_) return;
+  WalkGenerator& g = *generator_;
+  const int k = static_cast<int>(std::floor(sampleIndex(t)));
+  const int begun = g.stepsBegun(k);
+  if (begun <= stepsDecided_) return;
+  stepsDecided_ = begun;
+  const Foot support = g.schedule().footprints()[begun].foot;
+  const std::vector<RelativeStep> ahead =
+      still ? std::vector<RelativeStep>() : stepsFor(v, support, horizon, stepPeriod, g.parameters().limits);
+  g.replaceSteps(k, ahead);
 }
 
 void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {
@@ -221,14 +308,8 @@ void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {
     if (steps.size() != 1 || steps[0].dy == 0) {
       throw graph::GraphError(name() + ".addStep: standing, the step's dy must say which foot moves (positive: left)");
     }
-    const graph::Vector q = readPosition();
-    Eigen::Isometry3d right, left;
-    generator_->ankles(q, right, left);
-    const Eigen::Isometry3d& support = steps[0].dy > 0 ? right : left;
-    const Eigen::Rotation2Dd waistYaw(q[5]);
-    const Eigen::Vector2d relative = waistYaw.inverse() * (support.translation().head<2>() - q.head<2>());
-    const RelativeStep first{relative.x(), relative.y(), 0};
-    const RelativeStep walk[2] = {first, steps[0]};
+    const graph::Vector q = readPosition(now);
+    const RelativeStep walk[2] = {supportTriple(q, steps[0].dy > 0 ? Foot::Right : Foot::Left), steps[0]};
     startWalk(walk);
     return;
   }
@@ -260,6 +341,7 @@ const WalkSample& PatternGenerator::current(graph::Time t) {
   if (currentValid_ && t == currentTime_) return current_;
   WalkGenerator& g = generator();
   try {
+    if (online_) steer(t);
     if (!g.planned() || t < walkStart_) {
       const graph::Vector q = position(t);
       if (q.size() != g.model().nq) {

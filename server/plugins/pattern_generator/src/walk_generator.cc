@@ -134,10 +134,35 @@ bool WalkGenerator::stop(int now) {
   return true;
 }
 
+int WalkGenerator::stepsBegun(int k) const {
+  int begun = 0;
+  while (begun < schedule_->stepCount() && schedule_->swingBegin(begun + 1) <= k) ++begun;
+  return begun;
+}
+
+bool WalkGenerator::replaceSteps(int now, std::span<const RelativeStep> steps) {
+  if (!planned() || now >= length() - 1) throw StepError("not walking: start a walk with :stepseq");
+  const int begun = stepsBegun(now);
+  if (begun == schedule_->stepCount()) return false;
+  std::vector<Footprint> prints = schedule_->footprints();
+  prints.resize(begun + 1);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string why = stepInfeasibility(steps[i], prints.back().foot, parameters_.limits);
+    if (!why.empty()) throw StepError("step " + std::to_string(i + 1) + " refused: " + why);
+    prints.push_back(footprintAfter(prints.back(), steps[i]));
+  }
+  schedule_ = std::make_unique<GaitSchedule>(parameters_.timing, schedule_->initialAnkle(Foot::Right),
+                                             schedule_->initialAnkle(Foot::Left), initialCom_, std::move(prints),
+                                             parameters_.limits.nominalWidth);
+  replanFrom(now);
+  return true;
+}
+
 void WalkGenerator::replanFrom(int now) {
   const int L = schedule_->length();
   zmpReferences_.resize(L);
-  for (int k = 0; k < L; ++k) zmpReferences_[k] = schedule_->zmpReference(k);
+  // Samples up to `now` are kept, and the first one computed again looks from now - 1 on.
+  for (int k = std::max(0, now - 1); k < L; ++k) zmpReferences_[k] = schedule_->zmpReference(k);
   for (Pass& pass : passes_) {
     pass.x.resize(L);
     pass.y.resize(L);

@@ -4,6 +4,7 @@ sot_test(pattern_generator_leg_ik_test SOURCES leg_inverse_kinematics_test.cc LI
 sot_test(pattern_generator_walk_test SOURCES walk_generator_test.cc LIBS sot_walking)
 sot_test(pattern_generator_stabilizer_test SOURCES stabilizer_test.cc LIBS sot_walking Sot::sot_graph DEPENDS sot-pattern-generator)
 sot_test(pattern_generator_entity_test SOURCES pattern_generator_test.cc LIBS sot_walking Sot::sot_graph DEPENDS sot-pattern-generator)
+sot_test(pattern_generator_velocity_test SOURCES velocity_walk_test.cc LIBS sot_walking Sot::sot_graph DEPENDS sot-pattern-generator)
 
 # In the Bullet simulation (minutes under load).
 sot_test(pattern_generator_walk_simulated_test

@@ -53,7 +53,7 @@ TEST_F(PatternGeneratorTest, BadParsecmdLinesAreErrorsNamingTheFault) {
   EXPECT_EQ(error("parsecmd", ":stepsq 0 -0.095 0"),
             "pg.parsecmd: unknown command ':stepsq' — did you mean ':stepseq'? (commands: :samplingperiod "
             ":previewcontroltime :comheight :singlesupporttime :doublesupporttime :stepheight :zmpcorrection "
-            ":stepseq :stop)");
+            ":stepseq :stop :velocity)");
   EXPECT_EQ(error("parsecmd", "singlesupporttime 0.7").rfind("pg.parsecmd: unknown command 'singlesupporttime'", 0),
             0u);
   EXPECT_EQ(error("parsecmd", ":singlesupporttime abc"),

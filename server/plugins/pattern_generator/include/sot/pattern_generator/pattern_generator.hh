@@ -4,6 +4,9 @@
 //   pg.parsecmd :stepseq 0 -0.095 0  0.2 0.19 0  0.2 -0.19 0
 //   pg.addStep 0.2 0.19 0                    one more step (or a one-step walk when standing)
 //   pg.parsecmd :stop                        end at the next double support
+//   pg.parsecmd :velocity 0.1 0 5            on-line walking: steps chosen each step from the
+//                                            velocity (vx vy m/s, ω °/s, support foot frame)
+//   pg.parsecmd :velocity on                 the same from the input `velocity` (plugged)
 //
 // A walk starts at the tick after `:stepseq`, from the robot's `position` at that moment, and
 // `inprocess` is 1 until its last sample. Two ways to use the references:
@@ -14,6 +17,7 @@
 // (before any walk) or the last sample of the last walk.
 #pragma once
 
+#include <sot/pattern_generator/velocity_steps.hh>
 #include <sot/pattern_generator/walk_generator.hh>
 
 #include <sot/graph/entity.hh>
@@ -29,6 +33,8 @@ class PatternGenerator final : public graph::Entity {
   ~PatternGenerator() override;
 
   graph::Input<graph::Vector> position{this, "position", "the robot state (36), where walks start from"};
+  graph::Input<graph::Vector> velocity{this, "velocity",
+                                       "on-line walking velocity (3): vx vy (m/s) ω (°/s) in the support foot's frame"};
   graph::Output<graph::Vector> comref{this, "comref", "CoM reference (3)"};
   graph::Output<graph::Vector> dcomref{this, "dcomref", "CoM velocity reference (3)"};
   graph::Output<graph::Vector> zmpref{this, "zmpref", "ZMP reference of the cart-table model (3, on the ground)"};
@@ -59,9 +65,19 @@ class PatternGenerator final : public graph::Entity {
   double sampleIndex(graph::Time t) const;
   bool walkingAt(graph::Time t) const;
   void startWalk(std::span<const RelativeStep> steps);
+  // Plans a walk from q starting at the next tick, leaving the outputs to the caller.
+  void planWalk(const graph::Vector& q, std::span<const RelativeStep> steps);
+  // :stop and :velocity off: on-line walking off, the walk ending at its next double support.
+  void stopWalk();
   void addSteps(std::span<const RelativeStep> steps);
+  // The first triple of a walk from standing in q: the `support` foot where it stands.
+  RelativeStep supportTriple(const graph::Vector& q, Foot support);
+  // On-line walking, before the references of tick t: starts a walk when standing and asked to
+  // move, and chooses the steps not begun each time a swing begins.
+  void steer(graph::Time t);
+  WalkVelocity commandedVelocity(graph::Time t);
   void invalidateOutputs();
-  graph::Vector readPosition();
+  graph::Vector readPosition(graph::Time t);
 
   std::string modelPath_;  // empty: HRP-2, found by name as `dyn.load hrp2` finds it
   std::unique_ptr<model::Model> model_;
@@ -70,6 +86,9 @@ class PatternGenerator final : public graph::Entity {
   graph::Time commandTime_ = 0, walkStart_ = 0;
   graph::Time currentTime_ = std::numeric_limits<graph::Time>::min();
   bool currentValid_ = false;
+  bool online_ = false;   // :velocity
+  int stepsDecided_ = 0;  // on-line: the steps begun when the future ones were last chosen
+  VelocityLimits velocityLimits_;
   WalkSample current_, next_;
 };
 

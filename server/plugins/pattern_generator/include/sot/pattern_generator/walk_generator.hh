@@ -49,6 +49,14 @@ class WalkGenerator {
   void addSteps(int now, std::span<const RelativeStep> steps);
   // Ends the walk at the next double support after sample `now`; false if it already does.
   bool stop(int now);
+  // On-line walking: the footprints whose swing has not begun by sample `now` replaced by `steps`
+  // (relative to the last footprint kept; none: the walk closes with its next step, feet side by
+  // side), every sample up to `now` kept. False if the walk's last step has begun. Throws
+  // StepError for an infeasible step.
+  bool replaceSteps(int now, std::span<const RelativeStep> steps);
+  // The steps whose swing has begun by sample k (footprints 1 … n; footprint 0 is where the
+  // support foot stood at the start).
+  int stepsBegun(int k) const;
 
   bool planned() const { return schedule_ != nullptr; }
   int length() const { return schedule_ ? schedule_->length() : 0; }
