@@ -11,3 +11,8 @@ endforeach()
 # it keeps a core busy for 15 s, which would take it from the tests that time a control loop.
 sot_test(scenario_case_study_contacts_test SOURCES contacts_test.cc LIBS Sot::case_study_run
   LABELS scenario TIMEOUT 300 RUN_SERIAL DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)
+# Walking with compliant arms (scripts/walk-with-person.sot), in one process: serial for the same
+# reason.
+sot_test(scenario_walk_with_person_test SOURCES walk_with_person_test.cc
+  LIBS Sot::sot_openhrp Sot::sot_simulator Sot::source_tree LABELS scenario TIMEOUT 300 RUN_SERIAL
+  DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)

@@ -32,7 +32,7 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
   };
   error.computeWith(guarded(&TaskForce::computeWrench))
       .dependsOn(force, position, sensorPlacement, forceDeadband, torqueDeadband);
-  jacobian.computeWith(guarded(&TaskForce::computeJacobian)).dependsOn(position, Jq);
+  jacobian.computeWith(guarded(&TaskForce::computeJacobian)).dependsOn(position, Jq, compliantJoints);
   task.computeWith(guarded(&TaskForce::computeVelocity))
       .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity);
 
@@ -147,14 +147,20 @@ void TaskForce::computeJacobian(graph::Matrix& J, graph::Time t) {
   if (!given.allFinite()) throw graph::GraphError(Jq.path() + ": has a NaN or infinite entry");
   if (frame_ == JacobianFrame::World) {
     J = given;
-    return;
+  } else {
+    const graph::Homogeneous& contact = position(t);
+    if (!contact.allFinite()) throw graph::GraphError(position.path() + ": has a NaN or infinite entry");
+    const Eigen::Matrix3d rotation = contact.topLeftCorner<3, 3>();
+    J.resize(6, given.cols());
+    J.topRows<3>().noalias() = rotation * given.topRows<3>();
+    J.bottomRows<3>().noalias() = rotation * given.bottomRows<3>();
   }
-  const graph::Homogeneous& contact = position(t);
-  if (!contact.allFinite()) throw graph::GraphError(position.path() + ": has a NaN or infinite entry");
-  const Eigen::Matrix3d rotation = contact.topLeftCorner<3, 3>();
-  J.resize(6, given.cols());
-  J.topRows<3>().noalias() = rotation * given.topRows<3>();
-  J.bottomRows<3>().noalias() = rotation * given.bottomRows<3>();
+  // Walking, the waist and legs carry the hand where pg takes them: the admittance is then the
+  // hand's motion relative to them, through the other joints only.
+  const graph::Flags& complying = compliantJoints(t);
+  for (Eigen::Index c = 0; c < J.cols(); ++c) {
+    if (!complying[static_cast<int>(c)]) J.col(c).setZero();
+  }
 }
 
 const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::Time t) {

@@ -162,6 +162,28 @@ TEST(TaskForce, OneStepPerTickEvenWhenRecomputedAndRestartAfterAGap) {
   EXPECT_LT((Vector6(rig.task.task(9)) - first).norm(), 1e-12);
 }
 
+// Joints left out of compliantJoints only carry r (walking: the legs and waist, which pg moves):
+// their columns are zero in the task's Jacobian, and the admittance is that of the others, its
+// apparent inertia J̃ A⁻¹ J̃ᵀ with the carried columns zeroed.
+TEST(TaskForce, CarriedJointsAreLeftOutOfTheJacobianAndTheApparentInertia) {
+  const Problem p(8);
+  Rig rig(p);
+  rig.task.compliantJoints.set(graph::Flags::fromBits("000011111111"));
+  const graph::Matrix& J = rig.task.jacobian(1);
+  ASSERT_EQ(J.cols(), kDofs);
+  EXPECT_EQ(J.leftCols(4).norm(), 0.0);
+  EXPECT_EQ(J.rightCols(kDofs - 4), p.J.rightCols(kDofs - 4));
+  graph::Matrix carried = p.J;
+  carried.leftCols(4).setZero();
+  const double dt = rig.engine.dt();
+  const Matrix6 L = carried * p.A.llt().solve(carried.transpose());
+  const Vector6 first = (Matrix6::Identity() + dt * L * p.B).lu().solve(dt * L * p.f);
+  EXPECT_LT((Vector6(rig.task.task(1)) - first).norm(), 1e-12 * first.norm());
+  // By default every joint complies.
+  rig.task.compliantJoints.set(graph::Flags::all());
+  EXPECT_EQ(rig.task.jacobian(2), p.J);
+}
+
 TEST(TaskForce, WrenchIsMovedToTheContactPointInWorldAxesAndJacobianRotated) {
   const Problem p(6);
   Rig rig(p);

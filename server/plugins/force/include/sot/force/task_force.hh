@@ -55,6 +55,10 @@ class TaskForce : public core::Task {
   graph::Input<graph::Vector> force{this, "force", "measured wrench [f; τ] (6), in the sensor frame, about its origin"};
   graph::Input<graph::Homogeneous> position{this, "position", "world placement (4x4) of the contact point r"};
   graph::Input<graph::Matrix> Jq{this, "Jq", "r's 6xn Jacobian [v; ω], in r's own frame (see the frame command)"};
+  graph::Input<graph::Flags> compliantJoints{
+      this, "compliantJoints",
+      "columns of Jq through which r complies (default all); the others only carry it, as higher tasks move them",
+      graph::Flags::all()};
   graph::Input<graph::Matrix> inertia{this, "inertia", "the robot's nxn inertia A (the SOT's weight)"};
   graph::Input<graph::Matrix> inertiaCholesky{
       this, "inertiaCholesky",

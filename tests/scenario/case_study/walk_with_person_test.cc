@@ -1,0 +1,154 @@
+// Walking with compliant arms (the paper's Fig. 4), with the SoT in the loop on the simulated
+// HRP-2: scripts/case-study.sot, the force tasks calibrated, then scripts/walk-with-person.sot
+// and 4 steps of 0.15 m while a person holds both wrists and walks along, 6 cm ahead of the robot
+// by the end. Everything asserted is the simulator's truth: the feet against pg's plan, the
+// person's spring forces, where the wrists end up in the waist's frame. The same walk with the
+// force tasks removed (the arms held by the posture task) is the reference: stiff arms keep the
+// person's pull, compliant ones go with it.
+#include <sot/graph/engine.hh>
+#include <sot/graph/pool.hh>
+#include <sot/graph/signal.hh>
+#include <sot/openhrp/sot_controller.hh>
+#include <sot/simulator/control_loop.hh>
+#include <sot/simulator/scene.hh>
+#include <sot/simulator/simulated_robot_io.hh>
+#include <sot/simulator/simulation.hh>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <mutex>
+
+#include "source_tree.hh"
+
+namespace sot {
+namespace {
+
+using simulator::Simulation;
+
+constexpr const char* kWrists[2] = {"RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR"};
+constexpr double kHold = 1.0;      // the person takes the wrists (s)
+constexpr double kWalkSent = 1.5;  // pg.parsecmd :stepseq
+constexpr double kLead = 0.06;     // how far ahead of the robot's 0.6 m the person ends up
+constexpr const char* kFourSteps = "0 -0.095 0 0.15 0.19 0 0.15 -0.19 0 0.15 0.19 0 0.15 -0.19 0";
+
+struct Outcome {
+  bool fell = false, finished = false;
+  double maxTilt = 0, footError = 0, distance = 0;
+  double maxForce = 0, finalForce = 0;  // the larger of the two persons' (N)
+  double handShift = 0;                 // the wrists' mean forward move in the waist frame (m)
+};
+
+Eigen::Vector3d inWaist(const Simulation& simulation, const char* frame) {
+  return simulation.framePose("BODY").inverse() * simulation.framePose(frame).translation();
+}
+
+Outcome walkWithPerson(bool compliant) {
+  simulator::Scene scene = simulator::loadScene(test::sourceTreePath("simulator/scenes/case-study.scene"));
+  scene.persons.clear();
+  for (const char* wrist : kWrists) {
+    simulator::ScenePerson person;
+    person.frame = wrist;
+    person.stiffness = 300;
+    person.damping = 30;
+    person.start = kHold;
+    // Still while the robot starts; then walking the robot's 0.6 m, 6 cm more, as its CoM goes
+    // (the first swing begins 2 s after the walk is sent, the last foot lands 4 s later).
+    person.waypoints = {{2.3, Eigen::Vector3d::Zero()}, {6.8, Eigen::Vector3d(0.6 + kLead, 0, 0)}};
+    scene.persons.push_back(person);
+  }
+  Simulation simulation(scene);
+  simulator::SimulatedRobotIo io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}});
+  openhrp::SotController controller(io);
+  controller.interpreter().setLoopHoldLimit(std::chrono::milliseconds(100));
+  std::mutex mutex;
+  simulator::ControlLoop loop(simulation, mutex, &controller, &io);
+  graph::Engine& engine = controller.engine();
+  // Run between two ticks, as the coshell's commands are: posted, done by the next period.
+  const auto runText = [&](const std::string& text) {
+    std::future<std::string> done = engine.post([&, text] { return controller.interpreter().runText(text); });
+    while (done.wait_for(std::chrono::seconds(0)) != std::future_status::ready) loop.runPeriod();
+    done.get();
+  };
+  loop.start();
+  const Eigen::Vector3d startRight = simulation.framePose("RLEG_LINK5").translation();
+  const Eigen::Vector3d startLeft = simulation.framePose("LLEG_LINK5").translation();
+  Eigen::Vector3d restHands[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Outcome o;
+  bool switched = false, sent = false;
+  auto& inprocess = static_cast<graph::Output<graph::Vector>&>(engine.pool().signal("pg.inprocess"));
+  for (int period = 0; period < 4000; ++period) {
+    const double t = simulation.time();
+    if (!switched && t >= 0.5) {
+      // Calibrated while nobody holds the hands, then the walking stack with or without them.
+      runText("taskForce.calibrate\ntaskForceLH.calibrate");
+      std::string script = "run " + test::sourceTreePath("scripts/walk-with-person.sot");
+      if (!compliant) script += "\nsot.rm taskForce\nsot.rm taskForceLH";
+      runText(script);
+      for (int h = 0; h < 2; ++h) restHands[h] = inWaist(simulation, kWrists[h]);
+      switched = true;
+    }
+    if (!sent && t >= kWalkSent) {
+      runText(std::string("pg.parsecmd :stepseq ") + kFourSteps);
+      sent = true;
+    }
+    loop.runPeriod();
+    const simulator::SensorState& s = simulation.sensors();
+    const double tilt = std::acos(std::clamp(std::cos(s.basePose[3]) * std::cos(s.basePose[4]), -1.0, 1.0));
+    o.maxTilt = std::max(o.maxTilt, tilt);
+    if (s.basePose[2] < 0.45 || tilt > 0.5) {
+      o.fell = true;
+      break;
+    }
+    if (t > kHold + 0.1) {
+      for (const char* wrist : kWrists) o.maxForce = std::max(o.maxForce, simulation.personForce(wrist).norm());
+    }
+    if (sent && t > kWalkSent + 1 && inprocess(engine.time())[0] == 0.0) {
+      o.finished = true;
+      break;
+    }
+  }
+  for (const char* wrist : kWrists) o.finalForce = std::max(o.finalForce, simulation.personForce(wrist).norm());
+  for (int h = 0; h < 2; ++h) o.handShift += 0.5 * (inWaist(simulation, kWrists[h]) - restHands[h]).x();
+  const auto footRef = [&](const char* name) {
+    return static_cast<graph::Output<graph::Homogeneous>&>(engine.pool().signal(name))(engine.time());
+  };
+  const graph::Homogeneous right = footRef("pg.rightfootref"), left = footRef("pg.leftfootref");
+  const Eigen::Vector3d rightNow = simulation.framePose("RLEG_LINK5").translation();
+  const Eigen::Vector3d leftNow = simulation.framePose("LLEG_LINK5").translation();
+  o.footError = std::max((rightNow - right.topRightCorner<3, 1>()).head<2>().norm(),
+                         (leftNow - left.topRightCorner<3, 1>()).head<2>().norm());
+  o.distance = (0.5 * (rightNow + leftNow - startRight - startLeft)).head<2>().norm();
+  loop.stop();
+  std::printf(
+      "%s arms: fell %d, finished %d, distance %.4f m, foot error %.4f m, max tilt %.4f rad, person's force max "
+      "%.1f N, at the end %.1f N, hands moved %.3f m forward in the waist frame\n",
+      compliant ? "compliant" : "stiff", o.fell, o.finished, o.distance, o.footError, o.maxTilt, o.maxForce,
+      o.finalForce, o.handShift);
+  return o;
+}
+
+TEST(WalkWithPerson, CompliantArmsGoWithThePersonWhileHrp2WalksOnItsPlan) {
+  const Outcome compliant = walkWithPerson(true);
+  EXPECT_FALSE(compliant.fell);
+  EXPECT_TRUE(compliant.finished);
+  EXPECT_LT(compliant.footError, 0.01);
+  EXPECT_NEAR(compliant.distance, 0.6, 0.01);
+  EXPECT_LT(compliant.maxTilt, 0.05);
+  EXPECT_LT(compliant.maxForce, 30);
+
+  const Outcome stiff = walkWithPerson(false);
+  EXPECT_FALSE(stiff.fell);
+  // Held stiff, the hands stay where the posture puts them and the person keeps pulling them its
+  // 6 cm ahead; compliant, they went most of the way with it and the pull has faded.
+  EXPECT_LT(std::abs(stiff.handShift), 0.015);
+  EXPECT_GT(compliant.handShift, 0.6 * kLead);
+  EXPECT_GT(stiff.finalForce, 0.7 * 300 * kLead);
+  EXPECT_LT(compliant.finalForce, 0.5 * stiff.finalForce);
+}
+
+}  // namespace
+}  // namespace sot
