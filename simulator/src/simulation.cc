@@ -223,6 +223,12 @@ std::optional<double> Simulation::personHoldStart(const std::string& frame) cons
   return impl_->loads.personHoldStart(frame);
 }
 
+double waistTilt(const SensorState& sensors) {
+  return std::acos(std::clamp(std::cos(sensors.basePose[3]) * std::cos(sensors.basePose[4]), -1.0, 1.0));
+}
+
+bool hasFallen(const SensorState& sensors) { return sensors.basePose[2] < 0.45 || waistTilt(sensors) > 0.5; }
+
 AnkleLoad ankleLoad(const Simulation& simulation) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   for (int sensor = 0; sensor < 2; ++sensor) {

@@ -102,9 +102,8 @@ WalkOutcome runSimulatedWalk(const SimulatedWalk& walk, const std::string& sourc
     simulation.stepControlPeriod();
 
     const simulator::SensorState& now = simulation.sensors();
-    const double tilt = std::acos(std::clamp(std::cos(now.basePose[3]) * std::cos(now.basePose[4]), -1.0, 1.0));
-    outcome.maxTilt = std::max(outcome.maxTilt, tilt);
-    if (now.basePose[2] < 0.45 || tilt > 0.5) {
+    outcome.maxTilt = std::max(outcome.maxTilt, simulator::waistTilt(now));
+    if (simulator::hasFallen(now)) {
       outcome.fell = true;
       break;
     }

@@ -122,4 +122,9 @@ struct AnkleLoad {
 };
 AnkleLoad ankleLoad(const Simulation& simulation);
 
+// The waist's tilt from upright (rad: the angle between its z axis and the world's), and whether
+// the robot has fallen: the waist below 0.45 m or tilted past 0.5 rad.
+double waistTilt(const SensorState& sensors);
+bool hasFallen(const SensorState& sensors);
+
 }  // namespace sot::simulator

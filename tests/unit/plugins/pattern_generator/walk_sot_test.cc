@@ -93,9 +93,8 @@ Outcome walkWithSot(const Walk& walk, const std::string& name) {
     }
     loop.runPeriod();
     const simulator::SensorState& s = simulation.sensors();
-    const double tilt = std::acos(std::clamp(std::cos(s.basePose[3]) * std::cos(s.basePose[4]), -1.0, 1.0));
-    o.maxTilt = std::max(o.maxTilt, tilt);
-    if (s.basePose[2] < 0.45 || tilt > 0.5) {
+    o.maxTilt = std::max(o.maxTilt, simulator::waistTilt(s));
+    if (simulator::hasFallen(s)) {
       o.fell = true;
       break;
     }
