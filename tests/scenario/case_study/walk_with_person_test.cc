@@ -39,7 +39,8 @@ struct Outcome {
   bool fell = false, finished = false;
   double maxTilt = 0, footError = 0, distance = 0;
   double maxForce = 0, finalForce = 0;  // the larger of the two persons' (N)
-  double handShift = 0;                 // the wrists' mean forward move in the waist frame (m)
+  double maxForceTime = 0;
+  double handShift = 0;  // the wrists' mean forward move in the waist frame (m)
 };
 
 Eigen::Vector3d inWaist(const Simulation& simulation, const char* frame) {
@@ -103,7 +104,13 @@ Outcome walkWithPerson(bool compliant) {
       break;
     }
     if (t > kHold + 0.1) {
-      for (const char* wrist : kWrists) o.maxForce = std::max(o.maxForce, simulation.personForce(wrist).norm());
+      for (const char* wrist : kWrists) {
+        const double force = simulation.personForce(wrist).norm();
+        if (force > o.maxForce) {
+          o.maxForce = force;
+          o.maxForceTime = t;
+        }
+      }
     }
     if (sent && t > kWalkSent + 1 && inprocess(engine.time())[0] == 0.0) {
       o.finished = true;
@@ -124,9 +131,9 @@ Outcome walkWithPerson(bool compliant) {
   loop.stop();
   std::printf(
       "%s arms: fell %d, finished %d, distance %.4f m, foot error %.4f m, max tilt %.4f rad, person's force max "
-      "%.1f N, at the end %.1f N, hands moved %.3f m forward in the waist frame\n",
+      "%.1f N (at %.2f s), at the end %.1f N, hands moved %.3f m forward in the waist frame\n",
       compliant ? "compliant" : "stiff", o.fell, o.finished, o.distance, o.footError, o.maxTilt, o.maxForce,
-      o.finalForce, o.handShift);
+      o.maxForceTime, o.finalForce, o.handShift);
   return o;
 }
 

@@ -1,6 +1,7 @@
 #include <sot/force/task_force.hh>
 
 #include <sot/graph/engine.hh>
+#include <sot/graph/value_text.hh>
 
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,8 @@ TaskForce::TaskForce(const std::string& name) : Task(name), stepTime_(kNever) {
       .dependsOn(force, position, sensorPlacement, forceDeadband, torqueDeadband);
   jacobian.computeWith(guarded(&TaskForce::computeJacobian)).dependsOn(position, Jq, compliantJoints);
   task.computeWith(guarded(&TaskForce::computeVelocity))
-      .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity);
+      .dependsOn(jacobian, inertia, damping, maxVelocity, maxAngularVelocity, offset, offsetTime, carrier,
+                 trackingGain);
 
   addCommand("add", {{"FEATURE", graph::ArgKind::Entity}}, "refused: a TaskForce has no features",
              [this](const graph::CommandArgs&) -> std::string {
@@ -102,6 +104,12 @@ void TaskForce::clearCalibration() {
 void TaskForce::reset() {
   velocity_.setZero();
   previous_.setZero();
+  offsetTaken_.setZero();
+  offsetTakenBefore_.setZero();
+  offsetRate_.setZero();
+  offsetRateBefore_.setZero();
+  target_.setZero();
+  targetBefore_.setZero();
   stepTime_ = kNever;
   task.invalidate();
 }
@@ -241,15 +249,71 @@ void TaskForce::computeVelocity(graph::Vector& velocity, graph::Time t) {
   // of the stack, or a tick failed) the contact starts again from rest.
   if (t == stepTime_) {
     velocity_ = previous_;
-  } else if (stepTime_ == kNever || t != stepTime_ + 1) {
-    velocity_.setZero();
+    offsetTaken_ = offsetTakenBefore_;
+    offsetRate_ = offsetRateBefore_;
+    target_ = targetBefore_;
+  } else {
+    stepRestarted_ = stepTime_ == kNever || t != stepTime_ + 1;
   }
+  const bool restart = stepRestarted_;
+  if (restart) velocity_.setZero();
   previous_ = velocity_;
+  offsetTakenBefore_ = offsetTaken_;
+  offsetRateBefore_ = offsetRate_;
+  targetBefore_ = target_;
+  const Vector6 operatorVelocity = offsetVelocity(t, restart, maxLinear, maxAngular);
   velocity_ = admittanceStep(inverseLambda, B, wrench, velocity_, engine().dt());
   saturated_ = saturate(velocity_, maxLinear, maxAngular);
+  Vector6 total = velocity_ + operatorVelocity;
+  if (carrier.isPlugged() || carrier.hasValue()) total.head<3>() += carrierCorrection(t, restart, total);
+  saturate(total, maxLinear, maxAngular);
   stepTime_ = t;
   failure_.clear();
-  velocity = velocity_;
+  velocity = total;
+}
+
+Eigen::Vector3d TaskForce::carrierCorrection(graph::Time t, bool restart, const Vector6& asked) {
+  const graph::Homogeneous& frame = carrier(t);
+  const double gain = checkedLimit(trackingGain, t);
+  if (!frame.allFinite()) throw graph::GraphError(carrier.path() + ": has a NaN or infinite entry");
+  const Eigen::Matrix3d R = frame.topLeftCorner<3, 3>();
+  const Eigen::Vector3d relative = R.transpose() * (position(t).topRightCorner<3, 1>() - frame.topRightCorner<3, 1>());
+  if (restart) target_ = relative;
+  // What the SOT could not realize (its damping, a joint limit) is asked again, up to 2 cm: a
+  // hand held back longer is not thrown when it is let go.
+  constexpr double kMaxLag = 0.02;
+  Eigen::Vector3d lag = target_ - relative;
+  if (lag.norm() > kMaxLag) {
+    lag *= kMaxLag / lag.norm();
+    target_ = relative + lag;
+  }
+  target_ += R.transpose() * asked.head<3>() * engine().dt();
+  return R * (gain * lag);
+}
+
+Vector6 TaskForce::offsetVelocity(graph::Time t, bool restart, double maxLinear, double maxAngular) {
+  if (!offset.isPlugged() && !offset.hasValue()) return Vector6::Zero();
+  const graph::Vector& given = offset(t);
+  if ((given.size() != 3 && given.size() != 6) || !given.allFinite()) {
+    throw graph::GraphError(offset.path() + ": expected 3 or 6 finite numbers (m, then rad), got " +
+                            graph::formatValue(given));
+  }
+  const double smoothing = checkedLimit(offsetTime, t);
+  Vector6 wanted = Vector6::Zero();
+  wanted.head(given.size()) = given;
+  if (restart) {
+    offsetTaken_ = wanted;
+    offsetRate_.setZero();
+    return Vector6::Zero();
+  }
+  // A critically damped follower: an operator writing at 50 Hz moves r with a continuous
+  // velocity (steps of it would shake the hand, and its sensor would read the hand's inertia).
+  const double dt = engine().dt();
+  const double w = 1.0 / smoothing;
+  offsetRate_ += dt * (w * w * (wanted - offsetTaken_) - 2 * w * offsetRate_);
+  saturate(offsetRate_, maxLinear, maxAngular);
+  offsetTaken_ += dt * offsetRate_;
+  return offsetRate_;
 }
 
 std::string TaskForce::statusText() const {

@@ -184,6 +184,61 @@ TEST(TaskForce, CarriedJointsAreLeftOutOfTheJacobianAndTheApparentInertia) {
   EXPECT_EQ(rig.task.jacobian(2), p.J);
 }
 
+// An operator's offset moves r by its changes only, on top of the admittance, through a
+// critically damped follower: the first value is where it starts from, a jump of 1 cm is made
+// whole with a continuous velocity within the bounds, a recomputation in the tick changes nothing,
+// and a wrong offset fails the task naming the signal.
+TEST(TaskForce, AnOperatorsOffsetMovesTheContactByItsChanges) {
+  const Problem p(9);
+  Rig rig(p);
+  rig.task.force.set(graph::Vector::Zero(6));
+  rig.task.maxVelocity.set(0.2);
+  const double dt = rig.engine.dt();
+  rig.task.offset.set(graph::Vector::Constant(3, 0.05));  // already 5 cm: no jump
+  EXPECT_EQ(Vector6(rig.task.task(1)), Vector6::Zero());
+  graph::Vector moved = graph::Vector::Constant(3, 0.05);
+  moved[1] += 0.01;
+  rig.task.offset.set(moved);
+  double travelled = 0, fastest = 0, largestChange = 0, previous = 0;
+  for (graph::Time t = 2; t < 2 + 200; ++t) {
+    const Vector6 v = rig.task.task(t);
+    EXPECT_EQ(Vector6(rig.task.task(t)), v);  // recomputed in the tick: the same
+    EXPECT_NEAR(v[0], 0, 1e-15);
+    travelled += v[1] * dt;
+    fastest = std::max(fastest, v.head<3>().norm());
+    largestChange = std::max(largestChange, std::abs(v[1] - previous));
+    previous = v[1];
+  }
+  EXPECT_NEAR(travelled, 0.01, 1e-6);  // 1 s, twenty time constants: all of it
+  EXPECT_LE(fastest, 0.2 + 1e-12);
+  // w² Δ dt = (1/0.05 s)² × 1 cm × 5 ms: the most the velocity changes in a tick.
+  EXPECT_LE(largestChange, 400 * 0.01 * dt + 1e-12);
+  rig.task.offset.set(graph::Vector::Constant(2, 0.0));
+  EXPECT_THROW(rig.task.task(300), graph::GraphError);
+  EXPECT_NE(rig.task.statusText().find("taskForce.offset: expected 3 or 6 finite numbers"), std::string::npos)
+      << rig.task.statusText();
+}
+
+// With a carrier, what r was asked to do relative to it and did not (here r never moves) is
+// asked again at trackingGain, the shortfall counted up to 2 cm only.
+TEST(TaskForce, WithACarrierTheShortfallIsAskedAgainUpToTwoCentimetres) {
+  const Problem p(10);
+  Rig rig(p);
+  rig.task.force.set(graph::Vector::Zero(6));
+  rig.task.carrier.set(graph::Homogeneous::Identity());
+  rig.task.trackingGain.set(10.0);
+  rig.task.offset.set(graph::Vector::Zero(3));
+  EXPECT_EQ(Vector6(rig.task.task(1)), Vector6::Zero());
+  graph::Vector away = graph::Vector::Zero(3);
+  away[2] = 0.1;  // 10 cm up, never realized: position stays where it is
+  rig.task.offset.set(away);
+  Vector6 v = Vector6::Zero();
+  for (graph::Time t = 2; t < 2 + 400; ++t) v = rig.task.task(t);
+  // The follower has finished; the lag is held at 2 cm: 10/s × 2 cm = 0.2 m/s, straight up.
+  EXPECT_NEAR(v[2], 0.2, 1e-6);
+  EXPECT_NEAR(v.head<2>().norm(), 0, 1e-9);
+}
+
 TEST(TaskForce, WrenchIsMovedToTheContactPointInWorldAxesAndJacobianRotated) {
   const Problem p(6);
   Rig rig(p);

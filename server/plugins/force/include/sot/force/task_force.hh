@@ -73,6 +73,22 @@ class TaskForce : public core::Task {
   graph::Input<double> torqueDeadband{this, "torqueDeadband", "the same for |τ| (N·m)", 0.1};
   graph::Input<double> maxVelocity{this, "maxVelocity", "bound on |v*| (m/s)", 0.3};
   graph::Input<double> maxAngularVelocity{this, "maxAngularVelocity", "bound on |ω*| (rad/s)", 1.0};
+  // An operator's displacement of r on top of the admittance (the paper's telepresence: a remote
+  // operator's signal in the law). Only its changes move r, through a critically damped follower
+  // (offsetTime): the first value read (and the first after a gap or a reset) is where it starts
+  // from, so plugging one in never makes r jump, and a value that stops changing (a client gone)
+  // leaves r where it was taken.
+  graph::Input<graph::Vector> offset{
+      this, "offset",
+      "operator's displacement of r (3: m, or 6: with rad; world axes), followed at up to the velocity bounds"};
+  graph::Input<double> offsetTime{
+      this, "offsetTime", "time constant (s) of the critically damped follower of offset (lag about twice it)", 0.05};
+  // Optional: the frame that carries r (e.g. the waist). With it, r's position relative to it is
+  // kept where the task asked it to go (admittance and offset), the part the SOT did not realize
+  // asked again at trackingGain: without it each tick's shortfall is lost.
+  graph::Input<graph::Homogeneous> carrier{this, "carrier", "world placement (4x4) of the frame that carries r"};
+  graph::Input<double> trackingGain{this, "trackingGain",
+                                    "with a carrier: 1/s at which r makes up what it was asked and did not do", 10.0};
 
  private:
   [[noreturn]] void fail(const std::string& what, graph::Time t);
@@ -84,6 +100,10 @@ class TaskForce : public core::Task {
   const Matrix6& checkedInverseLambda() const;
   const Matrix6& checkedDamping(graph::Time t);
   double checkedLimit(graph::Input<double>& limit, graph::Time t);
+  // The velocity that moves r by the change of `offset` since the last step (zero without one).
+  Vector6 offsetVelocity(graph::Time t, bool restart, double maxLinear, double maxAngular);
+  // With a carrier: the velocity (world axes) that makes up r's lag behind where it was asked to go.
+  Eigen::Vector3d carrierCorrection(graph::Time t, bool restart, const Vector6& asked);
   Eigen::Matrix3d sensorRotation(graph::Time t);
 
   JacobianFrame frame_ = JacobianFrame::Local;
@@ -92,7 +112,16 @@ class TaskForce : public core::Task {
   // step from `previous_` instead of integrating twice.
   Vector6 velocity_ = Vector6::Zero();
   Vector6 previous_ = Vector6::Zero();
+  // How much of `offset` r has been moved by, after the last step and before it.
+  Vector6 offsetTaken_ = Vector6::Zero();
+  Vector6 offsetTakenBefore_ = Vector6::Zero();
+  Vector6 offsetRate_ = Vector6::Zero();  // and its rate of change
+  Vector6 offsetRateBefore_ = Vector6::Zero();
+  // With a carrier: where r should be relative to it (its axes), after the last step and before.
+  Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d targetBefore_ = Eigen::Vector3d::Zero();
   graph::Time stepTime_;
+  bool stepRestarted_ = true;  // the step at stepTime_ started from rest
   Eigen::LLT<graph::Matrix> inertiaFactor_;
   graph::Matrix inverseInertiaJt_;  // A⁻¹Jᵀ
   Matrix6 inverseLambda_;
