@@ -3,6 +3,7 @@
 sot_library(sot_force
   SOURCES
     src/admittance.cc
+    src/pull_to_velocity.cc
     src/task_force.cc
   PUBLIC_LIBS Sot::sot_core)
 

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <future>
 #include <mutex>
 
@@ -47,34 +48,64 @@ Eigen::Vector3d inWaist(const Simulation& simulation, const char* frame) {
   return simulation.framePose("BODY").inverse() * simulation.framePose(frame).translation();
 }
 
-Outcome walkWithPerson(bool compliant) {
+// The case study's controller on the simulated HRP-2, driven from this thread: commands run
+// between two ticks, as the coshell's are.
+struct SotInTheLoop {
+  Simulation simulation;
+  simulator::SimulatedRobotIo io;
+  openhrp::SotController controller;
+  std::mutex mutex;
+  simulator::ControlLoop loop;
+  graph::Engine& engine;
+
+  explicit SotInTheLoop(const simulator::Scene& scene)
+      : simulation(scene),
+        io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}}),
+        controller(io),
+        loop(simulation, mutex, &controller, &io),
+        engine(controller.engine()) {
+    controller.interpreter().setLoopHoldLimit(std::chrono::milliseconds(100));
+    loop.start();
+  }
+  ~SotInTheLoop() { loop.stop(); }
+  void runText(const std::string& text) {
+    std::future<std::string> done = engine.post([this, text] { return controller.interpreter().runText(text); });
+    while (done.wait_for(std::chrono::seconds(0)) != std::future_status::ready) loop.runPeriod();
+    done.get();
+  }
+  template <class T> const T& read(const std::string& path) {
+    return static_cast<graph::Output<T>&>(engine.pool().signal(path))(engine.time());
+  }
+};
+
+// The case study's scene, with a person of 300 N/m and 30 N s/m taking each wrist at kHold and
+// moving it as `displacement` says (waypoints every `step` s, for `seconds`).
+simulator::Scene sceneWithPerson(const std::function<Eigen::Vector3d(int wrist, double t)>& displacement,
+                                 double seconds, double step) {
   simulator::Scene scene = simulator::loadScene(test::sourceTreePath("simulator/scenes/case-study.scene"));
   scene.persons.clear();
-  for (const char* wrist : kWrists) {
+  for (int h = 0; h < 2; ++h) {
     simulator::ScenePerson person;
-    person.frame = wrist;
+    person.frame = kWrists[h];
     person.stiffness = 300;
     person.damping = 30;
     person.start = kHold;
-    // Still while the robot starts; then walking the robot's 0.6 m, 6 cm more, as its CoM goes
-    // (the first swing begins 2 s after the walk is sent, the last foot lands 4 s later).
-    person.waypoints = {{2.3, Eigen::Vector3d::Zero()}, {6.8, Eigen::Vector3d(0.6 + kLead, 0, 0)}};
+    for (double t = step; t <= seconds + 1e-9; t += step) person.waypoints.push_back({t, displacement(h, t)});
     scene.persons.push_back(person);
   }
-  Simulation simulation(scene);
-  simulator::SimulatedRobotIo io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}});
-  openhrp::SotController controller(io);
-  controller.interpreter().setLoopHoldLimit(std::chrono::milliseconds(100));
-  std::mutex mutex;
-  simulator::ControlLoop loop(simulation, mutex, &controller, &io);
-  graph::Engine& engine = controller.engine();
-  // Run between two ticks, as the coshell's commands are: posted, done by the next period.
-  const auto runText = [&](const std::string& text) {
-    std::future<std::string> done = engine.post([&, text] { return controller.interpreter().runText(text); });
-    while (done.wait_for(std::chrono::seconds(0)) != std::future_status::ready) loop.runPeriod();
-    done.get();
-  };
-  loop.start();
+  return scene;
+}
+
+Outcome walkWithPerson(bool compliant) {
+  // Still while the robot starts; then walking the robot's 0.6 m, 6 cm more, as its CoM goes
+  // (the first swing begins 2 s after the walk is sent, the last foot lands 4 s later).
+  SotInTheLoop run(sceneWithPerson(
+      [](int, double t) { return Eigen::Vector3d(std::clamp((t - 2.3) / 4.5, 0.0, 1.0) * (0.6 + kLead), 0, 0); }, 7.0,
+      0.5));
+  Simulation& simulation = run.simulation;
+  simulator::ControlLoop& loop = run.loop;
+  graph::Engine& engine = run.engine;
+  const auto runText = [&run](const std::string& text) { run.runText(text); };
   const Eigen::Vector3d startRight = simulation.framePose("RLEG_LINK5").translation();
   const Eigen::Vector3d startLeft = simulation.framePose("LLEG_LINK5").translation();
   Eigen::Vector3d restHands[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
@@ -128,7 +159,6 @@ Outcome walkWithPerson(bool compliant) {
   o.footError = std::max((rightNow - right.topRightCorner<3, 1>()).head<2>().norm(),
                          (leftNow - left.topRightCorner<3, 1>()).head<2>().norm());
   o.distance = (0.5 * (rightNow + leftNow - startRight - startLeft)).head<2>().norm();
-  loop.stop();
   std::printf(
       "%s arms: fell %d, finished %d, distance %.4f m, foot error %.4f m, max tilt %.4f rad, person's force max "
       "%.1f N (at %.2f s), at the end %.1f N, hands moved %.3f m forward in the waist frame\n",
