@@ -231,13 +231,14 @@ graph::Vector PatternGenerator::readPosition(graph::Time t) {
 }
 
 void PatternGenerator::startWalk(std::span<const RelativeStep> steps) {
-  planWalk(readPosition(engine().time()), steps);
+  planWalk(readPosition(engine().time()), steps, parameters_);
   invalidateOutputs();
 }
 
-void PatternGenerator::planWalk(const graph::Vector& q, std::span<const RelativeStep> steps) {
+void PatternGenerator::planWalk(const graph::Vector& q, std::span<const RelativeStep> steps,
+                                const WalkParameters& parameters) {
   try {
-    generator_->start(q, steps, parameters_);
+    generator_->start(q, steps, parameters);
   } catch (const std::exception& e) {
     throw graph::GraphError(name() + ": walk refused: " + e.what());
   }
@@ -259,6 +260,15 @@ RelativeStep PatternGenerator::supportTriple(const graph::Vector& q, Foot suppor
   const Eigen::Isometry3d& foot = support == Foot::Right ? right : left;
   const Eigen::Vector2d relative = Eigen::Rotation2Dd(q[5]).inverse() * (foot.translation().head<2>() - q.head<2>());
   return {relative.x(), relative.y(), 0};
+}
+
+WalkParameters PatternGenerator::onlineStart() const {
+  WalkParameters online = parameters_;
+  const GaitTiming& timing = parameters_.timing;
+  online.timing.initialHold = std::min(timing.initialHold, kOnlineInitialHold);
+  online.timing.initialDoubleSupport =
+      std::min(timing.initialDoubleSupport, timing.singleSupport + timing.doubleSupport);
+  return online;
 }
 
 WalkVelocity PatternGenerator::commandedVelocity(graph::Time t) {
@@ -286,7 +296,7 @@ void PatternGenerator::steer(graph::Time t) {
     std::vector<RelativeStep> steps{supportTriple(q, support)};
     const std::vector<RelativeStep> ahead = stepsFor(v, support, horizon, stepPeriod, parameters_.limits);
     steps.insert(steps.end(), ahead.begin(), ahead.end());
-    planWalk(q, steps);
+    planWalk(q, steps, onlineStart());
     return;
   }
   if (t < walkStart_) return;

@@ -197,9 +197,10 @@ TEST_F(VelocityWalkTest, ToTheRightTheRightFootLeadsAndTheFeetNeverCross) {
     const RelativeStep step = relative(landings[i - 1], landings[i]);
     EXPECT_EQ(stepInfeasibility(step, landings[i - 1].foot, limits), "") << "step " << i;
   }
-  // 0.16 m every two steps: 0.1 m/s.
-  const double speed = (landings.back().position.y() - landings[1].position.y()) /
-                       ((landings.back().tick - landings[1].tick) * engine.dt());
+  // 0.16 m every two steps: 0.1 m/s, between two landings of the same foot.
+  const Landing& first = landings[1];
+  const Landing& last = landings.back().foot == first.foot ? landings.back() : landings[landings.size() - 2];
+  const double speed = (last.position.y() - first.position.y()) / ((last.tick - first.tick) * engine.dt());
   EXPECT_NEAR(speed, -0.1, 0.1 * 0.15);
 }
 

@@ -66,7 +66,11 @@ class PatternGenerator final : public graph::Entity {
   bool walkingAt(graph::Time t) const;
   void startWalk(std::span<const RelativeStep> steps);
   // Plans a walk from q starting at the next tick, leaving the outputs to the caller.
-  void planWalk(const graph::Vector& q, std::span<const RelativeStep> steps);
+  void planWalk(const graph::Vector& q, std::span<const RelativeStep> steps, const WalkParameters& parameters);
+  // An on-line walk starts sooner than a planned one: its initial hold at most kOnlineInitialHold,
+  // its initial double support at most one step period.
+  static constexpr double kOnlineInitialHold = 0.4;
+  WalkParameters onlineStart() const;
   // :stop and :velocity off: on-line walking off, the walk ending at its next double support.
   void stopWalk();
   void addSteps(std::span<const RelativeStep> steps);
