@@ -4,6 +4,8 @@
 
 #include <sot/script/interpreter.hh>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <fstream>
@@ -17,14 +19,22 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxIncludeDepth = 64;
 // Lines one call may run, includes counted (this ends a chain of includes that multiplies
 // itself), and how long a call may hold a control loop: a command runs between two ticks, and
-// one that takes longer than this is stopped at the line it reached. Init scripts, run before a
-// loop owns the engine, have no time limit.
+// one that computes longer than this is stopped at the line it reached. Init scripts, run before
+// a loop owns the engine, have no time limit.
 constexpr long kMaxLinesPerCall = 20000;
 constexpr std::chrono::microseconds kMaxLoopHold{3000};
 constexpr std::uintmax_t kMaxScriptBytes = 64u << 20;
 // A client's script is read whole between two ticks while a loop ticks: of a command's size.
 constexpr std::uintmax_t kMaxClientScriptBytesInLoop = 256u << 10;
 constexpr std::size_t kMaxMessage = 2000;
+
+// The time the calling thread has computed: a command preempted by a busy machine is not the
+// command's doing, and stopping it half-way for that would leave half a script applied.
+std::chrono::nanoseconds threadCpuTime() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return std::chrono::seconds(now.tv_sec) + std::chrono::nanoseconds(now.tv_nsec);
+}
 
 std::string boundedMessage(const char* what) {
   const std::string_view message(what);
@@ -87,7 +97,7 @@ struct Interpreter::Impl {
                               " script lines in one command (includes counted): split it",
                           chain);
       }
-      if (holdsTheLoop && std::chrono::steady_clock::now() > loopDeadline) {
+      if (holdsTheLoop && threadCpuTime() > loopDeadline) {
         throw ScriptError("this command held the control loop for more than " + holdText() + ": stopped here; split it",
                           chain);
       }
@@ -129,7 +139,7 @@ struct Interpreter::Impl {
     if (!chain.empty()) return;
     linesRun = 0;
     holdsTheLoop = engine.loopOwned();
-    loopDeadline = std::chrono::steady_clock::now() + loopHold;
+    loopDeadline = threadCpuTime() + loopHold;
   }
 
   std::string holdText() const {
@@ -142,9 +152,9 @@ struct Interpreter::Impl {
   long linesRun = 0;
   bool holdsTheLoop = false;
   std::chrono::microseconds loopHold = kMaxLoopHold;
-  std::chrono::steady_clock::time_point loopDeadline;
-  std::vector<SourceLocation> chain;  // the lines being run, outermost first
-  std::vector<fs::path> files;        // the scripts being run, to refuse a recursive `run`
+  std::chrono::nanoseconds loopDeadline{0};  // of this thread's CPU time
+  std::vector<SourceLocation> chain;         // the lines being run, outermost first
+  std::vector<fs::path> files;               // the scripts being run, to refuse a recursive `run`
 };
 
 Interpreter::Interpreter(graph::Engine& engine) : engine_(engine), impl_(new Impl(engine)) {}

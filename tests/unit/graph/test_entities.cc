@@ -1,6 +1,9 @@
 // Entity classes for testing the engine and the script language without the robot plugins.
 #include <sot/graph/factory.hh>
 
+#include <chrono>
+#include <thread>
+
 namespace sot::test {
 
 // out = value; counts its computations. Declares a category of its own, as a plugin would.
@@ -71,6 +74,11 @@ class AllTypes final : public graph::Entity {
     addCommand("point", {{"ENTITY", graph::ArgKind::Entity}}, "make ref point at ENTITY",
                [this](const graph::CommandArgs& args) {
                  ref.set(graph::EntityRef{&args.entity(0)});
+                 return std::string();
+               });
+    addCommand("pause", {{"MS", graph::ArgKind::Number}}, "wait MS milliseconds without computing",
+               [](const graph::CommandArgs& args) {
+                 std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(args.number(0)));
                  return std::string();
                });
     addCommand("fail", {}, "always fails",

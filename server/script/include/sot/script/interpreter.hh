@@ -60,9 +60,9 @@ class Interpreter {
   // Runs a script file (relative `run FILE` inside it resolve against its folder).
   std::string runFile(const std::string& path);
 
-  // How long one call may hold a running control loop (3 ms by default): past it, the call stops
-  // at the next line with a ScriptError asking to split it. For a harness that drives the loop
-  // from its own thread on a machine loaded by other work, not for clients.
+  // How long one call may compute while it holds a running control loop (3 ms of the thread's CPU
+  // time by default: time the machine gave to other work does not count): past it, the call stops
+  // at the next line with a ScriptError asking to split it.
   void setLoopHoldLimit(std::chrono::microseconds limit);
 
   // Completions of the last word of `line` (builtins, entity names, ENTITY.signal, ENTITY.command).
