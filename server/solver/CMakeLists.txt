@@ -5,6 +5,7 @@ sot_library(sot_solver
     src/solve_report.cc
     src/solver_input_error.cc
     src/weighted_stack.cc
+    src/upper_cholesky.cc
     src/damped_least_squares.cc
     src/damped_triangle.cc
     src/full_column_rank_least_squares.cc

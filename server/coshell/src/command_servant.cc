@@ -1,14 +1,15 @@
 #include "command_servant.hh"
 
 #include <sot/coshell/coshell_entity.hh>
+#include <sot/graph/pool.hh>
 #include <sot/graph/value_text.hh>
 
 #include <omniORB4/callHandle.h>
 
-#include <cctype>
 #include <cstring>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string_view>
 
 namespace sot::coshell {
@@ -37,31 +38,18 @@ bool isOneLine(const std::string& text) {
   return newline == std::string::npos || newline + 1 == text.size();
 }
 
-// "E.SIG" when `text` is exactly `get E.SIG` (one line, blanks around the words, no comment, no
-// quotes): the one command answered from the tick's copy without going through the loop.
+// ENTITY.SIGNAL when `text` is one line of exactly `get ENTITY.SIGNAL` (two names): the one command
+// answered from the tick's copy without going through the loop, when the tick copies that signal.
 std::optional<std::string> plainGet(const std::string& text) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  std::size_t at = 0;
-  while (at < text.size() && blank(text[at])) ++at;
-  if (text.compare(at, 4, "get ") != 0 && text.compare(at, 4, "get\t") != 0) return std::nullopt;
-  at += 4;
-  while (at < text.size() && blank(text[at])) ++at;
-  std::size_t end = at;
-  bool dot = false;
-  for (; end < text.size(); ++end) {
-    const char c = text[end];
-    if (c == '.') {
-      if (dot || end == at) return std::nullopt;
-      dot = true;
-    } else if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
-      break;
-    }
-  }
-  if (!dot || text[end - 1] == '.') return std::nullopt;
-  std::size_t rest = end;
-  while (rest < text.size() && blank(text[rest])) ++rest;
-  if (rest < text.size() && !(text[rest] == '\n' && rest + 1 == text.size())) return std::nullopt;
-  return text.substr(at, end - at);
+  if (!isOneLine(text)) return std::nullopt;
+  std::istringstream words(text);
+  std::string verb, path, more;
+  if (!(words >> verb >> path) || verb != "get" || (words >> more)) return std::nullopt;
+  const std::size_t dot = path.find('.');
+  if (dot == std::string::npos || !graph::isValidEntityName(std::string_view(path).substr(0, dot)) ||
+      !graph::isValidEntityName(std::string_view(path).substr(dot + 1)))
+    return std::nullopt;
+  return path;
 }
 
 // A one-line command needs no "<coshell>:1: " in front of its error; a script sent whole does.

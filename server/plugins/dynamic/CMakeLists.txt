@@ -3,5 +3,5 @@ sot_plugin(sot-dynamic
   SOURCES
     src/dynamic.cc
     src/operational_point.cc
-  LIBS Sot::sot_model)
+  LIBS Sot::sot_model Sot::sot_solver)
 target_include_directories(sot-dynamic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -30,9 +30,8 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
     thresholds_.resize(maxLevels);
     offsets_.resize(maxLevels + 1, 0);
   }
-  if (cholesky_.rows() != dofCount) {
-    reversedWeight_.setIdentity(dofCount, dofCount);
-    cholesky_.compute(reversedWeight_);  // sizes its storage now rather than in `load`
+  if (weightFactor_.rows() != dofCount) {
+    cholesky_.compute(Eigen::MatrixXd::Identity(dofCount, dofCount), weightFactor_);  // sizes its storage now
   }
 }
 
@@ -51,29 +50,27 @@ void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
     throw SolverInputError(Reason::NotFinite, index, "desired rate has a NaN or infinite entry");
 }
 
-void WeightedStack::checkWeight(const Eigen::MatrixXd& weight) {
-  if (weight.rows() != dofCount_ || weight.cols() != dofCount_)
+void WeightedStack::checkSquare(const Eigen::MatrixXd& matrix, const char* what) const {
+  if (matrix.rows() != dofCount_ || matrix.cols() != dofCount_)
     throw SolverInputError(Reason::WrongSize, -1,
-                           "weight is " + sizeText(weight.rows(), weight.cols()) + " but the solver has " +
-                               std::to_string(dofCount_) + " degrees of freedom (expected " +
+                           std::string(what) + " is " + sizeText(matrix.rows(), matrix.cols()) +
+                               " but the solver has " + std::to_string(dofCount_) + " degrees of freedom (expected " +
                                sizeText(dofCount_, dofCount_) + ")");
-  if (!weight.allFinite()) throw SolverInputError(Reason::NotFinite, -1, "weight has a NaN or infinite entry");
+  if (!matrix.allFinite())
+    throw SolverInputError(Reason::NotFinite, -1, std::string(what) + " has a NaN or infinite entry");
+}
+
+void WeightedStack::factorWeight(const Eigen::MatrixXd& weight) {
+  checkSquare(weight, "weight");
   const double scale = weight.cwiseAbs().maxCoeff();
   if ((weight - weight.transpose()).cwiseAbs().maxCoeff() > kSymmetryTolerance * scale)
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not symmetric");
-  reversedWeight_ = weight.reverse();
-  cholesky_.compute(reversedWeight_);
-  if (cholesky_.info() != Eigen::Success)
+  if (!cholesky_.compute(weight, weightFactor_))
     throw SolverInputError(Reason::NotPositiveDefinite, -1, "weight is not positive definite");
 }
 
 void WeightedStack::checkWeightFactor(const Eigen::MatrixXd& factor) const {
-  if (factor.rows() != dofCount_ || factor.cols() != dofCount_)
-    throw SolverInputError(Reason::WrongSize, -1,
-                           "weight factor is " + sizeText(factor.rows(), factor.cols()) + " but the solver has " +
-                               std::to_string(dofCount_) + " degrees of freedom (expected " +
-                               sizeText(dofCount_, dofCount_) + ")");
-  if (!factor.allFinite()) throw SolverInputError(Reason::NotFinite, -1, "weight factor has a NaN or infinite entry");
+  checkSquare(factor, "weight factor");
   if (!(factor.diagonal().array() > 0).all())
     throw SolverInputError(Reason::NotPositiveDefinite, -1,
                            "weight factor is not a Cholesky factor (a diagonal entry is not positive)");
@@ -95,12 +92,13 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     checkLevel(static_cast<int>(i), levels[i]);
     totalRows += levels[i].jacobian.rows();
   }
-  weighted_ = weight != nullptr || weightFactor != nullptr;
-  factor_ = weightFactor;
+  factor_ = nullptr;
   if (weightFactor) {
     checkWeightFactor(*weightFactor);
+    factor_ = weightFactor;
   } else if (weight) {
-    checkWeight(*weight);
+    factorWeight(*weight);
+    factor_ = &weightFactor_;
   }
 
   if (totalRows > jacobians_.rows() || levels.size() > thresholds_.size()) grow(levels);
@@ -115,11 +113,6 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
   if (factor_) {
     // J̃ Mᵀ = J, Mᵀ lower triangular.
     factor_->triangularView<Eigen::Upper>().transpose().solveInPlace<Eigen::OnTheRight>(jacobians_.topRows(totalRows));
-  } else if (weighted_) {
-    auto stacked = jacobians_.topRows(totalRows);
-    stacked.rowwise().reverseInPlace();
-    cholesky_.matrixU().solveInPlace<Eigen::OnTheRight>(stacked);
-    stacked.rowwise().reverseInPlace();
   }
   for (int i = 0; i < levelCount_; ++i) {
     // The norm is needed anyway; only when it is not finite is the input searched for a NaN.
@@ -131,14 +124,7 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
 }
 
 void WeightedStack::toJointVelocity(Eigen::VectorXd& velocity) const {
-  if (!weighted_) return;
-  if (factor_) {
-    factor_->triangularView<Eigen::Upper>().transpose().solveInPlace(velocity);
-    return;
-  }
-  velocity.reverseInPlace();
-  cholesky_.matrixU().solveInPlace(velocity);
-  velocity.reverseInPlace();
+  if (factor_) factor_->triangularView<Eigen::Upper>().transpose().solveInPlace(velocity);
 }
 
 }  // namespace sot::solver

@@ -1,20 +1,19 @@
 // The validated stack after the change of variable by the weight (private to the solver).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <span>
 #include <vector>
 
 #include <sot/solver/task_level.hh>
+#include <sot/solver/upper_cholesky.hh>
 
 namespace sot::solver {
 
 /// The stack after validation and the change of variable u = Mᵀq̇, W = M Mᵀ: the Jacobians
 /// J̃_i = J_i M⁻ᵀ one under the other, so that minimising ‖u‖ minimises ‖q̇‖_W.
-/// M is the upper triangular Cholesky factor (the usual one of W with its order reversed):
-/// M⁻ᵀ is then lower triangular and J̃_i keeps the trailing zeros of J_i, which the
-/// hierarchical solver's reflectors skip.
+/// M is W's upper Cholesky factor (upper_cholesky.hh): M⁻ᵀ is lower triangular and J̃_i keeps
+/// the trailing zeros of J_i, which the hierarchical solver's reflectors skip.
 class WeightedStack {
  public:
   void reserve(int dofCount, int maxRowsPerLevel, int maxLevels);
@@ -41,16 +40,17 @@ class WeightedStack {
 
  private:
   void checkLevel(int index, const TaskLevel& level) const;
-  void checkWeight(const Eigen::MatrixXd& weight);
+  // Checks that `matrix` (named `what` in the errors) is n x n and finite.
+  void checkSquare(const Eigen::MatrixXd& matrix, const char* what) const;
+  void factorWeight(const Eigen::MatrixXd& weight);
   void checkWeightFactor(const Eigen::MatrixXd& factor) const;
   void grow(std::span<const TaskLevel> levels);
 
   int dofCount_ = 0;
   int levelCount_ = 0;
-  bool weighted_ = false;
-  Eigen::MatrixXd reversedWeight_;           // P W P, P the order-reversing permutation
-  Eigen::LLT<Eigen::MatrixXd> cholesky_;     // of P W P = L Lᵀ, so that M = P L P
-  const Eigen::MatrixXd* factor_ = nullptr;  // M itself when the caller gave it (during a solve)
+  UpperCholesky cholesky_;
+  Eigen::MatrixXd weightFactor_;             // M, when the caller gave W
+  const Eigen::MatrixXd* factor_ = nullptr;  // M during a solve: the caller's or weightFactor_; none: W = I
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;
   std::vector<int> offsets_{0};

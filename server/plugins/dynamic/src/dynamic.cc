@@ -90,13 +90,9 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
       .dependsOn(position);
   inertiaCholesky
       .computeWith([this](graph::Matrix& U, graph::Time t) {
-        reversedInertia_ = inertia(t).reverse();
-        inertiaFactor_.compute(reversedInertia_);
-        if (inertiaFactor_.info() != Eigen::Success) {
+        if (!inertiaFactor_.compute(inertia(t), U)) {
           throw graph::GraphError(inertiaCholesky.path() + ": A is not positive definite");
         }
-        U = inertiaFactor_.matrixL();
-        U.reverseInPlace();
       })
       .dependsOn(inertia);
   gravity

@@ -102,14 +102,7 @@ void TaskForce::clearCalibration() {
 }
 
 void TaskForce::reset() {
-  velocity_.setZero();
-  previous_.setZero();
-  offsetTaken_.setZero();
-  offsetTakenBefore_.setZero();
-  offsetRate_.setZero();
-  offsetRateBefore_.setZero();
-  target_.setZero();
-  targetBefore_.setZero();
+  state_ = before_ = StepState{};
   stepTime_ = kNever;
   task.invalidate();
 }
@@ -118,8 +111,7 @@ void TaskForce::fail(const std::string& what, graph::Time t) {
   if (failedTicks_ == 0 || failureTime_ != t) ++failedTicks_;  // once per tick, whichever output saw it
   failure_ = what;
   failureTime_ = t;
-  velocity_.setZero();
-  previous_.setZero();
+  state_ = before_ = StepState{};
   stepTime_ = kNever;
   throw graph::GraphError(what);
 }
@@ -248,23 +240,17 @@ void TaskForce::computeVelocity(graph::Vector& velocity, graph::Time t) {
   // One step per tick: a recomputation within the tick redoes it; after a gap (the task was out
   // of the stack, or a tick failed) the contact starts again from rest.
   if (t == stepTime_) {
-    velocity_ = previous_;
-    offsetTaken_ = offsetTakenBefore_;
-    offsetRate_ = offsetRateBefore_;
-    target_ = targetBefore_;
+    state_ = before_;
   } else {
     stepRestarted_ = stepTime_ == kNever || t != stepTime_ + 1;
   }
   const bool restart = stepRestarted_;
-  if (restart) velocity_.setZero();
-  previous_ = velocity_;
-  offsetTakenBefore_ = offsetTaken_;
-  offsetRateBefore_ = offsetRate_;
-  targetBefore_ = target_;
+  if (restart) state_.velocity.setZero();
+  before_ = state_;
   const Vector6 operatorVelocity = offsetVelocity(t, restart, maxLinear, maxAngular);
-  velocity_ = admittanceStep(inverseLambda, B, wrench, velocity_, engine().dt());
-  saturated_ = saturate(velocity_, maxLinear, maxAngular);
-  Vector6 total = velocity_ + operatorVelocity;
+  state_.velocity = admittanceStep(inverseLambda, B, wrench, state_.velocity, engine().dt());
+  saturated_ = saturate(state_.velocity, maxLinear, maxAngular);
+  Vector6 total = state_.velocity + operatorVelocity;
   if (carrier.isPlugged() || carrier.hasValue()) total.head<3>() += carrierCorrection(t, restart, total);
   saturate(total, maxLinear, maxAngular);
   stepTime_ = t;
@@ -278,16 +264,17 @@ Eigen::Vector3d TaskForce::carrierCorrection(graph::Time t, bool restart, const 
   if (!frame.allFinite()) throw graph::GraphError(carrier.path() + ": has a NaN or infinite entry");
   const Eigen::Matrix3d R = frame.topLeftCorner<3, 3>();
   const Eigen::Vector3d relative = R.transpose() * (position(t).topRightCorner<3, 1>() - frame.topRightCorner<3, 1>());
-  if (restart) target_ = relative;
+  Eigen::Vector3d& target = state_.target;
+  if (restart) target = relative;
   // What the SOT could not realize (its damping, a joint limit) is asked again, up to 2 cm: a
   // hand held back longer is not thrown when it is let go.
   constexpr double kMaxLag = 0.02;
-  Eigen::Vector3d lag = target_ - relative;
+  Eigen::Vector3d lag = target - relative;
   if (lag.norm() > kMaxLag) {
     lag *= kMaxLag / lag.norm();
-    target_ = relative + lag;
+    target = relative + lag;
   }
-  target_ += R.transpose() * asked.head<3>() * engine().dt();
+  target += R.transpose() * asked.head<3>() * engine().dt();
   return R * (gain * lag);
 }
 
@@ -302,18 +289,19 @@ Vector6 TaskForce::offsetVelocity(graph::Time t, bool restart, double maxLinear,
   Vector6 wanted = Vector6::Zero();
   wanted.head(given.size()) = given;
   if (restart) {
-    offsetTaken_ = wanted;
-    offsetRate_.setZero();
+    state_.offsetTaken = wanted;
+    state_.offsetRate.setZero();
     return Vector6::Zero();
   }
   // A critically damped follower: an operator writing at 50 Hz moves r with a continuous
   // velocity (steps of it would shake the hand, and its sensor would read the hand's inertia).
   const double dt = engine().dt();
   const double w = 1.0 / smoothing;
-  offsetRate_ += dt * (w * w * (wanted - offsetTaken_) - 2 * w * offsetRate_);
-  saturate(offsetRate_, maxLinear, maxAngular);
-  offsetTaken_ += dt * offsetRate_;
-  return offsetRate_;
+  Vector6& rate = state_.offsetRate;
+  rate += dt * (w * w * (wanted - state_.offsetTaken) - 2 * w * rate);
+  saturate(rate, maxLinear, maxAngular);
+  state_.offsetTaken += dt * rate;
+  return rate;
 }
 
 std::string TaskForce::statusText() const {
@@ -327,7 +315,8 @@ std::string TaskForce::statusText() const {
     const graph::Vector& f = error.cached();
     text = "ok at tick " + std::to_string(task.lastComputed()) + ": " +
            format("|f| = %.4g N, |τ| = %.4g N·m", f.head<3>().norm(), f.tail<3>().norm()) +
-           format(", |v*| = %.4g m/s, |ω*| = %.4g rad/s", velocity_.head<3>().norm(), velocity_.tail<3>().norm()) +
+           format(", |v*| = %.4g m/s, |ω*| = %.4g rad/s", state_.velocity.head<3>().norm(),
+                  state_.velocity.tail<3>().norm()) +
            (saturated_ ? " (saturated)\n" : "\n");
   }
   if (bias_.calibrated()) {

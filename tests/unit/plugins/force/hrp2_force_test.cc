@@ -191,30 +191,29 @@ TEST(Hrp2Force, TheSotWeightedByTheFactorGivesTheSameVelocities) {
   EXPECT_LT((qdot - expected).cwiseAbs().maxCoeff(), 1e-9);
 }
 
-TEST(Hrp2Force, AWeightFactorThatIsNotOneIsRefused) {
+// A factor with a negative diagonal, then one of the wrong size, set where `factorOf` says: the
+// SOT's control fails each time with the message that names it.
+void expectBadFactorsRefused(graph::Input<graph::Matrix>& (*factorOf)(Hrp2ForceStack&), const std::string& notAFactor,
+                             const std::string& wrongSize) {
   graph::Engine engine;
   Hrp2ForceStack stack(engine, halfSitting());
   stack.push(Eigen::Vector3d(5, 0, 0));
-  stack.sot.weightCholesky.set(graph::Matrix::Identity(36, 36) * -1.0);
+  factorOf(stack).set(graph::Matrix::Identity(36, 36) * -1.0);
   stack.sot.control(1);
-  EXPECT_NE(stack.sot.failure().find("weight factor is not a Cholesky factor"), std::string::npos)
-      << stack.sot.failure();
-  stack.sot.weightCholesky.set(graph::Matrix::Identity(3, 3));
+  EXPECT_NE(stack.sot.failure().find(notAFactor), std::string::npos) << stack.sot.failure();
+  factorOf(stack).set(graph::Matrix::Identity(3, 3));
   stack.sot.control(2);
-  EXPECT_NE(stack.sot.failure().find("weight factor is 3x3"), std::string::npos) << stack.sot.failure();
+  EXPECT_NE(stack.sot.failure().find(wrongSize), std::string::npos) << stack.sot.failure();
+}
+
+TEST(Hrp2Force, AWeightFactorThatIsNotOneIsRefused) {
+  expectBadFactorsRefused([](Hrp2ForceStack& s) -> graph::Input<graph::Matrix>& { return s.sot.weightCholesky; },
+                          "weight factor is not a Cholesky factor", "weight factor is 3x3");
 }
 
 TEST(Hrp2Force, AFactorThatIsNotOneIsRefused) {
-  graph::Engine engine;
-  Hrp2ForceStack stack(engine, halfSitting());
-  stack.push(Eigen::Vector3d(5, 0, 0));
-  stack.taskForce.inertiaCholesky.set(graph::Matrix::Identity(36, 36) * -1.0);
-  stack.sot.control(1);
-  EXPECT_NE(stack.sot.failure().find("taskForce.inertiaCholesky: not a Cholesky factor"), std::string::npos)
-      << stack.sot.failure();
-  stack.taskForce.inertiaCholesky.set(graph::Matrix::Identity(3, 3));
-  stack.sot.control(2);
-  EXPECT_NE(stack.sot.failure().find("expected 36x36"), std::string::npos) << stack.sot.failure();
+  expectBadFactorsRefused([](Hrp2ForceStack& s) -> graph::Input<graph::Matrix>& { return s.taskForce.inertiaCholesky; },
+                          "taskForce.inertiaCholesky: not a Cholesky factor", "expected 36x36");
 }
 
 TEST(Hrp2Force, JacobianIsTheWristsWorldJacobianAndTheTickAllocatesNothing) {

@@ -15,7 +15,7 @@
 
 #include <sot/graph/entity.hh>
 
-#include <Eigen/Cholesky>
+#include <sot/solver/upper_cholesky.hh>
 
 #include <memory>
 #include <string>
@@ -78,8 +78,7 @@ class Dynamic final : public graph::Entity {
                                        "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;
-  graph::Matrix reversedInertia_;            // P A P, P the order-reversing permutation
-  Eigen::LLT<graph::Matrix> inertiaFactor_;  // of P A P = L Lᵀ: U = P L P
+  solver::UpperCholesky inertiaFactor_;
   std::vector<std::unique_ptr<OperationalPoint>> opPoints_;
   Computations computations_;
 };

@@ -108,18 +108,17 @@ class TaskForce : public core::Task {
 
   JacobianFrame frame_ = JacobianFrame::Local;
   SensorBias bias_;
-  // ṙ* after the last step, and before it: a second computation in the same tick redoes that
-  // step from `previous_` instead of integrating twice.
-  Vector6 velocity_ = Vector6::Zero();
-  Vector6 previous_ = Vector6::Zero();
-  // How much of `offset` r has been moved by, after the last step and before it.
-  Vector6 offsetTaken_ = Vector6::Zero();
-  Vector6 offsetTakenBefore_ = Vector6::Zero();
-  Vector6 offsetRate_ = Vector6::Zero();  // and its rate of change
-  Vector6 offsetRateBefore_ = Vector6::Zero();
-  // With a carrier: where r should be relative to it (its axes), after the last step and before.
-  Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d targetBefore_ = Eigen::Vector3d::Zero();
+  // What a step integrates: ṙ*, how much of `offset` r has been moved by and at what rate, and
+  // (with a carrier) where r should be relative to it, in its axes. `state_` is after the last
+  // step, `before_` before it: a second computation in the same tick redoes the step from
+  // `before_` instead of integrating twice.
+  struct StepState {
+    Vector6 velocity = Vector6::Zero();
+    Vector6 offsetTaken = Vector6::Zero();
+    Vector6 offsetRate = Vector6::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  };
+  StepState state_, before_;
   graph::Time stepTime_;
   bool stepRestarted_ = true;  // the step at stepTime_ started from rest
   Eigen::LLT<graph::Matrix> inertiaFactor_;
