@@ -35,6 +35,9 @@ class ExternalLoads {
   // Force the person holding `frame` applied in the last step (zero if nobody holds it).
   Eigen::Vector3d personForce(const std::string& frame) const;
   std::optional<double> personHoldStart(const std::string& frame) const;
+  // The frames the persons hold, in scene order, and the anchor of the person holding one.
+  std::vector<std::string> personFrames() const;
+  std::optional<Eigen::Vector3d> personAnchor(const std::string& frame) const;
 
   // Replaces the multibody's external forces by those at `time`; expired wrenches are dropped.
   void apply(RobotBody& body, double time);

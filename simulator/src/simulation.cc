@@ -223,6 +223,15 @@ std::optional<double> Simulation::personHoldStart(const std::string& frame) cons
   return impl_->loads.personHoldStart(frame);
 }
 
+std::vector<Simulation::PersonReading> Simulation::persons() const {
+  std::vector<PersonReading> readings;
+  for (const std::string& frame : impl_->loads.personFrames()) {
+    readings.push_back(
+        {frame, impl_->loads.personAnchor(frame), framePose(frame).translation(), impl_->loads.personForce(frame)});
+  }
+  return readings;
+}
+
 double waistTilt(const SensorState& sensors) {
   return std::acos(std::clamp(std::cos(sensors.basePose[3]) * std::cos(sensors.basePose[4]), -1.0, 1.0));
 }

@@ -71,7 +71,11 @@ int run(const po::variables_map& arguments) {
     controller = server->remoteController(arguments["remote-controller"].as<std::string>());
   }
   std::optional<CsvLog> log;
-  if (arguments.count("log")) log.emplace(arguments["log"].as<std::string>(), simulation.jointNames());
+  if (arguments.count("log")) {
+    std::vector<std::string> personFrames;
+    for (const ScenePerson& person : scene.persons) personFrames.push_back(person.frame);
+    log.emplace(arguments["log"].as<std::string>(), simulation.jointNames(), personFrames);
+  }
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -86,13 +90,13 @@ int run(const po::variables_map& arguments) {
   const Clock::time_point wallStart = Clock::now();
   try {
     loop.start();
-    if (log) log->write(simulation.sensors(), simulation.contactSolve());
+    if (log) log->write(simulation.sensors(), simulation.contactSolve(), simulation.persons());
     Clock::time_point deadline = wallStart;
     std::vector<std::string> awaitedPersons;
     for (const ScenePerson& person : scene.persons) awaitedPersons.push_back(person.frame);
     while (!stopRequested && simulation.time() < duration - 1e-9) {
       loop.runPeriod();
-      if (log) log->write(simulation.sensors(), simulation.contactSolve());
+      if (log) log->write(simulation.sensors(), simulation.contactSolve(), simulation.persons());
       std::erase_if(awaitedPersons, [&](const std::string& frame) {
         const std::optional<double> since = simulation.personHoldStart(frame);
         if (since) {

@@ -59,6 +59,9 @@ class PoolEntity final : public Entity {
           return text;
         },
         Effect::Reads);
+    addCommand(
+        "graph", {}, "the graph as Graphviz dot", [&pool](const CommandArgs&) { return pool.graphviz(); },
+        Effect::Reads);
     addCommand("writegraph", {{"FILE", ArgKind::Text}}, "write the graph as Graphviz dot to FILE",
                [&pool](const CommandArgs& args) {
                  pool.engine().checkWrite(args.text(0), "pool.writegraph");

@@ -206,4 +206,27 @@ void DynamicsSimulatorServant::setPersonTarget(const char* frameName, const Open
   simulation_.setPersonTarget(frameName, Eigen::Vector3d(anchor[0], anchor[1], anchor[2]));
 }
 
+OpenHRP::PersonStateSequence* DynamicsSimulatorServant::getPersons() {
+  std::vector<Simulation::PersonReading> readings;
+  {
+    const std::lock_guard lock(mutex_);
+    readings = simulation_.persons();
+  }
+  auto* persons = new OpenHRP::PersonStateSequence;
+  persons->length(static_cast<CORBA::ULong>(readings.size()));
+  for (CORBA::ULong i = 0; i < readings.size(); ++i) {
+    const Simulation::PersonReading& reading = readings[i];
+    OpenHRP::PersonState& person = (*persons)[i];
+    person.frame = reading.frame.c_str();
+    person.holding = reading.hand.has_value();
+    const Eigen::Vector3d hand = reading.hand.value_or(reading.held);
+    for (int k = 0; k < 3; ++k) {
+      person.hand[k] = hand[k];
+      person.held[k] = reading.held[k];
+      person.force[k] = reading.force[k];
+    }
+  }
+  return persons;
+}
+
 }  // namespace sot::simulator::corba

@@ -31,6 +31,7 @@ class DynamicsSimulatorServant final : public POA_OpenHRP::DynamicsSimulator {
                          CORBA::Double duration) override;
   void setPersonEnabled(const char* frameName, CORBA::Boolean enabled) override;
   void setPersonTarget(const char* frameName, const OpenHRP::DblArray3 anchor) override;
+  OpenHRP::PersonStateSequence* getPersons() override;
 
  private:
   void checkCharacter(const char* characterName) const;

@@ -188,7 +188,20 @@ TEST_F(RemoteControllerTest, TheDynamicsSimulatorAnswersAClient) {
   while (dynamics->currentTime() < held + 0.5) std::this_thread::sleep_for(50ms);
   dynamics->getCharacterSensorValues("hrp2", "LARM_FORCE_SENSOR", leftDuring.out());
   EXPECT_NEAR(distance(leftBefore.in(), leftDuring.in()), 20.0, 1.5);
+  // What an observer sees of that person: the hand 2 cm above the wrist it holds, pulling up.
+  OpenHRP::PersonStateSequence_var persons = dynamics->getPersons();
+  ASSERT_EQ(persons->length(), 1u);
+  EXPECT_STREQ(persons[0].frame.in(), "LARM_FORCE_SENSOR");
+  EXPECT_TRUE(persons[0].holding);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(persons[0].hand[k], above[k]);
+  EXPECT_NEAR(persons[0].held[2], wrist[2], 0.02);
+  EXPECT_GT(persons[0].force[2], 10.0);
+  EXPECT_NEAR(persons[0].force[2], 1000.0 * (above[2] - persons[0].held[2]), 3.0);
   dynamics->setPersonEnabled("LARM_FORCE_SENSOR", false);
+  while (dynamics->currentTime() < held + 0.6) std::this_thread::sleep_for(50ms);
+  persons = dynamics->getPersons();
+  ASSERT_EQ(persons->length(), 1u);
+  EXPECT_FALSE(persons[0].holding);
 
   OpenHRP::WorldState_var world;
   dynamics->getWorldState(world.out());

@@ -140,6 +140,7 @@ TEST_F(PoolTest, WritegraphIsAcceptedByDot) {
   // Each node in the colour its plugin's category declares, black without one.
   EXPECT_NE(dot.find("\"src\" [label=\"src\\nVectorSource\", color=\"orange\"]"), std::string::npos) << dot;
   EXPECT_NE(dot.find("\"sum\" [label=\"sum\\nVectorSum\", color=black]"), std::string::npos) << dot;
+  EXPECT_EQ(pool.get("pool").runCommand("graph", std::vector<std::string>{}), dot);
   const std::string png = (dir / "g.png").string();
   ASSERT_EQ(std::system(("dot -Tpng -o " + png + " " + file[0]).c_str()), 0);
   EXPECT_GT(std::filesystem::file_size(png), 100u);

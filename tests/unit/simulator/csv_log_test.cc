@@ -58,6 +58,37 @@ TEST(CsvLogTest, WritesAHeaderThenOneRowPerState) {
   EXPECT_EQ(std::stod(values[35]), 3.0);
 }
 
+TEST(CsvLogTest, WritesThePersonsOfTheSceneByHeldFrame) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("sot_csv_persons_" + std::to_string(::getpid()) + ".csv")).string();
+  {
+    CsvLog log(path, {"A"}, {"RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR"});
+    SensorState state;
+    state.jointPositions = {0.5};
+    // The left one is not in the readings (nobody holds it): it is written as not holding.
+    log.write(state, ContactSolveStatistics{},
+              {{"RARM_FORCE_SENSOR", Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6), Eigen::Vector3d(7, 8, 9)}});
+  }
+  std::ifstream file(path);
+  std::string header, row;
+  std::getline(file, header);
+  std::getline(file, row);
+  std::filesystem::remove(path);
+  const std::vector<std::string> names = split(header), values = split(row);
+  const std::size_t first = 1 + 6 + 1 + 24 + 4;
+  ASSERT_EQ(names.size(), first + 2 * 10);
+  ASSERT_EQ(values.size(), names.size());
+  EXPECT_EQ(names[first], "person_RARM_FORCE_SENSOR_holding");
+  EXPECT_EQ(names[first + 1], "person_RARM_FORCE_SENSOR_hand_x");
+  EXPECT_EQ(names[first + 6], "person_RARM_FORCE_SENSOR_held_z");
+  EXPECT_EQ(names[first + 10], "person_LARM_FORCE_SENSOR_holding");
+  EXPECT_EQ(std::stod(values[first]), 1.0);
+  EXPECT_EQ(std::stod(values[first + 2]), 2.0);
+  EXPECT_EQ(std::stod(values[first + 6]), 6.0);
+  EXPECT_EQ(std::stod(values[first + 9]), 9.0);
+  EXPECT_EQ(std::stod(values[first + 10]), 0.0);
+}
+
 TEST(CsvLogTest, AnUnwritablePathIsAnError) {
   EXPECT_THROW(CsvLog("/nonexistent/dir/log.csv", {}), std::runtime_error);
 }

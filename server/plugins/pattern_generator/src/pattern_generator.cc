@@ -150,6 +150,24 @@ PatternGenerator::PatternGenerator(const std::string& name) : graph::Entity(name
     v.resize(1);
     v[0] = walkingAt(t) ? 1.0 : 0.0;
   });
+  // Its size changes at each landing only, so walking on between landings allocates nothing.
+  footprints.computeWith([this](graph::Vector& v, graph::Time t) {
+    if (!walkingAt(t)) {
+      v.resize(0);
+      return;
+    }
+    const GaitSchedule& schedule = generator_->schedule();
+    const std::vector<Footprint>& prints = schedule.footprints();
+    const double k = sampleIndex(t);
+    std::size_t first = 1;
+    while (first < prints.size() && schedule.landing(static_cast<int>(first)) < k) ++first;
+    v.resize(static_cast<Eigen::Index>(4 * (prints.size() - first)));
+    for (std::size_t i = first; i < prints.size(); ++i) {
+      const auto row = static_cast<Eigen::Index>(4 * (i - first));
+      v.segment<4>(row) << prints[i].position.x(), prints[i].position.y(), prints[i].yaw,
+          prints[i].foot == Foot::Right ? 0.0 : 1.0;
+    }
+  });
 
   std::string parsecmdHelp;
   for (const ParsecmdCommand& command : parsecmdCommands()) {

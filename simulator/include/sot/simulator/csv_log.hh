@@ -1,6 +1,7 @@
 #pragma once
-// The --log CSV: time, waist pose, every joint by name, every force sensor's wrench, and how
-// well the period's contact solves converged.
+// The --log CSV: time, waist pose, every joint by name, every force sensor's wrench, how well
+// the period's contact solves converged, then for each person of the scene (by held frame F)
+// person_F_holding, its hand, the held point and its force (world): what sot-viewer replays.
 
 #include <fstream>
 #include <string>
@@ -14,11 +15,15 @@ namespace sot::simulator {
 class CsvLog {
  public:
   // Throws std::runtime_error if the file cannot be written.
-  CsvLog(const std::string& path, const std::vector<std::string>& jointNames);
-  void write(const SensorState& state, const ContactSolveStatistics& solve);
+  CsvLog(const std::string& path, const std::vector<std::string>& jointNames,
+         const std::vector<std::string>& personFrames = {});
+  // `persons` as Simulation::persons() gives them; a logged frame missing there is written as not held.
+  void write(const SensorState& state, const ContactSolveStatistics& solve,
+             const std::vector<Simulation::PersonReading>& persons = {});
 
  private:
   std::ofstream file_;
+  std::vector<std::string> personFrames_;
 };
 
 }  // namespace sot::simulator

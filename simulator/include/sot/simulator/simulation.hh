@@ -107,6 +107,12 @@ class Simulation {
   Eigen::Vector3d personForce(const std::string& frame) const;
   // When the person holding `frame` took hold (scene time); none before, or if nobody holds it.
   std::optional<double> personHoldStart(const std::string& frame) const;
+  struct PersonReading {
+    std::string frame;
+    std::optional<Eigen::Vector3d> hand;  // the spring's anchor, while the person holds the frame
+    Eigen::Vector3d held, force;          // the frame's origin, the force of the last step (world)
+  };
+  std::vector<PersonReading> persons() const;
 
  private:
   struct Impl;

@@ -139,6 +139,36 @@ TEST_F(PatternGeneratorTest, WalksFromStepseqUntilInprocessFalls) {
   EXPECT_EQ(error("parsecmd", ":stepheight 0.04"), "(no error)");  // not walking any more
 }
 
+// The plan a viewer draws: the footprints still to be landed, each x y θ side, fewer after each
+// landing, where the feet then stand.
+TEST_F(PatternGeneratorTest, FootprintsAreThoseNotYetLanded) {
+  EXPECT_EQ(read<graph::Vector>("footprints").size(), 0);
+  run("parsecmd", ":stepseq 0 -0.095 0 0.2 0.19 0 0.2 -0.19 0");
+  engine.tick();
+  const graph::Vector plan = read<graph::Vector>("footprints");
+  // Left at 0.2, right at 0.4, then the closing step brings the left beside it.
+  ASSERT_EQ(plan.size(), 12);
+  const double x0 = 0.00949046;
+  EXPECT_NEAR(plan[0], x0 + 0.2, 1e-6);
+  EXPECT_NEAR(plan[1], 0.095, 0.01);
+  EXPECT_EQ(plan[3], 1.0);
+  EXPECT_NEAR(plan[4], x0 + 0.4, 1e-6);
+  EXPECT_NEAR(plan[5], -0.095, 0.01);
+  EXPECT_EQ(plan[7], 0.0);
+  EXPECT_NEAR(plan[8], x0 + 0.4, 1e-6);
+  EXPECT_EQ(plan[11], 1.0);
+  for (int k : {2, 6, 10}) EXPECT_EQ(plan[k], 0.0);
+  std::vector<Eigen::Index> sizes{plan.size()};
+  while (inprocess() == 1.0) {
+    engine.tick();
+    const Eigen::Index size = read<graph::Vector>("footprints").size();
+    if (size != sizes.back()) sizes.push_back(size);
+  }
+  EXPECT_EQ(sizes, (std::vector<Eigen::Index>{12, 8, 4, 0}));
+  EXPECT_NEAR(read<graph::Homogeneous>("rightfootref")(0, 3), plan[4], 1e-6);
+  EXPECT_NEAR(read<graph::Homogeneous>("leftfootref")(0, 3), plan[8], 1e-6);
+}
+
 TEST_F(PatternGeneratorTest, AddStepStartsAWalkWhenStandingAndExtendsOneUnderWay) {
   run("addStep", "0.2 0.19 0");
   EXPECT_EQ(inprocess(), 1.0);

@@ -47,6 +47,8 @@ class PatternGenerator final : public graph::Entity {
   graph::Output<graph::Vector> zmpplan{this, "zmpplan", "multibody ZMP of jointref (3)"};
   graph::Output<int> contactphase{this, "contactphase", "0 double support, 1 left foot support, 2 right foot support"};
   graph::Output<graph::Vector> inprocess{this, "inprocess", "[1](1) while walking, [1](0) otherwise"};
+  graph::Output<graph::Vector> footprints{
+      this, "footprints", "the walk's footprints not yet landed: x y θ (rad) side (0 right, 1 left), 4 per footprint"};
 
   // Parses one parsecmd line (the words after `parsecmd`); throws GraphError naming the fault.
   std::string parseCommand(std::span<const std::string> words);
