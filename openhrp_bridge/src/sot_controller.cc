@@ -69,7 +69,10 @@ std::size_t PeriodTimes::over(double limitMicroseconds) const {
       std::count_if(microseconds.begin(), microseconds.end(), [&](float us) { return us > limitMicroseconds; }));
 }
 
-SotController::SotController(simulator::RobotIo& io) : io_(io) { times_.microseconds.reserve(kRecordedPeriods); }
+SotController::SotController(simulator::RobotIo& io) : io_(io) {
+  times_.microseconds.reserve(kRecordedPeriods);
+  times_.intervals.reserve(kRecordedPeriods);
+}
 
 SotController::~SotController() {
   if (loop_ || coshell_) stop();
@@ -146,7 +149,9 @@ void SotController::readSensors() {
 }
 
 void SotController::input() {
-  periodStart_ = std::chrono::steady_clock::now();
+  const auto now = std::chrono::steady_clock::now();
+  interval_ = times_.microseconds.empty() ? 0.0F : std::chrono::duration<float, std::micro>(now - periodStart_).count();
+  periodStart_ = now;
   readSensors();
 }
 
@@ -159,6 +164,7 @@ void SotController::output() {
   const auto elapsed = std::chrono::steady_clock::now() - periodStart_;
   if (times_.microseconds.size() < times_.microseconds.capacity()) {
     times_.microseconds.push_back(std::chrono::duration<float, std::micro>(elapsed).count());
+    times_.intervals.push_back(interval_);
   }
 }
 
@@ -182,7 +188,8 @@ void SotController::stop() {
     const std::string timing = option(io_, "timing");
     if (!timing.empty()) {
       std::ofstream out(timing);
-      for (float us : times_.microseconds) out << us << "\n";
+      for (std::size_t i = 0; i < times_.microseconds.size(); ++i)
+        out << times_.microseconds[i] << ' ' << times_.intervals[i] << '\n';
     }
   }
 }

@@ -56,12 +56,13 @@ class Reader {
 }  // namespace
 
 std::string encodeFrame(const RobotFrame& frame) {
-  std::size_t count = 10 + frame.joints.size() + frame.wrenches.size() + 1 + 10 * frame.persons.size();
+  std::size_t count = 11 + frame.joints.size() + frame.wrenches.size() + 1 + 10 * frame.persons.size();
   for (const SignalValue& signal : frame.signals) count += 1 + signal.value.size();
   Writer out(count);
   out.put(1);
   out.put(frame.time);
   out.put(frame.realTimeFactor);
+  out.put(frame.sampledAt);
   out.putAll(frame.waist);
   out.put(static_cast<double>(frame.joints.size()));
   out.putAll(frame.joints);
@@ -86,6 +87,7 @@ RobotFrame decodeFrame(std::string_view bytes, std::size_t jointCount, const std
   RobotFrame frame;
   frame.time = in.get();
   frame.realTimeFactor = in.get();
+  frame.sampledAt = in.get();
   for (double& value : frame.waist) value = in.get();
   if (in.count() != jointCount) throw std::invalid_argument("the frame's joint count differs from the hello's");
   frame.joints.resize(jointCount);

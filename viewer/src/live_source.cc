@@ -24,6 +24,10 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kRetryPeriod = std::chrono::seconds(1);
 constexpr auto kSlowReadPeriod = std::chrono::seconds(1);
 
+double wallClockMs() {
+  return std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
 struct Connection {
   bool connected = false;
   std::string message = "not yet reached";
@@ -90,6 +94,7 @@ struct LiveSource::Impl {
 
   // Throws CORBA::Exception when the simulator fails.
   void readSimulator(RobotFrame& frame) {
+    frame.sampledAt = wallClockMs();
     OpenHRP::SensorState_var state;
     simulator->getCharacterSensorState(character.c_str(), state.out());
     frame.time = state->time;

@@ -273,6 +273,8 @@ void ReplaySource::run(std::stop_token stop, WebServer& server) {
       }
       d.changed = d.watchedChanged = false;
       frame = d.frameAt(d.time, d.playing ? d.speed : 0.0);
+      frame.sampledAt =
+          std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
     }
     server.publishFrame(encodeFrame(frame));
     last = now;

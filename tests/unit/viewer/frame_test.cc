@@ -12,6 +12,7 @@ RobotFrame sampleFrame() {
   RobotFrame frame;
   frame.time = 1.25;
   frame.realTimeFactor = 0.98;
+  frame.sampledAt = 1.8e12;
   frame.waist = {0.1, 0.2, 0.65, 0.01, -0.02, 0.3};
   frame.joints = {0.5, -0.25, 1.5};
   for (int k = 0; k < 24; ++k) frame.wrenches[k] = k - 12;
@@ -30,29 +31,33 @@ TEST(ViewerFrameTest, TheLayoutIsTheDocumentedOne) {
   ASSERT_EQ(bytes.size() % 8, 0u);
   std::vector<double> values(bytes.size() / 8);
   std::memcpy(values.data(), bytes.data(), bytes.size());
-  // kind, time, factor, waist (6), J, joints (3), wrenches (24), P, persons (2 × 10), signals (1 + 3, 1 + 0)
-  ASSERT_EQ(values.size(), 3u + 6 + 1 + 3 + 24 + 1 + 20 + 4 + 1);
+  // kind, time, factor, sampled, waist (6), J, joints (3), wrenches (24), P, persons (2 × 10),
+  // signals (1 + 3, 1 + 0)
+  ASSERT_EQ(values.size(), 4u + 6 + 1 + 3 + 24 + 1 + 20 + 4 + 1);
   EXPECT_EQ(values[0], 1.0);
   EXPECT_EQ(values[1], 1.25);
-  EXPECT_EQ(values[5], 0.65);
-  EXPECT_EQ(values[8], 0.3);
-  EXPECT_EQ(values[9], 3.0);
-  EXPECT_EQ(values[11], -0.25);
-  EXPECT_EQ(values[13], -12.0);
-  EXPECT_EQ(values[13 + 23], 11.0);
-  EXPECT_EQ(values[37], 2.0);
-  EXPECT_EQ(values[38], 1.0);  // first person's hand x
-  EXPECT_EQ(values[47], 1.0);  // holding
-  EXPECT_EQ(values[57], 0.0);  // the second does not hold
-  EXPECT_EQ(values[58], 3.0);  // dyn.com's length
-  EXPECT_EQ(values[61], 0.8);
-  EXPECT_EQ(values[62], 0.0);  // pg.footprints: empty
+  EXPECT_EQ(values[2], 0.98);
+  EXPECT_EQ(values[3], 1.8e12);
+  EXPECT_EQ(values[6], 0.65);
+  EXPECT_EQ(values[9], 0.3);
+  EXPECT_EQ(values[10], 3.0);
+  EXPECT_EQ(values[12], -0.25);
+  EXPECT_EQ(values[14], -12.0);
+  EXPECT_EQ(values[14 + 23], 11.0);
+  EXPECT_EQ(values[38], 2.0);
+  EXPECT_EQ(values[39], 1.0);  // first person's hand x
+  EXPECT_EQ(values[48], 1.0);  // holding
+  EXPECT_EQ(values[58], 0.0);  // the second does not hold
+  EXPECT_EQ(values[59], 3.0);  // dyn.com's length
+  EXPECT_EQ(values[62], 0.8);
+  EXPECT_EQ(values[63], 0.0);  // pg.footprints: empty
 }
 
 TEST(ViewerFrameTest, DecodingGivesTheFrameBack) {
   const RobotFrame frame = sampleFrame();
   const RobotFrame back = decodeFrame(encodeFrame(frame), 3, {"dyn.com", "pg.footprints"});
   EXPECT_EQ(back.time, frame.time);
+  EXPECT_EQ(back.sampledAt, frame.sampledAt);
   EXPECT_EQ(back.waist, frame.waist);
   EXPECT_EQ(back.joints, frame.joints);
   EXPECT_EQ(back.wrenches, frame.wrenches);

@@ -29,9 +29,11 @@ class CoshellServer;
 
 namespace sot::openhrp {
 
-// Per-period cost of input+control+output.
+// Per-period cost of input+control+output, and the period itself: the time from the start of the
+// previous input() (0 for the first), how regularly the loop calls the controller.
 struct PeriodTimes {
   std::vector<float> microseconds;  // reserved once: recording does not allocate
+  std::vector<float> intervals;     // as many, reserved alike
   double percentile(double p) const;
   std::size_t over(double limitMicroseconds) const;
 };
@@ -68,6 +70,7 @@ class SotController final : public simulator::Controller {
   std::vector<double> references_;
   PeriodTimes times_;
   std::chrono::steady_clock::time_point periodStart_;
+  float interval_ = 0;
 };
 
 }  // namespace sot::openhrp

@@ -29,9 +29,10 @@ struct SignalValue {
 struct RobotFrame {
   double time = 0;                                                   // simulated s
   double realTimeFactor = std::numeric_limits<double>::quiet_NaN();  // simulated s per wall s
-  std::array<double, 6> waist{};                                     // x y z roll pitch yaw
-  std::vector<double> joints;                                        // rad, in the hello's order
-  std::array<double, 24> wrenches{};                                 // per sensor fx fy fz tx ty tz, its frame
+  double sampledAt = 0;               // ms since 1970 (the viewer's clock) when its reading of the state began
+  std::array<double, 6> waist{};      // x y z roll pitch yaw
+  std::vector<double> joints;         // rad, in the hello's order
+  std::array<double, 24> wrenches{};  // per sensor fx fy fz tx ty tz, its frame
   std::vector<PersonView> persons;
   std::vector<SignalValue> signals;
 };

@@ -19,7 +19,7 @@ struct LiveOptions {
   std::vector<std::string> orbArguments;  // for ORB_init
   std::string namingService;              // for messages
   std::string simulatorName = "sot/DynamicsSimulator";
-  std::string coshellName = "sot/coshell";
+  std::string coshellName = "sot/coshell-observer";  // reads only: the server refuses any change
   std::string decisionName = "sot/decision";
   double rate = 50;  // frames per second
   std::vector<std::string> signals{"dyn.com", "pg.zmpref", "pg.footprints"};
