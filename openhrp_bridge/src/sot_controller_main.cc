@@ -3,6 +3,7 @@
 // the simulator's OpenHRP::DynamicsSimulator, and serves the coshell like the in-process one.
 #include <sot/openhrp/sot_controller.hh>
 #include <sot/simulator/corba/controller_server.hh>
+#include <sot/simulator/corba/simulator_server.hh>
 
 #include <boost/program_options.hpp>
 
@@ -20,7 +21,9 @@ int main(int argc, char** argv) {
   description.add_options()("help,h", "this help")("naming", po::value(&server.naming)->default_value(server.naming),
                                                    "naming service HOST:PORT")(
       "name", po::value(&server.name)->default_value(server.name), "where the controller is registered")(
-      "endpoint", po::value(&server.endpoint)->default_value(server.endpoint), "where this process listens")(
+      "endpoint", po::value<std::string>()->default_value(server.endpoints.front()), "where this process listens")(
+      "listen", po::value<std::vector<std::string>>()->default_value({}, "")->composing(),
+      "ADDRESS[:PORT] to serve on instead of --endpoint (repeatable); the published references carry ADDRESS")(
       "script", po::value(&script), "init script run at initialize (e.g. scripts/hrp2-init.sot)")(
       "coshell", po::value(&coshellName)->default_value("sot/coshell"), "where the coshell is registered")(
       "no-coshell", "do not serve the coshell")("allow-read", po::value<std::string>(),
@@ -31,7 +34,9 @@ int main(int argc, char** argv) {
   try {
     po::store(po::parse_command_line(argc, argv, description), options);
     po::notify(options);
-  } catch (const po::error& error) {
+    server.endpoints = sot::simulator::corba::endpointsOf(options["listen"].as<std::vector<std::string>>(),
+                                                          options["endpoint"].as<std::string>());
+  } catch (const std::exception& error) {
     std::cerr << "sot-controller: " << error.what() << "\n" << description;
     return 2;
   }

@@ -56,8 +56,10 @@ int run(const po::variables_map& arguments) {
 
   std::unique_ptr<corba::SimulatorServer> server;
   if (arguments.count("naming")) {
-    server = std::make_unique<corba::SimulatorServer>(
-        simulation, simulationMutex, arguments["naming"].as<std::string>(), arguments["endpoint"].as<std::string>());
+    server =
+        std::make_unique<corba::SimulatorServer>(simulation, simulationMutex, arguments["naming"].as<std::string>(),
+                                                 corba::endpointsOf(arguments["listen"].as<std::vector<std::string>>(),
+                                                                    arguments["endpoint"].as<std::string>()));
   }
   std::unique_ptr<SimulatedRobotIo> robotIo;
   std::unique_ptr<ControllerLibrary> library;
@@ -164,6 +166,8 @@ int main(int argc, char** argv) {
       "naming", po::value<std::string>(), "HOST:PORT of the CORBA naming service; serves the DynamicsSimulator")(
       "endpoint", po::value<std::string>()->default_value("giop:tcp:127.0.0.1:"),
       "CORBA endpoint to listen on (loopback by default)")(
+      "listen", po::value<std::vector<std::string>>()->default_value({}, "")->composing(),
+      "ADDRESS[:PORT] to serve on instead of --endpoint (repeatable); the published references carry ADDRESS")(
       "remote-controller", po::value<std::string>(),
       "name of a remote OpenHRP::Controller in the naming service (needs --naming)")(
       "solver", po::value<std::string>(),

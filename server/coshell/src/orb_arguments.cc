@@ -27,15 +27,51 @@ std::string corbanameOf(const std::string& hostPort) {
   return "corbaname::" + hostPort;
 }
 
+std::string endpointOf(const std::string& listen) {
+  const std::size_t colon = listen.rfind(':');
+  const std::string address = colon == std::string::npos ? listen : listen.substr(0, colon);
+  const std::string port = colon == std::string::npos ? std::string() : listen.substr(colon + 1);
+  if (address.empty() || address.find_first_of(" /[]") != std::string::npos)
+    throw std::invalid_argument("--listen expects ADDRESS[:PORT], got '" + listen + "'");
+  if (!port.empty()) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(port.data(), port.data() + port.size(), value);
+    if (error != std::errc() || end != port.data() + port.size() || value < 0 || value > 65535)
+      throw std::invalid_argument("--listen expects a port in [0, 65535], got '" + port + "'");
+  }
+  return "giop:tcp:" + address + ":" + port;
+}
+
 OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole role) {
   OrbArguments out;
   const std::string programName = args.empty() ? std::string("sot") : args.front();
   out.orb.push_back(programName);
   out.program.push_back(programName);
-  bool endpointGiven = false;
+  bool endpointGiven = false, timeoutGiven = false;
+  // "--name VALUE" or "--name=VALUE" at args[i]; advances i past the value.
+  const auto valueOf = [&](const std::string& name, std::size_t& i, const std::string& expected) {
+    if (args[i] == name) {
+      if (i + 1 == args.size()) throw std::invalid_argument(name + " expects " + expected);
+      return args[++i];
+    }
+    return args[i].substr(name.size() + 1);
+  };
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--naming" || startsWith(a, "--naming=")) {
+    if (role == OrbRole::Server && (a == "--listen" || startsWith(a, "--listen="))) {
+      out.orb.push_back("-ORBendPoint");
+      out.orb.push_back(endpointOf(valueOf("--listen", i, "ADDRESS[:PORT]")));
+      endpointGiven = true;
+    } else if (a == "--call-timeout" || startsWith(a, "--call-timeout=")) {
+      const std::string value = valueOf("--call-timeout", i, "SECONDS");
+      double seconds = 0;
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+      if (error != std::errc() || end != value.data() + value.size() || !(seconds > 0 && seconds <= 3600))
+        throw std::invalid_argument("--call-timeout expects seconds in (0, 3600], got '" + value + "'");
+      out.orb.push_back("-ORBclientCallTimeOutPeriod");
+      out.orb.push_back(std::to_string(static_cast<long>(seconds * 1000)));
+      timeoutGiven = true;
+    } else if (a == "--naming" || startsWith(a, "--naming=")) {
       std::string value;
       if (a == "--naming") {
         if (i + 1 == args.size()) throw std::invalid_argument("--naming expects HOST:PORT");
@@ -50,6 +86,7 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
       if (i + 1 == args.size()) throw std::invalid_argument(a + " expects a value");
       const std::string& value = args[++i];
       if (startsWith(a, "-ORBendPoint")) endpointGiven = true;
+      if (a == "-ORBclientCallTimeOutPeriod") timeoutGiven = true;
       if (a == "-ORBInitRef" && startsWith(value, "NameService=")) {
         out.namingService = value.substr(std::string("NameService=").size());
       }
@@ -63,6 +100,10 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
   if (role == OrbRole::Server && !endpointGiven) {
     out.orb.push_back("-ORBendPoint");
     out.orb.push_back(kLoopbackEndpoint);
+  }
+  if (role == OrbRole::Server && !timeoutGiven) {
+    out.orb.push_back("-ORBclientCallTimeOutPeriod");
+    out.orb.push_back(std::to_string(static_cast<long>(kDefaultCallTimeoutSeconds * 1000)));
   }
   if (out.namingService.empty())
     out.namingService = "the NameService of omniORB's configuration ($OMNIORB_CONFIG or /etc/omniORB.cfg)";
@@ -86,8 +127,14 @@ void addOperatorSocket(OrbArguments& args, const std::string& path) {
 }
 
 std::string orbOptionsHelp(OrbRole role) {
-  return std::string("  -ORB<option> VALUE    any omniORB option") +
-         (role == OrbRole::Server ? " (endpoint: giop:tcp:127.0.0.1: by default)\n" : "\n");
+  std::string text;
+  if (role == OrbRole::Server)
+    text +=
+        "  --listen ADDR[:PORT]  where to serve (repeatable; 127.0.0.1, any port, by default); the\n"
+        "                        published references carry ADDR, which peers must reach\n";
+  text += role == OrbRole::Server ? "  --call-timeout S      a remote call gives up after S seconds (default 10)\n"
+                                  : "  --call-timeout S      a remote call gives up after S seconds (default: never)\n";
+  return text + "  -ORB<option> VALUE    any omniORB option\n";
 }
 
 }  // namespace sot::coshell

@@ -18,17 +18,44 @@ bool waitWall(const std::stop_token& stop, std::chrono::milliseconds duration) {
   return !stop.stop_requested();
 }
 
+using Clock = std::chrono::steady_clock;
+
 // Enters the state, steps it until it finishes and leaves it; a failure is the outcome Failed.
-// Nothing when a stop was requested while it waited between two steps.
+// A coshell that cannot be reached (Unreachable) is tried again at each step, entering included,
+// for options.reconnectTimeout. Nothing when a stop was requested while it waited between steps.
 std::optional<Finished> runState(State& state, Context& context, const std::stop_token& stop) {
+  std::optional<Clock::time_point> unreachableSince;
   try {
-    state.enter(context);
-    std::optional<Finished> finished;
-    while (!(finished = state.step(context))) {
+    bool entered = false;
+    while (true) {
+      try {
+        if (!entered) {
+          state.enter(context);
+          entered = true;
+        }
+        if (std::optional<Finished> finished = state.step(context)) {
+          state.leave(context);
+          return finished;
+        }
+        if (unreachableSince) {
+          std::cout << "sot-decision: the coshell answers again" << std::endl;
+          unreachableSince.reset();
+        }
+      } catch (const Unreachable& error) {
+        const Clock::time_point now = Clock::now();
+        if (!unreachableSince) {
+          unreachableSince = now;
+          std::cout << "sot-decision: " << error.what() << "; trying again" << std::endl;
+        }
+        const auto away = now - *unreachableSince;
+        if (away > context.options.reconnectTimeout) {
+          throw Failure(std::string(error.what()) + "; unreachable for " +
+                        std::to_string(std::chrono::duration_cast<std::chrono::seconds>(away).count()) + " s");
+        }
+        context.record.setMessage(std::string("unreachable, trying again: ") + error.what());
+      }
       if (!waitWall(stop, state.stepPeriod())) return std::nullopt;
     }
-    state.leave(context);
-    return finished;
   } catch (const std::exception& error) {
     return Finished{Outcome::Failed, error.what()};
   }

@@ -7,6 +7,9 @@
 
 #include <sot/coshell/orb.hh>
 
+#include <cmath>
+#include <iostream>
+
 namespace sot::decision {
 namespace {
 
@@ -36,7 +39,44 @@ std::vector<PlannedStep> plannedSteps(const PathPlanner::StepSequence& steps) {
 
 }  // namespace
 
+// Where the robot started and where it stands differ by more than this when it has walked.
+constexpr double kMovedBound = 0.05;  // m
+
+std::optional<Finished> PlanningState::send(Context& context) {
+  const std::string& pg = context.options.patternGenerator;
+  try {
+    context.command(pg + ".parsecmd :stepseq " + stepseq_);
+  } catch (const FateUnknown& error) {
+    fateUnknown_ = true;
+    std::cout << "sot-decision: " << error.what() << "; the robot is checked before they are sent again" << std::endl;
+    context.record.setMessage(std::string("the steps may not have arrived: ") + error.what());
+    return std::nullopt;
+  }
+  sent_ = std::to_string(steps_) + " steps to " + context.goal + " sent to " + pg;
+  return step(context);
+}
+
+bool PlanningState::arrived(Context& context) {
+  const MachineOptions& options = context.options;
+  const std::vector<double> walking = context.readVector(options.patternGenerator + ".inprocess");
+  if (walking.size() == 1 && walking[0] != 0) return true;
+  const std::vector<double> q = context.readVector(options.robotStateSignal);
+  return q.size() >= 2 && std::hypot(q[0] - context.robotStart.x, q[1] - context.robotStart.y) > kMovedBound;
+}
+
 std::optional<Finished> PlanningState::step(Context& context) {
+  // Once sent, only the robot's clock is read (again, if the coshell could not be reached).
+  if (sent_) {
+    context.walkStart = context.robotTime();
+    return Finished{Outcome::StepsSent, *sent_};
+  }
+  if (fateUnknown_) {
+    fateUnknown_ = false;
+    if (!arrived(context)) return send(context);
+    sent_ = std::to_string(steps_) + " steps to " + context.goal + " had reached " + context.options.patternGenerator +
+            " before the connection failed";
+    return step(context);
+  }
   const MachineOptions& options = context.options;
   PlannerReference& planner = *context.planner;
   PathPlanner::Plan_var plan;
@@ -71,13 +111,10 @@ std::optional<Finished> PlanningState::step(Context& context) {
     return Finished{Outcome::NoStepToMake, "already at " + context.goal + ": no step to make"};
   }
   // From the numbers, never from the planner's text: a line break there would be a second command.
-  const std::string stepseq = stepseqArguments(plannedSteps(plan->steps), context.plannerName);
-  context.record.setStepseq(stepseq);
-  const std::string& pg = options.patternGenerator;
-  context.command(pg + ".parsecmd :stepseq " + stepseq);
-  context.walkStart = context.robotTime();
-  return Finished{Outcome::StepsSent,
-                  std::to_string(plan->steps.length() - 1) + " steps to " + context.goal + " sent to " + pg};
+  stepseq_ = stepseqArguments(plannedSteps(plan->steps), context.plannerName);
+  steps_ = static_cast<int>(plan->steps.length()) - 1;
+  context.record.setStepseq(stepseq_);
+  return send(context);
 }
 
 }  // namespace sot::decision

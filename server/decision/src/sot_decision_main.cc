@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   sot::coshell::OrbArguments args;
   sot::decision::MachineOptions machine;
   std::string name, coshellName, plannerName, person, firstFoot;
-  double connectTimeout = 10;
+  double connectTimeout = 10, reconnectTimeout = 60;
   po::options_description options;
   options.add_options()("help,h", "print this help")(
       "naming", po::value<std::string>(),
@@ -101,6 +101,8 @@ int main(int argc, char** argv) {
       "interaction-script", po::value(&machine.scriptPath)->default_value("scripts/interact.sot"),
       "the script run through the coshell once the walk is over (read here, sent whole)")(
       "connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")(
+      "reconnect-timeout", po::value(&reconnectTimeout)->default_value(60),
+      "s the coshell may stay unreachable (a cut link, a restart) before the machine fails")(
       "exit-when-finished", "exit once INTERACTING (status 0) or FAILED (status 1)");
   po::variables_map vm;
   try {
@@ -117,6 +119,8 @@ int main(int argc, char** argv) {
     if (!(machine.walkTimeout > 0)) throw std::invalid_argument("--walk-timeout must be positive");
     if (!(connectTimeout >= 0)) throw std::invalid_argument("--connect-timeout must be at least 0");
     machine.connectTimeout = std::chrono::milliseconds(static_cast<long>(connectTimeout * 1000));
+    if (!(reconnectTimeout >= 0)) throw std::invalid_argument("--reconnect-timeout must be at least 0");
+    machine.reconnectTimeout = std::chrono::milliseconds(static_cast<long>(reconnectTimeout * 1000));
     machine.scriptText = readFile(machine.scriptPath);
     machine.coshell = {.orbArguments = args.orb,
                        .namingService = args.namingService,

@@ -6,16 +6,29 @@
 
 #include <sot/coshell/orb.hh>
 
+#include <algorithm>
 #include <numbers>
+#include <sstream>
 
 namespace sot::decision {
+
+std::vector<std::string> pushedTasks(const std::string& script) {
+  std::vector<std::string> tasks;
+  std::istringstream in(script);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string command, task, extra;
+    if (words >> command >> task && command.ends_with(".push") && !(words >> extra)) tasks.push_back(task);
+  }
+  return tasks;
+}
 
 void StartingState::enter(Context& context) {
   const MachineOptions& options = context.options;
   client::ClientOptions coshellOptions = options.coshell;
   coshellOptions.reconnectTimeout = options.connectTimeout;
   context.coshell.emplace(coshellOptions);
-  const std::string dtText = context.command("engine.dt");
+  const std::string dtText = context.read("engine.dt");
   try {
     context.dt = std::stod(dtText);
   } catch (const std::exception&) {
@@ -56,6 +69,34 @@ std::optional<Finished> StartingState::step(Context& context) {
   }
   const PlanarPose& start = context.robotStart;
   const PlanarPose& person = context.person;
+
+  // Started again mid-run: a walk already sent is watched, not sent twice; an interaction already
+  // in place is left as it is. These are questions only: what cannot be read here (no pg, no sot)
+  // is reported by the state that uses it, with its command.
+  const auto probe = [&](auto read) {
+    try {
+      return read();
+    } catch (const Failure&) {
+      return decltype(read()){};
+    }
+  };
+  const std::string inprocess = options.patternGenerator + ".inprocess";
+  const std::vector<double> walking = probe([&] { return context.readVector(inprocess); });
+  if (walking.size() == 1 && walking[0] != 0) {
+    context.goal = "the end of the walk under way";
+    context.walkStart = context.robotTime();
+    return Finished{Outcome::WalkUnderWay, inprocess + " is 1: a walk is under way, from " +
+                                               describePose(start.x, start.y, start.yaw) + "; watching it"};
+  }
+  const std::vector<std::string> tasks = pushedTasks(options.scriptText);
+  if (!tasks.empty()) {
+    const std::string stack = probe([&] { return context.read("sot.display"); });
+    if (std::ranges::all_of(
+            tasks, [&](const std::string& task) { return stack.find(" " + task + ":") != std::string::npos; })) {
+      return Finished{Outcome::AlreadyInteracting,
+                      "the interaction script's tasks are in the stack already: nothing to send"};
+    }
+  }
   return Finished{Outcome::Ready, "the robot at " + describePose(start.x, start.y, start.yaw) + ", the person at " +
                                       describePose(person.x, person.y, person.yaw) + "; asking " + context.plannerName};
 }

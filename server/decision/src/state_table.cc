@@ -13,6 +13,8 @@ namespace {
 
 constexpr TransitionRow kTransitions[] = {
     {StateId::Starting, Outcome::Ready, StateId::Planning},
+    {StateId::Starting, Outcome::WalkUnderWay, StateId::Walking},
+    {StateId::Starting, Outcome::AlreadyInteracting, StateId::Interacting},
     {StateId::Starting, Outcome::Failed, StateId::Failed},
     {StateId::Planning, Outcome::StepsSent, StateId::Walking},
     {StateId::Planning, Outcome::NoStepToMake, StateId::Switching},

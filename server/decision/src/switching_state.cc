@@ -1,6 +1,7 @@
 #include <sot/decision/context.hh>
 #include <sot/decision/switching_state.hh>
 
+#include <iostream>
 #include <sstream>
 
 namespace sot::decision {
@@ -50,15 +51,27 @@ std::string scriptFailure(const std::string& path, const std::string& text, std:
 
 std::optional<Finished> SwitchingState::step(Context& context) {
   const MachineOptions& options = context.options;
-  try {
-    context.coshell->runAndRead(options.scriptText);
-  } catch (const client::CommandError& error) {
-    throw Failure(scriptFailure(options.scriptPath, options.scriptText, error.what()));
-  } catch (const client::ConnectionError& error) {
-    throw Failure("running the interaction script " + options.scriptPath + ": " + error.what());
+  if (!ran_) {
+    // The stack before, to tell later whether a script whose sending failed had run.
+    if (!stackBefore_) stackBefore_ = context.read("sot.display");
+    if (fateUnknown_ && context.read("sot.display") != *stackBefore_) {
+      ran_ = "the interaction script " + options.scriptPath + " had run before the connection failed";
+    } else {
+      try {
+        context.coshell->runAndRead(options.scriptText);
+        ran_ = "ran the interaction script " + options.scriptPath;
+      } catch (const client::CommandError& error) {
+        throw Failure(scriptFailure(options.scriptPath, options.scriptText, error.what()));
+      } catch (const client::ConnectionError& error) {
+        fateUnknown_ = true;
+        std::cout << "sot-decision: running the interaction script " << options.scriptPath << ": " << error.what()
+                  << "; the stack is checked before it is sent again" << std::endl;
+        return std::nullopt;
+      }
+    }
   }
   context.robotTime();
-  return Finished{Outcome::ScriptRan, "ran the interaction script " + options.scriptPath};
+  return Finished{Outcome::ScriptRan, *ran_};
 }
 
 }  // namespace sot::decision

@@ -19,7 +19,7 @@ int serveController(const ControllerServerOptions& options, const ControllerMake
   pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
   try {
     ControllerServant servant(options.options, make);
-    CorbaContext context(options.naming, options.endpoint);
+    CorbaContext context(options.naming, options.endpoints);
     PortableServer::ObjectId_var id = context.poa()->activate_object(&servant);
     coshell::NameKeeper keeper(context.orb(), "corbaname::" + options.naming);  // stopped before the context unbinds
     {

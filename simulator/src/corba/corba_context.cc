@@ -13,10 +13,15 @@ std::string describe(const CORBA::Exception& error) {
   return text;
 }
 
-CorbaContext::CorbaContext(const std::string& naming, const std::string& endpoint) : namingAddress_(naming) {
+CorbaContext::CorbaContext(const std::string& naming, const std::vector<std::string>& endpoints)
+    : namingAddress_(naming) {
   std::vector<std::string> args{"sot-simulator", "-ORBInitRef", "NameService=corbaname::" + naming,
-                                "-ORBendPoint",  endpoint,      "-ORBclientCallTimeOutPeriod",
-                                "20000"};
+                                "-ORBclientCallTimeOutPeriod", "20000"};
+  std::string endpoint;  // for messages
+  for (const std::string& e : endpoints) {
+    args.insert(args.end(), {"-ORBendPoint", e});
+    endpoint += (endpoint.empty() ? "" : ", ") + e;
+  }
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   int argc = static_cast<int>(argv.size());

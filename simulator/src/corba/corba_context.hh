@@ -12,8 +12,9 @@ namespace sot::simulator::corba {
 
 class CorbaContext {
  public:
-  // naming: "HOST:PORT" of omniNames; endpoint: e.g. "giop:tcp:127.0.0.1:" (loopback, any port).
-  CorbaContext(const std::string& naming, const std::string& endpoint);
+  // naming: "HOST:PORT" of omniNames; endpoints: e.g. "giop:tcp:127.0.0.1:" (loopback, any port);
+  // the references it publishes carry their addresses.
+  CorbaContext(const std::string& naming, const std::vector<std::string>& endpoints);
   ~CorbaContext();
   CorbaContext(const CorbaContext&) = delete;
   CorbaContext& operator=(const CorbaContext&) = delete;

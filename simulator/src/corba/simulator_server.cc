@@ -6,6 +6,7 @@
 
 #include <sot/coshell/name_keeper.hh>
 #include <sot/coshell/naming.hh>
+#include <sot/coshell/orb_arguments.hh>
 
 #include <iostream>
 
@@ -20,13 +21,20 @@ struct SimulatorServer::Impl {
   PortableServer::ObjectId_var id;
   OpenHRP::DynamicsSimulator_var reference;
 
-  Impl(Simulation& simulation, std::mutex& mutex, const std::string& naming, const std::string& endpoint)
-      : servant(simulation, mutex), context(naming, endpoint), keeper(context.orb(), "corbaname::" + naming) {}
+  Impl(Simulation& simulation, std::mutex& mutex, const std::string& naming, const std::vector<std::string>& endpoints)
+      : servant(simulation, mutex), context(naming, endpoints), keeper(context.orb(), "corbaname::" + naming) {}
 };
 
+std::vector<std::string> endpointsOf(const std::vector<std::string>& listen, const std::string& endpoint) {
+  if (listen.empty()) return {endpoint};
+  std::vector<std::string> endpoints;
+  for (const std::string& address : listen) endpoints.push_back(coshell::endpointOf(address));
+  return endpoints;
+}
+
 SimulatorServer::SimulatorServer(Simulation& simulation, std::mutex& simulationMutex, const std::string& naming,
-                                 const std::string& endpoint, const std::string& registeredName)
-    : impl_(std::make_unique<Impl>(simulation, simulationMutex, naming, endpoint)) {
+                                 const std::vector<std::string>& endpoints, const std::string& registeredName)
+    : impl_(std::make_unique<Impl>(simulation, simulationMutex, naming, endpoints)) {
   try {
     impl_->id = impl_->context.poa()->activate_object(&impl_->servant);
     impl_->reference = impl_->servant._this();

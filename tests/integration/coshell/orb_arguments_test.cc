@@ -8,6 +8,13 @@ namespace sot::coshell {
 namespace {
 
 using Args = std::vector<std::string>;
+// What a server's ORB is given unless told otherwise: a remote call gives up after 10 s.
+const Args kTimeout{"-ORBclientCallTimeOutPeriod", "10000"};
+
+Args operator+(Args a, const Args& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 TEST(OrbArguments, NamingShorthandBecomesAnInitialReference) {
   const OrbArguments a = splitOrbArguments(Args{"prog", "--naming", "127.0.0.1:2809", "-c", "x"}, OrbRole::Client);
@@ -20,10 +27,33 @@ TEST(OrbArguments, NamingShorthandBecomesAnInitialReference) {
 
 TEST(OrbArguments, ServersListenOnLoopbackUnlessToldOtherwise) {
   const OrbArguments a = splitOrbArguments(Args{"srv"}, OrbRole::Server);
-  EXPECT_EQ(a.orb, (Args{"srv", "-ORBendPoint", "giop:tcp:127.0.0.1:"}));
+  EXPECT_EQ(a.orb, (Args{"srv", "-ORBendPoint", "giop:tcp:127.0.0.1:"} + kTimeout));
   const OrbArguments b = splitOrbArguments(Args{"srv", "-ORBendPoint", "giop:tcp::5000"}, OrbRole::Server);
-  EXPECT_EQ(b.orb, (Args{"srv", "-ORBendPoint", "giop:tcp::5000"}));
+  EXPECT_EQ(b.orb, (Args{"srv", "-ORBendPoint", "giop:tcp::5000"} + kTimeout));
   EXPECT_EQ(splitOrbArguments(Args{"cli"}, OrbRole::Client).orb, (Args{"cli"}));
+}
+
+TEST(OrbArguments, ListenGivesEndpointsThatPublishTheirAddress) {
+  const OrbArguments a =
+      splitOrbArguments(Args{"srv", "--listen", "10.7.0.1", "--listen=10.8.0.1:4000", "--x"}, OrbRole::Server);
+  EXPECT_EQ(a.orb,
+            (Args{"srv", "-ORBendPoint", "giop:tcp:10.7.0.1:", "-ORBendPoint", "giop:tcp:10.8.0.1:4000"} + kTimeout));
+  EXPECT_EQ(a.program, (Args{"srv", "--x"}));
+  // A client's --listen is its program's (sot-viewer's page, say).
+  EXPECT_EQ(splitOrbArguments(Args{"cli", "--listen", "127.0.0.1:8080"}, OrbRole::Client).program,
+            (Args{"cli", "--listen", "127.0.0.1:8080"}));
+  for (const std::string bad : {"", ":4000", "10.0.0.1:70000", "10.0.0.1:x", "a b", "[::1]:80"})
+    EXPECT_THROW(splitOrbArguments(Args{"srv", "--listen", bad}, OrbRole::Server), std::invalid_argument) << bad;
+  EXPECT_THROW(splitOrbArguments(Args{"srv", "--listen"}, OrbRole::Server), std::invalid_argument);
+}
+
+TEST(OrbArguments, CallTimeoutIsASettingInSeconds) {
+  EXPECT_EQ(splitOrbArguments(Args{"cli", "--call-timeout", "2.5"}, OrbRole::Client).orb,
+            (Args{"cli", "-ORBclientCallTimeOutPeriod", "2500"}));
+  EXPECT_EQ(splitOrbArguments(Args{"cli", "-ORBclientCallTimeOutPeriod", "700"}, OrbRole::Client).orb,
+            (Args{"cli", "-ORBclientCallTimeOutPeriod", "700"}));
+  for (const std::string bad : {"0", "-1", "x", "7200"})
+    EXPECT_THROW(splitOrbArguments(Args{"cli", "--call-timeout", bad}, OrbRole::Client), std::invalid_argument) << bad;
 }
 
 TEST(OrbArguments, OrbOptionsPassThroughWithTheirValue) {

@@ -3,6 +3,8 @@
 // state that is not final.
 #include <sot/decision/state_table.hh>
 
+#include <sot/decision/starting_state.hh>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,7 +36,21 @@ TEST(DecisionStateTableTest, TheCaseStudyGoesFromStartingToInteracting) {
   EXPECT_EQ(nextState(StateId::Planning, Outcome::NoStepToMake), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Walking, Outcome::WalkOver), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Switching, Outcome::ScriptRan), StateId::Interacting);
-  EXPECT_EQ(transitionTable().size(), 9u);
+  EXPECT_EQ(transitionTable().size(), 11u);
+}
+
+// A decision server started again mid-run carries on from where the robot is.
+TEST(DecisionStateTableTest, AStartInTheMiddleOfTheRunCarriesOn) {
+  EXPECT_EQ(nextState(StateId::Starting, Outcome::WalkUnderWay), StateId::Walking);
+  EXPECT_EQ(nextState(StateId::Starting, Outcome::AlreadyInteracting), StateId::Interacting);
+}
+
+// What STARTING looks for in the stack to tell the interaction is in place already.
+TEST(DecisionStateTableTest, TheTasksAScriptPushesAreFoundInIt) {
+  EXPECT_EQ(pushedTasks("sot.clear\nsot.push taskJl  # the limits\n  sot.push taskForce\n# sot.push old\n"
+                        "sot.push a b\nsot2.push taskB\nsot.pushed x\n"),
+            (std::vector<std::string>{"taskJl", "taskForce", "taskB"}));
+  EXPECT_TRUE(pushedTasks("").empty());
 }
 
 TEST(DecisionStateTableTest, EveryStateIsReachableFromStarting) {

@@ -20,6 +20,20 @@ class Failure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The coshell could not be reached by a call that only reads: the machine steps the state again
+// until it is reached, for MachineOptions::reconnectTimeout at most.
+class Unreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A command that changes the robot was sent and the connection failed: whether it arrived is not
+// known. The state checks the robot before it sends it again.
+class FateUnknown : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The planner's object reference; defined where it is used, so that the public headers need no
 // generated stubs.
 struct PlannerReference;
@@ -32,9 +46,13 @@ struct Context {
   Context(const MachineOptions& options, Record& record);
   ~Context();
 
-  // The coshell's answer to `text`; throws Failure naming the command.
+  // The coshell's answer to `text`, a command that changes something; throws Failure naming the
+  // command when it fails, FateUnknown when the connection fails.
   std::string command(const std::string& text);
-  // Throws Failure naming the signal.
+  // The same for a command that only reads (engine.time, sot.display): Unreachable when the
+  // connection fails.
+  std::string read(const std::string& text);
+  // Throws Failure naming the signal, Unreachable when the connection fails.
   std::vector<double> readVector(const std::string& signal);
   // s: engine.time (ticks) times dt; recorded, it is the time of the next transition.
   double robotTime();

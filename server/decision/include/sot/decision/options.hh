@@ -34,6 +34,8 @@ struct MachineOptions {
   std::string scriptPath;    // for messages
   std::string scriptText;    // the interaction script, sent whole so that it runs between two ticks
   std::chrono::milliseconds connectTimeout{10000};
+  // How long the coshell may stay unreachable (a cut link, a restart) before the machine fails.
+  std::chrono::milliseconds reconnectTimeout{60000};
 };
 
 }  // namespace sot::decision

@@ -1,5 +1,7 @@
 // STARTING: connects to the coshell, reads the robot's clock, finds the planner in the naming
 // service (trying again until the connect timeout) and reads where the robot and the person are.
+// Started in the middle of a run, it carries on: a walk under way (pg.inprocess 1) is watched
+// (WALKING), an interaction in place (every task the script pushes in the stack) is left as it is.
 #pragma once
 
 #include <sot/decision/state.hh>
@@ -7,8 +9,13 @@
 #include <omniORB4/CORBA.h>
 
 #include <chrono>
+#include <string>
+#include <vector>
 
 namespace sot::decision {
+
+// The tasks a script pushes (`sot.push NAME` lines), in order.
+std::vector<std::string> pushedTasks(const std::string& script);
 
 class StartingState final : public State {
  public:

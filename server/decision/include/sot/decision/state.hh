@@ -13,12 +13,14 @@ struct Context;
 
 // How a state finished; with the state it leaves, the key of the transition table.
 enum class Outcome {
-  Ready,         // STARTING: the coshell, the robot's clock, the planner and both poses are known
-  StepsSent,     // PLANNING: the pattern generator has the footsteps
-  NoStepToMake,  // PLANNING: the robot already stands where it should
-  WalkOver,      // WALKING: pg.inprocess is 0
-  ScriptRan,     // SWITCHING: the interaction script ran
-  Failed,        // any state: what failed is the reason
+  Ready,               // STARTING: the coshell, the robot's clock, the planner and both poses are known
+  WalkUnderWay,        // STARTING: pg walks already (sent by an earlier decision server): it is watched
+  AlreadyInteracting,  // STARTING: the interaction script's tasks are in the stack already
+  StepsSent,           // PLANNING: the pattern generator has the footsteps
+  NoStepToMake,        // PLANNING: the robot already stands where it should
+  WalkOver,            // WALKING: pg.inprocess is 0
+  ScriptRan,           // SWITCHING: the interaction script ran
+  Failed,              // any state: what failed is the reason
 };
 
 struct Finished {

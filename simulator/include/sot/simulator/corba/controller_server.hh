@@ -16,16 +16,17 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <sot/simulator/controller.hh>
 
 namespace sot::simulator::corba {
 
 struct ControllerServerOptions {
-  std::string naming = "127.0.0.1:2809";         // HOST:PORT of the naming service
-  std::string name = "sot/sot-controller";       // where to register the controller
-  std::string endpoint = "giop:tcp:127.0.0.1:";  // where to listen (loopback by default)
-  std::map<std::string, std::string> options;    // RobotIo::options()
+  std::string naming = "127.0.0.1:2809";                      // HOST:PORT of the naming service
+  std::string name = "sot/sot-controller";                    // where to register the controller
+  std::vector<std::string> endpoints{"giop:tcp:127.0.0.1:"};  // where to listen (loopback by default)
+  std::map<std::string, std::string> options;                 // RobotIo::options()
 };
 
 using ControllerMaker = std::function<std::unique_ptr<Controller>(RobotIo& io)>;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include <sot/simulator/controller.hh>
 #include <sot/simulator/simulation.hh>
@@ -13,12 +14,16 @@ namespace sot::simulator::corba {
 
 inline constexpr const char* kDynamicsSimulatorName = "sot/DynamicsSimulator";
 
+// The endpoints of --listen ADDRESS[:PORT] options, or `endpoint` (--endpoint) when there are none;
+// throws std::invalid_argument on a malformed address.
+std::vector<std::string> endpointsOf(const std::vector<std::string>& listen, const std::string& endpoint);
+
 class SimulatorServer {
  public:
-  // naming: "HOST:PORT" of the naming service; endpoint: where this process listens
+  // naming: "HOST:PORT" of the naming service; endpoints: where this process listens
   // (loopback by default). Throws std::runtime_error if the naming service is unreachable.
   SimulatorServer(Simulation& simulation, std::mutex& simulationMutex, const std::string& naming,
-                  const std::string& endpoint = "giop:tcp:127.0.0.1:",
+                  const std::vector<std::string>& endpoints = {"giop:tcp:127.0.0.1:"},
                   const std::string& registeredName = kDynamicsSimulatorName);
   // Unregisters the name and shuts the ORB down.
   ~SimulatorServer();
