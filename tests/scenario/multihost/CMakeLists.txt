@@ -3,6 +3,6 @@
 # skipped where the kernel has no netem, so that the others are never reported as skipped.
 foreach(test three_hosts three_hosts_netem)
   sot_test(scenario_${test}_test SOURCES ${test}_test.cc LABELS scenario multihost TIMEOUT 300 RUN_SERIAL
-    DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller coshell sot-core sot-dynamic
-      sot-pattern-generator sot-force)
+    DEPENDS sot-decision sot-planner sot-simulator sot-openhrp-controller coshell sot-trace-kinematics sot-core
+      sot-dynamic sot-pattern-generator sot-force)
 endforeach()

@@ -11,6 +11,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -18,6 +21,22 @@
 #include <vector>
 
 namespace sot::testing {
+
+// Whether the process (in whatever namespace it runs) has a socket listening on `port`.
+inline bool listening(pid_t pid, int port) {
+  std::ifstream table("/proc/" + std::to_string(pid) + "/net/tcp");
+  char wanted[8];
+  std::snprintf(wanted, sizeof wanted, ":%04X", port);
+  std::string line;
+  std::getline(table, line);
+  while (std::getline(table, line)) {
+    std::istringstream fields(line);
+    std::string slot, local, remote, state;
+    fields >> slot >> local >> remote >> state;
+    if (state == "0A" && local.size() > 5 && local.substr(local.size() - 5) == wanted) return true;
+  }
+  return false;
+}
 
 class TestHosts {
  public:

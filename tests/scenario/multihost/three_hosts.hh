@@ -28,22 +28,6 @@ inline std::string source(const std::string& relative) {
   return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative;
 }
 
-// Whether the process (in whatever namespace it runs) has a socket listening on `port`.
-inline bool listening(pid_t pid, int port) {
-  std::ifstream table("/proc/" + std::to_string(pid) + "/net/tcp");
-  char wanted[8];
-  std::snprintf(wanted, sizeof wanted, ":%04X", port);
-  std::string line;
-  std::getline(table, line);
-  while (std::getline(table, line)) {
-    std::istringstream fields(line);
-    std::string slot, local, remote, state;
-    fields >> slot >> local >> remote >> state;
-    if (state == "0A" && local.size() > 5 && local.substr(local.size() - 5) == wanted) return true;
-  }
-  return false;
-}
-
 class ThreeHosts : public ::testing::Test {
  protected:
   void SetUp() override {

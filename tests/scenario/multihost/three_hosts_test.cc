@@ -1,11 +1,21 @@
 // The case study on three hosts (three_hosts.hh): run to the end, through a restart of the naming
 // service, a cut link to the planning host, and a decision server killed and started again.
+#include "../case_study/simulated_robot.hh"
 #include "three_hosts.hh"
 
 #include <gtest/gtest.h>
 
 namespace sot::testing {
 namespace {
+
+// The number between the last `prefix` before `marker` and `marker` in `output`: the time of a
+// line such as "t = 8.105 s  SWITCHING -> INTERACTING" or "t=10.1 s: the person takes hold".
+double timeOf(const std::string& output, const std::string& prefix, const std::string& marker) {
+  const std::size_t end = output.find(marker);
+  const std::size_t start = end == std::string::npos ? std::string::npos : output.rfind(prefix, end);
+  if (start == std::string::npos) return std::nan("");
+  return std::stod(output.substr(start + prefix.size(), end - start - prefix.size()));
+}
 
 TEST_F(ThreeHosts, TheCaseStudyRunsAcrossThemAndTheNamingServiceComesBack) {
   const std::string logPath = (directory_.path() / "trace.csv").string();
@@ -55,6 +65,22 @@ TEST_F(ThreeHosts, TheCaseStudyRunsAcrossThemAndTheNamingServiceComesBack) {
   EXPECT_NEAR(log.last("base_y"), 0.0, 0.02);
   EXPECT_LT(maxTilt, 0.1);
   RecordProperty("walked_m", std::to_string(log.last("base_x")));
+
+  // The interaction as on one host, on the simulated robot: the right wrist follows the person's
+  // 8 cm pull (its largest between 2.5 and 3 s after the grip), the feet stay where they are.
+  const double switched = timeOf(decision.output(), "t = ", " s  SWITCHING -> INTERACTING");
+  const double held = timeOf(simulator.output(), "t=", " s: the person takes hold of RARM_FORCE_SENSOR");
+  ASSERT_FALSE(std::isnan(switched) || std::isnan(held)) << decision.output() << simulator.output();
+  const CsvTable robot = simulatedRobot(logPath, directory_.path());
+  double pull = 0;
+  for (double t = held + 2.5; t <= held + 3.0; t += 0.005)
+    pull = std::max(pull, displacement(robot, "rwrist", 0, switched + 0.01, t));
+  EXPECT_GT(pull, 0.06);
+  const double feet = std::max(largestDisplacement(robot, "rleg", switched + 0.01, robot.last("time")),
+                               largestDisplacement(robot, "lleg", switched + 0.01, robot.last("time")));
+  EXPECT_LT(feet, kFeetStillBound);
+  RecordProperty("right_wrist_pull_mm", std::to_string(1e3 * pull));
+  RecordProperty("feet_moved_mm", std::to_string(1e3 * feet));
 }
 
 // The planning host's link cut for 3 s in the middle of the walk: the robot walks on and stands;
