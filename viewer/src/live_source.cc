@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <iostream>
 #include <mutex>
 #include <thread>
 #include <utility>
@@ -45,6 +46,7 @@ struct LiveSource::Impl {
   explicit Impl(LiveOptions given) : options(std::move(given)) {}
 
   LiveOptions options;
+  std::vector<std::string> simulatorPath, coshellPath, decisionPath;  // parsed once: a bad one is a usage error
   std::mutex requestsMutex;
   std::vector<std::pair<ClientMessage, WebServer::Reply>> requests;
 
@@ -67,7 +69,7 @@ struct LiveSource::Impl {
     nextSimulatorTry = Clock::now() + kRetryPeriod;
     try {
       CosNaming::NamingContext_var root = namingRoot();
-      CORBA::Object_var object = coshell::resolveName(root, coshell::parseNamePath(options.simulatorName));
+      CORBA::Object_var object = coshell::resolveName(root, simulatorPath);
       OpenHRP::DynamicsSimulator_var found = OpenHRP::DynamicsSimulator::_narrow(object.in());
       if (CORBA::is_nil(found)) throw coshell::CorbaError(options.simulatorName + " is not a DynamicsSimulator");
       OpenHRP::WorldState_var world;
@@ -134,7 +136,7 @@ struct LiveSource::Impl {
       coshell = std::make_unique<client::CoshellClient>(
           client::ClientOptions{.orbArguments = options.orbArguments,
                                 .namingService = options.namingService,
-                                .namePath = coshell::parseNamePath(options.coshellName),
+                                .namePath = coshellPath,
                                 .ior = {},
                                 .reconnectTimeout = std::chrono::milliseconds(200)});
     }
@@ -195,7 +197,7 @@ struct LiveSource::Impl {
     decisionState.clear();
     try {
       CosNaming::NamingContext_var root = namingRoot();
-      CORBA::Object_var object = coshell::findName(root, coshell::parseNamePath(options.decisionName));
+      CORBA::Object_var object = coshell::findName(root, decisionPath);
       if (!CORBA::is_nil(object)) {
         Decision::DecisionServer_var decision = Decision::DecisionServer::_narrow(object.in());
         if (!CORBA::is_nil(decision)) {
@@ -267,6 +269,16 @@ struct LiveSource::Impl {
 };
 
 LiveSource::LiveSource(LiveOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
+  const auto path = [](const std::string& name, const char* option) {
+    try {
+      return coshell::parseNamePath(name);
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument(std::string(option) + ": '" + name + "' is not a name (CONTEXT/.../OBJECT)");
+    }
+  };
+  impl_->simulatorPath = path(impl_->options.simulatorName, "--simulator");
+  impl_->coshellPath = path(impl_->options.coshellName, "--coshell");
+  impl_->decisionPath = path(impl_->options.decisionName, "--decision");
   impl_->orb = coshell::initOrb(impl_->options.orbArguments);
   for (const std::string& name : impl_->options.signals) {
     if (!isSignalName(name)) throw std::invalid_argument("'" + name + "' is not a signal name (ENTITY.SIGNAL)");
@@ -298,22 +310,30 @@ void LiveSource::run(std::stop_token stop, WebServer& server) {
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / d.options.rate));
   Clock::time_point next = Clock::now();
   while (!stop.stop_requested()) {
-    d.serveRequests(server);
-    if (CORBA::is_nil(d.simulator) && Clock::now() >= d.nextSimulatorTry) d.connectSimulator(server);
-    if (!CORBA::is_nil(d.simulator)) {
-      RobotFrame frame;
-      try {
-        d.readSimulator(frame);
-        d.readSignals(frame);
-        server.publishFrame(encodeFrame(frame));
-      } catch (const CORBA::Exception& error) {
-        d.simulator = OpenHRP::DynamicsSimulator::_nil();
-        d.simulatorState = {false, "lost " + d.options.simulatorName + ": " + coshell::describe(error)};
-        d.nextSimulatorTry = Clock::now() + kRetryPeriod;
+    // Nothing a peer does may end the thread (and with it the process): what fails is said, and
+    // the next period tries again.
+    try {
+      d.serveRequests(server);
+      if (CORBA::is_nil(d.simulator) && Clock::now() >= d.nextSimulatorTry) d.connectSimulator(server);
+      if (!CORBA::is_nil(d.simulator)) {
+        RobotFrame frame;
+        try {
+          d.readSimulator(frame);
+          d.readSignals(frame);
+          server.publishFrame(encodeFrame(frame));
+        } catch (const CORBA::Exception& error) {
+          d.simulator = OpenHRP::DynamicsSimulator::_nil();
+          d.simulatorState = {false, "lost " + d.options.simulatorName + ": " + coshell::describe(error)};
+          d.nextSimulatorTry = Clock::now() + kRetryPeriod;
+        }
       }
+      if (Clock::now() >= d.nextSlowRead) d.readSlowly(server);
+      d.publishStatus(server);
+    } catch (const CORBA::Exception& error) {
+      std::cerr << "sot-viewer: " << coshell::describe(error) << std::endl;
+    } catch (const std::exception& error) {
+      std::cerr << "sot-viewer: " << error.what() << std::endl;
     }
-    if (Clock::now() >= d.nextSlowRead) d.readSlowly(server);
-    d.publishStatus(server);
     next += period;
     const Clock::time_point now = Clock::now();
     if (next < now) next = now;  // late (a slow peer): no burst to catch up

@@ -110,6 +110,7 @@ struct ReplaySource::Impl {
     firstJoint = waistColumn + 6;
     firstWrench = column(trace, std::string(kForceSensorNames[0]) + "_fx", path);
     if (firstWrench < firstJoint) throw std::runtime_error(path + ":1: the force sensors come before the joints");
+    time = trace.rows.front()[0];
     for (std::size_t c = firstJoint; c < firstWrench; ++c) joints.push_back(trace.header[c]);
     for (std::size_t s = 0; s < kForceSensorNames.size(); ++s) {
       if (column(trace, std::string(kForceSensorNames[s]) + "_fx", path) != firstWrench + 6 * s)
@@ -251,7 +252,6 @@ void ReplaySource::run(std::stop_token stop, WebServer& server) {
   }
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / d.options.rate));
   Clock::time_point last = Clock::now(), lastReplayMessage{};
-  d.time = d.trace.rows.front()[0];
   while (!stop.stop_requested()) {
     const Clock::time_point now = Clock::now();
     RobotFrame frame;

@@ -2,6 +2,7 @@
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
@@ -97,6 +98,7 @@ class PageSession;
 struct detail::ServerState {
   net::io_context io{1};
   tcp::acceptor acceptor{io};
+  net::steady_timer acceptPause{io};
   WebRoots roots;
   WebServer::Handler handler;
   std::thread thread;
@@ -231,6 +233,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  private:
   void handle(const http::request<http::string_body>& request) {
     if (websocket::is_upgrade(request)) {
+      // A page of another site open in the operator's browser may not read the robot.
+      if (!sameOrigin(request))
+        return sendText(request, http::status::forbidden, "the page's origin is not this viewer\n");
       if (request.target() == "/ws") {
         stream_.expires_never();
         std::make_shared<PageSession>(stream_.release_socket(), server_)->start(request);
@@ -266,7 +271,22 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     send(response);
   }
 
+  // A browser says where the page that opens a WebSocket comes from; other clients say nothing.
+  static bool sameOrigin(const http::request<http::string_body>& request) {
+    const auto origin = request.find(http::field::origin);
+    if (origin == request.end()) return true;
+    const std::string host(request[http::field::host]);
+    return !host.empty() && std::string(origin->value()) == "http://" + host;
+  }
+
   void sendText(const http::request<http::string_body>& request, http::status status, std::string text) {
+    if (request.method() == http::verb::head) {
+      auto head = std::make_shared<http::response<http::empty_body>>(status, request.version());
+      head->set(http::field::content_type, "text/plain; charset=utf-8");
+      head->content_length(text.size());
+      head->keep_alive(request.keep_alive());
+      return send(head);
+    }
     auto response = std::make_shared<http::response<http::string_body>>(status, request.version());
     response->set(http::field::content_type, "text/plain; charset=utf-8");
     response->body() = std::move(text);
@@ -276,6 +296,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   template <typename Response> void send(std::shared_ptr<Response> response) {
+    stream_.expires_after(std::chrono::seconds(120));  // a mesh to a slow page takes its time
     http::async_write(stream_, *response, [self = shared_from_this(), response](beast::error_code error, std::size_t) {
       if (error || !response->keep_alive()) return self->shutdown();
       self->read();
@@ -298,8 +319,15 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 void detail::ServerState::accept() {
   acceptor.async_accept([this](beast::error_code error, tcp::socket socket) {
     if (error == net::error::operation_aborted) return;
-    if (!error) std::make_shared<HttpSession>(std::move(socket), this)->read();
-    accept();
+    if (!error) {
+      std::make_shared<HttpSession>(std::move(socket), this)->read();
+      return accept();
+    }
+    // Out of file descriptors, say: accepting again at once would spin.
+    acceptPause.expires_after(std::chrono::milliseconds(100));
+    acceptPause.async_wait([this](beast::error_code waited) {
+      if (waited != net::error::operation_aborted) accept();
+    });
   });
 }
 
@@ -326,6 +354,7 @@ WebServer::~WebServer() {
   net::post(impl_->io, [impl = impl_.get()] {
     beast::error_code ignored;
     impl->acceptor.close(ignored);
+    impl->acceptPause.cancel();
     impl->io.stop();
   });
   impl_->thread.join();

@@ -1,6 +1,7 @@
 #include <sot/coshell/orb_arguments.hh>
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -66,10 +67,11 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
       const std::string value = valueOf("--call-timeout", i, "SECONDS");
       double seconds = 0;
       const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), seconds);
-      if (error != std::errc() || end != value.data() + value.size() || !(seconds > 0 && seconds <= 3600))
-        throw std::invalid_argument("--call-timeout expects seconds in (0, 3600], got '" + value + "'");
+      // omniORB takes whole milliseconds, 0 meaning no limit: the least is 1 ms.
+      if (error != std::errc() || end != value.data() + value.size() || !(seconds >= 0.001 && seconds <= 3600))
+        throw std::invalid_argument("--call-timeout expects seconds in [0.001, 3600], got '" + value + "'");
       out.orb.push_back("-ORBclientCallTimeOutPeriod");
-      out.orb.push_back(std::to_string(static_cast<long>(seconds * 1000)));
+      out.orb.push_back(std::to_string(static_cast<long>(std::ceil(seconds * 1000))));
       timeoutGiven = true;
     } else if (a == "--naming" || startsWith(a, "--naming=")) {
       std::string value;
@@ -85,7 +87,8 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
     } else if (startsWith(a, "-ORB")) {
       if (i + 1 == args.size()) throw std::invalid_argument(a + " expects a value");
       const std::string& value = args[++i];
-      if (startsWith(a, "-ORBendPoint")) endpointGiven = true;
+      // Options that make an endpoint (not -ORBendPointPublish, nor -ORBendPointNoListen).
+      if (a == "-ORBendPoint" || a == "-ORBendPointNoPublish") endpointGiven = true;
       if (a == "-ORBclientCallTimeOutPeriod") timeoutGiven = true;
       if (a == "-ORBInitRef" && startsWith(value, "NameService=")) {
         out.namingService = value.substr(std::string("NameService=").size());

@@ -4,7 +4,42 @@
 
 #include <sot/coshell/naming.hh>
 
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
 namespace sot::decision {
+
+std::vector<std::string> pushedTasks(const std::string& script) {
+  std::vector<std::string> tasks;
+  std::istringstream in(script);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string command, task, extra;
+    if (words >> command >> task && command.ends_with(".push") && !(words >> extra)) tasks.push_back(task);
+  }
+  return tasks;
+}
+
+std::vector<std::string> stackTasks(const std::string& display) {
+  std::vector<std::string> tasks;
+  std::istringstream in(display);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string rank, name;
+    if (words >> rank >> name && rank.size() > 1 && rank.back() == '.' && name.size() > 1 && name.back() == ':' &&
+        std::all_of(rank.begin(), rank.end() - 1, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+      tasks.push_back(name.substr(0, name.size() - 1));
+  }
+  return tasks;
+}
+
+bool stackHas(const std::string& display, const std::vector<std::string>& tasks) {
+  const std::vector<std::string> present = stackTasks(display);
+  return !tasks.empty() && std::all_of(tasks.begin(), tasks.end(), [&](const std::string& task) {
+    return std::find(present.begin(), present.end(), task) != present.end();
+  });
+}
 
 Context::Context(const MachineOptions& options, Record& record)
     : options(options), record(record), plannerName(coshell::formatNamePath(options.plannerPath)) {}

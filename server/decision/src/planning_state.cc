@@ -8,7 +8,7 @@
 #include <sot/coshell/orb.hh>
 
 #include <cmath>
-#include <iostream>
+#include <numbers>
 
 namespace sot::decision {
 namespace {
@@ -40,17 +40,17 @@ std::vector<PlannedStep> plannedSteps(const PathPlanner::StepSequence& steps) {
 }  // namespace
 
 // Where the robot started and where it stands differ by more than this when it has walked.
-constexpr double kMovedBound = 0.05;  // m
+constexpr double kMovedBound = 0.05;     // m
+constexpr double kTurnedBound = 0.0873;  // rad (5°)
 
 std::optional<Finished> PlanningState::send(Context& context) {
   const std::string& pg = context.options.patternGenerator;
   try {
     context.command(pg + ".parsecmd :stepseq " + stepseq_);
   } catch (const FateUnknown& error) {
+    // Checked at the next step, as long as the coshell is unreachable at most reconnectTimeout.
     fateUnknown_ = true;
-    std::cout << "sot-decision: " << error.what() << "; the robot is checked before they are sent again" << std::endl;
-    context.record.setMessage(std::string("the steps may not have arrived: ") + error.what());
-    return std::nullopt;
+    throw Unreachable(std::string(error.what()) + " (the steps may have arrived: the robot is checked first)");
   }
   sent_ = std::to_string(steps_) + " steps to " + context.goal + " sent to " + pg;
   return step(context);
@@ -61,7 +61,10 @@ bool PlanningState::arrived(Context& context) {
   const std::vector<double> walking = context.readVector(options.patternGenerator + ".inprocess");
   if (walking.size() == 1 && walking[0] != 0) return true;
   const std::vector<double> q = context.readVector(options.robotStateSignal);
-  return q.size() >= 2 && std::hypot(q[0] - context.robotStart.x, q[1] - context.robotStart.y) > kMovedBound;
+  if (q.size() < 6) return false;
+  const double turned = std::remainder(q[5] - context.robotStart.yaw, 2 * std::numbers::pi);
+  return std::hypot(q[0] - context.robotStart.x, q[1] - context.robotStart.y) > kMovedBound ||
+         std::abs(turned) > kTurnedBound;
 }
 
 std::optional<Finished> PlanningState::step(Context& context) {
@@ -71,8 +74,9 @@ std::optional<Finished> PlanningState::step(Context& context) {
     return Finished{Outcome::StepsSent, *sent_};
   }
   if (fateUnknown_) {
+    const bool got = arrived(context);  // may throw Unreachable: then the flag stays
     fateUnknown_ = false;
-    if (!arrived(context)) return send(context);
+    if (!got) return send(context);
     sent_ = std::to_string(steps_) + " steps to " + context.goal + " had reached " + context.options.patternGenerator +
             " before the connection failed";
     return step(context);

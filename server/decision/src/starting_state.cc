@@ -12,29 +12,24 @@
 
 namespace sot::decision {
 
-std::vector<std::string> pushedTasks(const std::string& script) {
-  std::vector<std::string> tasks;
-  std::istringstream in(script);
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream words(line.substr(0, line.find('#')));
-    std::string command, task, extra;
-    if (words >> command >> task && command.ends_with(".push") && !(words >> extra)) tasks.push_back(task);
-  }
-  return tasks;
-}
-
 void StartingState::enter(Context& context) {
   const MachineOptions& options = context.options;
   client::ClientOptions coshellOptions = options.coshell;
   coshellOptions.reconnectTimeout = options.connectTimeout;
   context.coshell.emplace(coshellOptions);
-  const std::string dtText = context.read("engine.dt");
+  // The first contact is bounded by the connect timeout alone (the client waits that long).
+  std::string dtText;
+  try {
+    dtText = context.read("engine.dt");
+    context.robotTime();
+  } catch (const Unreachable& error) {
+    throw Failure(error.what());
+  }
   try {
     context.dt = std::stod(dtText);
   } catch (const std::exception&) {
     throw Failure("`engine.dt` answered '" + dtText + "', not a number of seconds");
   }
-  context.robotTime();
   orb_ = coshell::initOrb(options.orbArguments);
   deadline_ = std::chrono::steady_clock::now() + options.connectTimeout;
 }
@@ -90,9 +85,7 @@ std::optional<Finished> StartingState::step(Context& context) {
   }
   const std::vector<std::string> tasks = pushedTasks(options.scriptText);
   if (!tasks.empty()) {
-    const std::string stack = probe([&] { return context.read("sot.display"); });
-    if (std::ranges::all_of(
-            tasks, [&](const std::string& task) { return stack.find(" " + task + ":") != std::string::npos; })) {
+    if (stackHas(probe([&] { return context.read("sot.display"); }), tasks)) {
       return Finished{Outcome::AlreadyInteracting,
                       "the interaction script's tasks are in the stack already: nothing to send"};
     }

@@ -1,7 +1,6 @@
 #include <sot/decision/context.hh>
 #include <sot/decision/switching_state.hh>
 
-#include <iostream>
 #include <sstream>
 
 namespace sot::decision {
@@ -52,9 +51,17 @@ std::string scriptFailure(const std::string& path, const std::string& text, std:
 std::optional<Finished> SwitchingState::step(Context& context) {
   const MachineOptions& options = context.options;
   if (!ran_) {
-    // The stack before, to tell later whether a script whose sending failed had run.
-    if (!stackBefore_) stackBefore_ = context.read("sot.display");
-    if (fateUnknown_ && context.read("sot.display") != *stackBefore_) {
+    // The stack's tasks before, to tell later whether a script whose sending failed had run: the
+    // tasks it pushes are there, or (a script that pushes none) the tasks changed.
+    if (!tasksBefore_) tasksBefore_ = stackTasks(context.read("sot.display"));
+    bool hadRun = false;
+    if (fateUnknown_) {
+      const std::string display = context.read("sot.display");
+      const std::vector<std::string> pushed = pushedTasks(options.scriptText);
+      hadRun = pushed.empty() ? stackTasks(display) != *tasksBefore_ : stackHas(display, pushed);
+      fateUnknown_ = false;
+    }
+    if (hadRun) {
       ran_ = "the interaction script " + options.scriptPath + " had run before the connection failed";
     } else {
       try {
@@ -64,9 +71,8 @@ std::optional<Finished> SwitchingState::step(Context& context) {
         throw Failure(scriptFailure(options.scriptPath, options.scriptText, error.what()));
       } catch (const client::ConnectionError& error) {
         fateUnknown_ = true;
-        std::cout << "sot-decision: running the interaction script " << options.scriptPath << ": " << error.what()
-                  << "; the stack is checked before it is sent again" << std::endl;
-        return std::nullopt;
+        throw Unreachable("running the interaction script " + options.scriptPath + ": " + error.what() +
+                          " (it may have run: the stack is checked first)");
       }
     }
   }

@@ -8,7 +8,7 @@ namespace sot::simulator::corba {
 std::string describe(const CORBA::Exception& error) {
   std::string text = error._name();
   if (const auto* system = CORBA::SystemException::_downcast(&error)) {
-    text += std::string(" (") + system->NP_minorString() + ")";
+    if (const char* minor = system->NP_minorString()) text += std::string(" (") + minor + ")";
   }
   return text;
 }

@@ -52,7 +52,12 @@ TEST(OrbArguments, CallTimeoutIsASettingInSeconds) {
             (Args{"cli", "-ORBclientCallTimeOutPeriod", "2500"}));
   EXPECT_EQ(splitOrbArguments(Args{"cli", "-ORBclientCallTimeOutPeriod", "700"}, OrbRole::Client).orb,
             (Args{"cli", "-ORBclientCallTimeOutPeriod", "700"}));
-  for (const std::string bad : {"0", "-1", "x", "7200"})
+  EXPECT_EQ(splitOrbArguments(Args{"cli", "--call-timeout", "0.0015"}, OrbRole::Client).orb,
+            (Args{"cli", "-ORBclientCallTimeOutPeriod", "2"}));
+  // Publishing options make no endpoint: the server still listens on loopback only.
+  EXPECT_EQ(splitOrbArguments(Args{"srv", "-ORBendPointPublish", "all(addr)"}, OrbRole::Server).orb,
+            (Args{"srv", "-ORBendPointPublish", "all(addr)", "-ORBendPoint", "giop:tcp:127.0.0.1:"} + kTimeout));
+  for (const std::string bad : {"0", "-1", "x", "7200", "0.0001"})
     EXPECT_THROW(splitOrbArguments(Args{"cli", "--call-timeout", bad}, OrbRole::Client), std::invalid_argument) << bad;
 }
 

@@ -3,7 +3,7 @@
 // state that is not final.
 #include <sot/decision/state_table.hh>
 
-#include <sot/decision/starting_state.hh>
+#include <sot/decision/context.hh>
 
 #include <gtest/gtest.h>
 
@@ -51,6 +51,14 @@ TEST(DecisionStateTableTest, TheTasksAScriptPushesAreFoundInIt) {
                         "sot.push a b\nsot2.push taskB\nsot.pushed x\n"),
             (std::vector<std::string>{"taskJl", "taskForce", "taskB"}));
   EXPECT_TRUE(pushedTasks("").empty());
+  const std::string display =
+      "sot: 3 tasks, highest priority first (36 joints, fast solver)\n  1. taskJl: 36 rows, |e| = 0\n"
+      "  2. taskForce: 6 rows, |e| = 0.25\n  10. taskPosture: 30 rows, |e| not computed yet\n";
+  EXPECT_EQ(stackTasks(display), (std::vector<std::string>{"taskJl", "taskForce", "taskPosture"}));
+  EXPECT_TRUE(stackTasks("sot: 0 tasks\n").empty());
+  EXPECT_TRUE(stackHas(display, {"taskForce", "taskJl"}));
+  EXPECT_FALSE(stackHas(display, {"taskForce", "taskForceLH"}));
+  EXPECT_FALSE(stackHas(display, {}));
 }
 
 TEST(DecisionStateTableTest, EveryStateIsReachableFromStarting) {

@@ -77,6 +77,9 @@ TEST_F(WebServerTest, NothingOutsideItsRootsIsServed) {
     EXPECT_EQ(answer.body.find("outside"), std::string::npos) << target;
   }
   EXPECT_EQ(httpRequest(server_->port(), "POST", "/").status, 405);
+  const auto missing = httpRequest(server_->port(), "HEAD", "/web/missing.js");
+  EXPECT_EQ(missing.status, 404);
+  EXPECT_TRUE(missing.body.empty());
   EXPECT_EQ(httpRequest(server_->port(), "DELETE", "/web/viewer.js").status, 405);
 }
 
@@ -133,6 +136,14 @@ TEST_F(WebServerTest, ABrokenMessageGetsAnErrorAndThePageStays) {
   WsClient next(server_->port());
   next.send(R"({"type":"watch","signal":"a.b"})");
   EXPECT_TRUE(next.receiveText("echo"));
+}
+
+// A page of another site, open in the same browser, may not watch the robot.
+TEST_F(WebServerTest, OnlyThisViewersPagesOpenTheWebSocket) {
+  const std::string self = "http://127.0.0.1:" + std::to_string(server_->port());
+  EXPECT_NO_THROW(WsClient(server_->port(), "/ws", self));
+  EXPECT_THROW(WsClient(server_->port(), "/ws", "http://evil.example"), std::exception);
+  EXPECT_THROW(WsClient(server_->port(), "/ws", self + ".evil.example"), std::exception);
 }
 
 TEST_F(WebServerTest, AnAddressInUseOrMalformedIsAClearError) {

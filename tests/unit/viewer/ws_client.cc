@@ -42,9 +42,14 @@ struct WsClient::Impl {
   beast::flat_buffer buffer;
 };
 
-WsClient::WsClient(std::uint16_t port, const std::string& target) : impl_(std::make_unique<Impl>()) {
+WsClient::WsClient(std::uint16_t port, const std::string& target, const std::string& origin)
+    : impl_(std::make_unique<Impl>()) {
   beast::get_lowest_layer(impl_->ws).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-  impl_->ws.handshake("127.0.0.1", target);
+  if (!origin.empty()) {
+    impl_->ws.set_option(websocket::stream_base::decorator(
+        [origin](websocket::request_type& request) { request.set(http::field::origin, origin); }));
+  }
+  impl_->ws.handshake("127.0.0.1:" + std::to_string(port), target);
 }
 
 WsClient::~WsClient() {

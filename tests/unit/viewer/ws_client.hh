@@ -23,7 +23,8 @@ struct WsMessage {
 
 class WsClient {
  public:
-  explicit WsClient(std::uint16_t port, const std::string& target = "/ws");
+  // `origin`: the Origin header a browser would send (none when empty). Throws when refused.
+  explicit WsClient(std::uint16_t port, const std::string& target = "/ws", const std::string& origin = "");
   ~WsClient();
   void send(const std::string& text);
   // The next message, or nothing after `timeout`.

@@ -38,6 +38,13 @@ class FateUnknown : public std::runtime_error {
 // generated stubs.
 struct PlannerReference;
 
+// The tasks a script pushes (`sot.push NAME` lines), in order.
+std::vector<std::string> pushedTasks(const std::string& script);
+// The tasks of a stack as `sot.display` lists them ("  1. taskLegs: 36 rows, …"), in order.
+std::vector<std::string> stackTasks(const std::string& display);
+// Whether the stack `display` lists has every task of `tasks` (none: false).
+bool stackHas(const std::string& display, const std::vector<std::string>& tasks);
+
 struct PlanarPose {
   double x = 0, y = 0, yaw = 0;  // m, m, rad
 };

@@ -1,7 +1,8 @@
 // PLANNING: asks the planner for the footsteps that bring the robot `distance` in front of the
 // person and sends them to the pattern generator (`pg.parsecmd :stepseq …`), unless there is no
 // step to make. Steps whose sending failed with the connection are sent again only once the
-// robot shows it did not get them: pg not walking, and the robot where it started.
+// robot shows it did not get them: pg not walking, and the robot where it started (within 5 cm
+// and 5°).
 #pragma once
 
 #include <sot/decision/state.hh>

@@ -9,13 +9,8 @@
 #include <omniORB4/CORBA.h>
 
 #include <chrono>
-#include <string>
-#include <vector>
 
 namespace sot::decision {
-
-// The tasks a script pushes (`sot.push NAME` lines), in order.
-std::vector<std::string> pushedTasks(const std::string& script);
 
 class StartingState final : public State {
  public:
