@@ -66,10 +66,12 @@ int run() {
   const CallTimes loopback = measureFrom(hosts, TestHosts::kRobot, naming);
   const CallTimes link = measureFrom(hosts, TestHosts::kOperator, naming);
   std::printf("bench_multihost: the coshell from the robot host (loopback) and from the operator host (veth link)\n");
-  std::printf("  runAndRead get dyn.com loopback p50 %7.1f us p99 %7.1f us | link p50 %7.1f us p99 %7.1f us | ratio %.2fx\n",
-              loopback.runP50, loopback.runP99, link.runP50, link.runP99, link.runP50 / loopback.runP50);
-  std::printf("  readVector dyn.com     loopback p50 %7.1f us p99 %7.1f us | link p50 %7.1f us p99 %7.1f us | ratio %.2fx\n",
-              loopback.readP50, loopback.readP99, link.readP50, link.readP99, link.readP50 / loopback.readP50);
+  std::printf(
+      "  runAndRead get dyn.com loopback p50 %7.1f us p99 %7.1f us | link p50 %7.1f us p99 %7.1f us | ratio %.2fx\n",
+      loopback.runP50, loopback.runP99, link.runP50, link.runP99, link.runP50 / loopback.runP50);
+  std::printf(
+      "  readVector dyn.com     loopback p50 %7.1f us p99 %7.1f us | link p50 %7.1f us p99 %7.1f us | ratio %.2fx\n",
+      loopback.readP50, loopback.readP99, link.readP50, link.readP99, link.readP50 / loopback.readP50);
 
   const std::string planning = TestHosts::address(TestHosts::kPlanning);
   ChildProcess planner(
