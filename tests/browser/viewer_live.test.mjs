@@ -22,7 +22,10 @@ before(async () => {
 
 after(async () => {
   await browser?.close();
-  for (const p of [viewer, simulator, naming?.process]) await p?.stop();
+  // SIGTERM: the viewer shuts down cleanly, with status 0.
+  const viewerStatus = await viewer?.stop();
+  for (const p of [simulator, naming?.process]) await p?.stop();
+  assert.equal(viewerStatus, 0, viewer?.output());
 });
 
 // The page's model and the frame it was posed from, read in one go.
