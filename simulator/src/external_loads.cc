@@ -67,15 +67,9 @@ std::optional<double> ExternalLoads::personHoldStart(const std::string& frame) c
   return person ? person->spring.holdStart() : std::nullopt;
 }
 
-std::vector<std::string> ExternalLoads::personFrames() const {
-  std::vector<std::string> frames;
-  for (const Person& person : persons_) frames.push_back(person.spring.frame());
-  return frames;
-}
-
-std::optional<Eigen::Vector3d> ExternalLoads::personAnchor(const std::string& frame) const {
-  const Person* person = findPerson(frame);
-  return person && person->spring.enabled() ? person->spring.anchor() : std::nullopt;
+std::optional<Eigen::Vector3d> ExternalLoads::personHand(std::size_t i) const {
+  const PersonSpring& spring = persons_[i].spring;
+  return spring.enabled() ? spring.anchor() : std::nullopt;
 }
 
 void ExternalLoads::apply(RobotBody& body, double time) {

@@ -35,9 +35,12 @@ class ExternalLoads {
   // Force the person holding `frame` applied in the last step (zero if nobody holds it).
   Eigen::Vector3d personForce(const std::string& frame) const;
   std::optional<double> personHoldStart(const std::string& frame) const;
-  // The frames the persons hold, in scene order, and the anchor of the person holding one.
-  std::vector<std::string> personFrames() const;
-  std::optional<Eigen::Vector3d> personAnchor(const std::string& frame) const;
+  // The persons in scene order: the frame each holds, its hand while it holds it (the spring's
+  // anchor), the force of the last step.
+  std::size_t personCount() const { return persons_.size(); }
+  const std::string& personFrame(std::size_t i) const { return persons_[i].spring.frame(); }
+  std::optional<Eigen::Vector3d> personHand(std::size_t i) const;
+  const Eigen::Vector3d& personLastForce(std::size_t i) const { return persons_[i].lastForce; }
 
   // Replaces the multibody's external forces by those at `time`; expired wrenches are dropped.
   void apply(RobotBody& body, double time);

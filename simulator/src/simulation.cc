@@ -223,13 +223,15 @@ std::optional<double> Simulation::personHoldStart(const std::string& frame) cons
   return impl_->loads.personHoldStart(frame);
 }
 
-std::vector<Simulation::PersonReading> Simulation::persons() const {
-  std::vector<PersonReading> readings;
-  for (const std::string& frame : impl_->loads.personFrames()) {
-    readings.push_back(
-        {frame, impl_->loads.personAnchor(frame), framePose(frame).translation(), impl_->loads.personForce(frame)});
+void Simulation::persons(std::vector<PersonReading>& out) const {
+  const ExternalLoads& loads = impl_->loads;
+  out.resize(loads.personCount());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].frame = loads.personFrame(i);
+    out[i].hand = loads.personHand(i);
+    out[i].held = framePose(out[i].frame).translation();
+    out[i].force = loads.personLastForce(i);
   }
-  return readings;
 }
 
 double waistTilt(const SensorState& sensors) {

@@ -92,13 +92,18 @@ int run(const po::variables_map& arguments) {
   const Clock::time_point wallStart = Clock::now();
   try {
     loop.start();
-    if (log) log->write(simulation.sensors(), simulation.contactSolve(), simulation.persons());
+    std::vector<Simulation::PersonReading> persons;
+    const auto writeLog = [&] {
+      simulation.persons(persons);
+      log->write(simulation.sensors(), simulation.contactSolve(), persons);
+    };
+    if (log) writeLog();
     Clock::time_point deadline = wallStart;
     std::vector<std::string> awaitedPersons;
     for (const ScenePerson& person : scene.persons) awaitedPersons.push_back(person.frame);
     while (!stopRequested && simulation.time() < duration - 1e-9) {
       loop.runPeriod();
-      if (log) log->write(simulation.sensors(), simulation.contactSolve(), simulation.persons());
+      if (log) writeLog();
       std::erase_if(awaitedPersons, [&](const std::string& frame) {
         const std::optional<double> since = simulation.personHoldStart(frame);
         if (since) {

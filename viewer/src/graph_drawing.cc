@@ -30,8 +30,9 @@ std::string messageSvg(const std::string& text) {
 }  // namespace
 
 std::string drawGraph(const std::string& dot) {
-  char path[] = "/tmp/sot-viewer-graph-XXXXXX";
-  const int fd = mkstemp(path);
+  // dot reads its graph from a file of ours: mkstemp's template (its X's are the unique part).
+  std::string path = (std::filesystem::temp_directory_path() / "sot-viewer-graph-XXXXXX").string();
+  const int fd = mkstemp(path.data());
   if (fd < 0) return messageSvg("cannot write the graph for dot");
   close(fd);
   {
@@ -39,7 +40,7 @@ std::string drawGraph(const std::string& dot) {
     out << dot;
   }
   std::string svg;
-  if (FILE* pipe = popen(("dot -Tsvg '" + std::string(path) + "' 2>/dev/null").c_str(), "r")) {
+  if (FILE* pipe = popen(("dot -Tsvg '" + path + "' 2>/dev/null").c_str(), "r")) {
     char buffer[4096];
     for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) svg.append(buffer, n);
     const int status = pclose(pipe);

@@ -40,6 +40,27 @@ std::string jsonNumber(double value) {
 
 namespace {
 
+std::string stringArray(const std::vector<std::string>& items) {
+  std::string json = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) json += (i ? "," : "") + jsonString(items[i]);
+  return json + "]";
+}
+
+}  // namespace
+
+std::string helloMessage(std::string_view mode, const std::vector<std::string>& joints, double duration) {
+  return R"({"type":"hello","mode":)" + jsonString(mode) + ",\"joints\":" + stringArray(joints) +
+         ",\"duration\":" + jsonNumber(duration) + "}";
+}
+
+std::string signalsMessage(const std::vector<std::string>& names) {
+  return R"({"type":"signals","names":)" + stringArray(names) + "}";
+}
+
+std::string errorMessage(std::string_view text) { return R"({"type":"error","message":)" + jsonString(text) + "}"; }
+
+namespace {
+
 class Parser {
  public:
   explicit Parser(std::string_view text) : text_(text) {}

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <iostream>
 #include <mutex>
@@ -84,9 +85,7 @@ struct LiveSource::Impl {
       simulator = found._retn();
       simulatorState = {true, options.simulatorName + " in the naming service at " + options.namingService};
       clock.clear();
-      std::string hello = R"({"type":"hello","mode":"live","joints":[)";
-      for (std::size_t i = 0; i < joints.size(); ++i) hello += (i ? "," : "") + jsonString(joints[i]);
-      server.publishMessage("hello", hello + "],\"duration\":null}");
+      server.publishMessage("hello", helloMessage("live", joints, std::nan("")));
     } catch (const CORBA::Exception& error) {
       simulatorState = {false, "cannot reach " + options.simulatorName + ": " + coshell::describe(error)};
     } catch (const std::exception& error) {
@@ -211,11 +210,7 @@ struct LiveSource::Impl {
     }
   }
 
-  void publishSignals(WebServer& server) {
-    std::string json = R"({"type":"signals","names":[)";
-    for (std::size_t i = 0; i < watched.size(); ++i) json += (i ? "," : "") + jsonString(watched[i]);
-    server.publishMessage("signals", json + "]}");
-  }
+  void publishSignals(WebServer& server) { server.publishMessage("signals", signalsMessage(watched)); }
 
   void publishStatus(WebServer& server) {
     const std::string status = "{\"type\":\"status\",\"simulator\":" + connectionJson(simulatorState) +
@@ -234,9 +229,7 @@ struct LiveSource::Impl {
     }
     for (const auto& request : pending) {
       const ClientMessage& message = request.first;
-      const auto error = [&request](const std::string& text) {
-        request.second("{\"type\":\"error\",\"message\":" + jsonString(text) + "}");
-      };
+      const auto error = [&request](const std::string& text) { request.second(errorMessage(text)); };
       if (message.type == "unwatch") {
         std::erase(watched, message.signal);
         publishSignals(server);
@@ -290,9 +283,7 @@ LiveSource::LiveSource(LiveOptions options) : impl_(std::make_unique<Impl>(std::
 LiveSource::~LiveSource() = default;
 
 void LiveSource::handle(const ClientMessage& message, const WebServer::Reply& reply) {
-  const auto error = [&](const std::string& text) {
-    reply("{\"type\":\"error\",\"message\":" + jsonString(text) + "}");
-  };
+  const auto error = [&](const std::string& text) { reply(errorMessage(text)); };
   if (message.type != "watch" && message.type != "unwatch") {
     return error("'" + message.type + "' is not understood by a live viewer (watch or unwatch a signal)");
   }

@@ -180,11 +180,6 @@ struct ReplaySource::Impl {
            ",\"speed\":" + jsonNumber(speed) + ",\"time\":" + jsonNumber(time) +
            ",\"duration\":" + jsonNumber(duration()) + "}";
   }
-  std::string signalsJson() const {
-    std::string json = R"({"type":"signals","names":[)";
-    for (std::size_t i = 0; i < watched.size(); ++i) json += (i ? "," : "") + jsonString(watched[i]);
-    return json + "]}";
-  }
 };
 
 ReplaySource::ReplaySource(const ReplayOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -204,9 +199,7 @@ std::vector<std::string> ReplaySource::signalNames() const {
 
 void ReplaySource::handle(const ClientMessage& message, const WebServer::Reply& reply) {
   Impl& d = *impl_;
-  const auto error = [&](const std::string& text) {
-    reply("{\"type\":\"error\",\"message\":" + jsonString(text) + "}");
-  };
+  const auto error = [&](const std::string& text) { reply(errorMessage(text)); };
   const std::lock_guard lock(d.mutex);
   if (message.type == "play") {
     if (d.time >= d.duration()) d.time = d.trace.rows.front()[0];
@@ -242,9 +235,7 @@ void ReplaySource::handle(const ClientMessage& message, const WebServer::Reply& 
 void ReplaySource::run(std::stop_token stop, WebServer& server) {
   Impl& d = *impl_;
   {
-    std::string hello = R"({"type":"hello","mode":"replay","joints":[)";
-    for (std::size_t i = 0; i < d.joints.size(); ++i) hello += (i ? "," : "") + jsonString(d.joints[i]);
-    server.publishMessage("hello", hello + "],\"duration\":" + jsonNumber(d.duration()) + "}");
+    server.publishMessage("hello", helloMessage("replay", d.joints, d.duration()));
     server.publishMessage("status", R"({"type":"status","simulator":{"connected":true,"message":"replay of )" +
                                         d.options.trace +
                                         R"("},"coshell":{"connected":false,"message":"replay"},)"
@@ -265,7 +256,7 @@ void ReplaySource::run(std::stop_token stop, WebServer& server) {
           d.changed = true;
         }
       }
-      if (d.watchedChanged) server.publishMessage("signals", d.signalsJson());
+      if (d.watchedChanged) server.publishMessage("signals", signalsMessage(d.watched));
       // While playing, the time goes out twice a second for the timeline, besides each frame's own.
       if (d.changed || (d.playing && now - lastReplayMessage > std::chrono::milliseconds(500))) {
         server.publishMessage("replay", d.replayJson());

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::string> all(argv, argv + argc);
     // A call to a peer that stopped answering gives up after 2 s instead of waiting for ever.
-    all.insert(all.begin() + 1, {"-ORBclientCallTimeOutPeriod", "2000"});
+    all.insert(all.begin() + 1, {"--call-timeout", "2"});
     args = sot::coshell::splitOrbArguments(all, sot::coshell::OrbRole::Client);
     po::store(po::command_line_parser(std::vector<std::string>(args.program.begin() + 1, args.program.end()))
                   .options(options)

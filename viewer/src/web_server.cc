@@ -149,7 +149,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
       if (error) return self->close();
       if (!self->ws_.got_text()) {
         self->buffer_.consume(self->buffer_.size());
-        self->reply(R"({"type":"error","message":"the viewer reads text messages only"})");
+        self->reply(errorMessage("the viewer reads text messages only"));
         return self->read();
       }
       const std::string text = beast::buffers_to_string(self->buffer_.data());
@@ -164,7 +164,7 @@ class PageSession : public std::enable_shared_from_this<PageSession> {
           });
         });
       } catch (const std::exception& error) {
-        self->reply("{\"type\":\"error\",\"message\":" + jsonString(error.what()) + "}");
+        self->reply(errorMessage(error.what()));
       }
       self->read();
     });

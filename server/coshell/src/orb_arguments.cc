@@ -74,14 +74,7 @@ OrbArguments splitOrbArguments(const std::vector<std::string>& args, OrbRole rol
       out.orb.push_back(std::to_string(static_cast<long>(std::ceil(seconds * 1000))));
       timeoutGiven = true;
     } else if (a == "--naming" || startsWith(a, "--naming=")) {
-      std::string value;
-      if (a == "--naming") {
-        if (i + 1 == args.size()) throw std::invalid_argument("--naming expects HOST:PORT");
-        value = args[++i];
-      } else {
-        value = a.substr(std::string("--naming=").size());
-      }
-      out.namingService = corbanameOf(value);
+      out.namingService = corbanameOf(valueOf("--naming", i, "HOST:PORT"));
       out.orb.push_back("-ORBInitRef");
       out.orb.push_back("NameService=" + out.namingService);
     } else if (startsWith(a, "-ORB")) {

@@ -210,7 +210,7 @@ OpenHRP::PersonStateSequence* DynamicsSimulatorServant::getPersons() {
   std::vector<Simulation::PersonReading> readings;
   {
     const std::lock_guard lock(mutex_);
-    readings = simulation_.persons();
+    simulation_.persons(readings);
   }
   auto* persons = new OpenHRP::PersonStateSequence;
   persons->length(static_cast<CORBA::ULong>(readings.size()));

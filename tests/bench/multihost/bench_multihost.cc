@@ -7,6 +7,8 @@
 //   for 3 s: from the cut to its "trying again", from the link back to "the coshell answers again".
 #include "../../scenario/multihost/test_hosts.hh"
 
+#include <source_tree.hh>
+
 #include <cstdio>
 #include <sstream>
 #include <thread>
@@ -19,7 +21,7 @@ using sot::testing::ChildProcess;
 using sot::testing::TestHosts;
 using Clock = std::chrono::steady_clock;
 
-std::string source(const std::string& relative) { return std::string(SOT_SOURCE_DIR) + "/" + relative; }
+using sot::test::sourceTreePath;
 
 struct CallTimes {
   double runP50 = 0, runP99 = 0, readP50 = 0, readP99 = 0;
@@ -27,7 +29,7 @@ struct CallTimes {
 
 CallTimes measureFrom(const TestHosts& hosts, TestHosts::Host host, const std::string& naming) {
   ChildProcess python(hosts.on(host, {"/usr/bin/env", "PYTHONPATH=" + std::string(SOT_PYTHON_DIR), "/usr/bin/python3",
-                                      source("tests/bench/multihost/measure_calls.py"), naming}));
+                                      sourceTreePath("tests/bench/multihost/measure_calls.py"), naming}));
   if (python.wait(300s) != 0) throw std::runtime_error("measure_calls.py: " + python.output());
   CallTimes times;
   std::istringstream(python.output()) >> times.runP50 >> times.runP99 >> times.readP50 >> times.readP99;
@@ -57,11 +59,12 @@ int run() {
       hosts.on(TestHosts::kRobot, {"/usr/bin/omniNames", "-start", "2809", "-always", "-datadir",
                                    directory.path().string(), "-ORBendPoint", "giop:tcp:" + robot + ":2809"}));
   while (!sot::testing::listening(omniNames.pid(), 2809)) std::this_thread::sleep_for(20ms);
-  ChildProcess simulator(hosts.on(
-      TestHosts::kRobot, {binary("bin/sot-simulator"), "--realtime", "--naming", naming, "--listen", robot, "--scene",
-                          source("simulator/scenes/case-study.scene"), "--controller",
-                          binary("lib/sot-openhrp-controller.so"), "--controller-option",
-                          "script=" + source("scripts/case-study.sot"), "--controller-option", "naming=" + naming}));
+  ChildProcess simulator(
+      hosts.on(TestHosts::kRobot,
+               {binary("bin/sot-simulator"), "--realtime", "--naming", naming, "--listen", robot, "--scene",
+                sourceTreePath("simulator/scenes/case-study.scene"), "--controller",
+                binary("lib/sot-openhrp-controller.so"), "--controller-option",
+                "script=" + sourceTreePath("scripts/case-study.sot"), "--controller-option", "naming=" + naming}));
 
   const CallTimes loopback = measureFrom(hosts, TestHosts::kRobot, naming);
   const CallTimes link = measureFrom(hosts, TestHosts::kOperator, naming);
@@ -76,10 +79,10 @@ int run() {
   const std::string planning = TestHosts::address(TestHosts::kPlanning);
   ChildProcess planner(
       hosts.on(TestHosts::kPlanning, {binary("bin/sot-planner"), "--naming", naming, "--listen", planning}));
-  ChildProcess decision(
-      hosts.on(TestHosts::kPlanning, {binary("bin/sot-decision"), "--naming", naming, "--listen", planning,
-                                      "--call-timeout", "2", "--person", "1.2,0,180", "--distance", "0.5",
-                                      "--interaction-script", source("scripts/interact.sot"), "--poll-period", "0.1"}));
+  ChildProcess decision(hosts.on(
+      TestHosts::kPlanning, {binary("bin/sot-decision"), "--naming", naming, "--listen", planning, "--call-timeout",
+                             "2", "--person", "1.2,0,180", "--distance", "0.5", "--interaction-script",
+                             sourceTreePath("scripts/interact.sot"), "--poll-period", "0.1"}));
   if (secondsUntil(decision, "PLANNING -> WALKING", Clock::now(), 60s) < 0)
     throw std::runtime_error("sot-decision: " + decision.output());
   std::this_thread::sleep_for(1s);

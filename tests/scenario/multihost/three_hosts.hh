@@ -8,6 +8,8 @@
 #include "../../integration/simulator/csv_table.hh"
 #include "test_hosts.hh"
 
+#include <source_tree.hh>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,12 +23,9 @@ namespace sot::testing {
 
 using namespace std::chrono_literals;
 using simulator::testing::CsvTable;
+using test::sourceTreePath;
 
 inline constexpr const char* kNamingPort = "2809";  // each host has its own ports
-
-inline std::string source(const std::string& relative) {
-  return std::string(std::getenv("SOT_SOURCE_DIR")) + "/" + relative;
-}
 
 class ThreeHosts : public ::testing::Test {
  protected:
@@ -77,7 +76,7 @@ class ThreeHosts : public ::testing::Test {
                                   "--listen",
                                   robotHost(),
                                   "--scene",
-                                  source("simulator/scenes/case-study.scene"),
+                                  sourceTreePath("simulator/scenes/case-study.scene"),
                                   "--duration",
                                   "60",
                                   "--log",
@@ -85,7 +84,7 @@ class ThreeHosts : public ::testing::Test {
                                   "--controller",
                                   binary("lib/sot-openhrp-controller.so"),
                                   "--controller-option",
-                                  "script=" + source("scripts/case-study.sot"),
+                                  "script=" + sourceTreePath("scripts/case-study.sot"),
                                   "--controller-option",
                                   "naming=" + naming_};
     if (!timing.empty()) argv.insert(argv.end(), {"--controller-option", "timing=" + timing});
@@ -101,7 +100,7 @@ class ThreeHosts : public ::testing::Test {
         TestHosts::kPlanning,
         {binary("bin/sot-decision"), "--naming", naming_, "--listen", TestHosts::address(TestHosts::kPlanning),
          "--call-timeout", "2", "--person", "1.2,0,180", "--distance", "0.5", "--interaction-script",
-         source("scripts/interact.sot"), "--exit-when-finished", "--connect-timeout", "30"}));
+         sourceTreePath("scripts/interact.sot"), "--exit-when-finished", "--connect-timeout", "30"}));
   }
   std::unique_ptr<ChildProcess> startPlanner() {
     return std::make_unique<ChildProcess>(hosts_.on(

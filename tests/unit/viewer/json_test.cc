@@ -16,6 +16,14 @@ TEST(ViewerJsonTest, StringsAreEscaped) {
   EXPECT_EQ(jsonNumber(std::nan("")), "null");
 }
 
+TEST(ViewerJsonTest, TheMessagesToThePagesAreTheDocumentedOnes) {
+  EXPECT_EQ(helloMessage("live", {"J0", "J\"1"}, std::nan("")),
+            R"({"type":"hello","mode":"live","joints":["J0","J\"1"],"duration":null})");
+  EXPECT_EQ(helloMessage("replay", {}, 6.5), R"({"type":"hello","mode":"replay","joints":[],"duration":6.5})");
+  EXPECT_EQ(signalsMessage({"dyn.com", "pg.zmpref"}), R"({"type":"signals","names":["dyn.com","pg.zmpref"]})");
+  EXPECT_EQ(errorMessage("no \"x\""), R"({"type":"error","message":"no \"x\""})");
+}
+
 TEST(ViewerJsonTest, ThePagesMessagesAreRead) {
   const ClientMessage watch = parseClientMessage(R"({"type":"watch","signal":"dyn.com"})");
   EXPECT_EQ(watch.type, "watch");

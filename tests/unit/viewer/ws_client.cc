@@ -84,28 +84,28 @@ std::optional<WsMessage> WsClient::receive(std::chrono::milliseconds timeout) {
   return message;
 }
 
-std::optional<std::string> WsClient::receiveText(const std::string& type, std::chrono::milliseconds timeout) {
+std::optional<std::string> WsClient::receiveFirst(const std::function<bool(const WsMessage&)>& wanted,
+                                                  std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     const std::optional<WsMessage> message = receive(left);
     if (!message) return std::nullopt;
-    if (!message->binary && message->data.find("\"type\":\"" + type + "\"") != std::string::npos) return message->data;
+    if (wanted(*message)) return message->data;
   }
   return std::nullopt;
 }
 
+std::optional<std::string> WsClient::receiveText(const std::string& type, std::chrono::milliseconds timeout) {
+  const std::string marker = "\"type\":\"" + type + "\"";
+  return receiveFirst(
+      [&](const WsMessage& message) { return !message.binary && message.data.find(marker) != std::string::npos; },
+      timeout);
+}
+
 std::optional<std::string> WsClient::receiveFrame(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    const std::optional<WsMessage> message = receive(left);
-    if (!message) return std::nullopt;
-    if (message->binary) return message->data;
-  }
-  return std::nullopt;
+  return receiveFirst([](const WsMessage& message) { return message.binary; }, timeout);
 }
 
 }  // namespace sot::viewer::testing

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,10 @@ class WsClient {
   std::optional<std::string> receiveFrame(std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
 
  private:
+  // The data of the next message `wanted` accepts, skipping the others; nothing after `timeout`.
+  std::optional<std::string> receiveFirst(const std::function<bool(const WsMessage&)>& wanted,
+                                          std::chrono::milliseconds timeout);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -17,7 +17,7 @@ class CsvLog {
   // Throws std::runtime_error if the file cannot be written.
   CsvLog(const std::string& path, const std::vector<std::string>& jointNames,
          const std::vector<std::string>& personFrames = {});
-  // `persons` as Simulation::persons() gives them; a logged frame missing there is written as not held.
+  // `persons` as Simulation::persons() fills them; a logged frame missing there is written as not held.
   void write(const SensorState& state, const ContactSolveStatistics& solve,
              const std::vector<Simulation::PersonReading>& persons = {});
 

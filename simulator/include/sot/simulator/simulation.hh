@@ -112,7 +112,9 @@ class Simulation {
     std::optional<Eigen::Vector3d> hand;  // the spring's anchor, while the person holds the frame
     Eigen::Vector3d held, force;          // the frame's origin, the force of the last step (world)
   };
-  std::vector<PersonReading> persons() const;
+  // Every person of the scene into `out`, whose storage is reused from one call to the next (the
+  // log reads them every period).
+  void persons(std::vector<PersonReading>& out) const;
 
  private:
   struct Impl;

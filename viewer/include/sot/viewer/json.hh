@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sot::viewer {
 
@@ -12,6 +13,12 @@ namespace sot::viewer {
 std::string jsonString(std::string_view text);
 // A JSON number, or null when it is not finite.
 std::string jsonNumber(double value);
+
+// The viewer's messages to its pages (docs/viewer.md): hello (a NaN duration is null, as live),
+// the watched signals, an error.
+std::string helloMessage(std::string_view mode, const std::vector<std::string>& joints, double duration);
+std::string signalsMessage(const std::vector<std::string>& names);
+std::string errorMessage(std::string_view text);
 
 struct ClientMessage {
   std::string type;                                         // watch, unwatch, play, pause, speed, seek
