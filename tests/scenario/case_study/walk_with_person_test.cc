@@ -5,32 +5,23 @@
 // person's spring forces, where the wrists end up in the waist's frame. The same walk with the
 // force tasks removed (the arms held by the posture task) is the reference: stiff arms keep the
 // person's pull, compliant ones go with it.
-#include <sot/graph/engine.hh>
-#include <sot/graph/pool.hh>
-#include <sot/graph/signal.hh>
-#include <sot/openhrp/sot_controller.hh>
-#include <sot/simulator/control_loop.hh>
-#include <sot/simulator/scene.hh>
-#include <sot/simulator/simulated_robot_io.hh>
-#include <sot/simulator/simulation.hh>
-
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <future>
-#include <mutex>
 
-#include "source_tree.hh"
+#include "sot_in_the_loop.hh"
 
 namespace sot {
 namespace {
 
 using simulator::Simulation;
+using testing::inWaist;
+using testing::kWrists;
+using testing::SotInTheLoop;
 
-constexpr const char* kWrists[2] = {"RARM_FORCE_SENSOR", "LARM_FORCE_SENSOR"};
 constexpr double kHold = 1.0;      // the person takes the wrists (s)
 constexpr double kWalkSent = 1.5;  // pg.parsecmd :stepseq
 constexpr double kLead = 0.06;     // how far ahead of the robot's 0.6 m the person ends up
@@ -44,46 +35,11 @@ struct Outcome {
   double handShift = 0;  // the wrists' mean forward move in the waist frame (m)
 };
 
-Eigen::Vector3d inWaist(const Simulation& simulation, const char* frame) {
-  return simulation.framePose("BODY").inverse() * simulation.framePose(frame).translation();
-}
-
-// The case study's controller on the simulated HRP-2, driven from this thread: commands run
-// between two ticks, as the coshell's are.
-struct SotInTheLoop {
-  Simulation simulation;
-  simulator::SimulatedRobotIo io;
-  openhrp::SotController controller;
-  std::mutex mutex;
-  simulator::ControlLoop loop;
-  graph::Engine& engine;
-
-  explicit SotInTheLoop(const simulator::Scene& scene)
-      : simulation(scene),
-        io(simulation, {{"script", test::sourceTreePath("scripts/case-study.sot")}}),
-        controller(io),
-        loop(simulation, mutex, &controller, &io),
-        engine(controller.engine()) {
-    controller.interpreter().setLoopHoldLimit(std::chrono::milliseconds(100));
-    loop.start();
-  }
-  ~SotInTheLoop() { loop.stop(); }
-  void runText(const std::string& text) {
-    std::future<std::string> done = engine.post([this, text] { return controller.interpreter().runText(text); });
-    while (done.wait_for(std::chrono::seconds(0)) != std::future_status::ready) loop.runPeriod();
-    done.get();
-  }
-  template <class T> const T& read(const std::string& path) {
-    return static_cast<graph::Output<T>&>(engine.pool().signal(path))(engine.time());
-  }
-};
-
 // The case study's scene, with a person of 300 N/m and 30 N s/m taking each wrist at kHold and
 // moving it as `displacement` says (waypoints every `step` s, for `seconds`).
 simulator::Scene sceneWithPerson(const std::function<Eigen::Vector3d(int wrist, double t)>& displacement,
                                  double seconds, double step) {
-  simulator::Scene scene = simulator::loadScene(test::sourceTreePath("simulator/scenes/case-study.scene"));
-  scene.persons.clear();
+  simulator::Scene scene = testing::sceneWithoutPersons();
   for (int h = 0; h < 2; ++h) {
     simulator::ScenePerson person;
     person.frame = kWrists[h];

@@ -315,18 +315,36 @@ void PatternGenerator::steer(graph::Time t) {
     const std::vector<RelativeStep> ahead = stepsFor(v, support, horizon, stepPeriod, parameters_.limits);
     steps.insert(steps.end(), ahead.begin(), ahead.end());
     planWalk(q, steps, onlineStart());
+    decided_ = v;
+    decidedAt_ = t;
     return;
   }
   if (t < walkStart_) return;
   WalkGenerator& g = *generator_;
   const int k = static_cast<int>(std::floor(sampleIndex(t)));
   const int begun = g.stepsBegun(k);
-  if (begun <= stepsDecided_) return;
+  // A swing beginning decides the steps after it; in between, a velocity that has changed decides
+  // them again (at most every kRedecideInterval), so that a walk answers within the step under
+  // way rather than the next one.
+  const bool swingBegan = begun > stepsDecided_;
+  const bool changed = double(t - decidedAt_) * engine().dt() >= kRedecideInterval &&
+                       (std::abs(v.forward - decided_.forward) > kRedecideLinear ||
+                        std::abs(v.lateral - decided_.lateral) > kRedecideLinear ||
+                        std::abs(v.turnDegrees - decided_.turnDegrees) > kRedecideTurnDegrees);
+  if (!swingBegan && !changed) return;
+  // The swing about to begin keeps its footprint: changed so late, the swing leg's motion would
+  // move the multibody ZMP within the preview's nearest, heaviest samples.
+  const int keepWithin =
+      swingBegan ? 0 : static_cast<int>(std::lround(kRedecideLock / g.parameters().timing.samplingPeriod));
+  const int kept = g.stepsBegun(k + keepWithin);
+  if (kept == g.schedule().stepCount()) return;  // the last step is under way or about to be
   stepsDecided_ = begun;
-  const Foot support = g.schedule().footprints()[begun].foot;
+  decided_ = v;
+  decidedAt_ = t;
+  const Foot support = g.schedule().footprints()[kept].foot;
   const std::vector<RelativeStep> ahead =
       still ? std::vector<RelativeStep>() : stepsFor(v, support, horizon, stepPeriod, g.parameters().limits);
-  g.replaceSteps(k, ahead);
+  g.replaceSteps(k, ahead, keepWithin);
 }
 
 void PatternGenerator::addSteps(std::span<const RelativeStep> steps) {

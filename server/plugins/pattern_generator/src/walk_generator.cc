@@ -140,12 +140,12 @@ int WalkGenerator::stepsBegun(int k) const {
   return begun;
 }
 
-bool WalkGenerator::replaceSteps(int now, std::span<const RelativeStep> steps) {
+bool WalkGenerator::replaceSteps(int now, std::span<const RelativeStep> steps, int keepWithin) {
   if (!planned() || now >= length() - 1) throw StepError("not walking: start a walk with :stepseq");
-  const int begun = stepsBegun(now);
-  if (begun == schedule_->stepCount()) return false;
+  const int kept = stepsBegun(now + keepWithin);
+  if (kept == schedule_->stepCount()) return false;
   std::vector<Footprint> prints = schedule_->footprints();
-  prints.resize(begun + 1);
+  prints.resize(kept + 1);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const std::string why = stepInfeasibility(steps[i], prints.back().foot, parameters_.limits);
     if (!why.empty()) throw StepError("step " + std::to_string(i + 1) + " refused: " + why);

@@ -1,5 +1,5 @@
-// PullToVelocity: the hands' move from their rest in the carrier's frame, and the walking velocity
-// it asks for, against values worked out by hand.
+// PullToVelocity: the pair of hands' planar move from its rest in the carrier's frame, and the
+// walking velocity it asks for, against values worked out by hand.
 #include <sot/force/pull_to_velocity.hh>
 
 #include <sot/graph/engine.hh>
@@ -62,21 +62,61 @@ TEST(PullToVelocity, BeyondTheDeadBandTimesTheGainBoundedAndSmoothed) {
   l.lead.displacement(1);
   l.hands({0.05, 0}, {0.05, 0});  // 5 cm forward: 2/s × (5 − 2) cm = 0.06 m/s
   EXPECT_NEAR(l.lead.velocity(2)[0], 0.06, 1e-12);
-  l.hands({0.01, 0}, {-0.05, 0});  // twist 3 cm, forward -2 cm (in the band): 300 × (3 − 1) cm = 6 °/s
-  const graph::Vector& turning = l.lead.velocity(3);
-  EXPECT_NEAR(turning[0], 0, 1e-12);
-  EXPECT_NEAR(turning[2], 6, 1e-9);
   l.hands({0.5, -0.5}, {0.5, -0.5});  // far: bounded at 0.25 m/s and 0.1 m/s
-  EXPECT_NEAR(l.lead.velocity(4)[0], 0.25, 1e-12);
-  EXPECT_NEAR(l.lead.velocity(4)[1], -0.1, 1e-12);
+  EXPECT_NEAR(l.lead.velocity(3)[0], 0.25, 1e-12);
+  EXPECT_NEAR(l.lead.velocity(3)[1], -0.1, 1e-12);
 
   // Smoothed over 0.3 s: one tick of 5 ms takes dt/τ of the way, a second tick the same again.
   l.lead.smoothing.set(0.3);
   l.hands({0, 0}, {0, 0});
   const double dt = l.engine.dt();
-  EXPECT_NEAR(l.lead.velocity(5)[0], 0.25 * (1 - dt / 0.3), 1e-12);
-  EXPECT_NEAR(l.lead.velocity(5)[0], 0.25 * (1 - dt / 0.3), 1e-12);  // recomputed: the same
-  EXPECT_NEAR(l.lead.velocity(6)[0], 0.25 * (1 - dt / 0.3) * (1 - dt / 0.3), 1e-12);
+  EXPECT_NEAR(l.lead.velocity(4)[0], 0.25 * (1 - dt / 0.3), 1e-12);
+  EXPECT_NEAR(l.lead.velocity(4)[0], 0.25 * (1 - dt / 0.3), 1e-12);  // recomputed: the same
+  EXPECT_NEAR(l.lead.velocity(5)[0], 0.25 * (1 - dt / 0.3) * (1 - dt / 0.3), 1e-12);
+}
+
+TEST(PullToVelocity, APairTurnedAboutTheCarrierTurnsInPlaceAndAboutAPointAheadWalksRoundIt) {
+  Lead l;
+  l.lead.smoothing.set(0.0);
+  l.lead.displacement(1);
+  const double angle = 10 * std::numbers::pi / 180;
+  const Eigen::Rotation2Dd turn(angle);
+  // Both hands turned 10° left about the carrier's origin: 1/s × (10 − 2)° = 8 °/s, nothing else.
+  const auto turnedAbout = [&](const Eigen::Vector2d& centre) {
+    const Eigen::Vector2d right(0.3, -0.3), left(0.3, 0.3);
+    l.hands(centre + turn * (right - centre) - right, centre + turn * (left - centre) - left);
+  };
+  turnedAbout(Eigen::Vector2d::Zero());
+  const graph::Vector& inPlace = l.lead.velocity(2);
+  EXPECT_NEAR(graph::Vector(l.lead.displacement(2))[2], 10, 1e-9);
+  EXPECT_NEAR(inPlace[0], 0, 1e-12);
+  EXPECT_NEAR(inPlace[1], 0, 1e-12);
+  EXPECT_NEAR(inPlace[2], 8, 1e-9);
+  // About a point 0.6 m ahead: the robot is to go to where that turn takes its origin, 0.6 (1 −
+  // cos 10°) forward (within the band) and 0.6 sin 10° to the right (1/s beyond the band).
+  turnedAbout(Eigen::Vector2d(0.6, 0));
+  const graph::Vector& round = l.lead.velocity(3);
+  EXPECT_NEAR(graph::Vector(l.lead.displacement(3))[0], 0.6 * (1 - std::cos(angle)), 1e-12);
+  EXPECT_NEAR(round[0], 0, 1e-12);
+  EXPECT_NEAR(round[1], -(0.6 * std::sin(angle) - 0.02), 1e-12);
+  EXPECT_NEAR(round[2], 8, 1e-9);
+}
+
+TEST(PullToVelocity, TheLeadAddsTheDisplacementsRate) {
+  Lead l;
+  l.lead.smoothing.set(0.0);
+  l.lead.lead.set(0.5);
+  const double dt = l.engine.dt();
+  l.lead.takeRest(0);
+  l.hands({0.01, 0}, {0.01, 0});
+  EXPECT_NEAR(l.lead.velocity(1)[0], 0, 1e-12);  // a first tick has no rate: 1 cm, in the band
+  // 1 mm a tick: 0.2 m/s, led by 0.5 s, adds 10 cm: 2/s × (1.1 + 10 − 2) cm.
+  l.hands({0.011, 0}, {0.011, 0});
+  EXPECT_NEAR(l.lead.velocity(2)[0], 2 * (0.011 + 0.5 * 0.001 / dt - 0.02), 1e-9);
+  EXPECT_NEAR(l.lead.velocity(2)[0], 2 * (0.011 + 0.5 * 0.001 / dt - 0.02), 1e-9);  // recomputed
+  EXPECT_NEAR(l.lead.velocity(3)[0], 0, 1e-12);  // still: the rate is gone, 1.1 cm is in the band
+  l.hands({0.05, 0}, {0.05, 0});
+  EXPECT_NEAR(l.lead.velocity(10)[0], 2 * (0.05 - 0.02), 1e-12);  // after a gap: no rate
 }
 
 TEST(PullToVelocity, BadParametersAndHandsAreErrorsNamingTheSignal) {
@@ -88,7 +128,7 @@ TEST(PullToVelocity, BadParametersAndHandsAreErrorsNamingTheSignal) {
   } catch (const graph::GraphError& e) {
     EXPECT_EQ(std::string(e.what()), "lead.gain: expected 3 finite numbers >= 0, got [2](1,1)");
   }
-  l.lead.gain.set(graph::Vector(Eigen::Vector3d(2, 1, 300)));
+  l.lead.gain.set(graph::Vector(Eigen::Vector3d(2, 1, 1)));
   graph::Homogeneous broken = placed(Eigen::Vector3d::Zero());
   broken(0, 3) = std::nan("");
   l.lead.rightHand.set(broken);

@@ -204,6 +204,22 @@ TEST_F(VelocityWalkTest, ToTheRightTheRightFootLeadsAndTheFeetNeverCross) {
   EXPECT_NEAR(speed, -0.1, 0.1 * 0.15);
 }
 
+// A velocity changed in the middle of a step applies to the next swing, not to the one after it;
+// changed less than 0.2 s before a swing begins, that swing keeps its footprint. The timeline: the
+// first swing begins 1.2 s (240 ticks) after the start, one begins every 0.8 s (160 ticks) after.
+TEST_F(VelocityWalkTest, AVelocityChangedMidStepAppliesToTheNextSwing) {
+  run(":velocity 0.1 0 0");
+  while (ticks < 300) tick();  // the first swing is under way, the second begins at 400
+  run(":velocity 0.2 0 0");
+  while (ticks < 530) tick();  // the third swing begins at 560: within 0.2 s
+  run(":velocity 0.05 0 0");
+  while (ticks < 1200) tick();
+  ASSERT_GE(landings.size(), 4u);
+  EXPECT_NEAR(relative(landings[0], landings[1]).dx, 0.2 * kStepPeriod, 1e-6);   // asked mid-step
+  EXPECT_NEAR(relative(landings[1], landings[2]).dx, 0.2 * kStepPeriod, 1e-6);   // too late for it
+  EXPECT_NEAR(relative(landings[2], landings[3]).dx, 0.05 * kStepPeriod, 1e-6);  // the one after
+}
+
 // A velocity changed every 0.1 s, at random within and beyond the range: every step is within
 // HRP-2's limits, and the CoM reference moves on without a jump in position or velocity.
 TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom) {

@@ -79,7 +79,7 @@ class PatternGenerator final : public graph::Entity {
   // The first triple of a walk from standing in q: the `support` foot where it stands.
   RelativeStep supportTriple(const graph::Vector& q, Foot support);
   // On-line walking, before the references of tick t: starts a walk when standing and asked to
-  // move, and chooses the steps not begun each time a swing begins.
+  // move, and chooses the steps not begun each time a swing begins or the velocity changes.
   void steer(graph::Time t);
   WalkVelocity commandedVelocity(graph::Time t);
   void invalidateOutputs();
@@ -94,6 +94,12 @@ class PatternGenerator final : public graph::Entity {
   bool currentValid_ = false;
   bool online_ = false;   // :velocity
   int stepsDecided_ = 0;  // on-line: the steps begun when the future ones were last chosen
+  WalkVelocity decided_;  // on-line: the velocity they were chosen for, and when
+  graph::Time decidedAt_ = 0;
+  // Between swing begins the steps are chosen again when the velocity has changed by more than
+  // these, at most every kRedecideInterval s.
+  static constexpr double kRedecideInterval = 0.1, kRedecideLinear = 0.01, kRedecideTurnDegrees = 1.0;
+  static constexpr double kRedecideLock = 0.2;  // s: a swing beginning sooner keeps its footprint
   VelocityLimits velocityLimits_;
   WalkSample current_, next_;
 };

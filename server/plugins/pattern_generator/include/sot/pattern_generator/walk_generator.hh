@@ -52,8 +52,9 @@ class WalkGenerator {
   // On-line walking: the footprints whose swing has not begun by sample `now` replaced by `steps`
   // (relative to the last footprint kept; none: the walk closes with its next step, feet side by
   // side), every sample up to `now` kept. False if the walk's last step has begun. Throws
-  // StepError for an infeasible step.
-  bool replaceSteps(int now, std::span<const RelativeStep> steps);
+  // StepError for an infeasible step. With `keepWithin` > 0, a step whose swing begins within that
+  // many samples after `now` is kept as well (`steps` then follow it).
+  bool replaceSteps(int now, std::span<const RelativeStep> steps, int keepWithin = 0);
   // The steps whose swing has begun by sample k (footprints 1 … n; footprint 0 is where the
   // support foot stood at the start).
   int stepsBegun(int k) const;
