@@ -1,182 +1,22 @@
-// Led by the hand, with the SoT in the loop on the simulated HRP-2 (a plain harness: figures
-// printed beside the goals they are held to, nothing asserted). scripts/case-study.sot, the force
-// tasks calibrated, scripts/walk-with-person.sot and scripts/led-by-hand.sot; then a person
-// holding both wrists walks backwards and turns about the point it has led the robot to (where
-// the robot is to turn in place), and stops. Nothing tells the robot where to go but the pull on
-// its hands. Every figure is the simulator's truth: where the feet end up, the person's spring
-// forces, the tilt, the steps taken once the lead has stopped asking.
+// Led by the hand (tests/common/led_by_hand_run.hh), a plain harness: for each lead a timeline
+// every 0.5 s, then its figures beside the goals they are held to; nothing asserted.
 //
 //   bench_led_by_hand [SCRIPT-LINE ...]   lines run after led-by-hand.sot (e.g. "set lead.lead 0.8")
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <string>
-#include <numbers>
-#include <vector>
 
-#include "sot_in_the_loop.hh"
-
-namespace sot {
-namespace {
-
-using simulator::Simulation;
-using testing::kWrists;
-using testing::SotInTheLoop;
-
-constexpr double kSwitch = 0.5;     // calibration and the scripts (s)
-constexpr double kHold = 1.0;       // the person takes the wrists
-constexpr double kWalkStart = 2.0;  // the person sets off backwards
-constexpr double kWalkTime = 6.0;
-constexpr double kTurnStart = 8.0;  // then turns…
-constexpr double kTurnTime = 2.5;   // …for this long
-constexpr double kEnd = 18.0;       // the robot should have stopped by then
-constexpr double kStiffness = 300;  // the person's arms (N/m), as in walk_with_person_test
-constexpr double kDamping = 30;     // N s/m
-
-// What the person does: `distance` backwards in kWalkTime, then turns `turnDegrees` to its right
-// (facing the robot: the robot is to turn left) about the point it has led the robot to.
-struct Lead {
-  const char* name;
-  double distance, turnDegrees;
-};
-
-// 0 to 1 over `duration` from `start`, at constant speed between ramps of a fifth of it each
-// (smooth: the speed rises and falls as a cubic).
-double trapezoid(double t, double start, double duration) {
-  const double ramp = 0.2 * duration;
-  const double s = std::clamp(t - start, 0.0, duration);
-  const double speed = 1.0 / (duration - ramp);  // cruise, so that the whole is 1
-  const auto rampDistance = [&](double u) {      // distance along a ramp after u of it
-    const double x = u / ramp;
-    return speed * ramp * (x * x * x - 0.5 * x * x * x * x);
-  };
-  if (s < ramp) return rampDistance(s);
-  if (s > duration - ramp) return 1.0 - rampDistance(duration - s);
-  return rampDistance(ramp) + speed * (s - ramp);
-}
-
-double yawOf(const Eigen::Isometry3d& pose) { return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)); }
-
-struct Outcome {
-  bool fell = false, stopped = false;
-  double maxTilt = 0, maxForce = 0, maxForceTime = 0;
-  double positionError = 0, yawErrorDegrees = 0;
-  int steps = 0, stepsAfterStill = 0;
-  double stillAt = -1;
-};
-
-Outcome ledByHand(const Lead& lead, const std::string& extra) {
-  simulator::Scene scene = testing::sceneWithoutPersons();
-  for (const char* wrist : kWrists) {
-    simulator::ScenePerson person;
-    person.frame = wrist;
-    person.stiffness = kStiffness;
-    person.damping = kDamping;
-    person.start = kHold;
-    scene.persons.push_back(person);
-  }
-  SotInTheLoop run(scene);
-  Simulation& simulation = run.simulation;
-  graph::Engine& engine = run.engine;
-  const auto midFeet = [&] {
-    const Eigen::Isometry3d right = simulation.framePose("RLEG_LINK5"), left = simulation.framePose("LLEG_LINK5");
-    Eigen::Vector3d middle = 0.5 * (right.translation() + left.translation());
-    double yaw = 0.5 * (yawOf(right) + yawOf(left));
-    return std::pair{middle, yaw};
-  };
-  const auto [feetStart, yawStart] = midFeet();
-  // Where the person leads the robot: 1 m ahead, turned about that point.
-  const Eigen::Vector2d centre = feetStart.head<2>() + Eigen::Vector2d(lead.distance, 0);
-  std::vector<simulator::Simulation::PersonReading> persons;
-  Eigen::Vector3d grip[2];
-  bool switched = false, gripped = false;
-  Outcome o;
-  auto& inprocess = static_cast<graph::Output<graph::Vector>&>(engine.pool().signal("pg.inprocess"));
-  graph::Output<graph::Vector>* velocity = nullptr;  // once led-by-hand.sot has made it
-  auto& phase = static_cast<graph::Output<int>&>(engine.pool().signal("pg.contactphase"));
-  int phaseBefore = 0;
-  double nextPrint = 0;
-  for (int period = 0; period < static_cast<int>(kEnd / 0.005); ++period) {
-    const double t = simulation.time();
-    if (!switched && t >= kSwitch) {
-      run.runText("taskForce.calibrate\ntaskForceLH.calibrate");
-      run.runText("run " + test::sourceTreePath("scripts/walk-with-person.sot") + "\nrun " +
-                  test::sourceTreePath("scripts/led-by-hand.sot") + "\n" + extra);
-      velocity = &static_cast<graph::Output<graph::Vector>&>(engine.pool().signal("lead.velocity"));
-      switched = true;
-    }
-    if (!gripped && t > kHold + 0.01) {
-      simulation.persons(persons);
-      for (int h = 0; h < 2; ++h) {
-        for (const auto& p : persons)
-          if (p.frame == kWrists[h] && p.hand) grip[h] = *p.hand;
-      }
-      gripped = true;
-    }
-    if (gripped) {
-      // The person turns to its right, facing the robot: the pair of hands turns left about the centre.
-      const Eigen::Rotation2Dd turn(lead.turnDegrees * std::numbers::pi / 180 * trapezoid(t, kTurnStart, kTurnTime));
-      for (int h = 0; h < 2; ++h) {
-        Eigen::Vector3d anchor = grip[h];
-        anchor.x() += lead.distance * trapezoid(t, kWalkStart, kWalkTime);
-        anchor.head<2>() = centre + turn * (anchor.head<2>() - centre);
-        simulation.setPersonTarget(kWrists[h], anchor);
-      }
-    }
-    run.loop.runPeriod();
-    const simulator::SensorState& s = simulation.sensors();
-    o.maxTilt = std::max(o.maxTilt, simulator::waistTilt(s));
-    if (simulator::hasFallen(s)) {
-      o.fell = true;
-      break;
-    }
-    for (const char* wrist : kWrists) {
-      const double force = simulation.personForce(wrist).norm();
-      if (force > o.maxForce) {
-        o.maxForce = force;
-        o.maxForceTime = t;
-      }
-    }
-    if (!switched) continue;
-    const graph::Vector& v = (*velocity)(engine.time());
-    const bool still = std::hypot(v[0], v[1]) < 0.005 && std::abs(v[2]) < 0.5;
-    if (!still)
-      o.stillAt = -1;
-    else if (o.stillAt < 0 && t > kTurnStart + kTurnTime)
-      o.stillAt = t;
-    if (t >= nextPrint) {
-      const auto [feet, yaw] = midFeet();
-      std::printf("t %5.2f feet %6.3f %6.3f yaw %5.1f v %6.3f %6.3f %5.1f F %5.1f %5.1f walking %g\n", t, feet.x(),
-                  feet.y(), (yaw - yawStart) * 180 / std::numbers::pi, v[0], v[1], v[2],
-                  simulation.personForce(kWrists[0]).norm(), simulation.personForce(kWrists[1]).norm(),
-                  inprocess(engine.time())[0]);
-      nextPrint = t + 0.5;
-    }
-    const int phaseNow = phase(engine.time());
-    if (phaseNow != 0 && phaseBefore == 0) {  // a swing begins
-      ++o.steps;
-      if (o.stillAt >= 0) ++o.stepsAfterStill;
-    }
-    phaseBefore = phaseNow;
-  }
-  const auto [feetEnd, yawEnd] = midFeet();
-  o.positionError = (feetEnd.head<2>() - centre).norm();
-  o.yawErrorDegrees = std::abs((yawEnd - yawStart) * 180 / std::numbers::pi - lead.turnDegrees);
-  o.stopped = inprocess(engine.time())[0] == 0.0;
-  return o;
-}
-
-}  // namespace
-}  // namespace sot
+#include "led_by_hand_run.hh"
 
 int main(int argc, char** argv) {
   std::string extra;
   for (int i = 1; i < argc; ++i) extra += std::string(argv[i]) + "\n";
-  const sot::Lead leads[] = {{"the issue's lead: 1.0 m in 6 s, then 30 deg", 1.0, 30},
-                             {"a gentler lead: 0.6 m in 6 s, no turn", 0.6, 0}};
-  for (const sot::Lead& lead : leads) {
+  const sot::testing::Lead leads[] = {{"the issue's lead: 1.0 m in 6 s, then 30 deg", 1.0, 6, 30},
+                                      {"a slower lead: 1.0 m in 10 s, then 30 deg", 1.0, 10, 30},
+                                      {"slower still: 1.0 m in 15 s, then 30 deg", 1.0, 15, 30},
+                                      {"a gentler lead: 0.6 m in 6 s, no turn", 0.6, 6, 0}};
+  for (const sot::testing::Lead& lead : leads) {
     std::printf("== %s\n", lead.name);
-    const sot::Outcome o = sot::ledByHand(lead, extra);
+    const sot::testing::Outcome o = sot::testing::ledByHand(lead, extra, true);
     std::printf(
         "  fell %s; walk over %s; feet %.3f m and %.1f deg from where led (goal: 0.15 m, 10 deg); pull at most "
         "%.1f N at %.2f s (goal: under 40 N); max tilt %.3f rad; %d steps, %d after the lead stopped asking (goal: "

@@ -286,6 +286,7 @@ WalkParameters PatternGenerator::onlineStart() const {
   online.timing.initialHold = std::min(timing.initialHold, kOnlineInitialHold);
   online.timing.initialDoubleSupport =
       std::min(timing.initialDoubleSupport, timing.singleSupport + timing.doubleSupport);
+  online.timing.finalHold = std::min(timing.finalHold, kOnlineFinalHold);
   return online;
 }
 
@@ -306,7 +307,7 @@ void PatternGenerator::steer(graph::Time t) {
   // Enough steps ahead that the preview never sees the walk end while the velocity asks to go on.
   const int horizon = static_cast<int>(std::ceil(parameters_.previewTime / stepPeriod)) + 1;
   if (!walkingAt(t)) {
-    if (still) return;
+    if (!startsWalk(v, velocityLimits_)) return;
     // The foot on the side of the motion (or of the turn) moves first; forward, the left one.
     const bool rightFirst = v.lateral < -1e-9 || (std::abs(v.lateral) <= 1e-9 && v.turnDegrees < 0);
     const Foot support = rightFirst ? Foot::Left : Foot::Right;
@@ -327,15 +328,17 @@ void PatternGenerator::steer(graph::Time t) {
   // them again (at most every kRedecideInterval), so that a walk answers within the step under
   // way rather than the next one.
   const bool swingBegan = begun > stepsDecided_;
-  const bool changed = double(t - decidedAt_) * engine().dt() >= kRedecideInterval &&
-                       (std::abs(v.forward - decided_.forward) > kRedecideLinear ||
-                        std::abs(v.lateral - decided_.lateral) > kRedecideLinear ||
-                        std::abs(v.turnDegrees - decided_.turnDegrees) > kRedecideTurnDegrees);
+  const bool changed =
+      double(t - decidedAt_) * engine().dt() >= kRedecideInterval &&
+      (still != isStill(decided_, velocityLimits_) || std::abs(v.forward - decided_.forward) > kRedecideLinear ||
+       std::abs(v.lateral - decided_.lateral) > kRedecideLinear ||
+       std::abs(v.turnDegrees - decided_.turnDegrees) > kRedecideTurnDegrees);
   if (!swingBegan && !changed) return;
   // The swing about to begin keeps its footprint: changed so late, the swing leg's motion would
-  // move the multibody ZMP within the preview's nearest, heaviest samples.
+  // move the multibody ZMP within the preview's nearest, heaviest samples. A stop is the
+  // exception: that swing then puts the feet side by side, so that the robot stops within a step.
   const int keepWithin =
-      swingBegan ? 0 : static_cast<int>(std::lround(kRedecideLock / g.parameters().timing.samplingPeriod));
+      swingBegan || still ? 0 : static_cast<int>(std::lround(kRedecideLock / g.parameters().timing.samplingPeriod));
   const int kept = g.stepsBegun(k + keepWithin);
   if (kept == g.schedule().stepCount()) return;  // the last step is under way or about to be
   stepsDecided_ = begun;

@@ -34,6 +34,10 @@ bool isStill(const WalkVelocity& v, const VelocityLimits& limits) {
   return std::hypot(v.forward, v.lateral) < limits.stillLinear && std::abs(v.turnDegrees) < limits.stillTurnDegrees;
 }
 
+bool startsWalk(const WalkVelocity& v, const VelocityLimits& limits) {
+  return std::hypot(v.forward, v.lateral) >= limits.startLinear || std::abs(v.turnDegrees) >= limits.startTurnDegrees;
+}
+
 RelativeStep stepFor(const WalkVelocity& v, Foot support, double stepPeriod, const StepLimits& limits) {
   RelativeStep step = scaledStep(v, support, stepPeriod, 1.0, limits);
   if (stepInfeasibility(step, support, limits).empty()) return step;

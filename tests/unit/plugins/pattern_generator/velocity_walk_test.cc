@@ -204,6 +204,21 @@ TEST_F(VelocityWalkTest, ToTheRightTheRightFootLeadsAndTheFeetNeverCross) {
   EXPECT_NEAR(speed, -0.1, 0.1 * 0.15);
 }
 
+// Standing, a walk starts from 2 cm/s or 3 °/s; walking, anything above a stop keeps it going.
+TEST_F(VelocityWalkTest, AVelocityHoveringAboutAStopStartsNoWalkButKeepsOneGoing) {
+  run(":velocity 0.015 0 2.5");  // above a stop (5 mm/s, 0.5 °/s), below a start
+  for (int i = 0; i < 100; ++i) tick();
+  EXPECT_FALSE(walking());
+  EXPECT_TRUE(landings.empty());
+  run(":velocity 0 0 3");
+  tick();
+  EXPECT_TRUE(walking());
+  run(":velocity 0.01 0 0");
+  while (ticks < 900) tick();
+  EXPECT_TRUE(walking());
+  EXPECT_GE(landings.size(), 3u);
+}
+
 // A velocity changed in the middle of a step applies to the next swing, not to the one after it;
 // changed less than 0.2 s before a swing begins, that swing keeps its footprint. The timeline: the
 // first swing begins 1.2 s (240 ticks) after the start, one begins every 0.8 s (160 ticks) after.

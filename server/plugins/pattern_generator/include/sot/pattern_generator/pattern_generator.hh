@@ -70,8 +70,10 @@ class PatternGenerator final : public graph::Entity {
   // Plans a walk from q starting at the next tick, leaving the outputs to the caller.
   void planWalk(const graph::Vector& q, std::span<const RelativeStep> steps, const WalkParameters& parameters);
   // An on-line walk starts sooner than a planned one: its initial hold at most kOnlineInitialHold,
-  // its initial double support at most one step period.
+  // its initial double support at most one step period,
   static constexpr double kOnlineInitialHold = 0.4;
+  // and its final hold at most kOnlineFinalHold: a person who leads on after a stop waits less.
+  static constexpr double kOnlineFinalHold = 1.0;
   WalkParameters onlineStart() const;
   // :stop and :velocity off: on-line walking off, the walk ending at its next double support.
   void stopWalk();

@@ -22,11 +22,16 @@ struct VelocityLimits {
   double maxForward = 0.25, maxBackward = 0.15, maxLateral = 0.1;  // m/s
   double maxTurnDegrees = 20;                                      // degrees/s
   double stillLinear = 0.005, stillTurnDegrees = 0.5;              // below both: a stop
+  // Standing, a walk starts only beyond either of these: a velocity that hovers about a stop (a
+  // person's lead settling) does not start a walk of steps in place each time it leaves it.
+  double startLinear = 0.02, startTurnDegrees = 3.0;
 };
 
 // `v` scaled by the largest factor ≤ 1 that brings every component within its limit.
 WalkVelocity saturate(const WalkVelocity& v, const VelocityLimits& limits);
 bool isStill(const WalkVelocity& v, const VelocityLimits& limits);
+// Enough to start a walk from standing.
+bool startsWalk(const WalkVelocity& v, const VelocityLimits& limits);
 
 // The step of the foot other than `support` for velocity `v` over `stepPeriod` s, scaled down
 // further if the step limits require it (a long step period), so that it is always feasible.
