@@ -204,6 +204,7 @@ std::future<std::string> Engine::post(Job job, std::size_t bytes) {
                        std::to_string(kMaxQueuedBytes) + " bytes; try again once they are applied");
     }
     changes_.fetch_add(1, std::memory_order_acq_rel);
+    structureChanges_.fetch_add(1, std::memory_order_acq_rel);
     queuedBytes_ += bytes;
     queue_.splice(queue_.end(), item);
     return queued;
@@ -212,6 +213,7 @@ std::future<std::string> Engine::post(Job job, std::size_t bytes) {
   queue.unlock();
   Pending& now = item.back();
   std::lock_guard graph(graphMutex_);
+  structureChanges_.fetch_add(1, std::memory_order_acq_rel);
   runJob(now);
   return queued;
 }
@@ -292,6 +294,7 @@ Engine::LoopOwnership::~LoopOwnership() {
   {
     std::lock_guard queue(engine_.queueMutex_);
     engine_.loopOwned_ = false;
+    engine_.structureChanges_.fetch_add(1, std::memory_order_acq_rel);
   }
   // Every job still queued, whatever the budget: their posters wait for them. No more come:
   // from now on a job runs at once.

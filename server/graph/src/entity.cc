@@ -23,10 +23,10 @@ std::string Command::usage() const {
 Entity::Entity(std::string name) : name_(std::move(name)) {
   addCommand(
       "help", {}, "list the commands and signals of this entity", [this](const CommandArgs&) { return helpText(); },
-      Effect::Reads);
+      Effect::Describes);
   addCommand(
       "signals", {}, "list the signals with their type and direction",
-      [this](const CommandArgs&) { return signalsText(); }, Effect::Reads);
+      [this](const CommandArgs&) { return signalsText(); }, Effect::Describes);
   addCommand(
       "print", {}, "print the current value of every signal", [this](const CommandArgs&) { return printText(); },
       Effect::Reads);

@@ -45,12 +45,13 @@ class PoolEntity final : public Entity {
           for (const Entity* e : pool.entities()) text += e->name() + " (" + e->className() + ")\n";
           return text;
         },
-        Effect::Reads);
+        Effect::Describes);
     addCommand(
         "listFeature", {}, "list the features", [&pool](const CommandArgs&) { return listOf(pool, "feature"); },
-        Effect::Reads);
+        Effect::Describes);
     addCommand(
-        "listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, "task"); }, Effect::Reads);
+        "listTask", {}, "list the tasks", [&pool](const CommandArgs&) { return listOf(pool, "task"); },
+        Effect::Describes);
     addCommand(
         "listClasses", {}, "list the entity classes that can be created",
         [](const CommandArgs&) {
@@ -61,7 +62,7 @@ class PoolEntity final : public Entity {
         Effect::Reads);
     addCommand(
         "graph", {}, "the graph as Graphviz dot", [&pool](const CommandArgs&) { return pool.graphviz(); },
-        Effect::Reads);
+        Effect::Describes);
     addCommand("writegraph", {{"FILE", ArgKind::Text}}, "write the graph as Graphviz dot to FILE",
                [&pool](const CommandArgs& args) {
                  pool.engine().checkWrite(args.text(0), "pool.writegraph");

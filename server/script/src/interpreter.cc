@@ -191,6 +191,33 @@ std::string Interpreter::runFile(const std::string& path) {
   return out;
 }
 
+graph::Effect Interpreter::effectOf(std::string_view text) const {
+  graph::Effect effect = graph::Effect::Describes;
+  for (std::size_t pos = 0; pos <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    LexedLine line;
+    try {
+      line = lexLine(text.substr(pos, end - pos));
+    } catch (const graph::GraphError&) {
+      return graph::Effect::Changes;
+    }
+    pos = end + 1;
+    if (line.words.empty() || line.words[0].text == "help") continue;
+    const std::string& first = line.words[0].text;
+    if (first == "get") {
+      effect = graph::Effect::Reads;
+      continue;
+    }
+    const std::size_t dot = first.find('.');
+    if (findBuiltin(first) || dot == std::string::npos) return graph::Effect::Changes;
+    const graph::Entity* entity = engine_.pool().find(first.substr(0, dot));
+    const graph::Command* command = entity ? entity->findCommand(first.substr(dot + 1)) : nullptr;
+    if (!command || command->changesWith(line.words.size() - 1)) return graph::Effect::Changes;
+    if (command->effect != graph::Effect::Describes) effect = graph::Effect::Reads;
+  }
+  return effect;
+}
+
 std::vector<std::string> Interpreter::builtins() {
   std::vector<std::string> names;
   for (const BuiltinInfo& b : builtinTable()) names.emplace_back(b.name);

@@ -236,6 +236,32 @@ TEST(EngineTest, ATickSpendsItsJobBudgetAndLeavesTheRestInOrder) {
   EXPECT_EQ(engine.time(), 3);
 }
 
+// What a description printed holds while structureChanges() keeps its value: every job counts
+// (it may change anything), a tick does not, nor does a post refused as busy, and a loop letting
+// go of the engine does (scripts may then change the graph without a job).
+TEST(EngineTest, StructureChangesCountTheJobsAndTheLoopLettingGoButNotTheTicks) {
+  graph::Engine engine;
+  const std::uint64_t start = engine.structureChanges();
+  engine.tick();
+  engine.tick();
+  EXPECT_EQ(engine.structureChanges(), start);
+  std::uint64_t seenByTheJob = 0;
+  engine.execute([&] {
+    seenByTheJob = engine.structureChanges();
+    return std::string();
+  });
+  EXPECT_EQ(seenByTheJob, start + 1) << "a job run at once is counted before it runs";
+  {
+    graph::Engine::LoopOwnership owner(engine);
+    for (std::size_t i = 0; i < graph::Engine::kMaxQueuedJobs; ++i) engine.post([] { return std::string(); });
+    EXPECT_THROW(engine.post([] { return std::string(); }), graph::GraphError);
+    EXPECT_EQ(engine.structureChanges(), start + 1 + graph::Engine::kMaxQueuedJobs);
+    engine.tick();
+    EXPECT_EQ(engine.structureChanges(), start + 1 + graph::Engine::kMaxQueuedJobs);
+  }
+  EXPECT_EQ(engine.structureChanges(), start + 2 + graph::Engine::kMaxQueuedJobs);
+}
+
 TEST(EngineTest, APinnedEntityCannotBeDestroyedUntilUnpinned) {
   graph::Engine engine;
   engine.pool().add(std::make_unique<Recorder>("device"), "Recorder");

@@ -182,5 +182,22 @@ TEST_F(BuiltinsTest, PaperSnippetsRunAsWritten) {
   EXPECT_EQ(valueOf<graph::Vector>("featureComDes.vectorIn"), com);
 }
 
+// What a coshell may answer again without running the text (a description), or may carry its
+// answers over (a read), judged by the text's least harmless line.
+TEST_F(BuiltinsTest, EffectOfATextIsThatOfItsLeastHarmlessLine) {
+  run("new VectorSum s");
+  for (const char* text : {"help", "help s", "help s.help", "  help new # why\n\n", "pool.list", "s.help",
+                           "s.signals\npool.graph", "# nothing", ""}) {
+    EXPECT_EQ(interpreter.effectOf(text), graph::Effect::Describes) << text;
+  }
+  for (const char* text : {"get s.out", "s.print", "engine.time", "engine.dt", "pool.list\nget s.out\nhelp"}) {
+    EXPECT_EQ(interpreter.effectOf(text), graph::Effect::Reads) << text;
+  }
+  for (const char* text : {"engine.dt 0.01", "pool.list\nnew VectorSum t", "destroy s", "run x.sot", "compute s.out",
+                           "nobody.help", "s.nothing", "help \"unterminated", "s", "set s.a [1](1)\nhelp"}) {
+    EXPECT_EQ(interpreter.effectOf(text), graph::Effect::Changes) << text;
+  }
+}
+
 }  // namespace
 }  // namespace sot::script::test

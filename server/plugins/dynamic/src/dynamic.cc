@@ -123,10 +123,10 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
              });
   addCommand(
       "opPoints", {}, "list the op points: name, what was asked, frame",
-      [this](const graph::CommandArgs&) { return listOpPoints(); }, graph::Effect::Reads);
+      [this](const graph::CommandArgs&) { return listOpPoints(); }, graph::Effect::Describes);
   addCommand(
       "model", {}, "describe the loaded model: file, state size, joints, frames, mass",
-      [this](const graph::CommandArgs&) { return describeModel(); }, graph::Effect::Reads);
+      [this](const graph::CommandArgs&) { return describeModel(); }, graph::Effect::Describes);
   addCommand(
       "computations", {}, "how many times each output was computed (forward kinematics included)",
       [this](const graph::CommandArgs&) { return computationCounts(); }, graph::Effect::Reads);

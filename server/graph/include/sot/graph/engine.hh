@@ -118,6 +118,12 @@ class Engine {
   // changes() as the running tick began, after taking the queued jobs; 0 for a tick run by a job
   // (ticking thread only).
   std::uint64_t tickChanges() const { return tickChanges_; }
+  // Counts what may change the graph's structure (entities, signals, plugs, what commands set):
+  // every job posted, and every time a loop lets go of the engine (from then on scripts may change
+  // the graph directly). Ticks are not counted: what a command tagged Effect::Describes printed
+  // stays true while this keeps its value. A job run at once is counted as it begins, so that
+  // every job counted before it has run.
+  std::uint64_t structureChanges() const { return structureChanges_.load(std::memory_order_acquire); }
 
  private:
   friend class Pool;
@@ -162,7 +168,8 @@ class Engine {
   bool loopOwned_ = false;
   std::atomic<std::uint64_t> changes_{0};  // changed under queueMutex_, with the queue
   std::uint64_t tickChanges_ = 0;
-  bool runningJob_ = false;  // graphMutex_ held
+  std::atomic<std::uint64_t> structureChanges_{0};  // changed under queueMutex_ or graphMutex_
+  bool runningJob_ = false;                         // graphMutex_ held
 };
 
 }  // namespace sot::graph

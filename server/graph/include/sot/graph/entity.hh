@@ -37,8 +37,12 @@ struct ArgSpec {
 // do not (Engine::checkMayChange).
 enum class Effect {
   Changes,
-  Reads,             // never changes anything (list, display)
+  Reads,             // never changes anything (print, display)
   ReadsWithoutArgs,  // a getter without arguments, a setter with them (engine.dt)
+  // Reads what commands made of the graph, never a value of a tick, and the same for every caller
+  // (help, pool.list, E.signals, pool.graph): a coshell may answer it again from the first answer
+  // until a command may have changed the graph (Engine::structureChanges).
+  Describes,
 };
 
 struct Command {

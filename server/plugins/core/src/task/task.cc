@@ -80,7 +80,7 @@ Task::Task(const std::string& name) : graph::Entity(name) {
         for (const Feature* f : features_) text += f->name() + "\n";
         return text;
       },
-      graph::Effect::Reads);
+      graph::Effect::Describes);
 }
 
 void Task::addFeature(Feature& feature) {

@@ -65,6 +65,13 @@ class Interpreter {
   // at the next line with a ScriptError asking to split it.
   void setLoopHoldLimit(std::chrono::microseconds limit);
 
+  // What running `text` may do, by its least harmless line (blank lines and comments aside):
+  // Describes when every line is `help` or an entity command tagged so (until a command changes
+  // the graph, Engine::structureChanges, it prints what it printed); Reads when every line changes
+  // nothing (those, `get`, the entity commands an observer may run); Changes otherwise, a line
+  // that would fail included. Graph thread, as runText.
+  graph::Effect effectOf(std::string_view text) const;
+
   // Completions of the last word of `line` (builtins, entity names, ENTITY.signal, ENTITY.command).
   std::vector<std::string> complete(std::string_view line) const;
   // Builtin names, for help and completion.
