@@ -73,6 +73,13 @@ CoshellEntity& coshellEntity(graph::Engine& engine, const std::string& name) {
   throw CORBA::IMP_LIMIT(0, CORBA::COMPLETED_NO);
 }
 
+CorbaServer::SOT_Server_Command::StringStreamer* streamOf(const std::string& output) {
+  auto* stream = new CorbaServer::SOT_Server_Command::StringStreamer(static_cast<CORBA::ULong>(output.size()));
+  stream->length(static_cast<CORBA::ULong>(output.size()));
+  if (!output.empty()) std::memcpy(stream->get_buffer(), output.data(), output.size());
+  return stream;
+}
+
 void copyInto(const graph::Vector& v, CommandServant::DoubleSeq& out) {
   out.length(static_cast<CORBA::ULong>(v.size()));
   if (v.size() > 0) std::memcpy(out.get_buffer(), v.data(), sizeof(double) * static_cast<std::size_t>(v.size()));
@@ -150,29 +157,36 @@ void CommandServant::runAndRead(const CharSeq& cmd, CorbaServer::SOT_Server_Comm
   const std::string text = commandOf(cmd);
   // `get E.SIG` of a vector the tick copies is answered from the copy while it is current, as
   // readVector is: nothing posted since (by any client) and no tick begun, so it shows every
-  // command sent before it, and the loop never waits for it. Anything else, and a first `get`
-  // (which asks for the copy), go through the loop.
+  // command sent before it, and the loop never waits for it. Text that only describes the graph
+  // (`help`, `pool.list`) is answered from the answer kept after it went through the loop, while
+  // nothing was posted since but reads. Anything else, a first `get` (which asks for the copy)
+  // and a first description, go through the loop.
   const std::optional<std::string> getPath = plainGet(text);
-  std::string output;
   if (graph::Vector copy; getPath && readCopy(*getPath, copy)) {
-    output = graph::formatValue(copy) + "\n";
-  } else {
-    output = onGraph(
-        [&] {
-          std::string printed = interpreter_.runText(text, "<coshell>");
-          if (getPath) {  // it printed: the signal exists
-            graph::SignalBase& signal = engine_.pool().signal(*getPath);
-            if (signal.type() == graph::SignalType::Vector)
-              watch(static_cast<graph::TypedSignal<graph::Vector>&>(signal));
-          }
-          return printed;
-        },
-        text, text.size());
+    os = streamOf(graph::formatValue(copy) + "\n");
+    return;
   }
-  auto* stream = new CorbaServer::SOT_Server_Command::StringStreamer(static_cast<CORBA::ULong>(output.size()));
-  stream->length(static_cast<CORBA::ULong>(output.size()));
-  if (!output.empty()) std::memcpy(stream->get_buffer(), output.data(), output.size());
-  os = stream;
+  if (const std::shared_ptr<const std::string> kept = keptAnswer(text)) {
+    os = streamOf(*kept);
+    return;
+  }
+  const std::uint64_t before = engine_.structureChanges();
+  os = streamOf(onGraph(
+      [&] {
+        std::string printed = interpreter_.runText(text, "<coshell>");
+        if (getPath) {  // it printed: the signal exists
+          graph::SignalBase& signal = engine_.pool().signal(*getPath);
+          if (signal.type() == graph::SignalType::Vector)
+            watch(static_cast<graph::TypedSignal<graph::Vector>&>(signal));
+        } else if (engine_.structureChanges() == before + 1 && engine_.loopOwned()) {
+          // This job is the one change counted since `before`: every job posted before it has run
+          // and none after, so what it saw holds until the next. Nothing is kept with no loop:
+          // scripts may then change the graph without a job.
+          keepOrCarry(text, printed, before + 1);
+        }
+        return printed;
+      },
+      text, text.size()));
 }
 
 void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Server_Command::DoubleSeq_out value) {
@@ -200,7 +214,7 @@ void CommandServant::readVector(const CharSeq& signalName, CorbaServer::SOT_Serv
 bool CommandServant::readCopy(const std::string& path, graph::Vector& out) {
   std::shared_ptr<VectorProbes> probes;
   {
-    std::lock_guard lock(probesMutex_);
+    std::lock_guard lock(tablesMutex_);
     probes = probes_;
   }
   return probes && probes->read(path, engine_, out);
@@ -209,9 +223,33 @@ bool CommandServant::readCopy(const std::string& path, graph::Vector& out) {
 void CommandServant::watch(graph::TypedSignal<graph::Vector>& signal) {
   if (auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_))) {
     entity->watch(signal);
-    std::lock_guard lock(probesMutex_);
+    std::lock_guard lock(tablesMutex_);
     probes_ = entity->probes();
   }
+}
+
+std::shared_ptr<const std::string> CommandServant::keptAnswer(const std::string& text) {
+  std::shared_ptr<KeptAnswers> answers;
+  {
+    std::lock_guard lock(tablesMutex_);
+    answers = answers_;
+  }
+  return answers ? answers->find(text, engine_.structureChanges()) : nullptr;
+}
+
+void CommandServant::keepOrCarry(const std::string& text, const std::string& printed, std::uint64_t at) {
+  const graph::Effect effect = interpreter_.effectOf(text);
+  if (effect == graph::Effect::Changes) return;
+  auto* entity = dynamic_cast<CoshellEntity*>(engine_.pool().find(entityName_));
+  if (!entity) return;
+  std::shared_ptr<KeptAnswers> answers = entity->answers();
+  if (effect == graph::Effect::Describes) {
+    answers->keep(text, printed, at);
+  } else {
+    answers->carryTo(at);
+  }
+  std::lock_guard lock(tablesMutex_);
+  answers_ = std::move(answers);
 }
 
 CORBA::Long CommandServant::createOutputVectorSignal(const CharSeq& signalNameCorba) {

@@ -46,11 +46,18 @@ class CommandServant final : public POA_CorbaServer::SOT_Server_Command {
   void watch(graph::TypedSignal<graph::Vector>& signal);
   // The current copy of vector signal `path`, if the tick holds one (any thread).
   bool readCopy(const std::string& path, graph::Vector& out);
+  // After a job that ran `text`, counted as structure change `at`, the only one since the call
+  // began: keeps what it printed if it describes the graph, carries the answers kept over it if it
+  // only read (graph thread).
+  void keepOrCarry(const std::string& text, const std::string& printed, std::uint64_t at);
+  // The answer kept for `text`, if it still holds (any thread).
+  std::shared_ptr<const std::string> keptAnswer(const std::string& text);
 
   graph::Engine& engine_;
   script::Interpreter& interpreter_;
-  std::mutex probesMutex_;
+  std::mutex tablesMutex_;                // of the two pointers below
   std::shared_ptr<VectorProbes> probes_;  // the coshell entity's, once a read found it
+  std::shared_ptr<KeptAnswers> answers_;  // the coshell entity's, once an answer was kept
   std::function<void()> wake_;
   std::string entityName_;
   graph::Caller caller_;

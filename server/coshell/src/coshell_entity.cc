@@ -24,6 +24,38 @@ bool VectorProbes::read(const std::string& path, const graph::Engine& engine, gr
   return false;
 }
 
+std::shared_ptr<const std::string> KeptAnswers::find(const std::string& text, std::uint64_t structureChanges) {
+  std::lock_guard lock(mutex_);
+  if (keptAt_ != structureChanges) return nullptr;
+  const auto kept = answers_.find(text);
+  if (kept == answers_.end()) return nullptr;
+  ++answered_;
+  return kept->second;
+}
+
+void KeptAnswers::carryTo(std::uint64_t at) {
+  std::unique_lock lock(mutex_, std::try_to_lock);
+  if (lock && keptAt_ + 1 == at) keptAt_ = at;
+}
+
+void KeptAnswers::keep(const std::string& text, std::string answer, std::uint64_t at) {
+  std::unique_lock lock(mutex_, std::try_to_lock);
+  if (!lock) return;
+  if (keptAt_ + 1 == at) {
+    keptAt_ = at;
+  } else if (keptAt_ != at) {
+    answers_.clear();
+    bytes_ = 0;
+    keptAt_ = at;
+  }
+  const std::size_t bytes = text.size() + answer.size();
+  if (answers_.size() == kMaxAnswers || bytes_ + bytes > kMaxBytes) return;
+  if (answers_.try_emplace(text, std::make_shared<const std::string>(std::move(answer))).second) {
+    bytes_ += bytes;
+    ++kept_;
+  }
+}
+
 CoshellEntity::CoshellEntity(std::string name) : graph::Entity(std::move(name)) {
   addCommand(
       "probes", {}, "list the signals readVector answers from a copy taken each tick",
@@ -36,6 +68,14 @@ CoshellEntity::CoshellEntity(std::string name) : graph::Entity(std::move(name)) 
                   (probe.copiedAt == 0 ? "; not copied now" : "") + "\n";
         }
         return text.empty() ? std::string("no probes: readVector has not been called\n") : text;
+      },
+      graph::Effect::Reads);
+  addCommand(
+      "answers", {}, "count the runAndRead calls answered from an answer kept since the last command",
+      [this](const graph::CommandArgs&) {
+        std::lock_guard lock(answers_->mutex_);
+        return std::to_string(answers_->answered_) + " calls answered from a kept answer, " +
+               std::to_string(answers_->kept_) + " answers kept after going through the loop\n";
       },
       graph::Effect::Reads);
   addCommand(

@@ -143,6 +143,44 @@ TEST_F(CoshellServerTest, GetOfAVectorAnswersFromTheTicksCopyAndStillSeesEveryCo
   EXPECT_THROW(client_->runAndRead("get probedGet.out"), CommandError);
 }
 
+// Text that only describes the graph (help, pool.list, E.signals) is answered from the answer
+// kept after its first call while nothing was posted since: what the loop gives, and still every
+// command sent before it, by another client with run (not waited for) included.
+TEST_F(CoshellServerTest, DescriptionsAreAnsweredFromKeptAnswersAndStillSeeEveryCommandBeforeThem) {
+  client_->runAndRead("new VectorSource described");
+  CoshellClient other(clientOptions(name_));
+  for (int k = 0; k < 20; ++k) {
+    const std::string made = "made" + std::to_string(k);
+    const std::string list = client_->runAndRead("pool.list");
+    const std::string help = client_->runAndRead("help described");
+    const std::string signals = client_->runAndRead("described.signals");
+    EXPECT_EQ(list.find(made), std::string::npos) << list;
+    EXPECT_EQ(client_->runAndRead("pool.list"), list);
+    EXPECT_EQ(client_->runAndRead("help described"), help);
+    EXPECT_EQ(client_->runAndRead("described.signals"), signals);
+    // The same through the loop: a line that may change the graph makes the text go there.
+    EXPECT_EQ(client_->runAndRead("pool.list\nset described.value [1](0)"), list);
+
+    other.run("new VectorSource " + made + "\nplug " + made + ".out described.value");
+    EXPECT_NE(client_->runAndRead("pool.list").find(made + " (VectorSource)\n"), std::string::npos) << "k " << k;
+    EXPECT_NE(client_->runAndRead("described.signals").find("<- " + made + ".out"), std::string::npos) << "k " << k;
+    EXPECT_NE(client_->runAndRead("help " + made).find("VectorSource '" + made + "'"), std::string::npos);
+    other.run("unplug described.value\ndestroy " + made);
+    EXPECT_EQ(client_->runAndRead("pool.list"), list) << "k " << k;
+    EXPECT_EQ(client_->runAndRead("described.signals"), signals) << "k " << k;
+    EXPECT_THROW(client_->runAndRead("help " + made), CommandError);
+  }
+  long fromKept = -1, kept = -1;
+  const std::string answers = client_->runAndRead("coshell.answers");
+  ASSERT_EQ(std::sscanf(answers.c_str(), "%ld calls answered from a kept answer, %ld answers kept", &fromKept, &kept),
+            2)
+      << answers;
+  // The three calls after the first answers at least; more when no change came in between.
+  EXPECT_GE(fromKept, 60) << answers;
+  EXPECT_GE(kept, 60) << answers;
+  RecordProperty("descriptions_answered_from_kept_answers", std::to_string(fromKept));
+}
+
 TEST_F(CoshellServerTest, OutputSignalsFeedTheGraph) {
   EXPECT_EQ(client_->createOutputVectorSignal("reference"), 0);
   EXPECT_EQ(client_->createOutputVectorSignal("offset"), 1);

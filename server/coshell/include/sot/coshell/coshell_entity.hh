@@ -11,6 +11,10 @@
 // acts as probe"). A copy is used only while nothing happened since it was taken (no job posted,
 // no new tick: Engine::changes), so a read still sees every command sent before it. A probe
 // nobody reads for kIdleTicks stops being copied; `probes` lists them.
+//
+// And the answers kept for runAndRead: text that only describes the graph (help, pool.list: see
+// Interpreter::effectOf) is answered again from its first answer, without the loop, until a
+// command that may change the graph is posted; `answers` counts them.
 #pragma once
 
 #include <sot/graph/entity.hh>
@@ -18,6 +22,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace sot::coshell {
@@ -51,6 +56,36 @@ class VectorProbes {
   std::vector<Probe> probes_;
 };
 
+// The answers to texts that only describe the graph, by exact text, shared between the entity
+// and the servants. They hold for one value of Engine::structureChanges: once a job is posted they
+// are stale, so an answer given from them still shows every command sent before the call, unless
+// that job is known to have changed nothing (a description, a read), which carries them over to
+// the next value. The loop never waits for a reader: it keeps or carries nothing while one holds
+// the lock (the answers are then stale, and the next calls go through the loop).
+class KeptAnswers {
+ public:
+  static constexpr std::size_t kMaxAnswers = 64;
+  static constexpr std::size_t kMaxBytes = std::size_t{4} << 20;  // of the texts and answers together
+
+  // The answer to `text` if one is kept for `structureChanges` (any thread).
+  std::shared_ptr<const std::string> find(const std::string& text, std::uint64_t structureChanges);
+  // The job counted as structure change `at` changed nothing: what held at `at - 1` holds at
+  // `at` (graph thread).
+  void carryTo(std::uint64_t at);
+  // The same, and keeps `answer` to `text`, what that job printed; the answers kept at another
+  // value go (graph thread).
+  void keep(const std::string& text, std::string answer, std::uint64_t at);
+
+ private:
+  friend class CoshellEntity;
+  std::mutex mutex_;
+  std::uint64_t keptAt_ = 0;
+  std::unordered_map<std::string, std::shared_ptr<const std::string>> answers_;
+  std::size_t bytes_ = 0;
+  long answered_ = 0;  // calls answered from a kept answer
+  long kept_ = 0;      // answers kept, each after going through the loop
+};
+
 class CoshellEntity final : public graph::Entity {
  public:
   explicit CoshellEntity(std::string name = "coshell");
@@ -64,6 +99,7 @@ class CoshellEntity final : public graph::Entity {
   // script made the signal read the probe, which then cannot be plugged back into it).
   void watch(graph::TypedSignal<graph::Vector>& signal);
   const std::shared_ptr<VectorProbes>& probes() const { return probes_; }
+  const std::shared_ptr<KeptAnswers>& answers() const { return answers_; }
 
   // The rank of the new signal, or of the existing one when NAME is already an output (an input).
   // Throws GraphError when NAME is not an identifier or is a signal of the other direction.
@@ -85,6 +121,7 @@ class CoshellEntity final : public graph::Entity {
   std::vector<WrittenOutput> outputs_;
   std::vector<graph::Input<graph::Vector>*> inputs_;
   std::shared_ptr<VectorProbes> probes_ = std::make_shared<VectorProbes>();
+  std::shared_ptr<KeptAnswers> answers_ = std::make_shared<KeptAnswers>();
 };
 
 }  // namespace sot::coshell
