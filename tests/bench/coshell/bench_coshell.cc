@@ -5,6 +5,11 @@
 // The coshell side is what sot-server runs: an engine ticking every 5 ms in a TickLoop, each call
 // a job applied between ticks.
 //
+// `help` and `pool.list` describe the graph: the coshell answers them again from the answer kept
+// after the first call while no command was posted since (`_kept`). `_through_loop` posts an
+// empty command before each call, untimed, so that each goes through the loop as it did before
+// answers were kept.
+//
 // At the end, the server's tick periods (p50, p99, max) while the benchmarks called it, beside
 // the same loop's periods over as many seconds with no call at all, measured first: what the
 // clients cost the control loop's regularity.
@@ -101,6 +106,21 @@ void callRunAndReadGet(Command::_ptr_type target) {
   benchmark::DoNotOptimize(output->length());
 }
 
+template <const char* kText> void callRunAndReadText(Command::_ptr_type target) {
+  static const Command::CharSeq cmd = charSeqOf(kText);
+  Command::StringStreamer_var output;
+  target->runAndRead(cmd, output.out());
+  benchmark::DoNotOptimize(output->length());
+}
+constexpr char kHelp[] = "help";
+constexpr char kPoolList[] = "pool.list";
+
+// A command posted (not waited for) between two calls: the answers kept are stale.
+void postACommand(Command::_ptr_type target) {
+  static const Command::CharSeq cmd = charSeqOf("");
+  target->run(cmd);
+}
+
 void callReadVector(Command::_ptr_type target) {
   static const Command::CharSeq name = charSeqOf("state.out");
   Command::DoubleSeq_var value;
@@ -115,21 +135,25 @@ double median(std::vector<double>& samples) {
 
 // Each iteration makes the call once on each servant, in alternating order, so that both see the
 // same machine (it is shared, its load changes from second to second). The medians of the two
-// are reported with their ratio; the iteration time is the sum of both calls.
-void BM_Pair(benchmark::State& state, Call call) {
+// are reported with their ratio; the iteration time is the sum of both calls. `before`, if any,
+// is called on each servant before its call, untimed.
+void BM_Pair(benchmark::State& state, Call call, Call before) {
   using Clock = std::chrono::steady_clock;
   std::vector<double> coshellTimes, echoTimes;
   bool echoFirst = true;
   for (auto _ : state) {
     Command::_ptr_type first = echoFirst ? echo.in() : coshell.in();
     Command::_ptr_type second = echoFirst ? coshell.in() : echo.in();
+    if (before) before(first);
     const auto t0 = Clock::now();
     call(first);
     const auto t1 = Clock::now();
-    call(second);
+    if (before) before(second);
     const auto t2 = Clock::now();
+    call(second);
+    const auto t3 = Clock::now();
     const double a = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    const double b = std::chrono::duration<double, std::micro>(t2 - t1).count();
+    const double b = std::chrono::duration<double, std::micro>(t3 - t2).count();
     (echoFirst ? echoTimes : coshellTimes).push_back(a);
     (echoFirst ? coshellTimes : echoTimes).push_back(b);
     echoFirst = !echoFirst;
@@ -155,9 +179,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nmedian round trip, us   coshell      echo    ratio   (goal: ratio <= 1.2)\n");
+    std::printf("\nmedian round trip, us               coshell      echo    ratio   (goal: ratio <= 1.2)\n");
     for (const auto& [name, row] : rows_) {
-      std::printf("%-22s %8.1f  %8.1f  %7.2f\n", name.c_str(), row.coshell, row.echo, row.coshell / row.echo);
+      std::printf("%-34s %8.1f  %8.1f  %7.2f\n", name.c_str(), row.coshell, row.echo, row.coshell / row.echo);
     }
   }
 
@@ -216,22 +240,34 @@ int main(int argc, char** argv) {
   echo = Command::_narrow(CORBA::Object_var(
       orb->string_to_object(iors.substr(newline + 1, iors.find('\n', newline + 1) - newline - 1).c_str())));
 
-  for (const auto& [op, call] : std::vector<std::pair<const char*, Call>>{{"run", callRun},
-                                                                          {"runAndRead", callRunAndRead},
-                                                                          {"runAndRead_get_36", callRunAndReadGet},
-                                                                          {"readVector_36", callReadVector}}) {
-    benchmark::RegisterBenchmark(op, BM_Pair, call)
+  struct Operation {
+    const char* name;
+    Call call;
+    Call before = nullptr;
+  };
+  const std::vector<Operation> operations{
+      {"run", callRun},
+      {"runAndRead", callRunAndRead},
+      {"runAndRead_get_36", callRunAndReadGet},
+      {"readVector_36", callReadVector},
+      {"runAndRead_help_through_loop", callRunAndReadText<kHelp>, postACommand},
+      {"runAndRead_help_kept", callRunAndReadText<kHelp>},
+      {"runAndRead_pool.list_through_loop", callRunAndReadText<kPoolList>, postACommand},
+      {"runAndRead_pool.list_kept", callRunAndReadText<kPoolList>},
+  };
+  constexpr int kRepetitions = 3;  // of at least 1 s each
+  for (const Operation& operation : operations) {
+    benchmark::RegisterBenchmark(operation.name, BM_Pair, operation.call, operation.before)
         ->Unit(benchmark::kMicrosecond)
         ->UseRealTime()
         ->MinTime(1.0)
-        ->Repetitions(3)
+        ->Repetitions(kRepetitions)
         ->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
-  // The idle reference: the loop alone for as long as the benchmarks will take (4 operations,
-  // 3 repetitions of at least 1 s each).
+  // The idle reference: the loop alone for as long as the benchmarks will take.
   resetLoopStatistics();
-  std::this_thread::sleep_for(std::chrono::seconds(12));
+  std::this_thread::sleep_for(std::chrono::seconds(kRepetitions * static_cast<int>(operations.size())));
   const std::map<std::string, double> idle = loopStatistics();
   resetLoopStatistics();
   RatioReporter reporter;
