@@ -84,11 +84,23 @@ ScenePerson& personFor(Scene& scene, const std::string& frame, LineReader& reade
   reader.fail("waypoint: no person holds '" + frame + "' (declare it with 'person' first)");
 }
 
-}  // namespace
+constexpr int kMaxIncludeDepth = 8;
 
-Scene parseScene(const std::string& text, const std::string& path) {
-  Scene scene;
-  scene.path = path;
+// `from`:`line` is the include line that names it; empty for the scene itself.
+std::string readSceneFile(const std::string& path, const std::string& from, int line) {
+  std::ifstream file(path);
+  if (!file) {
+    if (from.empty()) throw SceneError(path, 0, "cannot open the scene file");
+    throw SceneError(from, line, "cannot open the scene file '" + path + "'");
+  }
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return buffer.str();
+}
+
+// Reads `text` into `scene`: an included file's lines go where its `include` line is. Returns
+// the number of lines read.
+int parseInto(Scene& scene, const std::string& text, const std::string& path, int depth) {
   const std::filesystem::path directory = std::filesystem::path(path).parent_path();
   std::istringstream lines(text);
   std::string line;
@@ -102,6 +114,15 @@ Scene parseScene(const std::string& text, const std::string& path) {
     if (words.empty()) continue;
     LineReader reader(path, lineNumber, words);
     const std::string& key = words[0];
+    if (key == "include") {
+      const std::filesystem::path file = reader.word("scene file");
+      reader.end();
+      if (depth >= kMaxIncludeDepth)
+        reader.fail("include: more than " + std::to_string(kMaxIncludeDepth) + " levels (a loop?)");
+      const std::string included = (file.is_absolute() ? file : directory / file).lexically_normal().string();
+      parseInto(scene, readSceneFile(included, path, lineNumber), included, depth + 1);
+      continue;
+    }
     if (key == "robot") {
       const std::string word = reader.word("URDF path or model name");
       if (model::isModelName(word)) {
@@ -240,16 +261,19 @@ Scene parseScene(const std::string& text, const std::string& path) {
     }
     reader.end();
   }
-  if (scene.robot.empty()) throw SceneError(path, lineNumber, "no 'robot' line");
+  return lineNumber;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& path) {
+  Scene scene;
+  scene.path = path;
+  const int lines = parseInto(scene, text, path, 0);
+  if (scene.robot.empty()) throw SceneError(path, lines, "no 'robot' line");
   return scene;
 }
 
-Scene loadScene(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw SceneError(path, 0, "cannot open the scene file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return parseScene(buffer.str(), path);
-}
+Scene loadScene(const std::string& path) { return parseScene(readSceneFile(path, "", 0), path); }
 
 }  // namespace sot::simulator

@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 namespace sot::simulator {
 namespace {
@@ -162,6 +165,28 @@ TEST(SceneTest, AMissingFileIsAnErrorNamingIt) {
   } catch (const SceneError& error) {
     EXPECT_EQ(std::string(error.what()), "/nonexistent/none.scene:0: cannot open the scene file");
   }
+}
+
+TEST(SceneTest, AnIncludedSceneIsReadWhereItsLineIs) {
+  const std::filesystem::path directory =
+      std::filesystem::temp_directory_path() / ("sot-scene-include-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(directory / "base");
+  std::ofstream(directory / "base" / "base.scene") << "robot robot.urdf\nfriction 0.5\n"
+                                                      "person H stiffness 100 damping 1 start 2\nwaypoint H 1 0 0 0\n";
+  std::ofstream(directory / "loop.scene") << "include loop.scene\n";
+  const std::string path = (directory / "more.scene").string();
+  const Scene scene = parseScene("include base/base.scene\nfriction 0.9\nwaypoint H 2 0.1 0 0\n", path);
+  EXPECT_EQ(scene.path, path);
+  EXPECT_EQ(scene.robot, (directory / "base" / "robot.urdf").string());  // relative to the included file
+  EXPECT_EQ(scene.friction, 0.9);                                        // the later line wins
+  ASSERT_EQ(scene.persons.size(), 1u);
+  ASSERT_EQ(scene.persons[0].waypoints.size(), 2u);  // one from each file
+  EXPECT_EQ(scene.persons[0].waypoints[1].time, 2);
+  EXPECT_EQ(errorOf("include missing.scene\n", path),
+            path + ":1: cannot open the scene file '" + (directory / "missing.scene").string() + "'");
+  const std::string loop = (directory / "loop.scene").string();
+  EXPECT_EQ(errorOf("include loop.scene\n", path), loop + ":1: include: more than 8 levels (a loop?)");
+  std::filesystem::remove_all(directory);
 }
 
 }  // namespace
