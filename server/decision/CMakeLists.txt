@@ -4,7 +4,8 @@
 # The planner's stubs are private: the public headers do not include them (PlannerReference).
 sot_library(sot_decision
   SOURCES src/record.cc src/text.cc src/context.cc src/starting_state.cc src/planning_state.cc src/step_sequence.cc
-          src/walking_state.cc src/switching_state.cc src/state_table.cc src/decision_machine.cc
+          src/walking_state.cc src/switching_state.cc src/interacting_state.cc src/walking_together_state.cc
+          src/state_table.cc src/decision_machine.cc
   PUBLIC_LIBS Sot::sot_client Sot::sot_orb
   PRIVATE_LIBS Sot::idl_PathPlanner)
 

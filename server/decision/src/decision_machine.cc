@@ -68,8 +68,8 @@ DecisionMachine::DecisionMachine(MachineOptions options, Record& record)
 
 void DecisionMachine::run(const std::stop_token& stop) {
   Context context(options_, record_);
-  for (StateId current = StateId::Starting; !isFinal(current);) {
-    const std::unique_ptr<State> state = makeState(current);
+  for (StateId current = StateId::Starting; !stopsIn(current, options_);) {
+    const std::unique_ptr<State> state = makeState(current, options_);
     const std::optional<Finished> finished = runState(*state, context, stop);
     if (!finished) break;
     current = nextState(current, finished->outcome);

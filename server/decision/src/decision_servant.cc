@@ -10,6 +10,9 @@ Decision::MachineState idlState(StateId s) {
     case StateId::Walking: return Decision::WALKING;
     case StateId::Switching: return Decision::SWITCHING;
     case StateId::Interacting: return Decision::INTERACTING;
+    case StateId::Joining: return Decision::JOINING;
+    case StateId::WalkingTogether: return Decision::WALKING_TOGETHER;
+    case StateId::Standing: return Decision::STANDING;
     case StateId::Failed: return Decision::FAILED;
   }
   return Decision::FAILED;

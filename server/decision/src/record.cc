@@ -21,6 +21,9 @@ const char* stateName(StateId state) {
     case StateId::Walking: return "WALKING";
     case StateId::Switching: return "SWITCHING";
     case StateId::Interacting: return "INTERACTING";
+    case StateId::Joining: return "JOINING";
+    case StateId::WalkingTogether: return "WALKING_TOGETHER";
+    case StateId::Standing: return "STANDING";
     case StateId::Failed: return "FAILED";
   }
   return "?";

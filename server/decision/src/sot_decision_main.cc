@@ -33,8 +33,11 @@ person, facing them, and sends them with `pg.parsecmd :stepseq …`. Every poll 
 time (the engine's clock) it reads pg.inprocess; once that is 0 it runs the interaction script
 through the coshell (e.g. remove taskLegs, push taskForce and taskForceLH). A failure (a command
 the coshell refuses, the planner's refusal, a server gone) stops it in the FAILED state with
-what failed. Its state and transitions are served as Decision::DecisionServer. SIGINT or
-SIGTERM unregisters the name and exits with 0.
+what failed. With --together, INTERACTING then watches the pull on the hands: past
+--together-pull for --together-time, the person is leading; it runs the walking-together
+scripts (JOINING), follows the walk (WALKING_TOGETHER) and, once it is over, turns on-line
+walking off: STANDING. Its state and transitions are served as Decision::DecisionServer. SIGINT
+or SIGTERM unregisters the name and exits with 0.
 
 Options:
 )";
@@ -61,9 +64,9 @@ sot::decision::FirstFoot parseFoot(const std::string& text) {
   throw std::invalid_argument("--first-foot expects auto, right or left, got '" + text + "'");
 }
 
-std::string readFile(const std::string& path) {
+std::string readFile(const std::string& path, const char* what) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read the interaction script '" + path + "'");
+  if (!in) throw std::runtime_error(std::string("cannot read the ") + what + " script '" + path + "'");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
   sot::coshell::ShutdownSignals shutdownSignals;
   sot::coshell::OrbArguments args;
   sot::decision::MachineOptions machine;
-  std::string name, coshellName, plannerName, person, firstFoot;
+  std::string name, coshellName, plannerName, person, firstFoot, pullSignals;
   double connectTimeout = 10, reconnectTimeout = 60;
   po::options_description options;
   options.add_options()("help,h", "print this help")(
@@ -100,10 +103,18 @@ int main(int argc, char** argv) {
       "s of robot time: a walk still in process after that is a failure")(
       "interaction-script", po::value(&machine.scriptPath)->default_value("scripts/interact.sot"),
       "the script run through the coshell once the walk is over (read here, sent whole)")(
+      "together", po::value(&machine.togetherPaths)->composing(),
+      "walk together when the person leads: the script (repeat for several, run in order) that INTERACTING runs "
+      "once the pull stays past --together-pull for --together-time (e.g. scripts/walk-with-person.sot, then "
+      "scripts/led-by-hand.sot)")("together-pull", po::value(&machine.pullThreshold)->default_value(15),
+                                  "N: the horizontal pull on a hand that means the person leads")(
+      "together-time", po::value(&machine.pullTime)->default_value(0.5), "s of robot time the pull must last")(
+      "pull-signals", po::value(&pullSignals)->default_value("taskForce.error,taskForceLH.error"),
+      "the wrenches [f; τ] whose horizontal force is the pull, comma-separated")(
       "connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")(
       "reconnect-timeout", po::value(&reconnectTimeout)->default_value(60),
       "s the coshell may stay unreachable (a cut link, a restart) before the machine fails")(
-      "exit-when-finished", "exit once INTERACTING (status 0) or FAILED (status 1)");
+      "exit-when-finished", "exit once INTERACTING (with --together: STANDING) (status 0) or FAILED (status 1)");
   po::variables_map vm;
   try {
     args = sot::coshell::parseServerCommandLine(argc, argv, options, vm);
@@ -121,7 +132,18 @@ int main(int argc, char** argv) {
     machine.connectTimeout = std::chrono::milliseconds(static_cast<long>(connectTimeout * 1000));
     if (!(reconnectTimeout >= 0)) throw std::invalid_argument("--reconnect-timeout must be at least 0");
     machine.reconnectTimeout = std::chrono::milliseconds(static_cast<long>(reconnectTimeout * 1000));
-    machine.scriptText = readFile(machine.scriptPath);
+    machine.scriptText = readFile(machine.scriptPath, "interaction");
+    for (const std::string& path : machine.togetherPaths)
+      machine.togetherText += readFile(path, "walking-together") + "\n";
+    if (!(machine.pullThreshold > 0)) throw std::invalid_argument("--together-pull must be positive");
+    if (!(machine.pullTime >= 0)) throw std::invalid_argument("--together-time must be at least 0");
+    machine.pullSignals.clear();
+    for (std::size_t begin = 0; begin <= pullSignals.size();) {
+      const std::size_t comma = std::min(pullSignals.find(',', begin), pullSignals.size());
+      if (comma == begin) throw std::invalid_argument("--pull-signals: an empty signal name in '" + pullSignals + "'");
+      machine.pullSignals.push_back(pullSignals.substr(begin, comma - begin));
+      begin = comma + 1;
+    }
     machine.coshell = {.orbArguments = args.orb,
                        .namingService = args.namingService,
                        .namePath = sot::coshell::parseNamePath(coshellName),

@@ -1,8 +1,11 @@
+#include <sot/decision/interacting_state.hh>
+#include <sot/decision/options.hh>
 #include <sot/decision/planning_state.hh>
 #include <sot/decision/starting_state.hh>
 #include <sot/decision/state_table.hh>
 #include <sot/decision/switching_state.hh>
 #include <sot/decision/walking_state.hh>
+#include <sot/decision/walking_together_state.hh>
 
 #include <algorithm>
 #include <stdexcept>
@@ -23,6 +26,12 @@ constexpr TransitionRow kTransitions[] = {
     {StateId::Walking, Outcome::Failed, StateId::Failed},
     {StateId::Switching, Outcome::ScriptRan, StateId::Interacting},
     {StateId::Switching, Outcome::Failed, StateId::Failed},
+    {StateId::Interacting, Outcome::PersonLeads, StateId::Joining},
+    {StateId::Interacting, Outcome::Failed, StateId::Failed},
+    {StateId::Joining, Outcome::ScriptRan, StateId::WalkingTogether},
+    {StateId::Joining, Outcome::Failed, StateId::Failed},
+    {StateId::WalkingTogether, Outcome::WalkOver, StateId::Standing},
+    {StateId::WalkingTogether, Outcome::Failed, StateId::Failed},
 };
 
 }  // namespace
@@ -41,13 +50,25 @@ bool isFinal(StateId state) {
   return std::ranges::none_of(kTransitions, [state](const TransitionRow& row) { return row.from == state; });
 }
 
-std::unique_ptr<State> makeState(StateId state) {
+bool stopsIn(StateId state, const MachineOptions& options) {
+  return isFinal(state) || (state == StateId::Interacting && options.togetherText.empty());
+}
+
+std::unique_ptr<State> makeState(StateId state, const MachineOptions& options) {
   switch (state) {
     case StateId::Starting: return std::make_unique<StartingState>();
     case StateId::Planning: return std::make_unique<PlanningState>();
     case StateId::Walking: return std::make_unique<WalkingState>();
-    case StateId::Switching: return std::make_unique<SwitchingState>();
-    case StateId::Interacting:
+    case StateId::Switching:
+      return std::make_unique<SwitchingState>("interaction", options.scriptPath, options.scriptText);
+    case StateId::Interacting: return std::make_unique<InteractingState>();
+    case StateId::Joining: {
+      std::string paths;
+      for (const std::string& path : options.togetherPaths) paths += (paths.empty() ? "" : " + ") + path;
+      return std::make_unique<SwitchingState>("walking-together", paths, options.togetherText);
+    }
+    case StateId::WalkingTogether: return std::make_unique<WalkingTogetherState>();
+    case StateId::Standing:
     case StateId::Failed: break;
   }
   return nullptr;

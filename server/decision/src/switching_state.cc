@@ -1,7 +1,9 @@
 #include <sot/decision/context.hh>
 #include <sot/decision/switching_state.hh>
 
+#include <algorithm>
 #include <sstream>
+#include <utility>
 
 namespace sot::decision {
 namespace {
@@ -30,7 +32,8 @@ int firstCommandLine(const std::string& text) {
 
 // The coshell names the script "<coshell>" and its lines from 1 ("<coshell>:3: unknown entity…",
 // the prefix left out when the script has one line); the message names the file and quotes the line.
-std::string scriptFailure(const std::string& path, const std::string& text, std::string message) {
+std::string scriptFailure(const std::string& what, const std::string& path, const std::string& text,
+                          std::string message) {
   static const std::string prefix = "<coshell>:";
   const std::size_t at = message.find(prefix);
   const std::size_t digits = at == std::string::npos ? 0 : at + prefix.size();
@@ -43,35 +46,42 @@ std::string scriptFailure(const std::string& path, const std::string& text, std:
     message = "<coshell>:" + std::to_string(line) + ": " + message;
   }
   for (std::size_t at; (at = message.find("<coshell>")) != std::string::npos;) message.replace(at, 9, path);
-  return "the interaction script failed at `" + lineOf(text, line) + "`: " + message;
+  return "the " + what + " script failed at `" + lineOf(text, line) + "`: " + message;
 }
 
 }  // namespace
 
+SwitchingState::SwitchingState(std::string what, std::string path, const std::string& text)
+    : what_(std::move(what)), path_(std::move(path)), text_(text) {}
+
 std::optional<Finished> SwitchingState::step(Context& context) {
-  const MachineOptions& options = context.options;
   if (!ran_) {
-    // The stack's tasks before, to tell later whether a script whose sending failed had run: the
-    // tasks it pushes are there, or (a script that pushes none) the tasks changed.
+    // The stack's tasks before, to tell later whether a script whose sending failed had run.
     if (!tasksBefore_) tasksBefore_ = stackTasks(context.read("sot.display"));
     bool hadRun = false;
     if (fateUnknown_) {
-      const std::string display = context.read("sot.display");
-      const std::vector<std::string> pushed = pushedTasks(options.scriptText);
-      hadRun = pushed.empty() ? stackTasks(display) != *tasksBefore_ : stackHas(display, pushed);
+      const std::vector<std::string> display = stackTasks(context.read("sot.display"));
+      const std::vector<std::string> pushed = pushedTasks(text_);
+      const bool pushedWereThere = std::ranges::all_of(pushed, [this](const std::string& task) {
+        return std::ranges::find(*tasksBefore_, task) != tasksBefore_->end();
+      });
+      hadRun =
+          pushedWereThere ? display != *tasksBefore_ : std::ranges::all_of(pushed, [&display](const std::string& task) {
+            return std::ranges::find(display, task) != display.end();
+          });
       fateUnknown_ = false;
     }
     if (hadRun) {
-      ran_ = "the interaction script " + options.scriptPath + " had run before the connection failed";
+      ran_ = "the " + what_ + " script " + path_ + " had run before the connection failed";
     } else {
       try {
-        context.coshell->runAndRead(options.scriptText);
-        ran_ = "ran the interaction script " + options.scriptPath;
+        context.coshell->runAndRead(text_);
+        ran_ = "ran the " + what_ + " script " + path_;
       } catch (const client::CommandError& error) {
-        throw Failure(scriptFailure(options.scriptPath, options.scriptText, error.what()));
+        throw Failure(scriptFailure(what_, path_, text_, error.what()));
       } catch (const client::ConnectionError& error) {
         fateUnknown_ = true;
-        throw Unreachable("running the interaction script " + options.scriptPath + ": " + error.what() +
+        throw Unreachable("running the " + what_ + " script " + path_ + ": " + error.what() +
                           " (it may have run: the stack is checked first)");
       }
     }

@@ -1,7 +1,7 @@
 # The decision server and the planner over real processes: omniNames, a robot-less sot-server
 # with the real pattern generator, sot-planner and sot-decision. The walk test counts the polls
 # of a walk in robot time: alone, so that the tick loop keeps its pace.
-foreach(_test decision_walk_test decision_failure_test)
+foreach(_test decision_walk_test decision_failure_test decision_together_test)
   set(_serial)
   if(_test STREQUAL "decision_walk_test")
     set(_serial RUN_SERIAL)

@@ -4,6 +4,7 @@
 #include <sot/decision/state_table.hh>
 
 #include <sot/decision/context.hh>
+#include <sot/decision/interacting_state.hh>
 
 #include <gtest/gtest.h>
 
@@ -18,8 +19,9 @@
 namespace sot::decision {
 namespace {
 
-constexpr StateId kAllStates[] = {StateId::Starting,  StateId::Planning,    StateId::Walking,
-                                  StateId::Switching, StateId::Interacting, StateId::Failed};
+constexpr StateId kAllStates[] = {StateId::Starting,        StateId::Planning,    StateId::Walking,
+                                  StateId::Switching,       StateId::Interacting, StateId::Joining,
+                                  StateId::WalkingTogether, StateId::Standing,    StateId::Failed};
 
 TEST(DecisionStateTableTest, EachStateAndOutcomeHasOneNextState) {
   std::map<std::pair<StateId, Outcome>, int> rows;
@@ -36,7 +38,7 @@ TEST(DecisionStateTableTest, TheCaseStudyGoesFromStartingToInteracting) {
   EXPECT_EQ(nextState(StateId::Planning, Outcome::NoStepToMake), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Walking, Outcome::WalkOver), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Switching, Outcome::ScriptRan), StateId::Interacting);
-  EXPECT_EQ(transitionTable().size(), 11u);
+  EXPECT_EQ(transitionTable().size(), 17u);
 }
 
 // A decision server started again mid-run carries on from where the robot is.
@@ -81,17 +83,39 @@ TEST(DecisionStateTableTest, EveryRunningStateCanFail) {
   }
 }
 
-TEST(DecisionStateTableTest, InteractingAndFailedAreTheFinalStates) {
+TEST(DecisionStateTableTest, StandingAndFailedAreTheFinalStates) {
   std::vector<StateId> finals;
   std::ranges::copy_if(kAllStates, std::back_inserter(finals), isFinal);
-  EXPECT_EQ(finals, (std::vector<StateId>{StateId::Interacting, StateId::Failed}));
+  EXPECT_EQ(finals, (std::vector<StateId>{StateId::Standing, StateId::Failed}));
   EXPECT_THROW(nextState(StateId::Failed, Outcome::Failed), std::logic_error);
   EXPECT_THROW(nextState(StateId::Interacting, Outcome::Ready), std::logic_error);
 }
 
-TEST(DecisionStateTableTest, AStateThatRunsHasAnObjectAndAFinalOneHasNone) {
+TEST(DecisionStateTableTest, WithoutAWalkingTogetherScriptTheMachineStopsInInteracting) {
+  MachineOptions alone, together;
+  together.togetherText = "pg.parsecmd :velocity on\n";
+  EXPECT_TRUE(stopsIn(StateId::Interacting, alone));
+  EXPECT_FALSE(stopsIn(StateId::Interacting, together));
   for (StateId state : kAllStates) {
-    EXPECT_EQ(makeState(state) == nullptr, isFinal(state)) << stateName(state);
+    if (state != StateId::Interacting) {
+      EXPECT_EQ(stopsIn(state, alone), isFinal(state)) << stateName(state);
+    }
+    EXPECT_EQ(stopsIn(state, together), isFinal(state)) << stateName(state);
+  }
+  EXPECT_EQ(nextState(StateId::Interacting, Outcome::PersonLeads), StateId::Joining);
+  EXPECT_EQ(nextState(StateId::Joining, Outcome::ScriptRan), StateId::WalkingTogether);
+  EXPECT_EQ(nextState(StateId::WalkingTogether, Outcome::WalkOver), StateId::Standing);
+}
+
+TEST(DecisionStateTableTest, ThePullIsTheLargestHorizontalForce) {
+  EXPECT_DOUBLE_EQ(horizontalPull({{3, 4, 100, 9, 9, 9}, {0, -2, 0, 0, 0, 0}}), 5.0);  // vertical ignored
+  EXPECT_DOUBLE_EQ(horizontalPull({}), 0.0);
+}
+
+TEST(DecisionStateTableTest, AStateThatRunsHasAnObjectAndAFinalOneHasNone) {
+  const MachineOptions options;
+  for (StateId state : kAllStates) {
+    EXPECT_EQ(makeState(state, options) == nullptr, isFinal(state)) << stateName(state);
   }
 }
 

@@ -33,6 +33,15 @@ struct MachineOptions {
   double walkTimeout = 600;  // s of robot time after which a walk still in process is a failure
   std::string scriptPath;    // for messages
   std::string scriptText;    // the interaction script, sent whole so that it runs between two ticks
+  // Walking together (--together): when the pull on the hands (the largest horizontal force of
+  // pullSignals, wrenches [f; τ]) stays above pullThreshold for pullTime s of robot time,
+  // INTERACTING runs this script (the files' texts, in order) and the machine walks with the
+  // person. Empty: INTERACTING is final.
+  std::vector<std::string> togetherPaths;
+  std::string togetherText;
+  std::vector<std::string> pullSignals{"taskForce.error", "taskForceLH.error"};
+  double pullThreshold = 15;  // N
+  double pullTime = 0.5;      // s
   std::chrono::milliseconds connectTimeout{10000};
   // How long the coshell may stay unreachable (a cut link, a restart) before the machine fails.
   std::chrono::milliseconds reconnectTimeout{60000};

@@ -9,7 +9,7 @@
 namespace sot::decision {
 
 // Which state the machine is in (Decision::MachineState); each one not final is run by a State.
-enum class StateId { Starting, Planning, Walking, Switching, Interacting, Failed };
+enum class StateId { Starting, Planning, Walking, Switching, Interacting, Joining, WalkingTogether, Standing, Failed };
 const char* stateName(StateId state);
 
 struct Transition {

@@ -18,8 +18,9 @@ enum class Outcome {
   AlreadyInteracting,  // STARTING: the interaction script's tasks are in the stack already
   StepsSent,           // PLANNING: the pattern generator has the footsteps
   NoStepToMake,        // PLANNING: the robot already stands where it should
-  WalkOver,            // WALKING: pg.inprocess is 0
-  ScriptRan,           // SWITCHING: the interaction script ran
+  WalkOver,            // WALKING, WALKING_TOGETHER: pg.inprocess is 0
+  ScriptRan,           // SWITCHING, JOINING: the script ran
+  PersonLeads,         // INTERACTING: the pull stayed past the threshold long enough
   Failed,              // any state: what failed is the reason
 };
 

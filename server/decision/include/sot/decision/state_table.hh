@@ -3,6 +3,7 @@
 // A new scenario adds its rows and its states to the table and to makeState (state_table.cc).
 #pragma once
 
+#include <sot/decision/options.hh>
 #include <sot/decision/record.hh>
 #include <sot/decision/state.hh>
 
@@ -21,7 +22,10 @@ std::span<const TransitionRow> transitionTable();
 // Throws std::logic_error when the table has no row for (from, outcome).
 StateId nextState(StateId from, Outcome outcome);
 bool isFinal(StateId state);
+// Whether the machine stops in `state`: a final state, or INTERACTING when no walking-together
+// script is given.
+bool stopsIn(StateId state, const MachineOptions& options);
 // The object that runs `state`; nullptr for a final state.
-std::unique_ptr<State> makeState(StateId state);
+std::unique_ptr<State> makeState(StateId state, const MachineOptions& options);
 
 }  // namespace sot::decision
