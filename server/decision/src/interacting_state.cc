@@ -32,8 +32,13 @@ std::optional<Finished> InteractingState::step(Context& context) {
   const double pull = horizontalPull(wrenches);
   if (tug_) {
     // The hands are let go back to where they rest before the walk's script takes that as the rest.
-    if (pull < 0.5 * options.pullThreshold) {
-      return Finished{Outcome::PersonLeads, *tug_ + ", then let go (" + fixed(pull, 1) + " N): walking together"};
+    if (pull >= 0.5 * options.pullThreshold) {
+      letGoSince_.reset();
+    } else if (!letGoSince_) {
+      letGoSince_ = now;
+    } else if (now - *letGoSince_ >= kLetGoTime) {
+      return Finished{Outcome::PersonLeads, *tug_ + ", then let go (under " + fixed(0.5 * options.pullThreshold, 1) +
+                                                " N for " + fixed(now - *letGoSince_, 2) + " s): walking together"};
     }
   } else if (pull <= options.pullThreshold) {
     pullSince_.reset();
