@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   std::string extra;
   for (int i = 1; i < argc; ++i) extra += std::string(argv[i]) + "\n";
-  const sot::testing::Lead leads[] = {{"the issue's lead: 1.0 m in 6 s, then 30 deg", 1.0, 6, 30},
+  const sot::testing::Lead leads[] = {{"a quick lead: 1.0 m in 6 s, then 30 deg", 1.0, 6, 30},
                                       {"a slower lead: 1.0 m in 10 s, then 30 deg", 1.0, 10, 30},
                                       {"slower still: 1.0 m in 15 s, then 30 deg", 1.0, 15, 30},
                                       {"a gentler lead: 0.6 m in 6 s, no turn", 0.6, 6, 0}};
