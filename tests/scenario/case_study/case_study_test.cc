@@ -163,5 +163,68 @@ TEST(CaseStudy, WalksToThePersonThenTheWristsComply) {
       << report.output();
 }
 
+// Where the paper ends: after the interaction the person tugs the hands, and sot-decision
+// --together (as scripts/demo runs it) puts the robot under the person's lead; the person walks
+// 1.0 m backwards in 10 s and turns 30° about the point it led the robot to
+// (simulator/scenes/walk-together.scene), and stops. Checked on the simulator's log: the robot
+// went where it was led, upright, pulled under 40 N, and the decision server stood it.
+TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
+  NamingService naming;
+  TemporaryDirectory directory;
+  const std::string logPath = (directory.path() / "trace.csv").string();
+  ChildProcess planner({binary("bin/sot-planner"), "--naming", naming.hostPort()});
+  ChildProcess simulator({binary("bin/sot-simulator"), "--realtime", "--naming", naming.hostPort(), "--scene",
+                          source("simulator/scenes/walk-together.scene"), "--duration", "60", "--log", logPath,
+                          "--controller", binary("lib/sot-openhrp-controller.so"), "--controller-option",
+                          "script=" + source("scripts/case-study.sot"), "--controller-option",
+                          "naming=" + naming.hostPort()});
+  ChildProcess decision({binary("bin/sot-decision"), "--naming", naming.hostPort(), "--person", "1.2,0,180",
+                         "--distance", "0.5", "--interaction-script", source("scripts/interact.sot"), "--together",
+                         source("scripts/walk-with-person.sot"), "--together", source("scripts/led-by-hand.sot"),
+                         "--together-pull", "10", "--together-time", "0.3", "--exit-when-finished"});
+  ASSERT_EQ(decision.wait(150s), 0) << decision.output() << simulator.output();
+  const double joined = transitionTime(decision.output(), "INTERACTING -> JOINING");
+  const double together = transitionTime(decision.output(), "JOINING -> WALKING_TOGETHER");
+  const double standing = transitionTime(decision.output(), "WALKING_TOGETHER -> STANDING");
+  ASSERT_FALSE(std::isnan(joined) || std::isnan(together) || std::isnan(standing)) << decision.output();
+  // The person's tug comes 8 s after it took hold, some 18 s into the run.
+  EXPECT_GT(joined, 18.0) << decision.output();
+  EXPECT_GT(standing, together + 10.0) << decision.output();  // 1 m at the person's pace takes that
+  std::this_thread::sleep_for(1s);                            // the robot standing, a second more of the log
+  simulator.sendSignal(SIGTERM);
+  EXPECT_EQ(simulator.wait(30s), 0) << simulator.output();
+
+  const CsvTable log(logPath);
+  const std::size_t time = log.column("time"), x = log.column("base_x"), y = log.column("base_y");
+  const std::size_t yaw = log.column("base_yaw");
+  double startX = std::nan(""), startY = 0, startYaw = 0, maxTilt = 0, minHeight = 1, maxPull = 0;
+  for (const auto& row : log.rows) {
+    maxTilt = std::max(maxTilt, std::hypot(row[log.column("base_roll")], row[log.column("base_pitch")]));
+    minHeight = std::min(minHeight, row[log.column("base_z")]);
+    if (row[time] < joined) continue;
+    if (std::isnan(startX)) {
+      startX = row[x];
+      startY = row[y];
+      startYaw = row[yaw];
+    }
+    for (const char* hand : {"RARM", "LARM"}) {
+      const std::string person = std::string("person_") + hand + "_FORCE_SENSOR_force_";
+      maxPull = std::max(maxPull, std::hypot(row[log.column(person + "x")], row[log.column(person + "y")]));
+    }
+  }
+  ASSERT_FALSE(std::isnan(startX));
+  // Led 1 m forward, then turned 30° in place there.
+  EXPECT_NEAR(log.last("base_x") - startX, 1.0, 0.15);
+  EXPECT_NEAR(log.last("base_y") - startY, 0.0, 0.15);
+  EXPECT_NEAR((log.last("base_yaw") - startYaw) * 180 / M_PI, 30.0, 10.0);
+  EXPECT_LT(maxTilt, 0.1);
+  EXPECT_GT(minHeight, 0.6);
+  EXPECT_LT(maxPull, 40.0);
+  RecordProperty("walked_together_m", std::to_string(log.last("base_x") - startX));
+  RecordProperty("turned_deg", std::to_string((log.last("base_yaw") - startYaw) * 180 / M_PI));
+  RecordProperty("largest_pull_n", std::to_string(maxPull));
+  RecordProperty("max_tilt_rad", std::to_string(maxTilt));
+}
+
 }  // namespace
 }  // namespace sot::testing
