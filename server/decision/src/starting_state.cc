@@ -75,6 +75,14 @@ std::optional<Finished> StartingState::step(Context& context) {
       return decltype(read()){};
     }
   };
+  // The walking-together scripts' tasks first: their walk is pg's too, but not one to watch as the
+  // walk to the person.
+  if (const std::vector<std::string> together = pushedTasks(options.togetherText); !together.empty()) {
+    if (stackHas(probe([&] { return context.read("sot.display"); }), together)) {
+      return Finished{Outcome::TogetherUnderWay,
+                      "the walking-together scripts' tasks are in the stack already: watching the walk together"};
+    }
+  }
   const std::string inprocess = options.patternGenerator + ".inprocess";
   const std::vector<double> walking = probe([&] { return context.readVector(inprocess); });
   if (walking.size() == 1 && walking[0] != 0) {

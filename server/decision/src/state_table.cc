@@ -18,6 +18,7 @@ constexpr TransitionRow kTransitions[] = {
     {StateId::Starting, Outcome::Ready, StateId::Planning},
     {StateId::Starting, Outcome::WalkUnderWay, StateId::Walking},
     {StateId::Starting, Outcome::AlreadyInteracting, StateId::Interacting},
+    {StateId::Starting, Outcome::TogetherUnderWay, StateId::WalkingTogether},
     {StateId::Starting, Outcome::Failed, StateId::Failed},
     {StateId::Planning, Outcome::StepsSent, StateId::Walking},
     {StateId::Planning, Outcome::NoStepToMake, StateId::Switching},

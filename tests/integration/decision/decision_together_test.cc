@@ -2,11 +2,13 @@
 // generator, sot-planner and sot-decision --together. After the interaction script the decision
 // server watches the pull (here an output vector signal the test writes over CORBA, standing for
 // the force tasks' wrenches): a pull under the threshold changes nothing; past it for 0.5 s of
-// robot time then let go, the walking-together script runs; when the on-line walk is over,
-// on-line walking is turned off and the machine stands.
+// robot time then let go, the walking-together script runs; a decision server killed then and
+// started again carries on watching; when the on-line walk is over, on-line walking is turned
+// off and the machine stands.
 #include "decision_processes.hh"
 
 #include <array>
+#include <csignal>
 #include <thread>
 
 namespace sot::testing {
@@ -51,6 +53,21 @@ TEST(DecisionTogetherTest, APullPastTheThresholdStartsTheWalkTogetherAndItsEndSt
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(coshell.readVector("pg.inprocess"), std::vector<double>{1.0});  // the script's on-line walk
   EXPECT_EQ(Decision::StatusReport_var(decision->status())->state, Decision::WALKING_TOGETHER);
+  const std::string firstOutput = decisionProcess->output();
+
+  // Killed mid-walk and started again, the decision server carries on watching the walk together
+  // (the stack has the walking-together scripts' tasks): it plans nothing, runs no script.
+  decisionProcess->sendSignal(SIGKILL);
+  decisionProcess->wait(std::chrono::seconds(10));
+  decisionProcess = startServer(
+      "sot-decision", {"--name", "together/decision2", "--coshell", "together/coshell", "--planner", "together/planner",
+                       "--person", "1.2,0,180", "--interaction-script", fixture("interact.sot"), "--together",
+                       fixture("together.sot"), "--pull-signals", "coshell.pull"});
+  decision = decisionServer("together/decision2");
+  const Decision::StatusReport resumed = waitForState(decision, Decision::WALKING_TOGETHER, std::chrono::seconds(10));
+  ASSERT_EQ(resumed.state, Decision::WALKING_TOGETHER) << resumed.message.in() << "\n" << decisionProcess->output();
+  EXPECT_NE(decisionProcess->output().find("STARTING -> WALKING_TOGETHER"), std::string::npos)
+      << decisionProcess->output();
 
   coshell.runAndRead("pg.parsecmd :velocity 0 0 0");  // the person stops: the walk closes
   const Decision::StatusReport standing = waitForState(decision, Decision::STANDING, std::chrono::seconds(20));
@@ -59,17 +76,17 @@ TEST(DecisionTogetherTest, APullPastTheThresholdStartsTheWalkTogetherAndItsEndSt
   // On-line walking is off: a planned walk is taken again.
   EXPECT_NO_THROW(coshell.runAndRead("pg.parsecmd :stepseq 0 -0.095 0 0 0.19 0"));
 
-  const std::vector<Decision::Transition> transitions = history(decision);
-  ASSERT_EQ(transitions.size(), 7u);
-  const Decision::MachineState expected[3][2] = {{Decision::INTERACTING, Decision::JOINING},
-                                                 {Decision::JOINING, Decision::WALKING_TOGETHER},
-                                                 {Decision::WALKING_TOGETHER, Decision::STANDING}};
-  for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(transitions[4 + i].from, expected[i][0]) << i;
-    EXPECT_EQ(transitions[4 + i].to, expected[i][1]) << i;
+  // The first server's transitions, as it printed them, and the second's.
+  for (const char* transition :
+       {"INTERACTING -> JOINING: the person pulled 20.0 N, past 15.0 N", "JOINING -> WALKING_TOGETHER"}) {
+    EXPECT_NE(firstOutput.find(transition), std::string::npos) << firstOutput;
   }
-  EXPECT_NE(std::string(transitions[4].reason.in()).find("the person pulled 20.0 N, past 15.0 N"), std::string::npos)
-      << transitions[4].reason.in();
+  const std::vector<Decision::Transition> transitions = history(decision);
+  ASSERT_EQ(transitions.size(), 2u);
+  EXPECT_EQ(transitions[0].from, Decision::STARTING);
+  EXPECT_EQ(transitions[0].to, Decision::WALKING_TOGETHER);
+  EXPECT_EQ(transitions[1].from, Decision::WALKING_TOGETHER);
+  EXPECT_EQ(transitions[1].to, Decision::STANDING);
   EXPECT_STREQ(standing.stateName.in(), "STANDING");
 }
 

@@ -38,7 +38,7 @@ TEST(DecisionStateTableTest, TheCaseStudyGoesFromStartingToInteracting) {
   EXPECT_EQ(nextState(StateId::Planning, Outcome::NoStepToMake), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Walking, Outcome::WalkOver), StateId::Switching);
   EXPECT_EQ(nextState(StateId::Switching, Outcome::ScriptRan), StateId::Interacting);
-  EXPECT_EQ(transitionTable().size(), 17u);
+  EXPECT_EQ(transitionTable().size(), 18u);
 }
 
 // A decision server started again mid-run carries on from where the robot is.
@@ -105,6 +105,7 @@ TEST(DecisionStateTableTest, WithoutAWalkingTogetherScriptTheMachineStopsInInter
   EXPECT_EQ(nextState(StateId::Interacting, Outcome::PersonLeads), StateId::Joining);
   EXPECT_EQ(nextState(StateId::Joining, Outcome::ScriptRan), StateId::WalkingTogether);
   EXPECT_EQ(nextState(StateId::WalkingTogether, Outcome::WalkOver), StateId::Standing);
+  EXPECT_EQ(nextState(StateId::Starting, Outcome::TogetherUnderWay), StateId::WalkingTogether);
 }
 
 TEST(DecisionStateTableTest, ThePullIsTheLargestHorizontalForce) {

@@ -16,6 +16,7 @@ enum class Outcome {
   Ready,               // STARTING: the coshell, the robot's clock, the planner and both poses are known
   WalkUnderWay,        // STARTING: pg walks already (sent by an earlier decision server): it is watched
   AlreadyInteracting,  // STARTING: the interaction script's tasks are in the stack already
+  TogetherUnderWay,    // STARTING: the walking-together scripts' tasks are in the stack already
   StepsSent,           // PLANNING: the pattern generator has the footsteps
   NoStepToMake,        // PLANNING: the robot already stands where it should
   WalkOver,            // WALKING, WALKING_TOGETHER: pg.inprocess is 0
