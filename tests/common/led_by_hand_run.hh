@@ -52,11 +52,12 @@ inline double trapezoid(double t, double start, double duration) {
 inline double yawOf(const Eigen::Isometry3d& pose) { return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)); }
 
 struct Outcome {
-  bool fell = false, stopped = false;
+  bool fell = false, stopped = false;  // stopped: pg's walk is over at the end
   double maxTilt = 0, maxForce = 0, maxForceTime = 0;
   double positionError = 0, yawErrorDegrees = 0;
-  int steps = 0, stepsAfterStill = 0;
-  double stillAt = -1;
+  int steps = 0;            // swings begun
+  double stillAt = -1;      // when the lead last began to ask for a stop, after the person's moves
+  int stepsAfterStill = 0;  // swings begun since
 };
 
 // `extra`: script lines run after led-by-hand.sot; `timeline`: a line every 0.5 s on stdout.
@@ -136,10 +137,13 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     if (!switched) continue;
     const graph::Vector& v = (*velocity)(engine.time());
     const bool still = std::hypot(v[0], v[1]) < 0.005 && std::abs(v[2]) < 0.5;
-    if (!still)
+    // The last stop the lead asks for after the person's moves, and the swings begun since.
+    if (!still) {
       o.stillAt = -1;
-    else if (o.stillAt < 0 && t > lead.turnStart() + kTurnTime)
+      o.stepsAfterStill = 0;
+    } else if (o.stillAt < 0 && t > lead.turnStart() + kTurnTime) {
       o.stillAt = t;
+    }
     if (timeline && t >= nextPrint) {
       const auto [feet, yaw] = midFeet();
       std::printf("t %5.2f feet %6.3f %6.3f yaw %5.1f v %6.3f %6.3f %5.1f F %5.1f %5.1f N walking %g\n", t, feet.x(),
