@@ -33,7 +33,7 @@ struct HierarchicalSolver::Workspace {
   Eigen::VectorXd residual;
   Eigen::VectorXd rowNorms;           // squared, over the free columns, of the level's rows
   Eigen::VectorXd referenceRowNorms;  // the last exactly computed value of each
-  Eigen::VectorXd householderWorkspace;
+  double householderWorkspace = 0;    // applyHouseholderOnTheLeft's, for the one column of u
   Eigen::VectorXd velocity;
   SolveReport report;
   int maxRowsPerLevel = 0;
@@ -59,7 +59,6 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   residual.resize(maxRowsPerLevel);
   rowNorms.resize(maxRowsPerLevel);
   referenceRowNorms.resize(maxRowsPerLevel);
-  householderWorkspace.resize(std::max(dofCount, maxRowsPerLevel * maxLevels));
   if (velocity.size() != dofCount) velocity = Eigen::VectorXd::Zero(dofCount);
   report.reserve(maxRowsPerLevel, maxLevels);
 }
@@ -114,7 +113,7 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
     const int remaining = rows - rank - 1;
     if (remaining > 0)
       kernels::reflectColumns(jacobians.block(pivotRow + 1, column, remaining, length), reflector.data() + 1,
-                              reflectorCoefficients[column], householderWorkspace.data());
+                              reflectorCoefficients[column]);
     // The reflector keeps each row's norm over [column, n); dropping `column` downdates it.
     // Once most of a norm has cancelled, the downdate is no longer accurate: recompute.
     for (int r = rank + 1; r < rows; ++r) {
@@ -135,8 +134,7 @@ void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeCol
   const int belowCount = stack.totalRows() - below;
   for (int column = firstFreeColumn; column < firstFreeColumn + rank && belowCount > 0; ++column)
     kernels::reflectColumns(stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
-                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column],
-                            householderWorkspace.data());
+                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
 }
 
 HierarchicalSolver::HierarchicalSolver() : workspace_(std::make_unique<Workspace>()) {}
@@ -215,7 +213,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
     const int length = ws.reflectorLengths[column];
     coordinates.segment(column, length)
         .applyHouseholderOnTheLeft(ws.reflectors.col(column).segment(column + 1, length - 1),
-                                   ws.reflectorCoefficients[column], ws.householderWorkspace.data());
+                                   ws.reflectorCoefficients[column], &ws.householderWorkspace);
   }
   ws.stack.toJointVelocity(coordinates);
   ws.velocity = coordinates;

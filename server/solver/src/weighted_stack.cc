@@ -14,6 +14,10 @@ using Reason = SolverInputError::Reason;
 
 std::string sizeText(Eigen::Index rows, Eigen::Index cols) { return std::to_string(rows) + "x" + std::to_string(cols); }
 
+// Eigen's allFinite, vectorised: x − x is 0 for a finite x and NaN otherwise, and a NaN stays in
+// the sum. Eigen's tests each entry in turn, a noticeable share of a weighted solve.
+bool allFinite(const Eigen::MatrixXd& matrix) { return (matrix.array() - matrix.array()).sum() == 0; }
+
 // A weight built by a model is symmetric up to rounding; anything more is a caller's bug.
 constexpr double kSymmetryTolerance = 1e-9;
 
@@ -33,6 +37,7 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
   if (weightFactor_.rows() != dofCount) {
     cholesky_.compute(Eigen::MatrixXd::Identity(dofCount, dofCount), weightFactor_);  // sizes its storage now
   }
+  factorProfile_.reserve(dofCount);
 }
 
 void WeightedStack::checkLevel(int index, const TaskLevel& level) const {
@@ -56,7 +61,7 @@ void WeightedStack::checkSquare(const Eigen::MatrixXd& matrix, const char* what)
                            std::string(what) + " is " + sizeText(matrix.rows(), matrix.cols()) +
                                " but the solver has " + std::to_string(dofCount_) + " degrees of freedom (expected " +
                                sizeText(dofCount_, dofCount_) + ")");
-  if (!matrix.allFinite())
+  if (!allFinite(matrix))
     throw SolverInputError(Reason::NotFinite, -1, std::string(what) + " has a NaN or infinite entry");
 }
 
@@ -111,8 +116,8 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     rates_.segment(offsets_[i], rows) = level.desiredRate;
   }
   if (factor_) {
-    // J̃ Mᵀ = J, Mᵀ lower triangular.
-    factor_->triangularView<Eigen::Upper>().transpose().solveInPlace<Eigen::OnTheRight>(jacobians_.topRows(totalRows));
+    factorProfile_.find(*factor_);
+    factorProfile_.solveTransposedOnTheRight(*factor_, jacobians_.topRows(totalRows));  // J̃ Mᵀ = J
   }
   for (int i = 0; i < levelCount_; ++i) {
     // The norm is needed anyway; only when it is not finite is the input searched for a NaN.
@@ -124,7 +129,7 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
 }
 
 void WeightedStack::toJointVelocity(Eigen::VectorXd& velocity) const {
-  if (factor_) factor_->triangularView<Eigen::Upper>().transpose().solveInPlace(velocity);
+  if (factor_) factorProfile_.solveTransposed(*factor_, velocity);
 }
 
 }  // namespace sot::solver

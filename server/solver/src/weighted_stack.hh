@@ -7,13 +7,15 @@
 
 #include <sot/solver/task_level.hh>
 #include <sot/solver/upper_cholesky.hh>
+#include <sot/solver/upper_profile.hh>
 
 namespace sot::solver {
 
 /// The stack after validation and the change of variable u = Mᵀq̇, W = M Mᵀ: the Jacobians
 /// J̃_i = J_i M⁻ᵀ one under the other, so that minimising ‖u‖ minimises ‖q̇‖_W.
 /// M is W's upper Cholesky factor (upper_cholesky.hh): M⁻ᵀ is lower triangular and J̃_i keeps
-/// the trailing zeros of J_i, which the hierarchical solver's reflectors skip.
+/// the trailing zeros of J_i, which the hierarchical solver's reflectors skip. The solves by Mᵀ
+/// follow M's profile (upper_profile.hh): for a robot's inertia they skip the tree's zeros.
 class WeightedStack {
  public:
   void reserve(int dofCount, int maxRowsPerLevel, int maxLevels);
@@ -51,6 +53,7 @@ class WeightedStack {
   UpperCholesky cholesky_;
   Eigen::MatrixXd weightFactor_;             // M, when the caller gave W
   const Eigen::MatrixXd* factor_ = nullptr;  // M during a solve: the caller's or weightFactor_; none: W = I
+  UpperProfile factorProfile_;               // of *factor_
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;
   std::vector<int> offsets_{0};

@@ -33,31 +33,44 @@ struct Case {
   std::string name;
   SampleStack stack;
   double damping;
-  Weight weight;
+  Weight weight = Weight::None;
+  Eigen::MatrixXd weightMatrix{};  // W, when weighted
+  Eigen::MatrixXd weightFactor{};  // its upper factor U
 };
+
+Case weightedCase(std::string name, const SampleStack& stack, Weight weight, const Eigen::MatrixXd& weightMatrix) {
+  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weightMatrix.reverse())).matrixL();
+  factor.reverseInPlace();
+  return {std::move(name), stack, 1e-3, weight, weightMatrix, std::move(factor)};
+}
 
 std::vector<Case> cases() {
   std::mt19937 rng(2009);
   std::vector<Case> result;
-  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3, Weight::None});
-  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0, Weight::None});
+  result.push_back({"interaction, damped", sot::solver::test::hrp2InteractionStack(rng), 1e-3});
+  result.push_back({"interaction, undamped", sot::solver::test::hrp2InteractionStack(rng), 0.0});
   const SampleStack weighted = sot::solver::test::hrp2InteractionStack(rng);
-  result.push_back({"interaction, weighted", weighted, 1e-3, Weight::Matrix});
-  result.push_back({"interaction, W's factor", weighted, 1e-3, Weight::Factor});
-  result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3, Weight::None});
+  // W = A, a matrix with the sparsity of HRP-2's inertia (its factor keeps the tree's zeros), as
+  // the SOT weights the interaction; then a dense W's factor, which has no zero to skip.
+  std::mt19937 weightRng(7);
+  const Eigen::MatrixXd inertia = sot::solver::test::hrp2ShapedInertia(weightRng);
+  const Eigen::MatrixXd dense = sot::solver::test::symmetricPositiveDefinite(36, weightRng);
+  result.push_back(weightedCase("interaction, weighted", weighted, Weight::Matrix, inertia));
+  result.push_back(weightedCase("interaction, W's factor", weighted, Weight::Factor, inertia));
+  result.push_back(weightedCase("interaction, dense factor", weighted, Weight::Factor, dense));
+  result.push_back({"walking, damped", sot::solver::test::hrp2WalkingStack(rng), 1e-3});
   return result;
 }
 
-template <typename Solver>
-void solve(benchmark::State& state, const Case& sample, const Eigen::MatrixXd& weight, const Eigen::MatrixXd& factor) {
+template <typename Solver> void solve(benchmark::State& state, const Case& sample) {
   const auto levels = sample.stack.levels();
   Solver solver;
   solver.reserve(36, 36, static_cast<int>(levels.size()));
-  const Eigen::MatrixXd* w = sample.weight == Weight::None ? nullptr : &weight;
+  const Eigen::MatrixXd* w = sample.weight == Weight::None ? nullptr : &sample.weightMatrix;
   for (auto _ : state) {
     const Eigen::VectorXd* velocity = nullptr;
     if constexpr (std::is_same_v<Solver, HierarchicalSolver>) {
-      velocity = sample.weight == Weight::Factor ? &solver.solveFactored(levels, sample.damping, factor)
+      velocity = sample.weight == Weight::Factor ? &solver.solveFactored(levels, sample.damping, sample.weightFactor)
                                                  : &solver.solve(levels, sample.damping, w);
     } else {
       velocity = &solver.solve(levels, sample.damping, w);
@@ -74,19 +87,15 @@ struct Timing {
   double cpu = 0;
 };
 
-// Prints as usual and keeps each benchmark's fastest repetition (µs) for the summary: on a
-// shared machine the slower ones measure the neighbours.
+// Prints as usual and keeps each benchmark's median over the repetitions (µs) for the summary:
+// on a shared machine single repetitions measure the neighbours too.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
-      if (run.run_type == Run::RT_Iteration && !run.error_occurred) {
-        const std::string name = run.run_name.function_name;
-        const auto known = timings.find(name);
-        const Timing timing{run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
-        if (known == timings.end() || timing.cpu < known->second.cpu) timings[name] = timing;
-      }
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median" && !run.error_occurred)
+        timings[run.run_name.function_name] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
   }
   std::map<std::string, Timing> timings;
 };
@@ -96,15 +105,11 @@ class RecordingReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const std::vector<Case> samples = cases();
-  std::mt19937 rng(7);
-  const Eigen::MatrixXd weight = sot::solver::test::symmetricPositiveDefinite(36, rng);
-  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weight.reverse())).matrixL();
-  factor.reverseInPlace();
   for (const Case& sample : samples) {
-    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample, weight, factor)
+    benchmark::RegisterBenchmark((sample.name + "/fast").c_str(), solve<HierarchicalSolver>, sample)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
-    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>, sample, weight, factor)
+    benchmark::RegisterBenchmark((sample.name + "/reference").c_str(), solve<ReferenceSolver>, sample)
         ->Unit(benchmark::kMicrosecond)
         ->Repetitions(kRepetitions);
   }
@@ -112,12 +117,12 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   // On a shared machine the CPU time is the figure to read: wall time includes waiting.
-  std::printf("\ncontrol law on 36 DoF        fast cpu (wall)     reference cpu (wall)   ratio\n");
+  std::printf("\ncontrol law on 36 DoF, median  fast cpu (wall)     reference cpu (wall)   ratio\n");
   for (const Case& sample : samples) {
     const auto fast = reporter.timings.find(sample.name + "/fast");
     const auto reference = reporter.timings.find(sample.name + "/reference");
     if (fast == reporter.timings.end() || reference == reporter.timings.end()) continue;
-    std::printf("%-24s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(), fast->second.cpu,
+    std::printf("%-26s %8.1f us (%6.1f) %10.1f us (%7.1f) %6.1fx\n", sample.name.c_str(), fast->second.cpu,
                 fast->second.real, reference->second.cpu, reference->second.real,
                 reference->second.cpu / fast->second.cpu);
   }

@@ -62,14 +62,22 @@ TEST(SolverAllocation, ReservedSolveAllocatesNothing) {
       }
     }
   }
-  // W given by its upper factor (what the SOT's weightCholesky passes).
-  Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(weight.reverse())).matrixL();
-  factor.reverseInPlace();
-  for (const auto* levels : {&interactionLevels, &walkingLevels}) {
-    const sot::test::AllocationScope scope;
-    const Eigen::VectorXd& velocity = solver.solveFactored(*levels, 1e-3, factor);
-    EXPECT_EQ(scope.allocations(), 0) << "factored";
-    EXPECT_TRUE(velocity.allFinite());
+  // W given by its upper factor (what the SOT's weightCholesky passes), dense or with the zeros
+  // of HRP-2's tree (whose profile the solve finds each time).
+  const auto upperFactor = [](const Eigen::MatrixXd& w) {
+    Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(w.reverse())).matrixL();
+    factor.reverseInPlace();
+    return factor;
+  };
+  const Eigen::MatrixXd denseFactor = upperFactor(weight);
+  const Eigen::MatrixXd inertiaFactor = upperFactor(test::hrp2ShapedInertia(rng));
+  for (const Eigen::MatrixXd* factor : {&denseFactor, &inertiaFactor}) {
+    for (const auto* levels : {&interactionLevels, &walkingLevels}) {
+      const sot::test::AllocationScope scope;
+      const Eigen::VectorXd& velocity = solver.solveFactored(*levels, 1e-3, *factor);
+      EXPECT_EQ(scope.allocations(), 0) << (factor == &inertiaFactor ? "factored inertia" : "factored");
+      EXPECT_TRUE(velocity.allFinite());
+    }
   }
 }
 

@@ -72,16 +72,20 @@ TEST(HierarchicalSolver, AgreesWithReferenceOnRandomStacks) {
   EXPECT_GT(rankDeficientLevels, 100) << "the sample must exercise rank-deficient levels";
 }
 
+// Weighted by a dense W and by one shaped like HRP-2's inertia, whose factor has the tree's zeros.
 TEST(HierarchicalSolver, AgreesWithReferenceOnHrp2Stacks) {
   for (unsigned seed = 0; seed < 20; ++seed) {
     std::mt19937 rng(seed);
-    const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(36, rng);
+    const Eigen::MatrixXd denseWeight = test::symmetricPositiveDefinite(36, rng);
+    const Eigen::MatrixXd inertia = test::hrp2ShapedInertia(rng);
     for (const SampleStack& stack : {test::hrp2InteractionStack(rng), test::hrp2WalkingStack(rng)})
-      for (const Variant& variant : kVariants) {
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << " levels " << stack.jacobians.size() << " damping "
-                                          << variant.damping << " weighted " << variant.weighted);
-        expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
-      }
+      for (const Variant& variant : kVariants)
+        for (const Eigen::MatrixXd* weight : {&denseWeight, &inertia}) {
+          SCOPED_TRACE(::testing::Message() << "seed " << seed << " levels " << stack.jacobians.size() << " damping "
+                                            << variant.damping << " weighted " << variant.weighted << " by the "
+                                            << (weight == &inertia ? "inertia" : "dense W"));
+          expectSameAsReference(stack, variant, variant.weighted ? weight : nullptr);
+        }
   }
 }
 

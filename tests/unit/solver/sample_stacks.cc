@@ -1,5 +1,7 @@
 #include "sample_stacks.hh"
 
+#include <cmath>
+
 namespace sot::solver::test {
 
 void SampleStack::add(Eigen::MatrixXd jacobian, Eigen::VectorXd rate) {
@@ -52,10 +54,46 @@ constexpr int kWaist = 0;
 constexpr int kRightLeg = 6;
 constexpr int kLeftLeg = 12;
 constexpr int kChest = 18;
+constexpr int kHead = 20;
 constexpr int kRightArm = 22;
 constexpr int kLeftArm = 29;
 
+// The joint that carries `dof` in HRP-2's tree (-1 for the root): the free flyer's six
+// coordinates in a chain, the legs and the chest on the waist, the head and the arms on the chest.
+int hrp2Parent(int dof) {
+  switch (dof) {
+    case kWaist: return -1;
+    case kRightLeg:
+    case kLeftLeg:
+    case kChest: return kWaist + 5;
+    case kHead:
+    case kRightArm:
+    case kLeftArm: return kChest + 1;
+    default: return dof - 1;
+  }
+}
+
+bool isAncestor(int ancestor, int dof) {
+  for (int joint = hrp2Parent(dof); joint >= 0; joint = hrp2Parent(joint))
+    if (joint == ancestor) return true;
+  return false;
+}
+
 }  // namespace
+
+Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) {
+  // U Uᵀ with U upper triangular and U(i, j) != 0 only for i an ancestor of j: then A(i, j) != 0
+  // only for i and j on one branch, and U is A's upper factor.
+  std::uniform_real_distribution<double> diagonal(1.0, 2.0);
+  std::normal_distribution<double> normal(0.0, 1.0 / std::sqrt(kHrp2Dofs));
+  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(kHrp2Dofs, kHrp2Dofs);
+  for (int j = 0; j < kHrp2Dofs; ++j) {
+    factor(j, j) = diagonal(rng);
+    for (int i = 0; i < j; ++i)
+      if (isAncestor(i, j)) factor(i, j) = normal(rng);
+  }
+  return factor * factor.transpose();
+}
 
 Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng) {
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(6, kHrp2Dofs);

@@ -37,6 +37,11 @@ Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng);
 Eigen::MatrixXd hrp2WristJacobian(bool right, std::mt19937& rng);
 Eigen::MatrixXd hrp2ComJacobian(std::mt19937& rng);
 
+/// A well-conditioned symmetric positive definite matrix shaped like HRP-2's joint-space inertia:
+/// zero where two joints are on different branches of the kinematic tree, so that its upper
+/// Cholesky factor (U Uᵀ = A, upper_cholesky.hh) has those zeros too, as dyn.inertiaCholesky's.
+Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng);
+
 /// Case study: both feet (6 rows each), CoM (3), right wrist (6), posture (36).
 SampleStack hrp2InteractionStack(std::mt19937& rng);
 /// Walking: both feet, CoM, joint posture (36).

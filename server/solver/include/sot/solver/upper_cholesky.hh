@@ -2,8 +2,8 @@
 // The upper Cholesky factor U of a symmetric positive definite A, A = U Uᵀ: the usual factor of A
 // with the order of its rows and columns reversed. U⁻ᵀ is lower triangular, so J U⁻ᵀ keeps the
 // trailing zeros of J, and for a robot's inertia matrix U keeps the kinematic tree's zeros (two
-// joints on different branches have a zero in A and in U). Shared by the weighted solver and
-// `Dynamic.inertiaCholesky`; no allocation once sized.
+// joints on different branches have a zero in A and in U), which the solves of upper_profile.hh
+// skip. Shared by the weighted solver and `Dynamic.inertiaCholesky`; no allocation once sized.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

@@ -1,0 +1,69 @@
+#include <sot/solver/upper_profile.hh>
+
+#include <algorithm>
+
+namespace sot::solver {
+
+void UpperProfile::reserve(int size) {
+  if (lastColumns_.size() != size) lastColumns_.resize(size);
+}
+
+void UpperProfile::find(const Eigen::MatrixXd& upper) {
+  const auto n = static_cast<int>(upper.rows());
+  reserve(n);
+  for (int row = 0; row < n; ++row) {
+    int last = n - 1;
+    while (last > row && upper(row, last) == 0) --last;
+    lastColumns_[row] = last;
+  }
+}
+
+int UpperProfile::offDiagonalCount() const {
+  int count = 0;
+  for (int row = 0; row < lastColumns_.size(); ++row) count += lastColumns_[row] - row;
+  return count;
+}
+
+void UpperProfile::solveTransposedOnTheRight(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows) const {
+  Eigen::Index first = 0;
+  for (; first + 8 <= rows.rows(); first += 8) solveRows<8>(upper, rows, first);
+  if (first + 4 <= rows.rows()) solveRows<4>(upper, rows, first), first += 4;
+  if (first + 2 <= rows.rows()) solveRows<2>(upper, rows, first), first += 2;
+  if (first < rows.rows()) solveRows<1>(upper, rows, first);
+}
+
+template <int Height>
+void UpperProfile::solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows, Eigen::Index first) const {
+  using Column = Eigen::Matrix<double, Height, 1>;
+  const auto column = [&](int c) { return Eigen::Map<Column>(&rows.coeffRef(first, c)); };
+  // Uᵀ is lower triangular: the block's trailing zero columns stay zero and are left out.
+  auto last = static_cast<int>(upper.cols()) - 1;
+  while (last >= 0 && (column(last).array() == 0).all()) --last;
+  // Column k of B = Σ_j X(:, j) U(k, j) over j in [k, last(k)]: back substitution from the last
+  // column, each X(:, k) from the columns already solved, summed in registers; two sums, so
+  // that each addition does not wait for the one before.
+  for (int k = last; k >= 0; --k) {
+    Column sum = column(k);
+    Column otherSum = Column::Zero();
+    const int end = std::min(lastColumns_[k], last);
+    int j = k + 1;
+    for (; j < end; j += 2) {
+      sum -= upper(k, j) * column(j);
+      otherSum -= upper(k, j + 1) * column(j + 1);
+    }
+    if (j == end) sum -= upper(k, j) * column(j);
+    column(k) = (sum + otherSum) * (1 / upper(k, k));
+  }
+}
+
+void UpperProfile::solveTransposed(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::VectorXd> vector) const {
+  // Forward substitution by the rows of U: x_k, once known, leaves b over k's profile.
+  const auto n = static_cast<int>(upper.rows());
+  for (int k = 0; k < n; ++k) {
+    vector[k] /= upper(k, k);
+    const int width = lastColumns_[k] - k;
+    if (width > 0) vector.segment(k + 1, width) -= vector[k] * upper.row(k).segment(k + 1, width).transpose();
+  }
+}
+
+}  // namespace sot::solver
