@@ -86,6 +86,11 @@ ScenePerson& personFor(Scene& scene, const std::string& frame, LineReader& reade
 
 constexpr int kMaxIncludeDepth = 8;
 
+// A path of a scene line: relative ones are relative to the scene file's folder.
+std::string pathFrom(const std::filesystem::path& directory, const std::filesystem::path& path) {
+  return (path.is_absolute() ? path : directory / path).lexically_normal().string();
+}
+
 // `from`:`line` is the include line that names it; empty for the scene itself.
 std::string readSceneFile(const std::string& path, const std::string& from, int line) {
   std::ifstream file(path);
@@ -115,11 +120,10 @@ int parseInto(Scene& scene, const std::string& text, const std::string& path, in
     LineReader reader(path, lineNumber, words);
     const std::string& key = words[0];
     if (key == "include") {
-      const std::filesystem::path file = reader.word("scene file");
+      const std::string included = pathFrom(directory, reader.word("scene file"));
       reader.end();
       if (depth >= kMaxIncludeDepth)
         reader.fail("include: more than " + std::to_string(kMaxIncludeDepth) + " levels (a loop?)");
-      const std::string included = (file.is_absolute() ? file : directory / file).lexically_normal().string();
       parseInto(scene, readSceneFile(included, path, lineNumber), included, depth + 1);
       continue;
     }
@@ -132,8 +136,7 @@ int parseInto(Scene& scene, const std::string& text, const std::string& path, in
           throw SceneError(path, lineNumber, error.what());
         }
       } else {
-        const std::filesystem::path robot = word;
-        scene.robot = (robot.is_absolute() ? robot : directory / robot).lexically_normal().string();
+        scene.robot = pathFrom(directory, word);
       }
     } else if (key == "base_position") {
       scene.basePosition = reader.vector("coordinate");

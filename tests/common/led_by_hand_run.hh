@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <sot/pattern_generator/velocity_steps.hh>
+
 #include "sot_in_the_loop.hh"
 
 namespace sot::testing {
@@ -136,7 +138,7 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     }
     if (!switched) continue;
     const graph::Vector& v = (*velocity)(engine.time());
-    const bool still = std::hypot(v[0], v[1]) < 0.005 && std::abs(v[2]) < 0.5;
+    const bool still = pattern_generator::isStill({v[0], v[1], v[2]}, pattern_generator::VelocityLimits());
     // The last stop the lead asks for after the person's moves, and the swings begun since.
     if (!still) {
       o.stillAt = -1;

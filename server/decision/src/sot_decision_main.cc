@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
   sot::coshell::ShutdownSignals shutdownSignals;
   sot::coshell::OrbArguments args;
   sot::decision::MachineOptions machine;
-  std::string name, coshellName, plannerName, person, firstFoot, pullSignals;
+  std::string name, coshellName, plannerName, person, firstFoot;
+  std::vector<std::string> pullSignals;
   double connectTimeout = 10, reconnectTimeout = 60;
   po::options_description options;
   options.add_options()("help,h", "print this help")(
@@ -109,9 +110,10 @@ int main(int argc, char** argv) {
       "scripts/led-by-hand.sot)")("together-pull", po::value(&machine.pullThreshold)->default_value(15),
                                   "N: the horizontal pull on a hand that means the person leads")(
       "together-time", po::value(&machine.pullTime)->default_value(0.5), "s of robot time the pull must last")(
-      "pull-signals", po::value(&pullSignals)->default_value("taskForce.error,taskForceLH.error"),
-      "the wrenches [f; τ] whose horizontal force is the pull, comma-separated")(
-      "connect-timeout", po::value(&connectTimeout)->default_value(10), "s to wait for the coshell and the planner")(
+      "pull-signal", po::value(&pullSignals)->composing(),
+      "a wrench [f; τ] whose horizontal force is a pull (repeat for several; default taskForce.error and "
+      "taskForceLH.error)")("connect-timeout", po::value(&connectTimeout)->default_value(10),
+                            "s to wait for the coshell and the planner")(
       "reconnect-timeout", po::value(&reconnectTimeout)->default_value(60),
       "s the coshell may stay unreachable (a cut link, a restart) before the machine fails")(
       "exit-when-finished", "exit once INTERACTING (with --together: STANDING) (status 0) or FAILED (status 1)");
@@ -137,13 +139,7 @@ int main(int argc, char** argv) {
       machine.togetherText += readFile(path, "walking-together") + "\n";
     if (!(machine.pullThreshold > 0)) throw std::invalid_argument("--together-pull must be positive");
     if (!(machine.pullTime >= 0)) throw std::invalid_argument("--together-time must be at least 0");
-    machine.pullSignals.clear();
-    for (std::size_t begin = 0; begin <= pullSignals.size();) {
-      const std::size_t comma = std::min(pullSignals.find(',', begin), pullSignals.size());
-      if (comma == begin) throw std::invalid_argument("--pull-signals: an empty signal name in '" + pullSignals + "'");
-      machine.pullSignals.push_back(pullSignals.substr(begin, comma - begin));
-      begin = comma + 1;
-    }
+    if (!pullSignals.empty()) machine.pullSignals = pullSignals;
     machine.coshell = {.orbArguments = args.orb,
                        .namingService = args.namingService,
                        .namePath = sot::coshell::parseNamePath(coshellName),

@@ -60,15 +60,12 @@ std::optional<Finished> SwitchingState::step(Context& context) {
     if (!tasksBefore_) tasksBefore_ = stackTasks(context.read("sot.display"));
     bool hadRun = false;
     if (fateUnknown_) {
-      const std::vector<std::string> display = stackTasks(context.read("sot.display"));
+      const std::string display = context.read("sot.display");
       const std::vector<std::string> pushed = pushedTasks(text_);
       const bool pushedWereThere = std::ranges::all_of(pushed, [this](const std::string& task) {
         return std::ranges::find(*tasksBefore_, task) != tasksBefore_->end();
       });
-      hadRun =
-          pushedWereThere ? display != *tasksBefore_ : std::ranges::all_of(pushed, [&display](const std::string& task) {
-            return std::ranges::find(display, task) != display.end();
-          });
+      hadRun = pushedWereThere ? stackTasks(display) != *tasksBefore_ : stackHas(display, pushed);
       fateUnknown_ = false;
     }
     if (hadRun) {

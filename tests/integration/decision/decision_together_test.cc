@@ -27,7 +27,7 @@ TEST(DecisionTogetherTest, APullPastTheThresholdStartsTheWalkTogetherAndItsEndSt
   auto decisionProcess =
       startServer("sot-decision", {"--name", "together/decision", "--coshell", "together/coshell", "--planner",
                                    "together/planner", "--person", "1.2,0,180", "--interaction-script",
-                                   fixture("interact.sot"), "--together", fixture("together.sot"), "--pull-signals",
+                                   fixture("interact.sot"), "--together", fixture("together.sot"), "--pull-signal",
                                    "coshell.pull", "--together-pull", "15", "--together-time", "0.5"});
   Decision::DecisionServer_var decision = decisionServer("together/decision");
 
@@ -62,7 +62,7 @@ TEST(DecisionTogetherTest, APullPastTheThresholdStartsTheWalkTogetherAndItsEndSt
   decisionProcess = startServer(
       "sot-decision", {"--name", "together/decision2", "--coshell", "together/coshell", "--planner", "together/planner",
                        "--person", "1.2,0,180", "--interaction-script", fixture("interact.sot"), "--together",
-                       fixture("together.sot"), "--pull-signals", "coshell.pull"});
+                       fixture("together.sot"), "--pull-signal", "coshell.pull"});
   decision = decisionServer("together/decision2");
   const Decision::StatusReport resumed = waitForState(decision, Decision::WALKING_TOGETHER, std::chrono::seconds(10));
   ASSERT_EQ(resumed.state, Decision::WALKING_TOGETHER) << resumed.message.in() << "\n" << decisionProcess->output();

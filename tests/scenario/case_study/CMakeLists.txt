@@ -18,5 +18,5 @@ sot_test(scenario_walk_with_person_test SOURCES walk_with_person_test.cc
   DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)
 # Led by the hand (scripts/led-by-hand.sot), in one process: serial for the same reason.
 sot_test(scenario_led_by_hand_test SOURCES led_by_hand_test.cc
-  LIBS Sot::sot_openhrp Sot::sot_simulator Sot::source_tree LABELS scenario TIMEOUT 300 RUN_SERIAL
+  LIBS Sot::sot_openhrp Sot::sot_simulator Sot::source_tree sot_walking LABELS scenario TIMEOUT 300 RUN_SERIAL
   DEPENDS sot-core sot-dynamic sot-pattern-generator sot-force)

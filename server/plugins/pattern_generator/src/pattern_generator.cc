@@ -339,11 +339,11 @@ void PatternGenerator::steer(graph::Time t) {
   // exception: that swing then puts the feet side by side, so that the robot stops within a step.
   const int keepWithin =
       swingBegan || still ? 0 : static_cast<int>(std::lround(kRedecideLock / g.parameters().timing.samplingPeriod));
-  const int kept = g.stepsBegun(k + keepWithin);
-  if (kept == g.schedule().stepCount()) return;  // the last step is under way or about to be
   stepsDecided_ = begun;
   decided_ = v;
   decidedAt_ = t;
+  const int kept = g.stepsBegun(k + keepWithin);
+  if (kept == g.schedule().stepCount()) return;  // the last step is under way or about to be
   const Foot support = g.schedule().footprints()[kept].foot;
   const std::vector<RelativeStep> ahead =
       still ? std::vector<RelativeStep>() : stepsFor(v, support, horizon, stepPeriod, g.parameters().limits);
