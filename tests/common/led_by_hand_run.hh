@@ -21,18 +21,20 @@ namespace sot::testing {
 
 inline constexpr double kSwitch = 0.5;     // calibration and the scripts (s)
 inline constexpr double kHold = 1.0;       // the person takes the wrists
-inline constexpr double kWalkStart = 2.0;  // the person sets off backwards
+inline constexpr double kWalkStart = 2.0;  // the person sets off backwards (by default)
 inline constexpr double kTurnTime = 2.5;   // the person's turn
 inline constexpr double kSettle = 10.0;    // after the turn: the robot should have stopped by then
 inline constexpr double kStiffness = 300;  // the person's arms (N/m), as in walk_with_person_test
 inline constexpr double kDamping = 30;     // N s/m
+inline constexpr double kStopSeen = 0.1;   // s: pg's kRedecideInterval
 
 // What the person does: `distance` backwards in `walkTime`, then turns `turnDegrees` to its right
 // (facing the robot: the robot is to turn left) about the point it has led the robot to.
 struct Lead {
   const char* name;
   double distance, walkTime, turnDegrees;
-  double turnStart() const { return kWalkStart + walkTime; }
+  double walkStart = kWalkStart;  // later by a few ticks: the same lead, met at another phase of the robot's sway
+  double turnStart() const { return walkStart + walkTime; }
   double end() const { return turnStart() + kTurnTime + kSettle; }
 };
 
@@ -55,7 +57,7 @@ inline double yawOf(const Eigen::Isometry3d& pose) { return std::atan2(pose.line
 
 struct Outcome {
   bool fell = false, stopped = false;  // stopped: pg's walk is over at the end
-  double maxTilt = 0, maxForce = 0, maxForceTime = 0;
+  double maxTilt = 0, maxTiltTime = 0, maxForce = 0, maxForceTime = 0;
   double positionError = 0, yawErrorDegrees = 0;
   int steps = 0;            // swings begun
   double stillAt = -1;      // when the lead last began to ask for a stop, after the person's moves
@@ -117,14 +119,17 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
                                     trapezoid(t, lead.turnStart(), kTurnTime));
       for (int h = 0; h < 2; ++h) {
         Eigen::Vector3d anchor = grip[h];
-        anchor.x() += lead.distance * trapezoid(t, kWalkStart, lead.walkTime);
+        anchor.x() += lead.distance * trapezoid(t, lead.walkStart, lead.walkTime);
         anchor.head<2>() = centre + turn * (anchor.head<2>() - centre);
         simulation.setPersonTarget(kWrists[h], anchor);
       }
     }
     run.loop.runPeriod();
     const simulator::SensorState& s = simulation.sensors();
-    o.maxTilt = std::max(o.maxTilt, simulator::waistTilt(s));
+    if (simulator::waistTilt(s) > o.maxTilt) {
+      o.maxTilt = simulator::waistTilt(s);
+      o.maxTiltTime = t;
+    }
     if (simulator::hasFallen(s)) {
       o.fell = true;
       break;
@@ -138,7 +143,13 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     }
     if (!switched) continue;
     const graph::Vector& v = (*velocity)(engine.time());
-    const bool still = pattern_generator::isStill({v[0], v[1], v[2]}, pattern_generator::VelocityLimits());
+    // What the lead asks of pg: walking, anything above a stop keeps the walk going; standing,
+    // only a start starts one (a turn that ended a few degrees past its mark leaves the lead
+    // asking a little, and the robot is to stand).
+    const pattern_generator::WalkVelocity asked{v[0], v[1], v[2]};
+    const bool still = inprocess(engine.time())[0] != 0.0
+                           ? pattern_generator::isStill(asked, pattern_generator::VelocityLimits())
+                           : !pattern_generator::startsWalk(asked, pattern_generator::VelocityLimits());
     // The last stop the lead asks for after the person's moves, and the swings begun since.
     if (!still) {
       o.stillAt = -1;
@@ -157,7 +168,9 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     const int phaseNow = phase(engine.time());
     if (phaseNow != 0 && phaseBefore == 0) {  // a swing begins
       ++o.steps;
-      if (o.stillAt >= 0) ++o.stepsAfterStill;
+      // pg looks at a changed velocity every 0.1 s at most: a swing that begins before it could
+      // have seen the stop is the one under way.
+      if (o.stillAt >= 0 && t > o.stillAt + kStopSeen) ++o.stepsAfterStill;
     }
     phaseBefore = phaseNow;
   }

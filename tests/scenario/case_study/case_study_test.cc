@@ -197,9 +197,13 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
   const CsvTable log(logPath);
   const std::size_t time = log.column("time"), x = log.column("base_x"), y = log.column("base_y");
   const std::size_t yaw = log.column("base_yaw");
-  double startX = std::nan(""), startY = 0, startYaw = 0, maxTilt = 0, minHeight = 1, maxPull = 0;
+  double startX = std::nan(""), startY = 0, startYaw = 0, maxTilt = 0, maxTiltTime = 0, minHeight = 1, maxPull = 0;
   for (const auto& row : log.rows) {
-    maxTilt = std::max(maxTilt, std::hypot(row[log.column("base_roll")], row[log.column("base_pitch")]));
+    const double tilt = std::hypot(row[log.column("base_roll")], row[log.column("base_pitch")]);
+    if (tilt > maxTilt) {
+      maxTilt = tilt;
+      maxTiltTime = row[time];
+    }
     minHeight = std::min(minHeight, row[log.column("base_z")]);
     if (row[time] < joined) continue;
     if (std::isnan(startX)) {
@@ -217,7 +221,7 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
   EXPECT_NEAR(log.last("base_x") - startX, 1.0, 0.15);
   EXPECT_NEAR(log.last("base_y") - startY, 0.0, 0.15);
   EXPECT_NEAR((log.last("base_yaw") - startYaw) * 180 / M_PI, 30.0, 10.0);
-  EXPECT_LT(maxTilt, 0.1);
+  EXPECT_LT(maxTilt, 0.1) << "at " << maxTiltTime << " s\n" << decision.output();
   EXPECT_GT(minHeight, 0.6);
   EXPECT_LT(maxPull, 40.0);
   RecordProperty("walked_together_m", std::to_string(log.last("base_x") - startX));

@@ -28,7 +28,7 @@ struct Landing {
 };
 
 class VelocityWalkTest : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     engine.plugins().load("sot-pattern-generator");
     pg = &engine.pool().create("PatternGenerator", "pg");
@@ -99,8 +99,8 @@ TEST(VelocitySteps, AVelocityIsScaledAsAWholeIntoHrp2sRange) {
   EXPECT_DOUBLE_EQ(fast.turnDegrees, 5);
   EXPECT_DOUBLE_EQ(saturate({-0.3, 0, 0}, limits).forward, -0.15);
   EXPECT_DOUBLE_EQ(saturate({0, 0, -40}, limits).turnDegrees, -20);
-  EXPECT_TRUE(isStill({0.001, -0.001, 0.1}, limits));
-  EXPECT_FALSE(isStill({0, 0, 1}, limits));
+  EXPECT_TRUE(isStill({0.001, -0.001, 1.5}, limits));
+  EXPECT_FALSE(isStill({0, 0, 2.5}, limits));
 }
 
 TEST(VelocitySteps, EveryStepInTheRangeIsFeasibleAndSidewaysStepsNeverCross) {
@@ -204,13 +204,13 @@ TEST_F(VelocityWalkTest, ToTheRightTheRightFootLeadsAndTheFeetNeverCross) {
   EXPECT_NEAR(speed, -0.1, 0.1 * 0.15);
 }
 
-// Standing, a walk starts from 2 cm/s or 3 °/s; walking, anything above a stop keeps it going.
+// Standing, a walk starts from 2 cm/s or 5 °/s; walking, anything above a stop keeps it going.
 TEST_F(VelocityWalkTest, AVelocityHoveringAboutAStopStartsNoWalkButKeepsOneGoing) {
-  run(":velocity 0.015 0 2.5");  // above a stop (5 mm/s, 0.5 °/s), below a start
+  run(":velocity 0.015 0 4.5");  // above a stop (5 mm/s, 2 °/s), below a start
   for (int i = 0; i < 100; ++i) tick();
   EXPECT_FALSE(walking());
   EXPECT_TRUE(landings.empty());
-  run(":velocity 0 0 3");
+  run(":velocity 0 0 5");
   tick();
   EXPECT_TRUE(walking());
   run(":velocity 0.01 0 0");
@@ -237,20 +237,23 @@ TEST_F(VelocityWalkTest, AVelocityChangedMidStepAppliesToTheNextSwing) {
 
 // A velocity changed every 0.1 s, at random within and beyond the range: every step is within
 // HRP-2's limits, and the CoM reference moves on without a jump in position or velocity.
-TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom) {
+// A velocity changed at random every tenth of a second: every step within the limits, the CoM
+// reference continuous.
+void expectContinuousComUnderRandomVelocities(VelocityWalkTest& test, double accelerationBound) {
+  graph::Engine& engine = test.engine;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> vx(-0.3, 0.4), vy(-0.15, 0.15), w(-30, 30);
-  graph::Vector previous = read<graph::Vector>("comref"), previousVelocity = read<graph::Vector>("dcomref");
+  graph::Vector previous = test.read<graph::Vector>("comref"), previousVelocity = test.read<graph::Vector>("dcomref");
   double largestJump = 0, largestVelocityJump = 0, largestMismatch = 0;
   for (int i = 0; i < 3000; ++i) {
     if (i % 20 == 0) {
       std::ostringstream line;
       line << ":velocity " << vx(random) << " " << vy(random) << " " << w(random);
-      run(line.str());
+      test.run(line.str());
     }
-    tick();
-    const graph::Vector& com = read<graph::Vector>("comref");
-    const graph::Vector& velocity = read<graph::Vector>("dcomref");
+    test.tick();
+    const graph::Vector& com = test.read<graph::Vector>("comref");
+    const graph::Vector& velocity = test.read<graph::Vector>("dcomref");
     largestJump = std::max(largestJump, (com - previous).head<2>().norm());
     largestVelocityJump = std::max(largestVelocityJump, (velocity - previousVelocity).head<2>().norm());
     // The position moves by what its velocity says: no jump hidden from dcomref.
@@ -259,20 +262,33 @@ TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom)
     previous = com;
     previousVelocity = velocity;
   }
-  ASSERT_GE(landings.size(), 14u);
+  ASSERT_GE(test.landings.size(), 14u);
   const StepLimits limits;
-  for (std::size_t i = 1; i < landings.size(); ++i) {
-    EXPECT_EQ(stepInfeasibility(relative(landings[i - 1], landings[i]), landings[i - 1].foot, limits), "")
+  for (std::size_t i = 1; i < test.landings.size(); ++i) {
+    EXPECT_EQ(stepInfeasibility(relative(test.landings[i - 1], test.landings[i]), test.landings[i - 1].foot, limits),
+              "")
         << "step " << i;
   }
   // The cart-table CoM: at most 0.8 m/s (the steps' 0.25 m/s, the turn and the sway from foot to
-  // foot) and 4 m/s² (g times a ZMP at most 0.3 m from the CoM, over 0.8 m of height); a jump of
-  // 1 mm in one tick would be 0.2 m/s and 40 m/s².
+  // foot) and `accelerationBound` m/s² (4: g times a ZMP at most 0.3 m from the CoM, over 0.8 m of
+  // height); a jump of 1 mm in one tick would be 0.2 m/s and 40 m/s².
   EXPECT_LT(largestJump, 0.8 * engine.dt());
-  EXPECT_LT(largestVelocityJump, 4.0 * engine.dt());
+  EXPECT_LT(largestVelocityJump, accelerationBound * engine.dt());
   EXPECT_LT(largestMismatch, 1e-5);  // the jerk's T³·j/12, where 1 mm of jump would be 1e-3
   std::printf("largest CoM change in a tick %.5f m, of its velocity %.5f m/s, off its velocity %.2g m\n", largestJump,
               largestVelocityJump, largestMismatch);
+}
+
+TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom) {
+  expectContinuousComUnderRandomVelocities(*this, 4.0);
+}
+
+// led-by-hand.sot's quicker steps (0.6 s a step, the start a step period): the same velocities,
+// changed as no person's lead changes them, ask the CoM for more at a change (4.7 m/s² against
+// 3.0 at the default 0.8 s): 5 m/s² is g times a ZMP 0.4 m from the CoM. Still continuous.
+TEST_F(VelocityWalkTest, WithQuickerStepsTooTheComStaysContinuous) {
+  run(":singlesupporttime 0.58");
+  expectContinuousComUnderRandomVelocities(*this, 5.0);
 }
 
 TEST_F(VelocityWalkTest, BadVelocityCommandsAreRefusedAndChangeNothing) {

@@ -21,10 +21,11 @@ struct WalkVelocity {
 struct VelocityLimits {
   double maxForward = 0.25, maxBackward = 0.15, maxLateral = 0.1;  // m/s
   double maxTurnDegrees = 20;                                      // degrees/s
-  double stillLinear = 0.005, stillTurnDegrees = 0.5;              // below both: a stop
+  double stillLinear = 0.005, stillTurnDegrees = 2.0;              // below both: a stop
   // Standing, a walk starts only beyond either of these: a velocity that hovers about a stop (a
-  // person's lead settling) does not start a walk of steps in place each time it leaves it.
-  double startLinear = 0.02, startTurnDegrees = 3.0;
+  // person's lead settling, a turn that ended a few degrees past its mark) does not start a walk
+  // of steps in place each time it leaves it.
+  double startLinear = 0.02, startTurnDegrees = 5.0;
 };
 
 // `v` scaled by the largest factor ≤ 1 that brings every component within its limit.
