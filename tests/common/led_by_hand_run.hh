@@ -58,6 +58,7 @@ inline double yawOf(const Eigen::Isometry3d& pose) { return std::atan2(pose.line
 struct Outcome {
   bool fell = false, stopped = false;  // stopped: pg's walk is over at the end
   double maxTilt = 0, maxTiltTime = 0, maxForce = 0, maxForceTime = 0;
+  double distance = 0;  // how far the feet went (m)
   double positionError = 0, yawErrorDegrees = 0;
   int steps = 0;            // swings begun
   double stillAt = -1;      // when the lead last began to ask for a stop, after the person's moves
@@ -175,6 +176,7 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     phaseBefore = phaseNow;
   }
   const auto [feetEnd, yawEnd] = midFeet();
+  o.distance = (feetEnd.head<2>() - feetStart.head<2>()).norm();
   o.positionError = (feetEnd.head<2>() - centre).norm();
   o.yawErrorDegrees = std::abs((yawEnd - yawStart) * 180 / std::numbers::pi - lead.turnDegrees);
   o.stopped = inprocess(engine.time())[0] == 0.0;

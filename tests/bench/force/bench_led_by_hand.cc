@@ -18,11 +18,12 @@ namespace {
 
 void print(const char* what, const sot::testing::Outcome& o) {
   std::printf(
-      "  %s: fell %s; walk over %s; feet %.3f m and %.1f deg from where led (goal: 0.15 m, 10 deg); pull at most "
+      "  %s: fell %s; walk over %s; walked %.3f m; feet %.3f m and %.1f deg from where led (goal: 0.15 m, 10 deg); "
+      "pull at most "
       "%.1f N at %.2f s (goal: under 40 N); max tilt %.3f rad at %.2f s; %d steps, %d after the lead stopped asking "
       "(goal: "
       "at most 1)\n",
-      what, o.fell ? "YES" : "no", o.stopped ? "yes" : "no", o.positionError, o.yawErrorDegrees, o.maxForce,
+      what, o.fell ? "YES" : "no", o.stopped ? "yes" : "no", o.distance, o.positionError, o.yawErrorDegrees, o.maxForce,
       o.maxForceTime, o.maxTilt, o.maxTiltTime, o.steps, o.stepsAfterStill);
 }
 
@@ -62,12 +63,14 @@ int main(int argc, char** argv) {
       delayed.walkStart += 0.035 * (k + later);
       const sot::testing::Outcome o = sot::testing::ledByHand(delayed, extra);
       std::printf(
-          "  setting off %3.0f ms later: fell %s, %.3f m, %.1f deg, %.1f N, tilt %.3f rad at %.2f s, %d after stop%s\n",
-          35.0 * (k + later), o.fell ? "YES" : "no", o.positionError, o.yawErrorDegrees, o.maxForce, o.maxTilt,
-          o.maxTiltTime, o.stepsAfterStill, o.stopped ? "" : ", still walking at the end");
+          "  setting off %3.0f ms later: fell %s, walked %.3f m, %.3f m from where led, %.1f deg, %.1f N, tilt %.3f "
+          "rad at %.2f s, %d after stop%s\n",
+          35.0 * (k + later), o.fell ? "YES" : "no", o.distance, o.positionError, o.yawErrorDegrees, o.maxForce,
+          o.maxTilt, o.maxTiltTime, o.stepsAfterStill, o.stopped ? "" : ", still walking at the end");
       std::fflush(stdout);
       worst.fell = worst.fell || o.fell;
       worst.stopped = k == 0 ? o.stopped : worst.stopped && o.stopped;
+      worst.distance = k == 0 ? o.distance : std::min(worst.distance, o.distance);  // the shortest walk
       worst.positionError = std::max(worst.positionError, o.positionError);
       worst.yawErrorDegrees = std::max(worst.yawErrorDegrees, o.yawErrorDegrees);
       if (o.maxForce > worst.maxForce) {

@@ -22,10 +22,11 @@ class LedByHand : public ::testing::TestWithParam<LeadCase> {};
 TEST_P(LedByHand, Hrp2FollowsAPersonWhoWalksOffTurnsAndStops) {
   const testing::Outcome o = testing::ledByHand(GetParam().lead);
   std::printf(
-      "%s: fell %d, walk over %d, feet %.3f m and %.1f deg from where led, pull at most %.1f N at %.2f s, max tilt "
+      "%s: fell %d, walk over %d, walked %.3f m, feet %.3f m and %.1f deg from where led, pull at most %.1f N at %.2f "
+      "s, max tilt "
       "%.3f rad at %.2f s, %d steps, %d after the lead stopped asking\n",
-      GetParam().lead.name, o.fell, o.stopped, o.positionError, o.yawErrorDegrees, o.maxForce, o.maxForceTime,
-      o.maxTilt, o.maxTiltTime, o.steps, o.stepsAfterStill);
+      GetParam().lead.name, o.fell, o.stopped, o.distance, o.positionError, o.yawErrorDegrees, o.maxForce,
+      o.maxForceTime, o.maxTilt, o.maxTiltTime, o.steps, o.stepsAfterStill);
   EXPECT_FALSE(o.fell);
   EXPECT_LT(o.maxTilt, 0.1);
   EXPECT_LT(o.positionError, 0.15);
