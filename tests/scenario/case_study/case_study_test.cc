@@ -198,6 +198,7 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
   const std::size_t time = log.column("time"), x = log.column("base_x"), y = log.column("base_y");
   const std::size_t yaw = log.column("base_yaw");
   double startX = std::nan(""), startY = 0, startYaw = 0, maxTilt = 0, maxTiltTime = 0, minHeight = 1, maxPull = 0;
+  double togetherTilt = 0;  // from JOINING on, where the waist follows pg's references
   for (const auto& row : log.rows) {
     const double tilt = std::hypot(row[log.column("base_roll")], row[log.column("base_pitch")]);
     if (tilt > maxTilt) {
@@ -206,6 +207,7 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
     }
     minHeight = std::min(minHeight, row[log.column("base_z")]);
     if (row[time] < joined) continue;
+    togetherTilt = std::max(togetherTilt, tilt);
     if (std::isnan(startX)) {
       startX = row[x];
       startY = row[y];
@@ -221,13 +223,17 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
   EXPECT_NEAR(log.last("base_x") - startX, 1.0, 0.15);
   EXPECT_NEAR(log.last("base_y") - startY, 0.0, 0.15);
   EXPECT_NEAR((log.last("base_yaw") - startYaw) * 180 / M_PI, 30.0, 10.0);
+  // Over the run, the person's tug during the interaction bends the robot at the hips the most
+  // (0.05-0.07 rad); walking together, a rocking from one sole's edge to the other would show.
   EXPECT_LT(maxTilt, 0.1) << "at " << maxTiltTime << " s\n" << decision.output();
+  EXPECT_LT(togetherTilt, 0.05) << decision.output();
   EXPECT_GT(minHeight, 0.6);
   EXPECT_LT(maxPull, 40.0);
   RecordProperty("walked_together_m", std::to_string(log.last("base_x") - startX));
   RecordProperty("turned_deg", std::to_string((log.last("base_yaw") - startYaw) * 180 / M_PI));
   RecordProperty("largest_pull_n", std::to_string(maxPull));
   RecordProperty("max_tilt_rad", std::to_string(maxTilt));
+  RecordProperty("max_tilt_walking_together_rad", std::to_string(togetherTilt));
 }
 
 }  // namespace
