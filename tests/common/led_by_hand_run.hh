@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <sot/pattern_generator/pattern_generator.hh>
 #include <sot/pattern_generator/velocity_steps.hh>
 
 #include "sot_in_the_loop.hh"
@@ -26,14 +27,13 @@ inline constexpr double kTurnTime = 2.5;   // the person's turn
 inline constexpr double kSettle = 10.0;    // after the turn: the robot should have stopped by then
 inline constexpr double kStiffness = 300;  // the person's arms (N/m), as in walk_with_person_test
 inline constexpr double kDamping = 30;     // N s/m
-inline constexpr double kStopSeen = 0.1;   // s: pg's kRedecideInterval
 
 // What the person does: `distance` backwards in `walkTime`, then turns `turnDegrees` to its right
 // (facing the robot: the robot is to turn left) about the point it has led the robot to.
 struct Lead {
   const char* name;
   double distance, walkTime, turnDegrees;
-  double walkStart = kWalkStart;  // later by a few ticks: the same lead, met at another phase of the robot's sway
+  double walkStart = kWalkStart;  // later: the same lead, its timing shifted against the grip and pg's looks
   double turnStart() const { return walkStart + walkTime; }
   double end() const { return turnStart() + kTurnTime + kSettle; }
 };
@@ -169,9 +169,11 @@ inline Outcome ledByHand(const Lead& lead, const std::string& extra = "", bool t
     const int phaseNow = phase(engine.time());
     if (phaseNow != 0 && phaseBefore == 0) {  // a swing begins
       ++o.steps;
-      // pg looks at a changed velocity every 0.1 s at most: a swing that begins before it could
-      // have seen the stop is the one under way.
-      if (o.stillAt >= 0 && t > o.stillAt + kStopSeen) ++o.stepsAfterStill;
+      // pg looks at a changed velocity every kRedecideInterval at most: a swing that begins
+      // before it could have seen the stop is the one under way.
+      if (o.stillAt >= 0 && t > o.stillAt + pattern_generator::PatternGenerator::kRedecideInterval) {
+        ++o.stepsAfterStill;
+      }
     }
     phaseBefore = phaseNow;
   }

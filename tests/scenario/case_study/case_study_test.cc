@@ -224,7 +224,7 @@ TEST(CaseStudy, ThenThePersonLeadsTheRobotByTheHand) {
   EXPECT_NEAR(log.last("base_y") - startY, 0.0, 0.15);
   EXPECT_NEAR((log.last("base_yaw") - startYaw) * 180 / M_PI, 30.0, 10.0);
   // Over the run, the person's tug during the interaction bends the robot at the hips the most
-  // (0.05-0.07 rad); walking together, a rocking from one sole's edge to the other would show.
+  // (0.046-0.074 rad in 26 wall-time runs); walking together, a rocking from one sole's edge to the other would show.
   EXPECT_LT(maxTilt, 0.1) << "at " << maxTiltTime << " s\n" << decision.output();
   EXPECT_LT(togetherTilt, 0.05) << decision.output();
   EXPECT_GT(minHeight, 0.6);

@@ -1,8 +1,9 @@
 // Led by the hand (tests/common/led_by_hand_run.hh): a person holding both wrists of the simulated
 // HRP-2 walks 1.0 m backwards, turns 30° about the point it has led the robot to, and stops. The
 // robot, told nothing but the pull on its hands (scripts/led-by-hand.sot), follows: checked on the
-// simulator's truth. The quick lead (1.0 m in 6 s) is met at three phases of the robot's sway (the
-// person setting off up to 0.35 s later), so that a pass is not the luck of one phase.
+// simulator's truth. The quick lead (1.0 m in 6 s) is met at three timings (the person setting off
+// up to 0.35 s later, against the grip and pg's looks at the velocity), so that a pass is not the
+// luck of one.
 #include <gtest/gtest.h>
 
 #include <cstdio>

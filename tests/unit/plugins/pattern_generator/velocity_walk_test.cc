@@ -28,7 +28,7 @@ struct Landing {
 };
 
 class VelocityWalkTest : public ::testing::Test {
- public:
+ protected:
   void SetUp() override {
     engine.plugins().load("sot-pattern-generator");
     pg = &engine.pool().create("PatternGenerator", "pg");
@@ -55,6 +55,9 @@ class VelocityWalkTest : public ::testing::Test {
     return static_cast<graph::Output<T>&>(pg->signal(signal))(engine.time());
   }
   bool walking() { return read<graph::Vector>("inprocess")[0] == 1.0; }
+  // Every step within the limits and the CoM reference continuous, its acceleration under
+  // `accelerationBound` (m/s²), under velocities changed at random every 0.1 s.
+  void expectContinuousComUnderRandomVelocities(double accelerationBound);
 
   // One tick; records a landing when an ankle reference comes back to the ground.
   void tick() {
@@ -217,6 +220,12 @@ TEST_F(VelocityWalkTest, AVelocityHoveringAboutAStopStartsNoWalkButKeepsOneGoing
   while (ticks < 900) tick();
   EXPECT_TRUE(walking());
   EXPECT_GE(landings.size(), 3u);
+  run(":velocity 0 0 3");  // a turn above a stop (2 °/s), below a start
+  while (ticks < 1300) tick();
+  EXPECT_TRUE(walking());
+  run(":velocity 0 0 1.5");  // a stop
+  while (ticks < 1800) tick();
+  EXPECT_FALSE(walking());
 }
 
 // A velocity changed in the middle of a step applies to the next swing, not to the one after it;
@@ -237,23 +246,20 @@ TEST_F(VelocityWalkTest, AVelocityChangedMidStepAppliesToTheNextSwing) {
 
 // A velocity changed every 0.1 s, at random within and beyond the range: every step is within
 // HRP-2's limits, and the CoM reference moves on without a jump in position or velocity.
-// A velocity changed at random every tenth of a second: every step within the limits, the CoM
-// reference continuous.
-void expectContinuousComUnderRandomVelocities(VelocityWalkTest& test, double accelerationBound) {
-  graph::Engine& engine = test.engine;
+void VelocityWalkTest::expectContinuousComUnderRandomVelocities(double accelerationBound) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> vx(-0.3, 0.4), vy(-0.15, 0.15), w(-30, 30);
-  graph::Vector previous = test.read<graph::Vector>("comref"), previousVelocity = test.read<graph::Vector>("dcomref");
+  graph::Vector previous = read<graph::Vector>("comref"), previousVelocity = read<graph::Vector>("dcomref");
   double largestJump = 0, largestVelocityJump = 0, largestMismatch = 0;
   for (int i = 0; i < 3000; ++i) {
     if (i % 20 == 0) {
       std::ostringstream line;
       line << ":velocity " << vx(random) << " " << vy(random) << " " << w(random);
-      test.run(line.str());
+      run(line.str());
     }
-    test.tick();
-    const graph::Vector& com = test.read<graph::Vector>("comref");
-    const graph::Vector& velocity = test.read<graph::Vector>("dcomref");
+    tick();
+    const graph::Vector& com = read<graph::Vector>("comref");
+    const graph::Vector& velocity = read<graph::Vector>("dcomref");
     largestJump = std::max(largestJump, (com - previous).head<2>().norm());
     largestVelocityJump = std::max(largestVelocityJump, (velocity - previousVelocity).head<2>().norm());
     // The position moves by what its velocity says: no jump hidden from dcomref.
@@ -262,11 +268,10 @@ void expectContinuousComUnderRandomVelocities(VelocityWalkTest& test, double acc
     previous = com;
     previousVelocity = velocity;
   }
-  ASSERT_GE(test.landings.size(), 14u);
+  ASSERT_GE(landings.size(), 14u);
   const StepLimits limits;
-  for (std::size_t i = 1; i < test.landings.size(); ++i) {
-    EXPECT_EQ(stepInfeasibility(relative(test.landings[i - 1], test.landings[i]), test.landings[i - 1].foot, limits),
-              "")
+  for (std::size_t i = 1; i < landings.size(); ++i) {
+    EXPECT_EQ(stepInfeasibility(relative(landings[i - 1], landings[i]), landings[i - 1].foot, limits), "")
         << "step " << i;
   }
   // The cart-table CoM: at most 0.8 m/s (the steps' 0.25 m/s, the turn and the sway from foot to
@@ -280,7 +285,7 @@ void expectContinuousComUnderRandomVelocities(VelocityWalkTest& test, double acc
 }
 
 TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom) {
-  expectContinuousComUnderRandomVelocities(*this, 4.0);
+  expectContinuousComUnderRandomVelocities(4.0);
 }
 
 // led-by-hand.sot's quicker steps (0.6 s a step, the start a step period): the same velocities,
@@ -288,7 +293,7 @@ TEST_F(VelocityWalkTest, AVelocityChangedEveryTenthOfASecondGivesAContinuousCom)
 // 3.0 at the default 0.8 s): 5 m/s² is g times a ZMP 0.4 m from the CoM. Still continuous.
 TEST_F(VelocityWalkTest, WithQuickerStepsTooTheComStaysContinuous) {
   run(":singlesupporttime 0.58");
-  expectContinuousComUnderRandomVelocities(*this, 5.0);
+  expectContinuousComUnderRandomVelocities(5.0);
 }
 
 TEST_F(VelocityWalkTest, BadVelocityCommandsAreRefusedAndChangeNothing) {

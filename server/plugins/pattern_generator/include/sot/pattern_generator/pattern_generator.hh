@@ -29,6 +29,9 @@ namespace sot::pattern_generator {
 
 class PatternGenerator final : public graph::Entity {
  public:
+  // On line, a changed velocity is looked at every kRedecideInterval s at most (a stop too).
+  static constexpr double kRedecideInterval = 0.1;
+
   explicit PatternGenerator(const std::string& name);
   ~PatternGenerator() override;
 
@@ -100,7 +103,7 @@ class PatternGenerator final : public graph::Entity {
   graph::Time decidedAt_ = 0;
   // Between swing begins the steps are chosen again when the velocity has changed by more than
   // these, at most every kRedecideInterval s.
-  static constexpr double kRedecideInterval = 0.1, kRedecideLinear = 0.01, kRedecideTurnDegrees = 1.0;
+  static constexpr double kRedecideLinear = 0.01, kRedecideTurnDegrees = 1.0;
   static constexpr double kRedecideLock = 0.2;  // s: a swing beginning sooner keeps its footprint
   VelocityLimits velocityLimits_;
   WalkSample current_, next_;
