@@ -249,7 +249,18 @@ template <class T> class Output final : public TypedSignal<T> {
       context.recorded.push_back(this);
   }
   void refresh(Time t) override {
-    if (this->stale(t) || !computed_) evaluateNow(this->context(), t);
+    if (!this->stale(t) && computed_) return;
+    EvaluationContext& context = this->context();
+    if (context.profile) [[unlikely]] {
+      evaluateNow(context, t);
+      return;
+    }
+    // A plan replayed: its order was recorded without a cycle under the same structure, and a
+    // computation that throws drops the plan, the root then evaluated again lazily with the chain
+    // of signals for the message. So none of evaluateNow's bookkeeping, in the hot path.
+    compute_(value_, t);
+    computed_ = true;
+    this->markComputed(t);
   }
 
   bool computed_ = false;
