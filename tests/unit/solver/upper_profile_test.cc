@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <limits>
 #include <random>
@@ -69,6 +70,35 @@ Eigen::MatrixXd stackedJacobians(const test::SampleStack& stack) {
     row += jacobian.rows();
   }
   return stacked;
+}
+
+// The sample the tests below rely on: symmetric positive definite, zero exactly between joints
+// on different branches of HRP-2's tree (waist 0-5, right leg 6-11, left leg 12-17, chest 18-19,
+// head 20-21, right arm 22-28, left arm 29-35), nonzero along a branch.
+TEST(SampleStacks, Hrp2ShapedInertiaIsZeroAcrossTheTreesBranches) {
+  std::mt19937 rng(3);
+  const Eigen::MatrixXd A = test::hrp2ShapedInertia(rng);
+  ASSERT_EQ(A.rows(), 36);
+  EXPECT_LE((A - A.transpose()).norm(), 1e-12 * A.norm());
+  EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(A).info(), Eigen::Success);
+  const auto branch = [](int dof) {
+    return dof < 6 ? 0 : dof < 12 ? 1 : dof < 18 ? 2 : dof < 20 ? 3 : dof < 22 ? 4 : dof < 29 ? 5 : 6;
+  };
+  // Whether i carries j or j carries i: same branch, or one of them on the waist, or the chest
+  // carrying the head or an arm.
+  const auto related = [&](int i, int j) {
+    const int a = branch(i), b = branch(j);
+    return a == b || a == 0 || b == 0 || (a == 3 && b >= 4) || (b == 3 && a >= 4);
+  };
+  for (int i = 0; i < 36; ++i) {
+    for (int j = 0; j < 36; ++j) {
+      if (related(i, j)) {
+        EXPECT_NE(A(i, j), 0.0) << i << ", " << j;
+      } else {
+        EXPECT_EQ(A(i, j), 0.0) << i << ", " << j;
+      }
+    }
+  }
 }
 
 // HRP-2's joints are in depth-first order: row i of U is nonzero on i and its descendants,

@@ -242,9 +242,7 @@ template <class T> class Output final : public TypedSignal<T> {
       EvaluationContext& context;
       ~End() { self->endEvaluation(context); }
     } end{this, context};
-    compute_(value_, t);
-    computed_ = true;
-    this->markComputed(t);
+    computeValue(t);
     if (context.recording) [[unlikely]]
       context.recorded.push_back(this);
   }
@@ -258,6 +256,9 @@ template <class T> class Output final : public TypedSignal<T> {
     // A plan replayed: its order was recorded without a cycle under the same structure, and a
     // computation that throws drops the plan, the root then evaluated again lazily with the chain
     // of signals for the message. So none of evaluateNow's bookkeeping, in the hot path.
+    computeValue(t);
+  }
+  void computeValue(Time t) {
     compute_(value_, t);
     computed_ = true;
     this->markComputed(t);
