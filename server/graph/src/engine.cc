@@ -203,6 +203,8 @@ std::future<std::string> Engine::post(Job job, std::size_t bytes) {
                        " bytes) wait for the control loop, at most " + std::to_string(kMaxQueuedJobs) + " jobs and " +
                        std::to_string(kMaxQueuedBytes) + " bytes; try again once they are applied");
     }
+    // In the count before changes_: a tick that counts itself after this job sees it queued.
+    queuedJobs_.fetch_add(1, std::memory_order_release);
     changes_.fetch_add(1, std::memory_order_acq_rel);
     structureChanges_.fetch_add(1, std::memory_order_acq_rel);
     queuedBytes_ += bytes;
@@ -228,16 +230,20 @@ void Engine::runPending() {
 void Engine::drainQueue(bool tickBegins) {
   // A job that ticks (engine.tick with no loop) must not drain the batch it belongs to.
   const bool drain = !drainingNow_;
+  if (tickBegins) {
+    // A job counted in changes_ before this tick was counted in queuedJobs_ before that, and is in
+    // the queue once its poster lets go of the lock: so every job counted before the tick is
+    // taken by it, and with none queued the tick takes no lock. A tick run by a job stamps
+    // nothing: the rest of that job may change the graph after it, uncounted.
+    const std::uint64_t changes = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
+    tickChanges_ = runningJob_ ? 0 : changes;
+  }
+  if (!drain || queuedJobs_.load(std::memory_order_acquire) == 0) return;
   {
     std::lock_guard queue(queueMutex_);
-    if (tickBegins) {
-      // Under the queue's lock: every job counted before this is in the queue taken now. A tick
-      // run by a job stamps nothing: the rest of that job may change the graph after it, uncounted.
-      const std::uint64_t changes = changes_.fetch_add(1, std::memory_order_acq_rel) + 1;
-      tickChanges_ = runningJob_ ? 0 : changes;
-    }
-    if (!drain || queue_.empty()) return;
+    if (queue_.empty()) return;
     draining_.swap(queue_);
+    queuedJobs_.store(0, std::memory_order_relaxed);
     // Still counted against the bound while they run: a client must not fill the queue again
     // behind the jobs the budget may leave for the next tick.
     drainingJobs_ = draining_.size();
@@ -256,7 +262,9 @@ void Engine::drainQueue(bool tickBegins) {
     std::lock_guard queue(queueMutex_);
     if (next != draining_.end()) {
       // Ahead of what was posted meanwhile: the jobs keep the order they were posted in.
+      const auto left = static_cast<std::size_t>(std::distance(next, draining_.end()));
       queue_.splice(queue_.begin(), draining_, next, draining_.end());
+      queuedJobs_.fetch_add(left, std::memory_order_relaxed);
       queuedBytes_ += leftBytes;
       // Values copied at the end of this tick do not show the jobs still waiting.
       if (tickBegins) tickChanges_ = 0;

@@ -103,7 +103,7 @@ bool SignalBase::isUpstreamOf(const SignalBase& other) const {
 }
 
 void SignalBase::invalidate() {
-  dirty_ = true;
+  freshUntil_ = kStale;
   // Iterative walk so that long chains cannot overflow the stack.
   std::vector<SignalBase*> todo(dependents_.begin(), dependents_.end());
   std::unordered_set<SignalBase*> seen{this};
@@ -111,7 +111,7 @@ void SignalBase::invalidate() {
     SignalBase* s = todo.back();
     todo.pop_back();
     if (!seen.insert(s).second) continue;
-    s->dirty_ = true;
+    s->freshUntil_ = kStale;
     for (SignalBase* d : s->dependents_) todo.push_back(d);
   }
 }
@@ -140,8 +140,9 @@ EvaluationContext& SignalBase::threadContext() { return unpooledEvaluation; }
 void SignalBase::evaluateRoot(EvaluationContext& context, Time t) {
   if (planStructure_ == context.structure) {
     context.replaying = true;
+    EvaluationContext* const profiled = context.profile ? &context : nullptr;
     try {
-      for (SignalBase* output : plan_) output->refresh(t);
+      for (SignalBase* output : plan_) output->refresh(t, profiled);
     } catch (...) {
       planStructure_ = kNoPlan;
     }

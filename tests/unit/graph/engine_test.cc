@@ -92,6 +92,45 @@ TEST(EngineTest, ThreadsPostingWhileTheLoopTicksLoseNothingAndKeepTheirOrder) {
   EXPECT_GT(recorder.ticks, 0);
 }
 
+// A tick looks at the queue without its lock when it counts none queued: a job whose post had
+// returned before the tick began must still be taken by that tick; and a copy of a value taken
+// after a tick is current only while nothing ran since (changes() == tickChanges()).
+TEST(EngineTest, AJobPostedBeforeATickBeginsRunsInThatTick) {
+  graph::Engine engine;
+  constexpr int kRounds = 2000;
+  std::atomic<int> posted{0}, ran{0};
+  std::atomic<bool> stop{false};
+  std::thread poster;
+  {
+    graph::Engine::LoopOwnership owner(engine);
+    poster = std::thread([&] {
+      for (int i = 0; i < kRounds && !stop; ++i) {
+        engine.post([&] {
+          ran.fetch_add(1);
+          return std::string();
+        });
+        posted.store(i + 1);
+        while (ran.load() <= i && !stop) std::this_thread::yield();
+      }
+    });
+    int late = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (ran.load() < kRounds && std::chrono::steady_clock::now() < deadline) {
+      const int before = posted.load();
+      engine.tick();
+      if (ran.load() < before) ++late;
+    }
+    stop = true;
+    EXPECT_EQ(late, 0) << "a job posted before a tick began was left for a later tick";
+    EXPECT_EQ(ran.load(), kRounds);
+  }
+  poster.join();
+  engine.tick();
+  EXPECT_EQ(engine.changes(), engine.tickChanges()) << "nothing posted since the tick began";
+  engine.execute([] { return std::string(); });
+  EXPECT_NE(engine.changes(), engine.tickChanges()) << "a job ran after the tick: a copy of it is stale";
+}
+
 TEST(EngineTest, EngineEntityTicksAndSetsDt) {
   graph::Engine engine;
   graph::Entity& e = engine.pool().get("engine");

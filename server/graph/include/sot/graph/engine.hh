@@ -135,8 +135,8 @@ class Engine {
   void tickOnGraph();
   // Runs a job, its result or exception into its promise (graphMutex_ held).
   void runJob(Pending& pending);
-  // Runs the queued jobs (graphMutex_ held); `tickBegins`: also counts the tick in changes_, in
-  // the same hold of the queue's lock as taking the jobs.
+  // Runs the queued jobs (graphMutex_ held); `tickBegins`: first counts the tick in changes_ (every
+  // job counted before it is then taken).
   void drainQueue(bool tickBegins);
   void addTicking(Entity* entity);
   void removeTicking(Entity* entity);
@@ -166,7 +166,8 @@ class Engine {
   std::chrono::microseconds jobBudget_{1000};
   bool drainingNow_ = false;
   bool loopOwned_ = false;
-  std::atomic<std::uint64_t> changes_{0};  // changed under queueMutex_, with the queue
+  std::atomic<std::size_t> queuedJobs_{0};  // queue_.size(), changed under queueMutex_, read by a tick without it
+  std::atomic<std::uint64_t> changes_{0};   // changed under queueMutex_ by posts, and by each tick
   std::uint64_t tickChanges_ = 0;
   std::atomic<std::uint64_t> structureChanges_{0};  // changed under queueMutex_ or graphMutex_
   bool runningJob_ = false;                         // graphMutex_ held

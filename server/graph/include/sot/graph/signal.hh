@@ -109,8 +109,9 @@ class SignalBase {
   // recording its plan (evaluateNow does the computation).
   void evaluateRoot(EvaluationContext& context, Time t);
   virtual void evaluateNow(EvaluationContext& context, Time t) = 0;
-  // An output: computes if stale (for a plan being replayed).
-  virtual void refresh(Time t) = 0;
+  // An output: computes if stale (for a plan being replayed); `profiled`: with the bookkeeping
+  // that times it, during a profiled tick.
+  virtual void refresh(Time t, EvaluationContext* profiled) = 0;
   // Bracket a computation: detects a cycle (naming its signals) and runaway depth, and times it
   // for a profiled tick.
   void beginEvaluation(EvaluationContext& context) {
@@ -133,9 +134,14 @@ class SignalBase {
   static void leaveProfiled(TickProfile& profile);
   void markComputed(Time t) {
     lastTime_ = t;
-    dirty_ = false;
+    freshUntil_ = t;
   }
-  bool stale(Time t) const { return dirty_ || t > lastTime_; }
+  // A published value with no compute function to replace it serves every later read.
+  void markFreshForEver() { freshUntil_ = kFreshForEver; }
+  // Never published and never computed, or changed upstream since: one comparison tells both.
+  bool stale(Time t) const { return t > freshUntil_; }
+  static constexpr Time kStale = std::numeric_limits<Time>::min();
+  static constexpr Time kFreshForEver = std::numeric_limits<Time>::max();
   [[noreturn]] void throwNoValue() const;
   // The error of beginEvaluation: a cycle through this signal, or the chain too deep.
   [[noreturn]] void throwEvaluationError(const EvaluationContext& context) const;
@@ -152,10 +158,13 @@ class SignalBase {
   static void eraseFrom(std::vector<SignalBase*>& list, const SignalBase* s);
 
   // What a computation touches first, beside the vtable pointer: one cache line.
+  // The last tick whose reads the value serves: the tick of its computation, kStale while it has
+  // none or something upstream was set or re-plugged since, kFreshForEver for a value published
+  // to an output with no compute function (it holds until the next publication).
+  Time freshUntil_ = kStale;
   Time lastTime_ = std::numeric_limits<Time>::min();
   // The owner's engine's, or nullptr (the thread's) while the owner is in no pool.
   EvaluationContext* context_ = nullptr;
-  bool dirty_ = true;
   bool evaluating_ = false;
   Entity* owner_;
   std::string name_;
@@ -202,7 +211,9 @@ template <class T> class Output final : public TypedSignal<T> {
   void removeDependencyOn(SignalBase& upstream) { this->removeDependency(upstream); }
 
   const T& operator()(Time t) {
-    if (compute_ && (this->stale(t) || !computed_)) evaluate(t);
+    if (!this->stale(t)) [[likely]]
+      return value_;
+    if (compute_) evaluate(t);
     if (!computed_) this->throwNoValue();
     return value_;
   }
@@ -214,6 +225,7 @@ template <class T> class Output final : public TypedSignal<T> {
     computed_ = true;
     const bool sameTick = t == this->lastComputed();
     this->markComputed(t);
+    if (!compute_) this->markFreshForEver();
     if (sameTick) {
       for (SignalBase* d : this->dependents()) d->invalidate();
     }
@@ -246,11 +258,10 @@ template <class T> class Output final : public TypedSignal<T> {
     if (context.recording) [[unlikely]]
       context.recorded.push_back(this);
   }
-  void refresh(Time t) override {
-    if (!this->stale(t) && computed_) return;
-    EvaluationContext& context = this->context();
-    if (context.profile) [[unlikely]] {
-      evaluateNow(context, t);
+  void refresh(Time t, EvaluationContext* profiled) override {
+    if (!this->stale(t)) return;
+    if (profiled) [[unlikely]] {
+      evaluateNow(*profiled, t);
       return;
     }
     // A plan replayed: its order was recorded without a cycle under the same structure, and a
@@ -316,7 +327,7 @@ template <class T> class Input final : public TypedSignal<T> {
  private:
   // An input computes nothing: it is never a root nor in a plan.
   void evaluateNow(EvaluationContext&, Time) override {}
-  void refresh(Time) override {}
+  void refresh(Time, EvaluationContext*) override {}
   void sourceChanged() override {
     typedSource_ = static_cast<TypedSignal<T>*>(this->source());
     sourceOutput_ = typedSource_ && !typedSource_->isInput() ? static_cast<Output<T>*>(typedSource_) : nullptr;
