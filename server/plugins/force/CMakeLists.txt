@@ -5,6 +5,6 @@ sot_library(sot_force
     src/admittance.cc
     src/pull_to_velocity.cc
     src/task_force.cc
-  PUBLIC_LIBS Sot::sot_core)
+  PUBLIC_LIBS Sot::sot_core Sot::sot_solver)
 
 sot_plugin(sot-force SOURCES register.cc LIBS Sot::sot_force)

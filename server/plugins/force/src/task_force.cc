@@ -189,7 +189,8 @@ const Matrix6& TaskForce::checkedInverseLambda() const {
   return inverseLambda_;
 }
 
-// The same with the factor shared by dyn, A = U Uᵀ: J A⁻¹ Jᵀ = Yᵀ Y and A⁻¹ Jᵀ = U⁻ᵀ Y, Y = U⁻¹ Jᵀ.
+// The same with the factor shared by dyn, A = U Uᵀ: J A⁻¹ Jᵀ = X Xᵀ with X = J U⁻ᵀ, solved by U's
+// profile (the tree's zeros: a hand's row stops at the arm's last joint) instead of densely.
 const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& J, graph::Time t) {
   const graph::Matrix& U = inertiaCholesky(t);
   if (U.rows() != J.cols() || U.cols() != J.cols()) {
@@ -200,10 +201,10 @@ const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& 
   if (!U.allFinite() || !(U.diagonal().array() > 0).all()) {
     throw graph::GraphError(inertiaCholesky.path() + ": not a Cholesky factor (a diagonal entry is not positive)");
   }
-  inverseInertiaJt_ = J.transpose();
-  U.triangularView<Eigen::Upper>().solveInPlace(inverseInertiaJt_);
-  inverseLambda_.noalias() = inverseInertiaJt_.transpose() * inverseInertiaJt_;
-  U.triangularView<Eigen::Upper>().transpose().solveInPlace(inverseInertiaJt_);
+  factorProfile_.find(U);
+  jacobianOverFactor_ = J;
+  factorProfile_.solveTransposedOnTheRight(U, jacobianOverFactor_);
+  inverseLambda_.noalias() = jacobianOverFactor_ * jacobianOverFactor_.transpose();
   return checkedInverseLambda();
 }
 

@@ -4,20 +4,26 @@
 // trailing zeros of J, and for a robot's inertia matrix U keeps the kinematic tree's zeros (two
 // joints on different branches have a zero in A and in U), which the solves of upper_profile.hh
 // skip. Shared by the weighted solver and `Dynamic.inertiaCholesky`; no allocation once sized.
+//
+// Computed within A's envelope: U(r, c) is zero past the last nonzero of A's row r (the usual
+// factor's fill never precedes a row's first nonzero, here reversed), so each entry is one dot
+// product over the columns both rows can hold. Exact for any A; for an inertia matrix in
+// depth-first joint order, row r's envelope is r's subtree, and the work is that of the tree.
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 namespace sot::solver {
 
 class UpperCholesky {
  public:
-  // Writes U into `upper` (zeros below the diagonal); false if A is not positive definite.
+  // Writes U into `upper` (zeros below the diagonal), reading A's upper triangle only; false if A
+  // is not positive definite (or holds a NaN).
   bool compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper);
 
  private:
-  Eigen::MatrixXd reversed_;         // P A P, P the order-reversing permutation
-  Eigen::LLT<Eigen::MatrixXd> llt_;  // of P A P = L Lᵀ, so that U = P L P
+  // Uᵀ, so that the dot products run down contiguous columns: column r holds U's row r.
+  Eigen::MatrixXd transposed_;
+  Eigen::VectorXi lastColumns_;  // of A's rows: the envelope
 };
 
 }  // namespace sot::solver

@@ -21,6 +21,7 @@
 #include <sot/core/feature/jacobian_frame.hh>
 #include <sot/core/task/task.hh>
 #include <sot/force/admittance.hh>
+#include <sot/solver/upper_profile.hh>
 
 #include <Eigen/Cholesky>
 
@@ -122,7 +123,10 @@ class TaskForce : public core::Task {
   graph::Time stepTime_;
   bool stepRestarted_ = true;  // the step at stepTime_ started from rest
   Eigen::LLT<graph::Matrix> inertiaFactor_;
-  graph::Matrix inverseInertiaJt_;  // A⁻¹Jᵀ
+  graph::Matrix inverseInertiaJt_;  // A⁻¹Jᵀ, with A factored here
+  // With the shared factor U: its profile, and X = J U⁻ᵀ (so that J A⁻¹ Jᵀ = X Xᵀ).
+  solver::UpperProfile factorProfile_;
+  graph::Matrix jacobianOverFactor_;
   Matrix6 inverseLambda_;
   Matrix6 damping_;
   bool saturated_ = false;

@@ -1,0 +1,108 @@
+// UpperCholesky, computed within A's envelope, against Eigen's dense LLT of A in the reversed
+// order (the Cholesky factor with a positive diagonal is unique, so both must give the same U).
+#include <sot/solver/upper_cholesky.hh>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "sample_stacks.hh"
+
+namespace sot::solver {
+namespace {
+
+// U = P L P with P A P = L Lᵀ, P reversing the order: the factor by a second algorithm.
+Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A) {
+  const Eigen::MatrixXd reversed = A.reverse();
+  const Eigen::LLT<Eigen::MatrixXd> llt(reversed);
+  EXPECT_EQ(llt.info(), Eigen::Success);
+  Eigen::MatrixXd upper = llt.matrixL();
+  upper.reverseInPlace();
+  return upper;
+}
+
+// A U Uᵀ with U zero wherever i is not an ancestor of j in a random tree (parent(j) < j, children
+// in no particular order: a row's descendants need not be contiguous, so its envelope holds
+// zeros of the tree).
+Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
+  std::vector<int> parent(size, -1);
+  for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
+  for (int j = 0; j < size; ++j) {
+    factor(j, j) = 1 + std::abs(normal(rng));
+    for (int ancestor = parent[j]; ancestor >= 0; ancestor = parent[ancestor]) factor(ancestor, j) = normal(rng);
+  }
+  return factor * factor.transpose();
+}
+
+// The same U as the dense factor, U Uᵀ = A, zeros below the diagonal; A's lower triangle unread.
+void expectFactorOf(const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd onlyUpper = A;
+  onlyUpper.triangularView<Eigen::StrictlyLower>().setConstant(std::numeric_limits<double>::quiet_NaN());
+  UpperCholesky cholesky;
+  Eigen::MatrixXd upper;
+  ASSERT_TRUE(cholesky.compute(onlyUpper, upper));
+  const double scale = A.cwiseAbs().maxCoeff();
+  EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(scale));
+  EXPECT_LE((upper * upper.transpose() - A).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_TRUE(upper.triangularView<Eigen::StrictlyLower>().toDenseMatrix().isZero(0));
+}
+
+TEST(UpperCholesky, IsTheDenseFactorOnHrp2sInertia) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 5; ++i) expectFactorOf(test::hrp2ShapedInertia(rng));
+}
+
+TEST(UpperCholesky, IsTheDenseFactorOnRandomTrees) {
+  for (unsigned seed = 0; seed < 100; ++seed) {
+    std::mt19937 rng(seed);
+    expectFactorOf(randomTreeInertia(std::uniform_int_distribution<int>(1, 40)(rng), rng));
+  }
+}
+
+TEST(UpperCholesky, IsTheDenseFactorOnADenseMatrix) {
+  std::mt19937 rng(5);
+  for (const int size : {1, 2, 7, 36, 50}) expectFactorOf(test::symmetricPositiveDefinite(size, rng));
+}
+
+// A matrix of one size, then of another, with the same object: the envelope is found again.
+TEST(UpperCholesky, TakesMatricesOfAnySizeInTurn) {
+  std::mt19937 rng(7);
+  UpperCholesky cholesky;
+  Eigen::MatrixXd upper;
+  for (const int size : {36, 5, 36, 40}) {
+    const Eigen::MatrixXd A = randomTreeInertia(size, rng);
+    ASSERT_TRUE(cholesky.compute(A, upper));
+    EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(UpperCholesky, RefusesWhatIsNotPositiveDefinite) {
+  std::mt19937 rng(11);
+  UpperCholesky cholesky;
+  Eigen::MatrixXd upper;
+  const Eigen::MatrixXd A = test::hrp2ShapedInertia(rng);
+  Eigen::MatrixXd indefinite = A;
+  indefinite(20, 20) = -1;
+  EXPECT_FALSE(cholesky.compute(indefinite, upper));
+  Eigen::MatrixXd singular = Eigen::MatrixXd::Zero(36, 36);
+  EXPECT_FALSE(cholesky.compute(singular, upper));
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    for (const auto& [row, column] : {std::pair{0, 35}, std::pair{6, 7}, std::pair{35, 35}}) {
+      Eigen::MatrixXd broken = A;
+      broken(row, column) = bad;
+      EXPECT_FALSE(cholesky.compute(broken, upper)) << "A(" << row << ", " << column << ") = " << bad;
+    }
+  }
+  EXPECT_TRUE(cholesky.compute(A, upper)) << "a refusal leaves nothing behind";
+}
+
+}  // namespace
+}  // namespace sot::solver
