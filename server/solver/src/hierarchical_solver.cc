@@ -43,6 +43,7 @@ struct HierarchicalSolver::Workspace {
   void ensureCapacity(std::span<const TaskLevel> levels);
   int reduceLevel(int level, int firstFreeColumn);
   void applyToRowsBelow(int level, int firstFreeColumn, int rank);
+  bool mayHaveFullColumnRank(int level, int firstFreeColumn);
 };
 
 void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int levels) {
@@ -129,6 +130,21 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
   return rank;
 }
 
+// A level with fewer nonzero rows than free columns cannot have full column rank: the tall solve
+// would find that out only after factoring part of it. A joint-limit level is such a level: its
+// rows are exactly zero for every joint far from its limits.
+bool HierarchicalSolver::Workspace::mayHaveFullColumnRank(int level, int firstFreeColumn) {
+  const Eigen::MatrixXd& jacobians = stack.jacobians();
+  const int first = stack.rowOffset(level);
+  const int rows = stack.rowCount(level);
+  const int freeColumns = stack.dofCount() - firstFreeColumn;
+  int nonzeroRows = 0;
+  for (int r = 0; r < rows && nonzeroRows < freeColumns; ++r) {
+    if (!jacobians.row(first + r).tail(freeColumns).isZero(0)) ++nonzeroRows;
+  }
+  return nonzeroRows >= freeColumns;
+}
+
 void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
   const int below = stack.rowOffset(level) + stack.rowCount(level);
   const int belowCount = stack.totalRows() - below;
@@ -185,7 +201,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
       residual = rates.segment(first, rows);
       residual.noalias() -= jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
     };
-    if (usedColumns < n && rows >= n - usedColumns) {
+    if (usedColumns < n && rows >= n - usedColumns && ws.mayHaveFullColumnRank(level, usedColumns)) {
       computeResidual();
       if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns), residual,
                                     ws.stack.rankThreshold(level), damping, coordinates.tail(n - usedColumns))) {

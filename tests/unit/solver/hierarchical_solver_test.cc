@@ -125,6 +125,38 @@ TEST(HierarchicalSolver, TallLevelsAgreeWithReferenceWhateverTheirRank) {
   }
 }
 
+// A joint-limit level: as many rows as the robot has joints, zero but for the joints near their
+// limits. With fewer nonzero rows than free columns the tall shortcut is not even tried; with as
+// many or more, it is. Either way the same velocity and ranks as the reference, first level or
+// below another.
+TEST(HierarchicalSolver, TallLevelsOfMostlyZeroRowsAgreeWithReference) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(seed + 900);
+    const int n = 12;
+    for (const int nonzeroRows : {0, 1, 3, 8, 12}) {
+      for (const bool first : {true, false}) {
+        Eigen::MatrixXd limits = Eigen::MatrixXd::Zero(n, n);
+        Eigen::VectorXd limitRates = Eigen::VectorXd::Zero(n);
+        for (int k = 0; k < nonzeroRows; ++k) {
+          const int row = (k * 5 + static_cast<int>(seed)) % n;
+          limits.row(row) = test::gaussianMatrix(1, n, rng);
+          limitRates[row] = test::gaussianVector(1, rng)[0];
+        }
+        SampleStack stack;
+        if (!first) stack.add(test::matrixOfRank(4, n, 4, rng), test::gaussianVector(4, rng));
+        stack.add(limits, limitRates);
+        stack.add(test::matrixOfRank(n, n, n, rng), test::gaussianVector(n, rng));
+        for (const Variant& variant : kVariants) {
+          SCOPED_TRACE(::testing::Message() << "seed " << seed << " nonzero rows " << nonzeroRows << " first "
+                                            << first << " damping " << variant.damping);
+          const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
+          expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+        }
+      }
+    }
+  }
+}
+
 TEST(HierarchicalSolver, EmptyStackGivesZero) {
   HierarchicalSolver solver;
   solver.reserve(7, 3, 2);
