@@ -90,6 +90,7 @@ CaseStudyRun runCaseStudy(const CaseStudyOptions& options) {
           std::chrono::duration<double>(options.periodSeconds));
       std::this_thread::sleep_until(deadline);
     }
+    if (options.afterPeriod) options.afterPeriod(controller.engine(), simulation.time());
     if (polled && polled->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
       if (polled->get() == "standing") {
         interaction = controller.engine().post(

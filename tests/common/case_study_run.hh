@@ -12,6 +12,10 @@
 #include <utility>
 #include <vector>
 
+namespace sot::graph {
+class Engine;
+}
+
 namespace sot::testing {
 
 struct CaseStudyPeriod {
@@ -43,11 +47,17 @@ struct CaseStudyOptions {
   // next period and its caches go cold meanwhile); 0: unpaced.
   double periodSeconds = 0;
   bool profile = false;  // engine.profile on from the start, its table kept in the run
+  // Called at the end of each period (after its sleep, if paced), with the controller's engine,
+  // between its ticks, and the robot time: for a benchmark that reads the graph's values there.
+  std::function<void(graph::Engine&, double)> afterPeriod;
 };
 
 CaseStudyRun runCaseStudy(const CaseStudyOptions& options);
 inline CaseStudyRun runCaseStudy(double seconds, std::function<void(simulator::Scene&)> adjust = {}) {
-  return runCaseStudy(CaseStudyOptions{seconds, 0.05, std::move(adjust)});
+  CaseStudyOptions options;
+  options.seconds = seconds;
+  options.adjust = std::move(adjust);
+  return runCaseStudy(options);
 }
 
 // The root-mean-square change of sensor `sensor`'s axis `axis` from one period to the next,

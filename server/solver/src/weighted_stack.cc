@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include <sot/solver/all_finite.hh>
 #include <sot/solver/rank_threshold.hh>
 #include <sot/solver/solver_input_error.hh>
 
@@ -13,10 +14,6 @@ namespace {
 using Reason = SolverInputError::Reason;
 
 std::string sizeText(Eigen::Index rows, Eigen::Index cols) { return std::to_string(rows) + "x" + std::to_string(cols); }
-
-// Eigen's allFinite, vectorised: x − x is 0 for a finite x and NaN otherwise, and a NaN stays in
-// the sum. Eigen's tests each entry in turn, a noticeable share of a weighted solve.
-bool allFinite(const Eigen::MatrixXd& matrix) { return (matrix.array() - matrix.array()).sum() == 0; }
 
 // A weight built by a model is symmetric up to rounding; anything more is a caller's bug.
 constexpr double kSymmetryTolerance = 1e-9;

@@ -3,12 +3,32 @@
 // process), input + control + output per 5 ms period, by phase: the walk (2-5 s: single and
 // double support) and the interaction (from the switch + 0.3 s), hot (periods back to back,
 // only the physics in between) and cold (each period lasting 5 ms of wall time, as on the robot,
-// the rest slept). Then the five costliest entities of a profiled hot run (engine.profile).
+// the rest slept). Beside them, the reference: the tick's main arithmetic called directly, with
+// no graph, on the values the graph holds after each period (two more runs, hot and cold). Then
+// the five costliest entities of a profiled hot run (engine.profile).
 //   bench_case_study_tick [SECONDS]     (default 12: the walk and 4 s of interaction)
+#include <sot/core/task/stack_of_tasks.hh>
+#include <sot/force/admittance.hh>
+#include <sot/force/task_force.hh>
+#include <sot/graph/engine.hh>
+#include <sot/graph/pool.hh>
+#include <sot/model/center_of_mass.hh>
+#include <sot/model/forward_kinematics.hh>
+#include <sot/model/frame_jacobian.hh>
+#include <sot/model/joint_space_inertia.hh>
+#include <sot/model/load_urdf.hh>
+#include <sot/model/model_path.hh>
+#include <sot/solver/hierarchical_solver.hh>
+#include <sot/solver/upper_cholesky.hh>
+#include <sot/solver/upper_profile.hh>
+
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "case_study_run.hh"
@@ -16,17 +36,95 @@
 namespace {
 
 using sot::testing::CaseStudyRun;
+namespace graph = sot::graph;
+namespace model = sot::model;
+namespace solver = sot::solver;
+
+// What the graph computes in a period, called directly on the inputs it used: dyn's kinematics
+// with the Jacobians of the feet and wrists and the CoM's, and when the stack is weighted (the
+// interaction), the inertia matrix, its factor and each TaskForce's J A⁻¹ Jᵀ and its check; then
+// the SOT's solve of the stack's levels as the tasks computed them. Left out: the features' and
+// tasks' own arithmetic (errors, gains, small), the device's integration, and pg's walk (its
+// generator and inverse kinematics).
+class Arithmetic {
+ public:
+  Arithmetic() : model_(model::loadUrdf(model::findModel("hrp2"))), kinematics_(model_), dynamics_(model_) {
+    const auto frameOfJoint = [&](int rank) {
+      return model_.frameIndex(model_.bodies[static_cast<std::size_t>(model_.bodyOfJoint(rank))].name);
+    };
+    frames_ = {frameOfJoint(6), frameOfJoint(12), model_.frameIndex("RARM_FORCE_SENSOR"),
+               model_.frameIndex("LARM_FORCE_SENSOR")};
+    jacobian_.setZero(6, model_.nv);
+  }
+
+  // The period's arithmetic, in microseconds of wall time.
+  double time(graph::Engine& engine) {
+    gather(engine);
+    const auto start = std::chrono::steady_clock::now();
+    model::forwardKinematics(model_, kinematics_, q_);
+    for (const int frame : frames_)
+      model::frameJacobian(model_, kinematics_, frame, model::ReferenceFrame::Local, jacobian_);
+    model::centerOfMass(model_, kinematics_);
+    model::centerOfMassJacobian(model_, kinematics_);
+    if (weighted_) {
+      cholesky_.compute(model::jointSpaceInertia(model_, dynamics_, q_), upper_);
+      for (const graph::Matrix* J : forceJacobians_) {
+        profile_.find(upper_);
+        overFactor_ = *J;
+        profile_.solveTransposedOnTheRight(upper_, overFactor_);
+        inverseLambda_.noalias() = overFactor_ * overFactor_.transpose();
+        ratios_ += sot::force::eigenvalueRatio(inverseLambda_);
+      }
+      solver_.solveFactored(levels_, damping_, upper_);
+    } else {
+      solver_.solve(levels_, damping_);
+    }
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  }
+
+ private:
+  void gather(graph::Engine& engine) {
+    graph::Pool& pool = engine.pool();
+    const graph::Time t = engine.time();
+    q_ = std::get<graph::Vector>(pool.signal("OpenHRP.state").read(t));
+    damping_ = std::get<double>(pool.signal("sot.damping").read(t));
+    weighted_ = std::get<graph::Matrix>(pool.signal("sot.weightCholesky").read(t)).size() > 0;
+    levels_.clear();
+    forceJacobians_.clear();
+    int rows = 0;
+    for (sot::core::Task* task : static_cast<sot::core::StackOfTasks&>(pool.get("sot")).tasks()) {
+      const graph::Matrix& J = task->jacobian.cached();
+      if (J.rows() == 0) continue;
+      levels_.push_back(solver::TaskLevel{J, task->task.cached()});
+      rows = std::max(rows, static_cast<int>(J.rows()));
+      if (dynamic_cast<sot::force::TaskForce*>(task)) forceJacobians_.push_back(&J);
+    }
+    solver_.reserve(model_.nv, rows, static_cast<int>(levels_.size()));
+  }
+
+  model::Model model_;
+  model::Data kinematics_, dynamics_;
+  std::array<int, 4> frames_{};
+  model::Matrix6X jacobian_;
+  graph::Vector q_;
+  double damping_ = 0;
+  bool weighted_ = false;
+  std::vector<solver::TaskLevel> levels_;
+  std::vector<const graph::Matrix*> forceJacobians_;
+  solver::HierarchicalSolver solver_;
+  solver::UpperCholesky cholesky_;
+  solver::UpperProfile profile_;
+  Eigen::MatrixXd upper_, overFactor_;
+  Eigen::Matrix<double, 6, 6> inverseLambda_;
+  double ratios_ = 0;  // read by nothing: what the checks compute
+};
 
 struct Percentiles {
   double p50 = 0, p99 = 0, max = 0;
   std::size_t periods = 0;
 };
 
-Percentiles phase(const CaseStudyRun& run, double from, double to) {
-  std::vector<double> us;
-  for (const auto& p : run.periods) {
-    if (p.time >= from && p.time < to) us.push_back(p.controllerMicroseconds);
-  }
+Percentiles percentiles(std::vector<double> us) {
   Percentiles result;
   if (us.empty()) return result;
   std::sort(us.begin(), us.end());
@@ -34,6 +132,38 @@ Percentiles phase(const CaseStudyRun& run, double from, double to) {
   result.p99 = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   result.max = us.back();
   result.periods = us.size();
+  return result;
+}
+
+Percentiles phase(const CaseStudyRun& run, double from, double to) {
+  std::vector<double> us;
+  for (const auto& p : run.periods) {
+    if (p.time >= from && p.time < to) us.push_back(p.controllerMicroseconds);
+  }
+  return percentiles(std::move(us));
+}
+
+// A run of the case study whose periods are followed by the arithmetic alone: (time, µs) pairs.
+struct ArithmeticRun {
+  CaseStudyRun run;
+  std::vector<std::pair<double, double>> times;
+  Percentiles phase(double from, double to) const {
+    std::vector<double> us;
+    for (const auto& [time, microseconds] : times) {
+      if (time >= from && time < to) us.push_back(microseconds);
+    }
+    return percentiles(std::move(us));
+  }
+};
+
+ArithmeticRun runWithArithmetic(sot::testing::CaseStudyOptions options) {
+  ArithmeticRun result;
+  Arithmetic arithmetic;
+  result.times.reserve(static_cast<std::size_t>(options.seconds / 0.005) + 1);
+  options.afterPeriod = [&](graph::Engine& engine, double time) {
+    result.times.emplace_back(time, arithmetic.time(engine));
+  };
+  result.run = sot::testing::runCaseStudy(options);
   return result;
 }
 
@@ -51,6 +181,8 @@ int main(int argc, char** argv) {
   const CaseStudyRun hotRun = sot::testing::runCaseStudy(hot);
   const CaseStudyRun coldRun = sot::testing::runCaseStudy(cold);
   const CaseStudyRun profiledRun = sot::testing::runCaseStudy(profiled);
+  const ArithmeticRun hotArithmetic = runWithArithmetic(hot);
+  const ArithmeticRun coldArithmetic = runWithArithmetic(cold);
   std::printf("the case study's control period, input + control + output, us (%.0f s of robot time)\n", seconds);
   std::printf("%-34s %9s %9s %9s %8s\n", "", "p50", "p99", "max", "periods");
   const auto row = [](const char* what, const Percentiles& p) {
@@ -61,6 +193,18 @@ int main(int argc, char** argv) {
   row("interaction, hot", phase(hotRun, hotRun.switchTime + 0.3, seconds));
   row("interaction, cold (5 ms periods)", phase(coldRun, coldRun.switchTime + 0.3, seconds));
   row("profiled run, whole (hot)", phase(profiledRun, 0, seconds));
+  std::printf("reference: the same periods' main arithmetic called directly, no graph (two more runs)\n");
+  row("walk 2-5 s, arithmetic, hot", hotArithmetic.phase(2, 5));
+  row("walk 2-5 s, arithmetic, cold", coldArithmetic.phase(2, 5));
+  const double hotSwitch = hotArithmetic.run.switchTime + 0.3, coldSwitch = coldArithmetic.run.switchTime + 0.3;
+  const Percentiles interactionHot = hotArithmetic.phase(hotSwitch, seconds);
+  row("interaction, arithmetic, hot", interactionHot);
+  row("interaction, arithmetic, cold", coldArithmetic.phase(coldSwitch, seconds));
+  std::printf(
+      "the walk's arithmetic leaves out pg's; the interaction's, what the features and tasks compute.\n"
+      "interaction, hot: the tick's p50 is %.2fx its arithmetic's (%.1f us of graph, entities' checks and copies)\n",
+      phase(hotRun, hotRun.switchTime + 0.3, seconds).p50 / interactionHot.p50,
+      phase(hotRun, hotRun.switchTime + 0.3, seconds).p50 - interactionHot.p50);
   std::printf("goal, quoted (issue 16, not measured): p99 <= 50 us in both phases, cold\n");
   std::printf("the five costliest entities of the profiled run (engine.profile, the last 1000 ticks):\n");
   std::istringstream table(profiledRun.profile);

@@ -2,6 +2,7 @@
 
 #include <sot/graph/engine.hh>
 #include <sot/graph/value_text.hh>
+#include <sot/solver/all_finite.hh>
 
 #include <cmath>
 #include <cstdio>
@@ -198,7 +199,7 @@ const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& 
                             std::to_string(J.cols()) + " (the Jacobian's width), got " + std::to_string(U.rows()) +
                             "x" + std::to_string(U.cols()));
   }
-  if (!U.allFinite() || !(U.diagonal().array() > 0).all()) {
+  if (!solver::allFinite(U) || !(U.diagonal().array() > 0).all()) {
     throw graph::GraphError(inertiaCholesky.path() + ": not a Cholesky factor (a diagonal entry is not positive)");
   }
   factorProfile_.find(U);

@@ -9,12 +9,14 @@
 #include <sot/core/feature/feature_posture.hh>
 #include <sot/core/feature/feature_visual_point.hh>
 #include <sot/core/feature/rotation_vector.hh>
+#include <sot/core/feature/row_selection.hh>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <random>
+#include <string>
 
 namespace sot::core::test {
 namespace {
@@ -284,6 +286,57 @@ TEST(FeatureJointLimits, OnlyJointsPastTheSafeBandAreActive) {
   EXPECT_NEAR(e[2], -0.15, 1e-15);
   expectJacobianMatchesFiniteDifferences(probe, q);
   EXPECT_THROW(limits.setMargin(0.5), graph::GraphError);
+}
+
+// The Jacobian is kept from one computation to the next, its diagonal rewritten: a joint that
+// leaves the band must lose its row's 1 as surely as one that enters gains it, at every size.
+TEST(FeatureJointLimits, JointsLeavingTheBandAreInactiveAgain) {
+  FeatureJointLimits limits("featureJl");
+  limits.setMargin(0.1);  // safe band [-0.8, 0.8]
+  FeatureProbe probe{limits, [&](const graph::Vector& x) { limits.joint.set(x); }};
+  for (const int n : {3, 5, 3}) {
+    limits.lowerJl.set(graph::Vector::Constant(n, -1));
+    limits.upperJl.set(graph::Vector::Constant(n, 1));
+    for (int active = 0; active < n; ++active) {
+      graph::Vector q = graph::Vector::Zero(n);
+      q[active] = 0.9;
+      graph::Matrix expected = graph::Matrix::Zero(n, n);
+      expected(active, active) = 1;
+      EXPECT_EQ(probe.jacobian(q), expected) << "size " << n << ", joint " << active << " past its band";
+      expectJacobianMatchesFiniteDifferences(probe, q);
+    }
+  }
+}
+
+TEST(FeaturePosture, JacobianFollowsTheStatesSize) {
+  FeaturePosture posture("featurePosture");
+  FeatureProbe probe{posture, [&](const graph::Vector& x) {
+                       posture.state.set(x);
+                       posture.posture.set(graph::Vector::Zero(x.size()));
+                     }};
+  for (const int n : {36, 10, 36}) {
+    EXPECT_EQ(probe.jacobian(graph::Vector::Constant(n, 0.2)), graph::Matrix::Identity(n, n)) << "size " << n;
+  }
+}
+
+// The selected rows by runs, against their definition one row at a time.
+TEST(SelectRows, KeepsTheSelectedRowsInOrder) {
+  std::mt19937 generator(17);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = std::uniform_int_distribution<int>(0, 40)(generator);
+    std::string bits;
+    for (int i = 0; i < std::uniform_int_distribution<int>(0, rows)(generator); ++i)
+      bits += std::bernoulli_distribution(0.6)(generator) ? '1' : '0';
+    const graph::Flags selection = graph::Flags::fromBits(bits);
+    const graph::Matrix full = graph::Matrix::Random(rows, 7);
+    graph::Matrix expected(selection.selectedAmong(rows), 7);
+    for (int i = 0, row = 0; i < rows; ++i) {
+      if (selection[i]) expected.row(row++) = full.row(i);
+    }
+    graph::Matrix selected = graph::Matrix::Constant(3, 3, 9);  // a buffer of another size, reused
+    selectRows(full, selection, selected);
+    EXPECT_EQ(selected, expected) << "flags " << bits << " over " << rows << " rows";
+  }
 }
 
 }  // namespace

@@ -63,9 +63,11 @@ void FeatureJointLimits::computeJacobian(graph::Matrix& fullJacobian, graph::Tim
   const graph::Vector& q = joint(t);
   const graph::Vector& upper = upperJl(t);
   const graph::Vector& lower = lowerJl(t);
-  fullJacobian.setZero(q.size(), q.size());
+  // Zero off the diagonal from one tick to the next in the feature's own buffer: only the
+  // diagonal changes.
+  if (fullJacobian.rows() != q.size() || fullJacobian.cols() != q.size()) fullJacobian.setZero(q.size(), q.size());
   for (Eigen::Index i = 0; i < q.size(); ++i) {
-    if (pastSafeBand(q[i], lower[i], upper[i], margin_) != 0) fullJacobian(i, i) = 1;
+    fullJacobian(i, i) = pastSafeBand(q[i], lower[i], upper[i], margin_) != 0 ? 1 : 0;
   }
 }
 

@@ -23,7 +23,8 @@ void FeaturePosture::computeError(graph::Vector& fullError, graph::Time t) {
 
 void FeaturePosture::computeJacobian(graph::Matrix& fullJacobian, graph::Time t) {
   const auto n = state(t).size();
-  fullJacobian.setIdentity(n, n);
+  // The identity stays in the feature's own buffer from one tick to the next.
+  if (fullJacobian.rows() != n || fullJacobian.cols() != n) fullJacobian.setIdentity(n, n);
 }
 
 }  // namespace sot::core

@@ -14,9 +14,19 @@ void selectRows(const graph::Vector& full, const graph::Flags& selection, graph:
 void selectRows(const graph::Matrix& full, const graph::Flags& selection, graph::Matrix& out) {
   const int n = static_cast<int>(full.rows());
   out.resize(selection.selectedAmong(n), full.cols());
+  // By runs of selected rows: a block copy goes down each column, where a row copy would stride
+  // across the columns of both matrices.
   int row = 0;
-  for (int i = 0; i < n; ++i) {
-    if (selection[i]) out.row(row++) = full.row(i);
+  for (int i = 0; i < n;) {
+    if (!selection[i]) {
+      ++i;
+      continue;
+    }
+    int end = i + 1;
+    while (end < n && selection[end]) ++end;
+    out.middleRows(row, end - i) = full.middleRows(i, end - i);
+    row += end - i;
+    i = end;
   }
 }
 
