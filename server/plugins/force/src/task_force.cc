@@ -205,7 +205,8 @@ const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& 
   factorProfile_.find(U);
   jacobianOverFactor_ = J;
   factorProfile_.solveTransposedOnTheRight(U, jacobianOverFactor_);
-  inverseLambda_.noalias() = jacobianOverFactor_ * jacobianOverFactor_.transpose();
+  // 36 dot products into a 6 × 6: a coefficient-wise product, not the blocked one of large matrices.
+  inverseLambda_.noalias() = jacobianOverFactor_.lazyProduct(jacobianOverFactor_.transpose());
   return checkedInverseLambda();
 }
 
