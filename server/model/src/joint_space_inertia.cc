@@ -6,6 +6,10 @@ namespace sot::model {
 
 const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const ConstVectorRef& q) {
   detail::bodyKinematics(model, data, q);
+  return jointSpaceInertiaAfterKinematics(model, data);
+}
+
+const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data& data) {
   detail::updateBodyInertiasAndMotions(model, data);
   const std::size_t bodyCount = model.bodies.size();
   // World-frame composite inertias add up without any change of frame.

@@ -48,7 +48,7 @@ namespace solver = sot::solver;
 // generator and inverse kinematics).
 class Arithmetic {
  public:
-  Arithmetic() : model_(model::loadUrdf(model::findModel("hrp2"))), kinematics_(model_), dynamics_(model_) {
+  Arithmetic() : model_(model::loadUrdf(model::findModel("hrp2"))), kinematics_(model_) {
     const auto frameOfJoint = [&](int rank) {
       return model_.frameIndex(model_.bodies[static_cast<std::size_t>(model_.bodyOfJoint(rank))].name);
     };
@@ -67,7 +67,7 @@ class Arithmetic {
     model::centerOfMass(model_, kinematics_);
     model::centerOfMassJacobian(model_, kinematics_);
     if (weighted_) {
-      cholesky_.compute(model::jointSpaceInertia(model_, dynamics_, q_), upper_);
+      cholesky_.compute(model::jointSpaceInertiaAfterKinematics(model_, kinematics_), upper_);
       for (const graph::Matrix* J : forceJacobians_) {
         profile_.find(upper_);
         overFactor_ = *J;
@@ -103,7 +103,7 @@ class Arithmetic {
   }
 
   model::Model model_;
-  model::Data kinematics_, dynamics_;
+  model::Data kinematics_;
   std::array<int, 4> frames_{};
   model::Matrix6X jacobian_;
   graph::Vector q_;

@@ -63,6 +63,22 @@ TEST(JointSpaceInertia, GivesTheKineticEnergy) {
   }
 }
 
+// After forwardKinematics at q, the inertia needs no pass of its own: the same matrix to the
+// last bit, and the frames forwardKinematics placed are left as they were (Dynamic's op points
+// read them after the inertia).
+TEST(JointSpaceInertia, AfterKinematicsIsTheSameAtTheSamePlacements) {
+  const Model& model = hrp2();
+  Data own(model), shared(model);
+  for (unsigned seed : {10u, 11u, 12u}) {
+    const Eigen::VectorXd q = randomConfiguration(seed);
+    const Eigen::MatrixXd expected = jointSpaceInertia(model, own, q);
+    forwardKinematics(model, shared, q);
+    const std::vector<Eigen::Isometry3d> frames = shared.framePlacements;
+    EXPECT_EQ(jointSpaceInertiaAfterKinematics(model, shared), expected);
+    for (std::size_t f = 0; f < frames.size(); ++f) EXPECT_EQ(shared.framePlacements[f].matrix(), frames[f].matrix());
+  }
+}
+
 TEST(InverseDynamics, IsInertiaTimesAccelerationPlusBias) {
   const Model& model = hrp2();
   Data data(model);

@@ -20,8 +20,9 @@
 
 namespace sot::dynamic {
 
-// The model and its two workspaces: one for the shared forward kinematics and what reads it,
-// one for the dynamic algorithms, which run their own kinematic pass.
+// The model and its two workspaces: one for the shared forward kinematics and what reads it
+// (the op points, the CoM, the inertia), one for the algorithms that run their own kinematic
+// pass (the ZMP and gravity, by the Newton-Euler passes).
 struct Dynamic::Robot {
   explicit Robot(model::Model loaded) : model(std::move(loaded)), kinematics(model), dynamics(model) {}
   model::Model model;
@@ -84,10 +85,11 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
       .dependsOn(position, velocity, acceleration);
   inertia
       .computeWith([this](graph::Matrix& A, graph::Time t) {
-        A = model::jointSpaceInertia(robot_->model, robot_->dynamics, state(position, t));
+        kinematics(t);  // the placements at this tick's position, shared with the op points
+        A = model::jointSpaceInertiaAfterKinematics(robot_->model, robot_->kinematics);
         ++computations_.inertia;
       })
-      .dependsOn(position);
+      .dependsOn(kinematics);
   inertiaCholesky
       .computeWith([this](graph::Matrix& U, graph::Time t) {
         if (!inertiaFactor_.compute(inertia(t), U)) {

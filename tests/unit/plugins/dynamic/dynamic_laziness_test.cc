@@ -25,12 +25,21 @@ TEST_F(DynamicTest, ReadingComComputesNeitherInertiaNorGravityNorZmp) {
   EXPECT_EQ(output<graph::Vector>("zmp").lastComputed(), kNever);
 }
 
-TEST_F(DynamicTest, ReadingInertiaDoesNotRunTheSharedKinematics) {
+// The inertia is computed at the placements of the shared kinematics: with the op points and the
+// CoM read in the same tick, one kinematic pass serves them all.
+TEST_F(DynamicTest, TheInertiaSharesTheKinematicsOfTheOpPoints) {
+  command("createOpPoint", {"rleg", "6"});
   input("position").set(halfSitting());
-  output<graph::Matrix>("inertia")(1);
-  EXPECT_EQ(computations("inertia"), 1);
-  EXPECT_EQ(computations("kinematics"), 0);
-  EXPECT_EQ(computations("com"), 0);
+  for (graph::Time t = 1; t <= 3; ++t) {
+    output<graph::Matrix>("inertia")(t);
+    output<graph::Homogeneous>("rleg")(t);
+    output<graph::Matrix>("Jrleg")(t);
+    output<graph::Vector>("com")(t);
+    EXPECT_EQ(computations("kinematics"), t);
+    EXPECT_EQ(computations("inertia"), t);
+  }
+  EXPECT_EQ(computations("gravity"), 0);
+  EXPECT_EQ(computations("zmp"), 0);
 }
 
 TEST_F(DynamicTest, ForwardKinematicsRunsOncePerTickForEveryKinematicOutput) {

@@ -11,4 +11,9 @@ namespace sot::model {
 // The reference is to that buffer: the next call overwrites it (copy to keep a result).
 const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const ConstVectorRef& q);
 
+// The same at the placements that forwardKinematics(model, data, q) left in `data`, with no
+// kinematic pass of its own: for a caller that has just run it at that q (Dynamic's kinematics,
+// shared by the op points, the CoM and the inertia). The frames it leaves as they were.
+const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data& data);
+
 }  // namespace sot::model
