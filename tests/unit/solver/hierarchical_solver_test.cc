@@ -125,6 +125,29 @@ TEST(HierarchicalSolver, TallLevelsAgreeWithReferenceWhateverTheirRank) {
   }
 }
 
+// A tall last level (the posture task's place): full column rank over the free columns, it takes
+// the shortcut; rank-deficient there, the general reduction. Both against the reference, after a
+// level that leaves it few or many free columns.
+TEST(HierarchicalSolver, ATallLastLevelAgreesWithReferenceWhateverItsRank) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(seed + 700);
+    const int n = 10;
+    for (const int aboveRank : {1, 4, 8}) {
+      for (const int tallRank : {2, 6, 9}) {
+        SampleStack stack;
+        stack.add(test::matrixOfRank(aboveRank, n, aboveRank, rng), test::gaussianVector(aboveRank, rng));
+        stack.add(test::matrixOfRank(9, n, tallRank, rng), test::gaussianVector(9, rng));
+        for (const Variant& variant : kVariants) {
+          SCOPED_TRACE(::testing::Message() << "seed " << seed << " above " << aboveRank << " tall rank " << tallRank
+                                            << " damping " << variant.damping);
+          const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
+          expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+        }
+      }
+    }
+  }
+}
+
 // A joint-limit level: as many rows as the robot has joints, zero but for the joints near their
 // limits. With fewer nonzero rows than free columns the tall shortcut is not even tried; with as
 // many or more, it is. Either way the same velocity and ranks as the reference, first level or
