@@ -92,7 +92,7 @@ class Arithmetic {
     levels_.clear();
     forceJacobians_.clear();
     int rows = 0;
-    for (sot::core::Task* task : static_cast<sot::core::StackOfTasks&>(pool.get("sot")).tasks()) {
+    for (sot::core::Task* task : dynamic_cast<sot::core::StackOfTasks&>(pool.get("sot")).tasks()) {
       const graph::Matrix& J = task->jacobian.cached();
       if (J.rows() == 0) continue;
       levels_.push_back(solver::TaskLevel{J, task->task.cached()});
