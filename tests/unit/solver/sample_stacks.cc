@@ -81,6 +81,18 @@ bool isAncestor(int ancestor, int dof) {
 
 }  // namespace
 
+Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
+  std::vector<int> parent(size, -1);
+  for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
+  for (int j = 0; j < size; ++j) {
+    factor(j, j) = 1 + std::abs(normal(rng));
+    for (int ancestor = parent[j]; ancestor >= 0; ancestor = parent[ancestor]) factor(ancestor, j) = normal(rng);
+  }
+  return factor * factor.transpose();
+}
+
 Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) {
   // U Uᵀ with U upper triangular and U(i, j) != 0 only for i an ancestor of j: then A(i, j) != 0
   // only for i and j on one branch, and U is A's upper factor.

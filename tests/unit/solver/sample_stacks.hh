@@ -41,6 +41,10 @@ Eigen::MatrixXd hrp2ComJacobian(std::mt19937& rng);
 /// zero where two joints are on different branches of the kinematic tree, so that its upper
 /// Cholesky factor (U Uᵀ = A, upper_cholesky.hh) has those zeros too, as dyn.inertiaCholesky's.
 Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng);
+/// A U Uᵀ whose U has a zero wherever i is not an ancestor of j in a random tree over `size`
+/// joints (parent(j) < j, children in no particular order: a row's descendants need not be
+/// contiguous, so its envelope holds zeros of the tree).
+Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng);
 
 /// Case study: both feet (6 rows each), CoM (3), right wrist (6), posture (36).
 SampleStack hrp2InteractionStack(std::mt19937& rng);

@@ -27,21 +27,6 @@ Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A) {
   return upper;
 }
 
-// A U Uᵀ with U zero wherever i is not an ancestor of j in a random tree (parent(j) < j, children
-// in no particular order: a row's descendants need not be contiguous, so its envelope holds
-// zeros of the tree).
-Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
-  std::vector<int> parent(size, -1);
-  for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
-  for (int j = 0; j < size; ++j) {
-    factor(j, j) = 1 + std::abs(normal(rng));
-    for (int ancestor = parent[j]; ancestor >= 0; ancestor = parent[ancestor]) factor(ancestor, j) = normal(rng);
-  }
-  return factor * factor.transpose();
-}
-
 // The same U as the dense factor, U Uᵀ = A, zeros below the diagonal; A's lower triangle unread.
 void expectFactorOf(const Eigen::MatrixXd& A) {
   Eigen::MatrixXd onlyUpper = A;
@@ -63,7 +48,7 @@ TEST(UpperCholesky, IsTheDenseFactorOnHrp2sInertia) {
 TEST(UpperCholesky, IsTheDenseFactorOnRandomTrees) {
   for (unsigned seed = 0; seed < 100; ++seed) {
     std::mt19937 rng(seed);
-    expectFactorOf(randomTreeInertia(std::uniform_int_distribution<int>(1, 40)(rng), rng));
+    expectFactorOf(test::randomTreeInertia(std::uniform_int_distribution<int>(1, 40)(rng), rng));
   }
 }
 
@@ -78,7 +63,7 @@ TEST(UpperCholesky, TakesMatricesOfAnySizeInTurn) {
   UpperCholesky cholesky;
   Eigen::MatrixXd upper;
   for (const int size : {36, 5, 36, 40}) {
-    const Eigen::MatrixXd A = randomTreeInertia(size, rng);
+    const Eigen::MatrixXd A = test::randomTreeInertia(size, rng);
     ASSERT_TRUE(cholesky.compute(A, upper));
     EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-9);
   }

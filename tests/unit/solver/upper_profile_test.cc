@@ -23,20 +23,6 @@ Eigen::MatrixXd upperFactor(const Eigen::MatrixXd& A) {
   return upper;
 }
 
-// A U Uᵀ whose U has a zero wherever i is not an ancestor of j in a random tree over the joints
-// (parent(j) < j, children in no particular order, so a row's descendants need not be contiguous).
-Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
-  std::vector<int> parent(size, -1);
-  for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
-  for (int j = 0; j < size; ++j) {
-    factor(j, j) = 1 + std::abs(normal(rng));
-    for (int ancestor = parent[j]; ancestor >= 0; ancestor = parent[ancestor]) factor(ancestor, j) = normal(rng);
-  }
-  return factor * factor.transpose();
-}
-
 // The profile's solves against Eigen's dense triangular ones, on `rows` (with its zeros) and on
 // a dense right-hand side; garbage below the diagonal must not be read.
 void expectSameAsDense(Eigen::MatrixXd upper, const Eigen::MatrixXd& rows, std::mt19937& rng) {
@@ -124,7 +110,7 @@ TEST(UpperProfile, IsExactOnRandomTrees) {
     const int rows = std::uniform_int_distribution<int>(1, 30)(rng);
     Eigen::MatrixXd b = test::gaussianMatrix(rows, size, rng);
     b.rightCols(size / 2).topRows(rows / 2).setZero();  // trailing zeros in some rows only
-    expectSameAsDense(upperFactor(randomTreeInertia(size, rng)), b, rng);
+    expectSameAsDense(upperFactor(test::randomTreeInertia(size, rng)), b, rng);
   }
 }
 
