@@ -170,8 +170,8 @@ TEST(HierarchicalSolver, TallLevelsOfMostlyZeroRowsAgreeWithReference) {
         stack.add(limits, limitRates);
         stack.add(test::matrixOfRank(n, n, n, rng), test::gaussianVector(n, rng));
         for (const Variant& variant : kVariants) {
-          SCOPED_TRACE(::testing::Message() << "seed " << seed << " nonzero rows " << nonzeroRows << " first "
-                                            << first << " damping " << variant.damping);
+          SCOPED_TRACE(::testing::Message() << "seed " << seed << " nonzero rows " << nonzeroRows << " first " << first
+                                            << " damping " << variant.damping);
           const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
           expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
         }
