@@ -7,20 +7,15 @@ namespace sot::solver {
 
 bool UpperCholesky::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper) {
   const auto n = static_cast<int>(A.rows());
-  if (lastColumns_.size() != n) lastColumns_.resize(n);
-  for (int row = 0; row < n; ++row) {
-    int last = n - 1;
-    while (last > row && A(row, last) == 0) --last;
-    lastColumns_[row] = last;
-  }
+  envelope_.find(A);
   transposed_.setZero(n, n);
   // Row by row from the last: U(r, c) = (A(r, c) − Σ_{k > c} U(r, k) U(c, k)) / U(c, c), from the
   // row's last column back to its diagonal, rows below r already known.
   for (int row = n - 1; row >= 0; --row) {
-    const int last = lastColumns_[row];
+    const int last = envelope_.lastColumn(row);
     auto rowOfU = transposed_.col(row);
     for (int column = last; column > row; --column) {
-      const int overlap = std::min(last, lastColumns_[column]) - column;
+      const int overlap = std::min(last, envelope_.lastColumn(column)) - column;
       double value = A(row, column);
       if (overlap > 0)
         value -= rowOfU.segment(column + 1, overlap).dot(transposed_.col(column).segment(column + 1, overlap));

@@ -190,21 +190,29 @@ int main(int argc, char** argv) {
   };
   row("walk 2-5 s, hot", phase(hotRun, 2, 5));
   row("walk 2-5 s, cold (5 ms periods)", phase(coldRun, 2, 5));
-  row("interaction, hot", phase(hotRun, hotRun.switchTime + 0.3, seconds));
-  row("interaction, cold (5 ms periods)", phase(coldRun, coldRun.switchTime + 0.3, seconds));
+  // The interaction from 0.3 s after the switch, the stack settled on its new tasks; none in a run
+  // too short to reach it.
+  const auto interactionOf = [&](const CaseStudyRun& run) {
+    return run.switchTime < 0 ? seconds : run.switchTime + 0.3;
+  };
+  const Percentiles interactionTickHot = phase(hotRun, interactionOf(hotRun), seconds);
+  row("interaction, hot", interactionTickHot);
+  row("interaction, cold (5 ms periods)", phase(coldRun, interactionOf(coldRun), seconds));
   row("profiled run, whole (hot)", phase(profiledRun, 0, seconds));
   std::printf("reference: the same periods' main arithmetic called directly, no graph (two more runs)\n");
   row("walk 2-5 s, arithmetic, hot", hotArithmetic.phase(2, 5));
   row("walk 2-5 s, arithmetic, cold", coldArithmetic.phase(2, 5));
-  const double hotSwitch = hotArithmetic.run.switchTime + 0.3, coldSwitch = coldArithmetic.run.switchTime + 0.3;
-  const Percentiles interactionHot = hotArithmetic.phase(hotSwitch, seconds);
+  const Percentiles interactionHot = hotArithmetic.phase(interactionOf(hotArithmetic.run), seconds);
   row("interaction, arithmetic, hot", interactionHot);
-  row("interaction, arithmetic, cold", coldArithmetic.phase(coldSwitch, seconds));
-  std::printf(
-      "the walk's arithmetic leaves out pg's; the interaction's, what the features and tasks compute.\n"
-      "interaction, hot: the tick's p50 is %.2fx its arithmetic's (%.1f us of graph, entities' checks and copies)\n",
-      phase(hotRun, hotRun.switchTime + 0.3, seconds).p50 / interactionHot.p50,
-      phase(hotRun, hotRun.switchTime + 0.3, seconds).p50 - interactionHot.p50);
+  row("interaction, arithmetic, cold", coldArithmetic.phase(interactionOf(coldArithmetic.run), seconds));
+  std::printf("the walk's arithmetic leaves out pg's; the interaction's, what the features and tasks compute.\n");
+  if (interactionTickHot.periods > 0 && interactionHot.periods > 0) {
+    std::printf(
+        "interaction, hot: the tick's p50 is %.2fx its arithmetic's (%.1f us of graph, entities' checks and copies)\n",
+        interactionTickHot.p50 / interactionHot.p50, interactionTickHot.p50 - interactionHot.p50);
+  } else {
+    std::printf("no interaction in %.0f s: the walk ends near 8 s (try 12)\n", seconds);
+  }
   std::printf("goal, quoted (issue 16, not measured): p99 <= 50 us in both phases, cold\n");
   std::printf("the five costliest entities of the profiled run (engine.profile, the last 1000 ticks):\n");
   std::istringstream table(profiledRun.profile);

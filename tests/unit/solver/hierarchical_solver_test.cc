@@ -50,6 +50,15 @@ void expectSameAsReference(const SampleStack& stack, const Variant& variant, con
       << "factored " << viaFactor.transpose() << "\nreference " << expected.transpose();
 }
 
+// expectSameAsReference for each variant, the weighted ones by a weight drawn for each.
+void expectSameAsReferenceInEveryVariant(const SampleStack& stack, std::mt19937& rng) {
+  for (const Variant& variant : kVariants) {
+    SCOPED_TRACE(::testing::Message() << "damping " << variant.damping << " weighted " << variant.weighted);
+    const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(stack.dofCount, rng);
+    expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
+  }
+}
+
 TEST(HierarchicalSolver, AgreesWithReferenceOnRandomStacks) {
   int rankDeficientLevels = 0;
   for (unsigned seed = 0; seed < 200; ++seed) {
@@ -110,12 +119,8 @@ TEST(HierarchicalSolver, TallLevelsAgreeWithReferenceWhateverTheirRank) {
       stack.add(test::matrixOfRank(4, n, 4, rng), test::gaussianVector(4, rng));
       stack.add(test::matrixOfRank(8, n, tallRank, rng), test::gaussianVector(8, rng));
       stack.add(test::matrixOfRank(3, n, 3, rng), test::gaussianVector(3, rng));
-      for (const Variant& variant : kVariants) {
-        SCOPED_TRACE(::testing::Message()
-                     << "seed " << seed << " tall rank " << tallRank << " damping " << variant.damping);
-        const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
-        expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
-      }
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " tall rank " << tallRank);
+      expectSameAsReferenceInEveryVariant(stack, rng);
       HierarchicalSolver solver;
       solver.reserve(n, 8, 3);
       solver.solve(stack.levels(), 0.0);
@@ -137,12 +142,8 @@ TEST(HierarchicalSolver, ATallLastLevelAgreesWithReferenceWhateverItsRank) {
         SampleStack stack;
         stack.add(test::matrixOfRank(aboveRank, n, aboveRank, rng), test::gaussianVector(aboveRank, rng));
         stack.add(test::matrixOfRank(9, n, tallRank, rng), test::gaussianVector(9, rng));
-        for (const Variant& variant : kVariants) {
-          SCOPED_TRACE(::testing::Message() << "seed " << seed << " above " << aboveRank << " tall rank " << tallRank
-                                            << " damping " << variant.damping);
-          const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
-          expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
-        }
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " above " << aboveRank << " tall rank " << tallRank);
+        expectSameAsReferenceInEveryVariant(stack, rng);
       }
     }
   }
@@ -169,12 +170,8 @@ TEST(HierarchicalSolver, TallLevelsOfMostlyZeroRowsAgreeWithReference) {
         if (!first) stack.add(test::matrixOfRank(4, n, 4, rng), test::gaussianVector(4, rng));
         stack.add(limits, limitRates);
         stack.add(test::matrixOfRank(n, n, n, rng), test::gaussianVector(n, rng));
-        for (const Variant& variant : kVariants) {
-          SCOPED_TRACE(::testing::Message() << "seed " << seed << " nonzero rows " << nonzeroRows << " first " << first
-                                            << " damping " << variant.damping);
-          const Eigen::MatrixXd weight = test::symmetricPositiveDefinite(n, rng);
-          expectSameAsReference(stack, variant, variant.weighted ? &weight : nullptr);
-        }
+        SCOPED_TRACE(::testing::Message() << "seed " << seed << " nonzero rows " << nonzeroRows << " first " << first);
+        expectSameAsReferenceInEveryVariant(stack, rng);
       }
     }
   }

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <sot/solver/upper_profile.hh>
+
 namespace sot::solver {
 
 class UpperCholesky {
@@ -23,7 +25,7 @@ class UpperCholesky {
  private:
   // Uᵀ, so that the dot products run down contiguous columns: column r holds U's row r.
   Eigen::MatrixXd transposed_;
-  Eigen::VectorXi lastColumns_;  // of A's rows: the envelope
+  UpperProfile envelope_;  // of A's upper triangle: each row's last nonzero
 };
 
 }  // namespace sot::solver
