@@ -7,7 +7,6 @@ namespace sot::openhrp {
 
 LegOdometry::LegOdometry(model::Model model, const std::string& rightFoot, const std::string& leftFoot)
     : model_(std::move(model)),
-      data_(model_),
       frames_{model_.frameIndex(rightFoot), model_.frameIndex(leftFoot)},
       q_(graph::Vector::Zero(model_.nq)) {
   anchors_.fill(Eigen::Vector3d::Zero());
@@ -18,8 +17,8 @@ void LegOdometry::footOffsets(const Eigen::Vector3d& attitude, const graph::Vect
   q_.head<3>().setZero();
   q_.segment<3>(3) = attitude;
   q_.tail(model_.nq - 6) = encoders;
-  model::forwardKinematics(model_, data_, q_);
-  for (int f = 0; f < 2; ++f) offsets_[f] = data_.framePlacements[frames_[f]].translation();
+  // Each foot down its own chain: the legs' joints, not the whole tree's.
+  for (int f = 0; f < 2; ++f) offsets_[f] = model::framePlacement(model_, q_, frames_[f]).translation();
 }
 
 void LegOdometry::reset(const graph::Vector& q) {

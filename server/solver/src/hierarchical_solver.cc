@@ -3,6 +3,7 @@
 #include <Eigen/Householder>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "damped_least_squares.hh"
 #include "damped_triangle.hh"
@@ -44,6 +45,7 @@ struct HierarchicalSolver::Workspace {
   int reduceLevel(int level, int firstFreeColumn);
   void applyToRowsBelow(int level, int firstFreeColumn, int rank);
   bool mayHaveFullColumnRank(int level, int firstFreeColumn);
+  void computeRowNorms(int level, int firstFreeColumn);
 };
 
 void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int levels) {
@@ -74,7 +76,8 @@ void HierarchicalSolver::Workspace::ensureCapacity(std::span<const TaskLevel> le
 // Row-pivoted Householder reduction of J̃_i Z_{i-1} (the columns from `firstFreeColumn` on):
 // each pivot row is rotated onto one new column, the reflector is applied to the level's
 // remaining rows, and the reduction stops at the first pivot whose norm is at or under τ_i.
-// Returns the rank; the level's rows then hold L (m × rank) in those new columns.
+// Starts from the row norms of computeRowNorms. Returns the rank; the level's rows then hold
+// L (m × rank) in those new columns.
 // A reflector only spans its row up to the last nonzero entry, which keeps the sparsity of
 // real Jacobians (a foot does not move the arms) out of the arithmetic.
 int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
@@ -84,10 +87,7 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
   const int first = stack.rowOffset(level);
   const int rows = stack.rowCount(level);
   const double threshold = stack.rankThreshold(level);
-  for (int r = 0; r < rows; ++r) {
-    rowNorms[r] = jacobians.row(first + r).tail(n - firstFreeColumn).squaredNorm();
-    referenceRowNorms[r] = rowNorms[r];
-  }
+  referenceRowNorms.head(rows) = rowNorms.head(rows);
   int rank = 0;
   while (rank < rows && firstFreeColumn + rank < n) {
     const int column = firstFreeColumn + rank;
@@ -132,17 +132,41 @@ int HierarchicalSolver::Workspace::reduceLevel(int level, int firstFreeColumn) {
 
 // A level with fewer nonzero rows than free columns cannot have full column rank: the tall solve
 // would find that out only after factoring part of it. A joint-limit level is such a level: its
-// rows are exactly zero for every joint far from its limits.
+// rows are exactly zero for every joint far from its limits. Reads the row norms of
+// computeRowNorms (a row whose squared norm underflows to zero counts as zero: it is under any
+// rank threshold).
 bool HierarchicalSolver::Workspace::mayHaveFullColumnRank(int level, int firstFreeColumn) {
-  const Eigen::MatrixXd& jacobians = stack.jacobians();
-  const int first = stack.rowOffset(level);
   const int rows = stack.rowCount(level);
-  const int freeColumns = stack.dofCount() - firstFreeColumn;
-  int nonzeroRows = 0;
-  for (int r = 0; r < rows && nonzeroRows < freeColumns; ++r) {
-    if (!jacobians.row(first + r).tail(freeColumns).isZero(0)) ++nonzeroRows;
-  }
-  return nonzeroRows >= freeColumns;
+  return (rowNorms.head(rows).array() > 0).count() >= stack.dofCount() - firstFreeColumn;
+}
+
+namespace {
+
+// norms[first, first + Height) ← the squared norms of those rows of the block, summed down its
+// contiguous columns in registers (a row is strided across a column-major matrix).
+template <int Height>
+void squaredRowNorms(const Eigen::Block<const Eigen::MatrixXd>& block, Eigen::Index first, double* norms) {
+  using Column = Eigen::Matrix<double, Height, 1>;
+  Column sum = Column::Zero();
+  for (Eigen::Index c = 0; c < block.cols(); ++c)
+    sum += Eigen::Map<const Column>(block.data() + first + c * block.outerStride()).cwiseAbs2();
+  Eigen::Map<Column>(norms + first) = sum;
+}
+
+}  // namespace
+
+// rowNorms ← the squared norms of the level's rows over the free columns.
+void HierarchicalSolver::Workspace::computeRowNorms(int level, int firstFreeColumn) {
+  const int rows = stack.rowCount(level);
+  const Eigen::Block<const Eigen::MatrixXd> block =
+      std::as_const(stack.jacobians())
+          .block(stack.rowOffset(level), firstFreeColumn, rows, stack.dofCount() - firstFreeColumn);
+  double* norms = rowNorms.data();
+  Eigen::Index first = 0;
+  for (; first + 8 <= rows; first += 8) squaredRowNorms<8>(block, first, norms);
+  if (first + 4 <= rows) squaredRowNorms<4>(block, first, norms), first += 4;
+  if (first + 2 <= rows) squaredRowNorms<2>(block, first, norms), first += 2;
+  if (first < rows) squaredRowNorms<1>(block, first, norms);
 }
 
 void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
@@ -201,6 +225,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
       residual = rates.segment(first, rows);
       residual.noalias() -= jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
     };
+    ws.computeRowNorms(level, usedColumns);
     if (usedColumns < n && rows >= n - usedColumns && ws.mayHaveFullColumnRank(level, usedColumns)) {
       computeResidual();
       if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns), residual,

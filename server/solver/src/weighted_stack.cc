@@ -5,6 +5,7 @@
 #include <string>
 
 #include <sot/solver/all_finite.hh>
+#include <sot/solver/copy_rows.hh>
 #include <sot/solver/rank_threshold.hh>
 #include <sot/solver/solver_input_error.hh>
 
@@ -109,7 +110,7 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     const TaskLevel& level = levels[i];
     const auto rows = static_cast<int>(level.jacobian.rows());
     offsets_[i + 1] = offsets_[i] + rows;
-    jacobians_.middleRows(offsets_[i], rows) = level.jacobian;
+    copyRows(level.jacobian, 0, jacobians_, offsets_[i], rows);
     rates_.segment(offsets_[i], rows) = level.desiredRate;
   }
   if (factor_) {

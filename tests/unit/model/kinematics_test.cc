@@ -73,6 +73,29 @@ TEST(ForwardKinematics, WrongSizeIsAnError) {
   EXPECT_THROW(forwardKinematics(model, data, Eigen::VectorXd::Zero(30)), ModelError);
 }
 
+// One frame's chain alone gives the whole tree's placement of that frame.
+TEST(FramePlacement, IsForwardKinematicsPlacementForEveryFrame) {
+  const Model& model = hrp2();
+  Data data(model);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Eigen::VectorXd q = test::randomConfiguration(seed);
+    forwardKinematics(model, data, q);
+    for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
+      const Eigen::Matrix4d whole = data.framePlacements[static_cast<std::size_t>(f)].matrix();
+      EXPECT_LT((framePlacement(model, q, f).matrix() - whole).cwiseAbs().maxCoeff(), 1e-14)
+          << model.frames[static_cast<std::size_t>(f)].name << ", state " << seed;
+    }
+  }
+}
+
+TEST(FramePlacement, BadFrameOrStateIsAnError) {
+  const Model& model = hrp2();
+  const Eigen::VectorXd q = halfSitting();
+  EXPECT_THROW(framePlacement(model, q, -1), ModelError);
+  EXPECT_THROW(framePlacement(model, q, static_cast<int>(model.frames.size())), ModelError);
+  EXPECT_THROW(framePlacement(model, Eigen::VectorXd::Zero(30), 0), ModelError);
+}
+
 class FrameJacobian : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(FrameJacobian, MatchesFiniteDifferencesForEveryFrame) {

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <sot/graph/types.hh>
-#include <sot/model/data.hh>
 #include <sot/model/model.hh>
 
 #include <array>
@@ -38,7 +37,6 @@ class LegOdometry {
   void footOffsets(const Eigen::Vector3d& attitude, const graph::Vector& encoders);
 
   model::Model model_;
-  model::Data data_;
   std::array<int, 2> frames_;
   graph::Vector q_;
   std::array<Eigen::Vector3d, 2> anchors_;  // world positions of the feet frames' origins

@@ -1,4 +1,5 @@
 #include <sot/core/feature/row_selection.hh>
+#include <sot/solver/copy_rows.hh>
 
 namespace sot::core {
 
@@ -14,7 +15,7 @@ void selectRows(const graph::Vector& full, const graph::Flags& selection, graph:
 void selectRows(const graph::Matrix& full, const graph::Flags& selection, graph::Matrix& out) {
   const int n = static_cast<int>(full.rows());
   out.resize(selection.selectedAmong(n), full.cols());
-  // By runs of selected rows: a block copy goes down each column, where a row copy would stride
+  // By runs of selected rows: a run's copy goes down each column, where a row copy would stride
   // across the columns of both matrices.
   int row = 0;
   for (int i = 0; i < n;) {
@@ -24,7 +25,7 @@ void selectRows(const graph::Matrix& full, const graph::Flags& selection, graph:
     }
     int end = i + 1;
     while (end < n && selection[end]) ++end;
-    out.middleRows(row, end - i) = full.middleRows(i, end - i);
+    solver::copyRows(full, i, out, row, end - i);
     row += end - i;
     i = end;
   }

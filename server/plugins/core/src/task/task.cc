@@ -1,4 +1,5 @@
 #include <sot/core/task/task.hh>
+#include <sot/solver/copy_rows.hh>
 
 #include <algorithm>
 
@@ -42,7 +43,7 @@ Task::Task(const std::string& name) : graph::Entity(name) {
     Eigen::Index row = 0;
     for (Feature* f : features_) {
       const graph::Matrix& fj = f->jacobian(t);
-      J.middleRows(row, fj.rows()) = fj;
+      solver::copyRows(fj, 0, J, row, fj.rows());
       row += fj.rows();
     }
   });
