@@ -5,7 +5,10 @@
 namespace sot::solver {
 
 void UpperProfile::reserve(int size) {
-  if (lastColumns_.size() != size) lastColumns_.resize(size);
+  if (lastColumns_.size() != size) {
+    lastColumns_.resize(size);
+    solvedColumns_.resize(size);
+  }
 }
 
 void UpperProfile::find(const Eigen::MatrixXd& upper) {
@@ -42,17 +45,28 @@ void UpperProfile::solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::Mat
   // Column k of B = Σ_j X(:, j) U(k, j) over j in [k, last(k)]: back substitution from the last
   // column, each X(:, k) from the columns already solved, summed in registers; two sums, so
   // that each addition does not wait for the one before.
+  // Only the nonzero columns of X enter the sums. X(:, k) stays zero where B(:, k) is zero and
+  // so is every X(:, j) of k's profile: with a tree's factor, the rows of a branch's Jacobian
+  // stay zero off the branch and its ancestors (a foot's row on the other leg and the arms). The
+  // nonzero columns solved so far fill the end of solvedColumns_, ascending.
+  int* const solvedEnd = solvedColumns_.data() + solvedColumns_.size();
+  int* solvedBegin = solvedEnd;
   for (int k = last; k >= 0; --k) {
+    const int end = std::min(lastColumns_[k], last);
+    const int* const from = solvedBegin;
+    const int* to = from;
+    while (to != solvedEnd && *to <= end) ++to;
+    if (from == to && (column(k).array() == 0).all()) continue;
     Column sum = column(k);
     Column otherSum = Column::Zero();
-    const int end = std::min(lastColumns_[k], last);
-    int j = k + 1;
-    for (; j < end; j += 2) {
-      sum -= upper(k, j) * column(j);
-      otherSum -= upper(k, j + 1) * column(j + 1);
+    const int* j = from;
+    for (; j + 1 < to; j += 2) {
+      sum -= upper(k, j[0]) * column(j[0]);
+      otherSum -= upper(k, j[1]) * column(j[1]);
     }
-    if (j == end) sum -= upper(k, j) * column(j);
+    if (j != to) sum -= upper(k, *j) * column(*j);
     column(k) = (sum + otherSum) * (1 / upper(k, k));
+    *--solvedBegin = k;
   }
 }
 

@@ -12,8 +12,8 @@
 namespace sot::solver {
 
 /// to.middleRows(toRow, count) = from.middleRows(fromRow, count); both have the same columns.
-inline void copyRows(const Eigen::Ref<const Eigen::MatrixXd>& from, Eigen::Index fromRow, Eigen::Ref<Eigen::MatrixXd> to,
-                     Eigen::Index toRow, Eigen::Index count) {
+inline void copyRows(const Eigen::Ref<const Eigen::MatrixXd>& from, Eigen::Index fromRow,
+                     Eigen::Ref<Eigen::MatrixXd> to, Eigen::Index toRow, Eigen::Index count) {
   const Eigen::Index cols = from.cols();
   if (count == 0 || cols == 0) return;
   const auto bytes = static_cast<std::size_t>(count) * sizeof(double);

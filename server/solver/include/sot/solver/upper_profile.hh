@@ -37,6 +37,7 @@ class UpperProfile {
   void solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows, Eigen::Index first) const;
 
   Eigen::VectorXi lastColumns_;
+  mutable Eigen::VectorXi solvedColumns_;  // solveRows' scratch, sized with the profile
 };
 
 }  // namespace sot::solver
