@@ -9,6 +9,7 @@
 #include "damped_triangle.hh"
 #include "full_column_rank_least_squares.hh"
 #include "reflector_kernels.hh"
+#include "row_norms.hh"
 #include "weighted_stack.hh"
 
 namespace sot::solver {
@@ -140,33 +141,13 @@ bool HierarchicalSolver::Workspace::mayHaveFullColumnRank(int level, int firstFr
   return (rowNorms.head(rows).array() > 0).count() >= stack.dofCount() - firstFreeColumn;
 }
 
-namespace {
-
-// norms[first, first + Height) ← the squared norms of those rows of the block, summed down its
-// contiguous columns in registers (a row is strided across a column-major matrix).
-template <int Height>
-void squaredRowNorms(const Eigen::Block<const Eigen::MatrixXd>& block, Eigen::Index first, double* norms) {
-  using Column = Eigen::Matrix<double, Height, 1>;
-  Column sum = Column::Zero();
-  for (Eigen::Index c = 0; c < block.cols(); ++c)
-    sum += Eigen::Map<const Column>(block.data() + first + c * block.outerStride()).cwiseAbs2();
-  Eigen::Map<Column>(norms + first) = sum;
-}
-
-}  // namespace
-
 // rowNorms ← the squared norms of the level's rows over the free columns.
 void HierarchicalSolver::Workspace::computeRowNorms(int level, int firstFreeColumn) {
   const int rows = stack.rowCount(level);
   const Eigen::Block<const Eigen::MatrixXd> block =
       std::as_const(stack.jacobians())
           .block(stack.rowOffset(level), firstFreeColumn, rows, stack.dofCount() - firstFreeColumn);
-  double* norms = rowNorms.data();
-  Eigen::Index first = 0;
-  for (; first + 8 <= rows; first += 8) squaredRowNorms<8>(block, first, norms);
-  if (first + 4 <= rows) squaredRowNorms<4>(block, first, norms), first += 4;
-  if (first + 2 <= rows) squaredRowNorms<2>(block, first, norms), first += 2;
-  if (first < rows) squaredRowNorms<1>(block, first, norms);
+  kernels::squaredRowNorms(block, rowNorms.data());
 }
 
 void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {

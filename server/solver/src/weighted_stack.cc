@@ -1,8 +1,11 @@
 #include "weighted_stack.hh"
 
+#include "row_norms.hh"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <sot/solver/all_finite.hh>
 #include <sot/solver/copy_rows.hh>
@@ -27,6 +30,7 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
   if (jacobians_.rows() < rows || jacobians_.cols() != dofCount) {
     jacobians_.resize(std::max(rows, jacobians_.rows()), dofCount);
     rates_.resize(jacobians_.rows());
+    rowNorms_.resize(jacobians_.rows());
   }
   if (thresholds_.size() < static_cast<std::size_t>(maxLevels)) {
     thresholds_.resize(maxLevels);
@@ -119,7 +123,9 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
   }
   for (int i = 0; i < levelCount_; ++i) {
     // The norm is needed anyway; only when it is not finite is the input searched for a NaN.
-    const double squaredNorm = jacobians_.middleRows(offsets_[i], rowCount(i)).squaredNorm();
+    const auto rows = std::as_const(jacobians_).middleRows(offsets_[i], rowCount(i));
+    kernels::squaredRowNorms(rows, rowNorms_.data());
+    const double squaredNorm = rowNorms_.head(rows.rows()).sum();
     if (!std::isfinite(squaredNorm) && !levels[i].jacobian.allFinite())
       throw SolverInputError(Reason::NotFinite, i, "Jacobian has a NaN or infinite entry");
     thresholds_[i] = kRelativeRankThreshold * std::sqrt(squaredNorm);

@@ -56,6 +56,7 @@ class WeightedStack {
   UpperProfile factorProfile_;               // of *factor_
   Eigen::MatrixXd jacobians_;
   Eigen::VectorXd rates_;
+  Eigen::VectorXd rowNorms_;  // load's scratch: a level's squared row norms, for its threshold
   std::vector<int> offsets_{0};
   std::vector<double> thresholds_;
 };
