@@ -6,7 +6,8 @@
 // the rest slept). Beside them, the reference: the tick's main arithmetic called directly, with
 // no graph, on the values the graph holds after each period (two more runs, hot and cold). Then
 // the five costliest entities of a profiled hot run (engine.profile).
-//   bench_case_study_tick [SECONDS]     (default 12: the walk and 4 s of interaction)
+//   bench_case_study_tick [SECONDS]     (robot time, up to 600; default 12: the walk and 4 s of
+//                                        interaction)
 #include <sot/core/task/stack_of_tasks.hh>
 #include <sot/force/admittance.hh>
 #include <sot/force/task_force.hh>
@@ -27,7 +28,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -167,10 +170,33 @@ ArithmeticRun runWithArithmetic(sot::testing::CaseStudyOptions options) {
   return result;
 }
 
+constexpr const char* kUsage = "usage: bench_case_study_tick [SECONDS]  (robot time, 0 < SECONDS <= 600; default 12)\n";
+
+// SECONDS as given, or a refusal: anything but one number in range.
+std::optional<double> parseSeconds(int argc, char** argv) {
+  if (argc == 1) return 12.0;
+  if (argc > 2) return std::nullopt;
+  char* end = nullptr;
+  const double seconds = std::strtod(argv[1], &end);
+  if (end == argv[1] || *end != '\0' || !(seconds > 0 && seconds <= 600)) return std::nullopt;
+  return seconds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 12.0;
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  const std::optional<double> parsed = parseSeconds(argc, argv);
+  if (!parsed) {
+    std::string given;
+    for (int i = 1; i < argc; ++i) given += std::string(i > 1 ? " " : "") + "'" + argv[i] + "'";
+    std::fprintf(stderr, "bench_case_study_tick: expected one number of seconds, got %s\n%s", given.c_str(), kUsage);
+    return 2;
+  }
+  const double seconds = *parsed;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   sot::testing::CaseStudyOptions hot;
   hot.seconds = seconds;
