@@ -76,7 +76,11 @@ class Arithmetic {
         overFactor_ = *J;
         profile_.solveTransposedOnTheRight(upper_, overFactor_);
         inverseLambda_.noalias() = overFactor_ * overFactor_.transpose();
-        ratios_ += sot::force::eigenvalueRatio(inverseLambda_);
+        // TaskForce's check: the bound, and the eigenvalues only under the limit.
+        const double bound = sot::force::eigenvalueRatioLowerBound(inverseLambda_);
+        ratios_ += bound >= sot::force::TaskForce::kSingularEigenvalueRatio
+                       ? bound
+                       : sot::force::eigenvalueRatio(inverseLambda_);
       }
       solver_.solveFactored(levels_, damping_, upper_);
     } else {

@@ -1,7 +1,10 @@
 #include <sot/force/admittance.hh>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+
+#include <cmath>
 
 namespace sot::force {
 
@@ -44,6 +47,16 @@ double eigenvalueRatio(const Matrix6& symmetric) {
   const Vector6& values = eigen.eigenvalues();  // ascending
   if (eigen.info() != Eigen::Success || !(values[5] > 0) || values[0] < 0) return 0;
   return values[0] / values[5];
+}
+
+double eigenvalueRatioLowerBound(const Matrix6& symmetric) {
+  const Eigen::LLT<Matrix6> factor(symmetric);
+  if (factor.info() != Eigen::Success) return 0;
+  // tr M⁻¹ = ‖L⁻¹‖²_F with M = L Lᵀ.
+  Matrix6 inverseFactor = Matrix6::Identity();
+  factor.matrixL().solveInPlace(inverseFactor);
+  const double bound = 1 / (symmetric.trace() * inverseFactor.squaredNorm());
+  return std::isfinite(bound) && bound > 0 ? bound : 0;
 }
 
 namespace {

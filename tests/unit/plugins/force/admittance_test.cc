@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+#include <random>
 
 namespace sot::force {
 namespace {
@@ -132,6 +136,36 @@ TEST(Admittance, BiasSamplesAtThreeOrientationsAreExactAtEveryOrientation) {
   bias.clear();
   EXPECT_FALSE(bias.calibrated());
   EXPECT_EQ(bias.at(randomRotation(3)), Vector6::Zero());
+}
+
+// The bound against the eigenvalues, on SPD matrices from well to badly conditioned.
+TEST(Admittance, EigenvalueRatioLowerBoundIsUnderTheRatioByAtMost36) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gaussian;
+  for (int trial = 0; trial < 200; ++trial) {
+    Matrix6 basis;
+    for (double& x : basis.reshaped()) x = gaussian(rng);
+    const Matrix6 Q = Eigen::HouseholderQR<Matrix6>(basis).householderQ();
+    Vector6 eigenvalues;
+    for (int i = 0; i < 6; ++i) eigenvalues[i] = std::pow(10.0, -trial % 12 * (i / 5.0));
+    const Matrix6 m = Q * eigenvalues.asDiagonal() * Q.transpose();
+    const double ratio = eigenvalueRatio(m);
+    const double bound = eigenvalueRatioLowerBound(m);
+    EXPECT_LE(bound, ratio * (1 + 1e-9)) << "trial " << trial;
+    EXPECT_GE(bound, ratio / 36 * (1 - 1e-9)) << "trial " << trial;
+  }
+}
+
+TEST(Admittance, EigenvalueRatioLowerBoundIsZeroWithoutAFactor) {
+  Matrix6 m = Matrix6::Identity();
+  EXPECT_NEAR(eigenvalueRatioLowerBound(m), 1.0 / 36, 1e-15);
+  m(5, 5) = 0;
+  EXPECT_EQ(eigenvalueRatioLowerBound(m), 0);
+  m(5, 5) = -1;
+  EXPECT_EQ(eigenvalueRatioLowerBound(m), 0);
+  m(5, 5) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(eigenvalueRatioLowerBound(m), 0);
+  EXPECT_EQ(eigenvalueRatioLowerBound(Matrix6::Zero()), 0);
 }
 
 TEST(Admittance, EigenvalueRatioSeesASingularMatrix) {

@@ -34,6 +34,10 @@ bool saturate(Vector6& twist, double maxLinear, double maxAngular);
 
 // λ_min / λ_max of a symmetric positive semi-definite matrix (0 when it is zero or indefinite).
 double eigenvalueRatio(const Matrix6& symmetric);
+// A lower bound of that ratio, by a Cholesky factor instead of an eigen-decomposition:
+// 1 / (tr M · tr M⁻¹), since λ_max ≤ tr M and 1 / λ_min ≤ tr M⁻¹; at least the ratio / 36.
+// 0 when M is not positive definite (or holds a NaN).
+double eigenvalueRatioLowerBound(const Matrix6& symmetric);
 
 // What a wrist sensor reads from the hand alone: the hand's weight W, a force fixed in the world
 // applied at a point c fixed in the sensor frame, plus the sensor's own constant torque offset o:
