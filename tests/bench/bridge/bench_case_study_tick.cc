@@ -126,9 +126,13 @@ class Arithmetic {
   double ratios_ = 0;  // read by nothing: what the checks compute
 };
 
+// The issue's goal for the cold p99, quoted.
+constexpr double kGoalMicroseconds = 50;
+
 struct Percentiles {
-  double p50 = 0, p99 = 0, max = 0;
+  double p50 = 0, p90 = 0, p99 = 0, max = 0;
   std::size_t periods = 0;
+  std::size_t overGoal = 0;  // periods longer than kGoalMicroseconds
 };
 
 Percentiles percentiles(std::vector<double> us) {
@@ -136,6 +140,8 @@ Percentiles percentiles(std::vector<double> us) {
   if (us.empty()) return result;
   std::sort(us.begin(), us.end());
   result.p50 = us[us.size() / 2];
+  result.p90 = us[us.size() * 90 / 100];
+  result.overGoal = static_cast<std::size_t>(us.end() - std::upper_bound(us.begin(), us.end(), kGoalMicroseconds));
   result.p99 = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   result.max = us.back();
   result.periods = us.size();
@@ -214,9 +220,9 @@ int main(int argc, char** argv) {
   const ArithmeticRun hotArithmetic = runWithArithmetic(hot);
   const ArithmeticRun coldArithmetic = runWithArithmetic(cold);
   std::printf("the case study's control period, input + control + output, us (%.0f s of robot time)\n", seconds);
-  std::printf("%-34s %9s %9s %9s %8s\n", "", "p50", "p99", "max", "periods");
+  std::printf("%-34s %9s %9s %9s %9s %8s %8s\n", "", "p50", "p90", "p99", "max", "periods", ">50us");
   const auto row = [](const char* what, const Percentiles& p) {
-    std::printf("%-34s %9.1f %9.1f %9.1f %8zu\n", what, p.p50, p.p99, p.max, p.periods);
+    std::printf("%-34s %9.1f %9.1f %9.1f %9.1f %8zu %8zu\n", what, p.p50, p.p90, p.p99, p.max, p.periods, p.overGoal);
   };
   row("walk 2-5 s, hot", phase(hotRun, 2, 5));
   row("walk 2-5 s, cold (5 ms periods)", phase(coldRun, 2, 5));
@@ -243,7 +249,8 @@ int main(int argc, char** argv) {
   } else {
     std::printf("no interaction in %.0f s: the walk ends near 8 s (try 12)\n", seconds);
   }
-  std::printf("goal, quoted (issue 16, not measured): p99 <= 50 us in both phases, cold\n");
+  std::printf("goal, quoted (issue 16, not measured): p99 <= %.0f us in both phases, cold (>50us: periods over it)\n",
+              kGoalMicroseconds);
   std::printf("the five costliest entities of the profiled run (engine.profile, the last 1000 ticks):\n");
   std::istringstream table(profiledRun.profile);
   std::string line;
