@@ -37,7 +37,8 @@ class UpperProfile {
   void solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows, Eigen::Index first) const;
 
   Eigen::VectorXi lastColumns_;
-  mutable Eigen::VectorXi solvedColumns_;  // solveRows' scratch, sized with the profile
+  // solveRows' scratch, sized with the profile: one profile serves one thread at a time.
+  mutable Eigen::VectorXi solvedColumns_;
 };
 
 }  // namespace sot::solver
