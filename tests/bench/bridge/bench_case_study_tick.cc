@@ -76,11 +76,9 @@ class Arithmetic {
         overFactor_ = *J;
         profile_.solveTransposedOnTheRight(upper_, overFactor_);
         inverseLambda_.noalias() = overFactor_ * overFactor_.transpose();
-        // TaskForce's check: the bound, and the eigenvalues only under the limit.
-        const double bound = sot::force::eigenvalueRatioLowerBound(inverseLambda_);
-        ratios_ += bound >= sot::force::TaskForce::kSingularEigenvalueRatio
-                       ? bound
-                       : sot::force::eigenvalueRatio(inverseLambda_);
+        double ratio = 0;
+        sot::force::eigenvalueRatioUnder(inverseLambda_, sot::force::TaskForce::kSingularEigenvalueRatio, ratio);
+        ratios_ += ratio;
       }
       solver_.solveFactored(levels_, damping_, upper_);
     } else {

@@ -73,10 +73,26 @@ int hrp2Parent(int dof) {
   }
 }
 
-bool isAncestor(int ancestor, int dof) {
-  for (int joint = hrp2Parent(dof); joint >= 0; joint = hrp2Parent(joint))
+bool isAncestor(const std::vector<int>& parent, int ancestor, int dof) {
+  for (int joint = parent[dof]; joint >= 0; joint = parent[joint])
     if (joint == ancestor) return true;
   return false;
+}
+
+// U Uᵀ with U upper triangular and U(i, j) != 0 only for i an ancestor of j in the tree
+// `parent` (parent[j] < j, -1 for a root): then A(i, j) != 0 only for i and j on one branch, and
+// U is A's upper factor.
+Eigen::MatrixXd treeInertia(const std::vector<int>& parent, std::mt19937& rng) {
+  const auto size = static_cast<int>(parent.size());
+  std::uniform_real_distribution<double> diagonal(1.0, 2.0);
+  std::normal_distribution<double> normal(0.0, 1.0 / std::sqrt(size));
+  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
+  for (int j = 0; j < size; ++j) {
+    factor(j, j) = diagonal(rng);
+    for (int i = 0; i < j; ++i)
+      if (isAncestor(parent, i, j)) factor(i, j) = normal(rng);
+  }
+  return factor * factor.transpose();
 }
 
 }  // namespace
@@ -84,27 +100,13 @@ bool isAncestor(int ancestor, int dof) {
 Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
   std::vector<int> parent(size, -1);
   for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(size, size);
-  for (int j = 0; j < size; ++j) {
-    factor(j, j) = 1 + std::abs(normal(rng));
-    for (int ancestor = parent[j]; ancestor >= 0; ancestor = parent[ancestor]) factor(ancestor, j) = normal(rng);
-  }
-  return factor * factor.transpose();
+  return treeInertia(parent, rng);
 }
 
 Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) {
-  // U Uᵀ with U upper triangular and U(i, j) != 0 only for i an ancestor of j: then A(i, j) != 0
-  // only for i and j on one branch, and U is A's upper factor.
-  std::uniform_real_distribution<double> diagonal(1.0, 2.0);
-  std::normal_distribution<double> normal(0.0, 1.0 / std::sqrt(kHrp2Dofs));
-  Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(kHrp2Dofs, kHrp2Dofs);
-  for (int j = 0; j < kHrp2Dofs; ++j) {
-    factor(j, j) = diagonal(rng);
-    for (int i = 0; i < j; ++i)
-      if (isAncestor(i, j)) factor(i, j) = normal(rng);
-  }
-  return factor * factor.transpose();
+  std::vector<int> parent(kHrp2Dofs);
+  for (int j = 0; j < kHrp2Dofs; ++j) parent[j] = hrp2Parent(j);
+  return treeInertia(parent, rng);
 }
 
 Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng) {

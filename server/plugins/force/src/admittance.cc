@@ -59,6 +59,13 @@ double eigenvalueRatioLowerBound(const Matrix6& symmetric) {
   return std::isfinite(bound) && bound > 0 ? bound : 0;
 }
 
+bool eigenvalueRatioUnder(const Matrix6& symmetric, double limit, double& ratio) {
+  ratio = eigenvalueRatioLowerBound(symmetric);
+  if (ratio >= limit) return false;
+  ratio = eigenvalueRatio(symmetric);
+  return ratio < limit;
+}
+
 namespace {
 
 // The offset's unknowns are scaled so that the minimum-norm solution explains a torque by the

@@ -182,10 +182,8 @@ const Matrix6& TaskForce::inverseApparentInertia(const graph::Matrix& J, graph::
 }
 
 const Matrix6& TaskForce::checkedInverseLambda() const {
-  // The bound settles it on every usual tick; the eigenvalues only when it is under the limit.
-  if (eigenvalueRatioLowerBound(inverseLambda_) >= kSingularEigenvalueRatio) return inverseLambda_;
-  const double ratio = eigenvalueRatio(inverseLambda_);
-  if (ratio < kSingularEigenvalueRatio) {
+  double ratio = 0;
+  if (eigenvalueRatioUnder(inverseLambda_, kSingularEigenvalueRatio, ratio)) {
     throw graph::GraphError(name() + ".task: singular contact, Λ = (J A⁻¹ Jᵀ)⁻¹ does not exist (eigenvalue ratio of " +
                             "J A⁻¹ Jᵀ " + format("%.3g", ratio) + "): the arm is at a singularity or Jq lost a rank");
   }

@@ -168,6 +168,25 @@ TEST(Admittance, EigenvalueRatioLowerBoundIsZeroWithoutAFactor) {
   EXPECT_EQ(eigenvalueRatioLowerBound(Matrix6::Zero()), 0);
 }
 
+// The check the force tasks make: settled by the bound when it clears the limit, by the exact
+// ratio otherwise.
+TEST(Admittance, EigenvalueRatioUnderALimitGivesTheExactRatioWhenUnder) {
+  double ratio = 0;
+  EXPECT_FALSE(eigenvalueRatioUnder(Matrix6::Identity(), 1e-10, ratio));
+  EXPECT_NEAR(ratio, 1.0 / 36, 1e-15);  // the bound: enough to clear the limit
+  Vector6 eigenvalues;
+  eigenvalues << 1, 1, 1, 1, 1, 1e-12;
+  const Matrix6 nearlySingular = eigenvalues.asDiagonal();
+  EXPECT_TRUE(eigenvalueRatioUnder(nearlySingular, 1e-10, ratio));
+  EXPECT_EQ(ratio, eigenvalueRatio(nearlySingular));
+  // Over the limit, but with a bound under it (about 4e-11): the eigenvalues clear it.
+  eigenvalues << 1, 1, 1, 1, 1, 2e-10;
+  const Matrix6 close = eigenvalues.asDiagonal();
+  ASSERT_LT(eigenvalueRatioLowerBound(close), 1e-10);
+  EXPECT_FALSE(eigenvalueRatioUnder(close, 1e-10, ratio));
+  EXPECT_NEAR(ratio, 2e-10, 1e-16);
+}
+
 TEST(Admittance, EigenvalueRatioSeesASingularMatrix) {
   Matrix6 m = Matrix6::Identity();
   EXPECT_NEAR(eigenvalueRatio(m), 1, 1e-15);

@@ -38,6 +38,10 @@ double eigenvalueRatio(const Matrix6& symmetric);
 // 1 / (tr M · tr M⁻¹), since λ_max ≤ tr M and 1 / λ_min ≤ tr M⁻¹; at least the ratio / 36.
 // 0 when M is not positive definite (or holds a NaN).
 double eigenvalueRatioLowerBound(const Matrix6& symmetric);
+// Whether λ_min / λ_max of M is under `limit`, by the bound first: the eigenvalues are computed
+// only when the bound is under the limit too. `ratio` receives the exact ratio when they are,
+// the bound (at least `limit`) when they are not.
+bool eigenvalueRatioUnder(const Matrix6& symmetric, double limit, double& ratio);
 
 // What a wrist sensor reads from the hand alone: the hand's weight W, a force fixed in the world
 // applied at a point c fixed in the sensor frame, plus the sensor's own constant torque offset o:
