@@ -19,6 +19,30 @@ namespace {
 // reference: from there on, rounding in the subtraction could matter.
 constexpr double kNormRecomputeRatio = 1e-4;
 
+// Rows [first, first + Height) of column ← Σ_k entries[k] · (those rows of the column columns[k]
+// of the column-major matrix at `matrix`), the sum held in registers.
+template <int Height> void combineColumnsOfRows(const double* matrix, Eigen::Index outerStride, Eigen::Index first,
+                                                const int* columns, const double* entries, int count, double* column) {
+  using Segment = Eigen::Matrix<double, Height, 1>;
+  Segment sum = Segment::Zero();
+  for (int k = 0; k < count; ++k)
+    sum += entries[k] * Eigen::Map<const Segment>(matrix + first + columns[k] * outerStride);
+  Eigen::Map<Segment>(column + first) = sum;
+}
+
+// column (height entries) ← Σ_k entries[k] · matrix.col(columns[k]).
+void combineColumns(const double* matrix, Eigen::Index outerStride, int height, const int* columns,
+                    const double* entries, int count, double* column) {
+  int first = 0;
+  for (; first + 8 <= height; first += 8)
+    combineColumnsOfRows<8>(matrix, outerStride, first, columns, entries, count, column);
+  if (first + 4 <= height)
+    combineColumnsOfRows<4>(matrix, outerStride, first, columns, entries, count, column), first += 4;
+  if (first + 2 <= height)
+    combineColumnsOfRows<2>(matrix, outerStride, first, columns, entries, count, column), first += 2;
+  if (first < height) combineColumnsOfRows<1>(matrix, outerStride, first, columns, entries, count, column);
+}
+
 }  // namespace
 
 struct HierarchicalSolver::Workspace {
@@ -32,6 +56,16 @@ struct HierarchicalSolver::Workspace {
   Eigen::VectorXd reflectorCoefficients;
   Eigen::VectorXi reflectorLengths;  // the c-th reflector acts on entries [c, c + length)
   Eigen::VectorXd coordinates;       // u in the basis of the reflectors
+  // The last level's rows are not reflected as the levels above are solved (see
+  // solveLastLevelTall): these serve that level's tall solve.
+  // Rows j < f: (Q e_{used + j})ᵀ, Q the product of the reflectors, f the free columns; row f:
+  // (Q [u; 0])ᵀ.
+  Eigen::MatrixXd freeBasis;
+  Eigen::MatrixXd lastLevelProducts;  // freeBasis's rows times the last level's, J̃_last: (f + 1) × m
+  Eigen::MatrixXd lastLevelFree;      // J̃_last Q's free columns
+  Eigen::VectorXi nonzeroColumns;     // of one of J̃_last's rows
+  Eigen::VectorXd nonzeroEntries;
+  Eigen::VectorXd lastLevelStep;  // its least-squares solution
   Eigen::VectorXd residual;
   Eigen::VectorXd rowNorms;           // squared, over the free columns, of the level's rows
   Eigen::VectorXd referenceRowNorms;  // the last exactly computed value of each
@@ -45,6 +79,9 @@ struct HierarchicalSolver::Workspace {
   void ensureCapacity(std::span<const TaskLevel> levels);
   int reduceLevel(int level, int firstFreeColumn);
   void applyToRowsBelow(int level, int firstFreeColumn, int rank);
+  void applyToLevel(int level, int reflectorCount);
+  void applyBasis(Eigen::VectorXd& vector, int reflectorCount);
+  bool solveLastLevelTall(int level, int reflectorCount, double damping);
   bool mayHaveFullColumnRank(int level, int firstFreeColumn);
   void computeRowNorms(int level, int firstFreeColumn);
 };
@@ -60,6 +97,12 @@ void HierarchicalSolver::Workspace::reserve(int dofCount, int rowsPerLevel, int 
   reflectorCoefficients.resize(dofCount);
   reflectorLengths.resize(dofCount);
   coordinates.resize(dofCount);
+  freeBasis.resize(dofCount, dofCount);
+  lastLevelFree.resize(maxRowsPerLevel, dofCount);
+  lastLevelProducts.resize(dofCount, maxRowsPerLevel);
+  nonzeroColumns.resize(dofCount);
+  nonzeroEntries.resize(dofCount);
+  lastLevelStep.resize(dofCount);
   residual.resize(maxRowsPerLevel);
   rowNorms.resize(maxRowsPerLevel);
   referenceRowNorms.resize(maxRowsPerLevel);
@@ -150,12 +193,83 @@ void HierarchicalSolver::Workspace::computeRowNorms(int level, int firstFreeColu
   kernels::squaredRowNorms(block, rowNorms.data());
 }
 
+// The reflectors of the columns [firstFreeColumn, firstFreeColumn + rank) applied to the rows of
+// the levels below, but the last level's (applyToLevel, when it needs them).
 void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
   const int below = stack.rowOffset(level) + stack.rowCount(level);
-  const int belowCount = stack.totalRows() - below;
+  const int belowCount = stack.rowOffset(stack.levelCount() - 1) - below;
   for (int column = firstFreeColumn; column < firstFreeColumn + rank && belowCount > 0; ++column)
     kernels::reflectColumns(stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
                             reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
+}
+
+// The reflectors of the columns [0, reflectorCount) applied to the level's rows, in order.
+void HierarchicalSolver::Workspace::applyToLevel(int level, int reflectorCount) {
+  const int first = stack.rowOffset(level);
+  const int rows = stack.rowCount(level);
+  for (int column = 0; column < reflectorCount && rows > 0; ++column)
+    kernels::reflectColumns(stack.jacobians().block(first, column, rows, reflectorLengths[column]),
+                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
+}
+
+// vector ← Q vector, Q the product of the reflectors of the columns [0, reflectorCount).
+void HierarchicalSolver::Workspace::applyBasis(Eigen::VectorXd& vector, int reflectorCount) {
+  for (int column = reflectorCount - 1; column >= 0; --column) {
+    const int length = reflectorLengths[column];
+    vector.segment(column, length)
+        .applyHouseholderOnTheLeft(reflectors.col(column).segment(column + 1, length - 1),
+                                   reflectorCoefficients[column], &householderWorkspace);
+  }
+}
+
+// The tall shortcut for the stack's last level, whose rows the reflectors have not touched: its
+// matrix J̃ Q's free columns is J̃ (Q E_f), and Q E_f (the f free columns of the basis) takes the
+// reflectors on f columns instead of on the level's m rows: a posture's 30 rows against the 8 or
+// 9 columns left to it. Q [u; 0] takes them with those columns; J̃ times it gives the residual,
+// and q̇'s coordinates Q [u; y] are Q [u; 0] + Q E_f y. The products with J̃ skip its zeros: a
+// posture's J̃ = S M⁻ᵀ is zero but for each joint's ancestors in the tree.
+// On success `coordinates` holds Q [u; y], to which the caller applies no reflector; on failure
+// (rank deficiency, or too few nonzero rows) nothing has changed.
+bool HierarchicalSolver::Workspace::solveLastLevelTall(int level, int reflectorCount, double damping) {
+  const Eigen::MatrixXd& jacobians = stack.jacobians();
+  const int n = stack.dofCount();
+  const int first = stack.rowOffset(level);
+  const int rows = stack.rowCount(level);
+  const int free = n - reflectorCount;
+  // A row that is zero in J̃ is zero in J̃ Q: with too few nonzero rows the level is not tall.
+  kernels::squaredRowNorms(jacobians.block(first, 0, rows, n), rowNorms.data());
+  if ((rowNorms.head(rows).array() > 0).count() < free) return false;
+
+  auto basis = freeBasis.topRows(free + 1);
+  basis.setZero();
+  for (int j = 0; j < free; ++j) basis(j, reflectorCount + j) = 1;
+  basis.row(free).head(reflectorCount) = coordinates.head(reflectorCount).transpose();
+  for (int column = reflectorCount - 1; column >= 0; --column)
+    kernels::reflectColumns(basis.middleCols(column, reflectorLengths[column]),
+                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
+  auto products = lastLevelProducts.topLeftCorner(free + 1, rows);
+  int* columns = nonzeroColumns.data();
+  double* entries = nonzeroEntries.data();
+  for (int r = 0; r < rows; ++r) {
+    const double* entry = &jacobians(first + r, 0);
+    int count = 0;
+    // Without a branch: the zeros have no pattern to predict.
+    for (int column = 0; column < n; ++column, entry += jacobians.outerStride()) {
+      columns[count] = column;
+      entries[count] = *entry;
+      count += *entry != 0;
+    }
+    combineColumns(basis.data(), basis.outerStride(), free + 1, columns, entries, count, products.col(r).data());
+  }
+  auto matrix = lastLevelFree.topLeftCorner(rows, free);
+  matrix = products.topRows(free).transpose();
+  auto residual = this->residual.head(rows);
+  residual = stack.rates().segment(first, rows) - products.row(free).transpose();
+  auto step = lastLevelStep.head(free);
+  if (!tallLeastSquares.solve(matrix, residual, stack.rankThreshold(level), damping, step)) return false;
+  coordinates = basis.row(free).transpose();
+  coordinates.noalias() += basis.topRows(free).transpose() * step;
+  return true;
 }
 
 HierarchicalSolver::HierarchicalSolver() : workspace_(std::make_unique<Workspace>()) {}
@@ -206,8 +320,25 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
       residual = rates.segment(first, rows);
       residual.noalias() -= jacobians.block(first, 0, rows, usedColumns) * coordinates.head(usedColumns);
     };
+    bool mayBeTall = usedColumns < n && rows >= n - usedColumns;
+    // The last level's rows still lack the reflectors of the columns used above. Reflecting the
+    // basis's free columns (and Q [u; 0]) instead pays when they are at most a third of the
+    // level's rows: the products with J̃ cost about what reflecting another third would. Measured:
+    // the case study's posture (30 rows, 9 or 10 columns) gains; HRP-2-shaped stacks that leave
+    // the posture 15 free columns of 36 lose.
+    if (level + 1 == ws.stack.levelCount() && usedColumns > 0 && usedColumns < n) {
+      if (mayBeTall && 3 * (n - usedColumns + 1) <= rows) {
+        if (ws.solveLastLevelTall(level, usedColumns, damping)) {
+          ws.report.setRank(level, n - usedColumns);
+          reflectorCount = 0;  // coordinates already holds Q u
+          break;
+        }
+        mayBeTall = false;  // rank-deficient, or too few nonzero rows
+      }
+      ws.applyToLevel(level, usedColumns);
+    }
     ws.computeRowNorms(level, usedColumns);
-    if (usedColumns < n && rows >= n - usedColumns && ws.mayHaveFullColumnRank(level, usedColumns)) {
+    if (mayBeTall && ws.mayHaveFullColumnRank(level, usedColumns)) {
       computeResidual();
       if (ws.tallLeastSquares.solve(jacobians.block(first, usedColumns, rows, n - usedColumns), residual,
                                     ws.stack.rankThreshold(level), damping, coordinates.tail(n - usedColumns))) {
@@ -231,12 +362,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
     usedColumns += rank;
     reflectorCount = usedColumns;
   }
-  for (int column = reflectorCount - 1; column >= 0; --column) {
-    const int length = ws.reflectorLengths[column];
-    coordinates.segment(column, length)
-        .applyHouseholderOnTheLeft(ws.reflectors.col(column).segment(column + 1, length - 1),
-                                   ws.reflectorCoefficients[column], &ws.householderWorkspace);
-  }
+  ws.applyBasis(coordinates, reflectorCount);
   ws.stack.toJointVelocity(coordinates);
   ws.velocity = coordinates;
   ws.report.finish(levels, ws.velocity);

@@ -177,6 +177,36 @@ TEST(HierarchicalSolver, TallLevelsOfMostlyZeroRowsAgreeWithReference) {
   }
 }
 
+// The last level, whose rows take the reflectors of the levels above only when it is not solved
+// by the tall shortcut on the basis's free columns, which it is when they are few: mostly zero
+// rows (too few nonzero ones to be tried, or just enough, full rank or not), and rows of the
+// identity (a posture, whose J̃ keeps the zeros of the weight's factor), after levels that leave
+// it few or many free columns.
+TEST(HierarchicalSolver, ALastLevelOfSparseRowsAgreesWithReference) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    std::mt19937 rng(seed + 1100);
+    const int n = 10;
+    for (const int aboveRank : {2, 8}) {
+      for (const int nonzeroRows : {0, 1, 3, 8}) {
+        Eigen::MatrixXd last = Eigen::MatrixXd::Zero(n, n);
+        for (int k = 0; k < nonzeroRows; ++k)
+          last.row((k * 3 + static_cast<int>(seed)) % n) = test::gaussianMatrix(1, n, rng);
+        SampleStack stack;
+        stack.add(test::matrixOfRank(aboveRank, n, aboveRank, rng), test::gaussianVector(aboveRank, rng));
+        stack.add(last, test::gaussianVector(n, rng));
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << " above " << aboveRank << " nonzero rows " << nonzeroRows);
+        expectSameAsReferenceInEveryVariant(stack, rng);
+      }
+      SampleStack posture;
+      posture.add(test::matrixOfRank(aboveRank, n, aboveRank, rng), test::gaussianVector(aboveRank, rng));
+      posture.add(Eigen::MatrixXd::Identity(n, n).bottomRows(n - 1), test::gaussianVector(n - 1, rng));
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " above " << aboveRank << " posture");
+      expectSameAsReferenceInEveryVariant(posture, rng);
+    }
+  }
+}
+
 TEST(HierarchicalSolver, EmptyStackGivesZero) {
   HierarchicalSolver solver;
   solver.reserve(7, 3, 2);

@@ -18,7 +18,10 @@ namespace sot::solver {
 /// decomposition, J_i Z_{i-1} = L Yᵀ with L lower trapezoidal; the reflectors of Y that
 /// annihilate its row space give Z_i and are applied to the levels below, and the level's step
 /// is the damped least-squares solution on L. A level that can fill every remaining freedom
-/// with full rank (a posture at the bottom) is solved by one column-pivoted QR instead.
+/// with full rank (a posture at the bottom) is solved by one column-pivoted QR instead. The last
+/// level's rows take no reflector while the levels above are solved: if it is such a level, the
+/// reflectors go to the few free columns of the basis instead, J̃ Q's free columns being
+/// J̃ (Q's free columns).
 /// Since P = Z Zᵀ, (J P)^+λ = Z (J Z)^+λ: the result is ReferenceSolver's (see that class for
 /// the exact damping and rank semantics) up to rounding: measured under 1e-14 relative on
 /// HRP-2-shaped stacks, under 1e-12 on random rank-deficient ones.
