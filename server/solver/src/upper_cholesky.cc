@@ -24,7 +24,10 @@ bool UpperCholesky::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper) {
   const auto n = static_cast<int>(A.rows());
   envelope_.find(A);
   // Only the envelope's entries are written and read below; the rest of transposed_ is never used.
-  if (transposed_.rows() != n) transposed_.resize(n, n);
+  if (transposed_.rows() != n) {
+    transposed_.resize(n, n);
+    inverseDiagonal_.resize(n);
+  }
   // Row by row from the last: U(r, c) = (A(r, c) − Σ_{k > c} U(r, k) U(c, k)) / U(c, c), from the
   // row's last column back to its diagonal, rows below r already known.
   for (int row = n - 1; row >= 0; --row) {
@@ -34,12 +37,13 @@ bool UpperCholesky::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper) {
       const int overlap = std::min(last, envelope_.lastColumn(column)) - column;
       const double value =
           A(row, column) - dot(rowOfU + column + 1, transposed_.col(column).data() + column + 1, overlap);
-      rowOfU[column] = value / transposed_(column, column);
+      rowOfU[column] = value * inverseDiagonal_[column];
     }
     const double pivot = A(row, row) - dot(rowOfU + row + 1, rowOfU + row + 1, last - row);
     // Also false for a NaN anywhere it reached: the comparison fails.
     if (!(pivot > 0) || !std::isfinite(pivot)) return false;
     rowOfU[row] = std::sqrt(pivot);
+    inverseDiagonal_[row] = 1 / rowOfU[row];
   }
   upper.setZero(n, n);
   for (int row = 0; row < n; ++row) {

@@ -7,6 +7,7 @@ namespace sot::solver {
 void UpperProfile::reserve(int size) {
   if (lastColumns_.size() != size) {
     lastColumns_.resize(size);
+    inverseDiagonal_.resize(size);
     solvedColumns_.resize(size);
   }
 }
@@ -18,6 +19,7 @@ void UpperProfile::find(const Eigen::MatrixXd& upper) {
     int last = n - 1;
     while (last > row && upper(row, last) == 0) --last;
     lastColumns_[row] = last;
+    inverseDiagonal_[row] = 1 / upper(row, row);
   }
 }
 
@@ -65,7 +67,7 @@ void UpperProfile::solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::Mat
       otherSum -= upper(k, j[1]) * column(j[1]);
     }
     if (j != to) sum -= upper(k, *j) * column(*j);
-    column(k) = (sum + otherSum) * (1 / upper(k, k));
+    column(k) = (sum + otherSum) * inverseDiagonal_[k];
     *--solvedBegin = k;
   }
 }
@@ -74,7 +76,7 @@ void UpperProfile::solveTransposed(const Eigen::MatrixXd& upper, Eigen::Ref<Eige
   // Forward substitution by the rows of U: x_k, once known, leaves b over k's profile.
   const auto n = static_cast<int>(upper.rows());
   for (int k = 0; k < n; ++k) {
-    vector[k] /= upper(k, k);
+    vector[k] *= inverseDiagonal_[k];
     const int width = lastColumns_[k] - k;
     if (width > 0) vector.segment(k + 1, width) -= vector[k] * upper.row(k).segment(k + 1, width).transpose();
   }

@@ -26,6 +26,9 @@ class UpperCholesky {
   // Uᵀ, so that the dot products run down contiguous columns: column r holds U's row r.
   Eigen::MatrixXd transposed_;
   UpperProfile envelope_;  // of A's upper triangle: each row's last nonzero
+  // 1 / U(r, r), so that each entry multiplies: a division's latency would hold up the next entry
+  // of the row, which waits for this one.
+  Eigen::VectorXd inverseDiagonal_;
 };
 
 }  // namespace sot::solver

@@ -16,7 +16,9 @@ class UpperProfile {
   void reserve(int size);
 
   /// Finds each row's last nonzero, reading the upper triangle only: from the end of each row
-  /// back to its last nonzero, the very entries a check of a remembered profile would read.
+  /// back to its last nonzero, the very entries a check of a remembered profile would read. Also
+  /// keeps the inverse of each diagonal entry, so that the solves multiply: a division's latency
+  /// would hold up each next unknown, which waits for this one.
   void find(const Eigen::MatrixXd& upper);
 
   /// Column of the last nonzero of `row` (the diagonal if there is none after it).
@@ -37,6 +39,7 @@ class UpperProfile {
   void solveRows(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows, Eigen::Index first) const;
 
   Eigen::VectorXi lastColumns_;
+  Eigen::VectorXd inverseDiagonal_;
   // solveRows' scratch, sized with the profile: one profile serves one thread at a time.
   mutable Eigen::VectorXi solvedColumns_;
 };
