@@ -10,6 +10,10 @@ sot_library(sot_solver
     src/damped_least_squares.cc
     src/damped_triangle.cc
     src/full_column_rank_least_squares.cc
+    src/avx2_kernels.cc
+    src/avx2_support.cc
   PUBLIC_LIBS Eigen3::Eigen)
 # Small dense kernels called every control period: -O3 is measurably faster than -O2 here.
 target_compile_options(sot_solver PRIVATE -O3)
+# The one file of kernels for CPUs with AVX2 and FMA, which the others call only on such a CPU.
+set_source_files_properties(src/avx2_kernels.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")

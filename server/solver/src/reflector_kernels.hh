@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "avx2_kernels.hh"
+
 // Householder reflector H = I − τ v vᵀ, v = [1; essential], applied to small column-major
 // blocks. Same arithmetic as Eigen's applyHouseholderOnThe{Left,Right}, without the dispatch
 // of its general matrix-vector products, which dominates at the sizes of a robot's tasks.
@@ -40,6 +42,10 @@ void reflectColumnsOfRows(Block& block, Eigen::Index first, const double* essent
 template <typename Block> void reflectColumns(Block&& block, const double* essential, double tau) {
   const Eigen::Index rows = block.rows();
   if (tau == 0 || rows == 0) return;
+  if (kUseAvx2Fma) {
+    reflectColumnsAvx2(&block.coeffRef(0, 0), block.outerStride(), rows, block.cols(), essential, tau);
+    return;
+  }
   Eigen::Index first = 0;
   for (; first + 16 <= rows; first += 16) reflectColumnsOfRows<16>(block, first, essential, tau);
   if (first + 8 <= rows) reflectColumnsOfRows<8>(block, first, essential, tau), first += 8;

@@ -1,5 +1,7 @@
 #include <sot/solver/upper_profile.hh>
 
+#include "avx2_kernels.hh"
+
 #include <algorithm>
 
 namespace sot::solver {
@@ -31,6 +33,16 @@ int UpperProfile::offDiagonalCount() const {
 
 void UpperProfile::solveTransposedOnTheRight(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows) const {
   Eigen::Index first = 0;
+  if (kernels::kUseAvx2Fma) {
+    const auto solveBlock = [&](int packets) {
+      kernels::solveProfileRowsAvx2(packets, &rows.coeffRef(first, 0), rows.outerStride(),
+                                    static_cast<int>(rows.cols()), upper.data(), upper.outerStride(),
+                                    lastColumns_.data(), inverseDiagonal_.data(),
+                                    solvedColumns_.data() + solvedColumns_.size());
+    };
+    for (; first + 8 <= rows.rows(); first += 8) solveBlock(2);
+    if (first + 4 <= rows.rows()) solveBlock(1), first += 4;
+  }
   for (; first + 8 <= rows.rows(); first += 8) solveRows<8>(upper, rows, first);
   if (first + 4 <= rows.rows()) solveRows<4>(upper, rows, first), first += 4;
   if (first + 2 <= rows.rows()) solveRows<2>(upper, rows, first), first += 2;
