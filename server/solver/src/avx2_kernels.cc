@@ -8,8 +8,8 @@ namespace {
 
 // Rows [0, 4 Packets) of the block at `first` ← those rows of block H, the product with v held
 // in registers.
-template <int Packets>
-void reflectRowsOfBlock(double* first, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* essential, double tau) {
+template <int Packets> void reflectRowsOfBlock(double* first, std::ptrdiff_t stride, std::ptrdiff_t cols,
+                                               const double* essential, double tau) {
   __m256d product[Packets];
   for (int p = 0; p < Packets; ++p) product[p] = _mm256_loadu_pd(first + 4 * p);
   for (std::ptrdiff_t c = 1; c < cols; ++c) {
@@ -36,20 +36,22 @@ void reflectRow(double* first, std::ptrdiff_t stride, std::ptrdiff_t cols, const
   for (std::ptrdiff_t c = 1; c < cols; ++c) product = __builtin_fma(essential[c - 1], first[c * stride], product);
   product *= tau;
   first[0] -= product;
-  for (std::ptrdiff_t c = 1; c < cols; ++c) first[c * stride] = __builtin_fma(-essential[c - 1], product, first[c * stride]);
+  for (std::ptrdiff_t c = 1; c < cols; ++c)
+    first[c * stride] = __builtin_fma(-essential[c - 1], product, first[c * stride]);
 }
 
 // Whether rows [0, 4 Packets) of the column at `column` are all zero (a NaN is not).
 template <int Packets> bool isZero(const double* column) {
   const __m256d zero = _mm256_setzero_pd();
   int nonzero = 0;
-  for (int p = 0; p < Packets; ++p) nonzero |= _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(column + 4 * p), zero, _CMP_NEQ_UQ));
+  for (int p = 0; p < Packets; ++p)
+    nonzero |= _mm256_movemask_pd(_mm256_cmp_pd(_mm256_loadu_pd(column + 4 * p), zero, _CMP_NEQ_UQ));
   return nonzero == 0;
 }
 
-template <int Packets>
-void solveProfileRows(double* rows, std::ptrdiff_t stride, int n, const double* upper, std::ptrdiff_t upperStride,
-                      const int* lastColumns, const double* inverseDiagonal, int* solvedEnd) {
+template <int Packets> void solveProfileRows(double* rows, std::ptrdiff_t stride, int n, const double* upper,
+                                             std::ptrdiff_t upperStride, const int* lastColumns,
+                                             const double* inverseDiagonal, int* solvedEnd) {
   const auto column = [&](int c) { return rows + c * stride; };
   int last = n - 1;
   while (last >= 0 && isZero<Packets>(column(last))) --last;
@@ -86,7 +88,59 @@ void solveProfileRows(double* rows, std::ptrdiff_t stride, int n, const double* 
   }
 }
 
+template <int Packets>
+void squaredRowNormsOfRows(const double* first, std::ptrdiff_t stride, std::ptrdiff_t cols, double* norms) {
+  __m256d sum[Packets];
+  for (int p = 0; p < Packets; ++p) sum[p] = _mm256_setzero_pd();
+  for (std::ptrdiff_t c = 0; c < cols; ++c) {
+    for (int p = 0; p < Packets; ++p) {
+      const __m256d entry = _mm256_loadu_pd(first + c * stride + 4 * p);
+      sum[p] = _mm256_fmadd_pd(entry, entry, sum[p]);
+    }
+  }
+  for (int p = 0; p < Packets; ++p) _mm256_storeu_pd(norms + 4 * p, sum[p]);
+}
+
+template <int Packets> void combineColumnsOfRows(const double* matrix, std::ptrdiff_t stride, const int* columns,
+                                                 const double* entries, int count, double* column) {
+  __m256d sum[Packets];
+  for (int p = 0; p < Packets; ++p) sum[p] = _mm256_setzero_pd();
+  for (int k = 0; k < count; ++k) {
+    const __m256d entry = _mm256_broadcast_sd(entries + k);
+    const double* source = matrix + columns[k] * stride;
+    for (int p = 0; p < Packets; ++p) sum[p] = _mm256_fmadd_pd(entry, _mm256_loadu_pd(source + 4 * p), sum[p]);
+  }
+  for (int p = 0; p < Packets; ++p) _mm256_storeu_pd(column + 4 * p, sum[p]);
+}
+
 }  // namespace
+
+void squaredRowNormsAvx2(const double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                         double* norms) {
+  std::ptrdiff_t first = 0;
+  for (; first + 8 <= rows; first += 8) squaredRowNormsOfRows<2>(data + first, stride, cols, norms + first);
+  if (first + 4 <= rows) squaredRowNormsOfRows<1>(data + first, stride, cols, norms + first), first += 4;
+  for (; first < rows; ++first) {
+    double sum = 0;
+    for (std::ptrdiff_t c = 0; c < cols; ++c)
+      sum = __builtin_fma(data[first + c * stride], data[first + c * stride], sum);
+    norms[first] = sum;
+  }
+}
+
+void combineColumnsAvx2(const double* matrix, std::ptrdiff_t stride, int height, const int* columns,
+                        const double* entries, int count, double* column) {
+  int first = 0;
+  for (; first + 8 <= height; first += 8)
+    combineColumnsOfRows<2>(matrix + first, stride, columns, entries, count, column + first);
+  if (first + 4 <= height)
+    combineColumnsOfRows<1>(matrix + first, stride, columns, entries, count, column + first), first += 4;
+  for (; first < height; ++first) {
+    double sum = 0;
+    for (int k = 0; k < count; ++k) sum = __builtin_fma(entries[k], matrix[first + columns[k] * stride], sum);
+    column[first] = sum;
+  }
+}
 
 void solveProfileRowsAvx2(int packets, double* rows, std::ptrdiff_t stride, int n, const double* upper,
                           std::ptrdiff_t upperStride, const int* lastColumns, const double* inverseDiagonal,
@@ -97,8 +151,8 @@ void solveProfileRowsAvx2(int packets, double* rows, std::ptrdiff_t stride, int 
     solveProfileRows<1>(rows, stride, n, upper, upperStride, lastColumns, inverseDiagonal, solvedEnd);
 }
 
-void reflectColumnsAvx2(double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols, const double* essential,
-                        double tau) {
+void reflectColumnsAvx2(double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                        const double* essential, double tau) {
   std::ptrdiff_t first = 0;
   for (; first + 16 <= rows; first += 16) reflectRowsOfBlock<4>(data + first, stride, cols, essential, tau);
   if (first + 8 <= rows) reflectRowsOfBlock<2>(data + first, stride, cols, essential, tau), first += 8;

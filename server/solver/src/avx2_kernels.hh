@@ -1,6 +1,7 @@
 // The solver's hottest kernels for CPUs with AVX2 and FMA (private to the solver): the reflector
-// of reflector_kernels.hh and the profile solve of upper_profile.hh, four rows to a register
-// instead of two. This header and avx2_kernels.cc include no Eigen and no standard header: that file is compiled with -mavx2 -mfma, and an inline
+// of reflector_kernels.hh, the profile solve of upper_profile.hh, the row norms of row_norms.hh
+// and the last level's products of hierarchical_solver.cc, four rows to a register instead of two. This header and
+// avx2_kernels.cc include no Eigen and no standard header: that file is compiled with -mavx2 -mfma, and an inline
 // function it shared with the portable code could leave an AVX instruction in the portable path.
 #pragma once
 
@@ -24,5 +25,14 @@ void reflectColumnsAvx2(double* data, std::ptrdiff_t stride, std::ptrdiff_t rows
 void solveProfileRowsAvx2(int packets, double* rows, std::ptrdiff_t stride, int n, const double* upper,
                           std::ptrdiff_t upperStride, const int* lastColumns, const double* inverseDiagonal,
                           int* solvedEnd);
+
+/// row_norms.hh's squaredRowNorms: norms[0, rows) ← the squared norms of the rows of the block.
+void squaredRowNormsAvx2(const double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
+                         double* norms);
+
+/// The hierarchical solver's combineColumns: column (height entries) ← Σ_k entries[k] · the
+/// column columns[k] of the column-major matrix at `matrix`, columns `stride` apart.
+void combineColumnsAvx2(const double* matrix, std::ptrdiff_t stride, int height, const int* columns,
+                        const double* entries, int count, double* column);
 
 }  // namespace sot::solver::kernels

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "avx2_kernels.hh"
+
 // A row is strided across a column-major matrix, and Eigen's reductions over a block of one
 // go entry by entry at the sizes of a robot's tasks. These sum down the block's contiguous
 // columns instead, a few rows at a time, in registers.
@@ -22,6 +24,10 @@ void squaredRowNormsOfRows(const Eigen::Block<const Eigen::MatrixXd>& block, Eig
 /// norms[0, block.rows()) ← the squared norms of the block's rows.
 inline void squaredRowNorms(const Eigen::Block<const Eigen::MatrixXd>& block, double* norms) {
   const Eigen::Index rows = block.rows();
+  if (kUseAvx2Fma) {
+    squaredRowNormsAvx2(block.data(), block.outerStride(), rows, block.cols(), norms);
+    return;
+  }
   Eigen::Index first = 0;
   for (; first + 8 <= rows; first += 8) squaredRowNormsOfRows<8>(block, first, norms);
   if (first + 4 <= rows) squaredRowNormsOfRows<4>(block, first, norms), first += 4;
