@@ -77,6 +77,7 @@ struct HierarchicalSolver::Workspace {
   double householderWorkspace = 0;    // applyHouseholderOnTheLeft's, for the one column of u
   Eigen::VectorXd velocity;
   SolveReport report;
+  bool reportsRates = true;
   int maxRowsPerLevel = 0;
   int maxLevels = 0;
 
@@ -289,6 +290,7 @@ void HierarchicalSolver::reserve(int dofCount, int maxRowsPerLevel, int maxLevel
 int HierarchicalSolver::dofCount() const { return workspace_->stack.dofCount(); }
 const Eigen::VectorXd& HierarchicalSolver::velocity() const { return workspace_->velocity; }
 const SolveReport& HierarchicalSolver::report() const { return workspace_->report; }
+void HierarchicalSolver::setReportsRates(bool on) { workspace_->reportsRates = on; }
 
 const Eigen::VectorXd& HierarchicalSolver::solve(std::span<const TaskLevel> levels, double damping,
                                                  const Eigen::MatrixXd* weight) {
@@ -370,7 +372,10 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
   ws.applyBasis(coordinates, reflectorCount);
   ws.stack.toJointVelocity(coordinates);
   ws.velocity = coordinates;
-  ws.report.finish(levels, ws.velocity);
+  if (ws.reportsRates)
+    ws.report.finish(levels, ws.velocity);
+  else
+    ws.report.finishWithoutRates();
   return ws.velocity;
 }
 

@@ -1,6 +1,7 @@
 #include <sot/solver/solve_report.hh>
 
 #include <algorithm>
+#include <limits>
 
 namespace sot::solver {
 
@@ -39,6 +40,11 @@ void SolveReport::finish(std::span<const TaskLevel> levels, const Eigen::VectorX
     achieved.noalias() = level.jacobian * velocity;
     residualNorms_[i] = (level.desiredRate - achieved).norm();
   }
+}
+
+void SolveReport::finishWithoutRates() {
+  achievedRates_.head(offsets_[levelCount_]).setConstant(std::numeric_limits<double>::quiet_NaN());
+  residualNorms_.head(levelCount_).setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace sot::solver

@@ -58,6 +58,7 @@ class Arithmetic {
     frames_ = {frameOfJoint(6), frameOfJoint(12), model_.frameIndex("RARM_FORCE_SENSOR"),
                model_.frameIndex("LARM_FORCE_SENSOR")};
     jacobian_.setZero(6, model_.nv);
+    solver_.setReportsRates(false);  // as the SOT entity's
   }
 
   // The period's arithmetic, in microseconds of wall time.

@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <cmath>
 #include <random>
 
 #include "sample_stacks.hh"
@@ -243,6 +244,29 @@ TEST(HierarchicalSolver, ReportGivesAchievedRatesAndResiduals) {
   // The four constraints above the posture are independent and fit in 36 DoF: all met.
   for (int level = 0; level < 4; ++level) EXPECT_LT(report.residualNorm(level), 1e-9);
   EXPECT_GT(report.residualNorm(4), 1e-3);
+}
+
+TEST(HierarchicalSolver, WithoutRatesTheReportHasTheRanksOnly) {
+  std::mt19937 rng(11);
+  const SampleStack stack = test::hrp2InteractionStack(rng);
+  HierarchicalSolver withRates;
+  HierarchicalSolver withoutRates;
+  withRates.reserve(36, 36, 5);
+  withoutRates.reserve(36, 36, 5);
+  withoutRates.setReportsRates(false);
+  const Eigen::VectorXd expected = withRates.solve(stack.levels(), 0.01);
+  const Eigen::VectorXd& velocity = withoutRates.solve(stack.levels(), 0.01);
+  EXPECT_EQ(velocity, expected);
+  const SolveReport& report = withoutRates.report();
+  ASSERT_EQ(report.levelCount(), 5);
+  for (int level = 0; level < 5; ++level) {
+    EXPECT_EQ(report.rank(level), withRates.report().rank(level)) << "level " << level;
+    EXPECT_TRUE(report.achievedRate(level).array().isNaN().all()) << "level " << level;
+    EXPECT_TRUE(std::isnan(report.residualNorm(level))) << "level " << level;
+  }
+  withoutRates.setReportsRates(true);
+  withoutRates.solve(stack.levels(), 0.01);
+  EXPECT_NEAR(withoutRates.report().residualNorm(4), withRates.report().residualNorm(4), 1e-12);
 }
 
 // Adding a lower level must leave every feasible higher level exactly as it was.

@@ -17,6 +17,7 @@ StackOfTasks::StackOfTasks(const std::string& name)
     : graph::Entity(name),
       fast_(std::make_unique<solver::HierarchicalSolver>()),
       reference_(std::make_unique<solver::ReferenceSolver>()) {
+  fast_->setReportsRates(false);  // nothing here reads them
   control.computeWith([this](graph::Vector& qdot, graph::Time t) { computeControl(qdot, t); })
       .dependsOn(damping, weight, weightCholesky);
 

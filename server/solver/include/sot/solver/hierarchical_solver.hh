@@ -56,6 +56,10 @@ class HierarchicalSolver {
   /// The result of the last successful `solve`.
   const Eigen::VectorXd& velocity() const;
   const SolveReport& report() const;
+  /// Whether the solves fill the report's achieved rates and residuals (J_i q̇ for every level,
+  /// a product as large as the stack; on by default). Off, those are NaN and only the ranks are
+  /// reported: for a caller that reads nothing else, as the SOT entity.
+  void setReportsRates(bool on);
 
  private:
   // The solve once the stack is loaded.

@@ -31,6 +31,8 @@ class SolveReport {
   void setRank(int level, int rank) { ranks_[level] = rank; }
   /// Used by the solvers once q̇ is known.
   void finish(std::span<const TaskLevel> levels, const Eigen::VectorXd& velocity);
+  /// Instead of `finish`: the achieved rates and residuals are NaN.
+  void finishWithoutRates();
 
  private:
   int levelCount_ = 0;
