@@ -205,8 +205,13 @@ const Matrix6& TaskForce::inverseApparentInertiaFromFactor(const graph::Matrix& 
   factorProfile_.find(U);
   jacobianOverFactor_ = J;
   factorProfile_.solveTransposedOnTheRight(U, jacobianOverFactor_);
-  // 36 dot products into a 6 × 6: a coefficient-wise product, not the blocked one of large matrices.
-  inverseLambda_.noalias() = jacobianOverFactor_.lazyProduct(jacobianOverFactor_.transpose());
+  // X Xᵀ as the sum of its columns' outer products, each 6 contiguous entries: X is zero off the
+  // arm's chain and its ancestors, and those columns are skipped.
+  inverseLambda_.setZero();
+  for (Eigen::Index c = 0; c < jacobianOverFactor_.cols(); ++c) {
+    const Eigen::Map<const Vector6> column(jacobianOverFactor_.col(c).data());
+    if (!column.isZero(0)) inverseLambda_.noalias() += column * column.transpose();
+  }
   return checkedInverseLambda();
 }
 
