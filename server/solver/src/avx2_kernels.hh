@@ -1,8 +1,9 @@
 // The solver's hottest kernels for CPUs with AVX2 and FMA (private to the solver): the reflector
 // of reflector_kernels.hh, the profile solve of upper_profile.hh, the row norms of row_norms.hh
-// and the last level's products of hierarchical_solver.cc, four rows to a register instead of two. This header and
-// avx2_kernels.cc include no Eigen and no standard header: that file is compiled with -mavx2 -mfma, and an inline
-// function it shared with the portable code could leave an AVX instruction in the portable path.
+// and the last level's products of hierarchical_solver.cc, four rows to a register instead of
+// two. avx2_kernels.cc is compiled with -mavx2 -mfma, so this header and that file include no
+// Eigen and no header with functions (<cstddef> has types only): an inline function they shared
+// with the portable code could leave an AVX instruction in the portable path.
 #pragma once
 
 #include <cstddef>

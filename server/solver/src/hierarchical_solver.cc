@@ -331,7 +331,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
     // The last level's rows still lack the reflectors of the columns used above. Reflecting the
     // basis's free columns (and Q [u; 0]) instead pays when they are at most a third of the
     // level's rows: the products with J̃ cost about what reflecting another third would. Measured:
-    // the case study's posture (30 rows, 9 or 10 columns) gains; HRP-2-shaped stacks that leave
+    // the case study's posture (30 rows, 8 or 9 free columns) gains; HRP-2-shaped stacks that leave
     // the posture 15 free columns of 36 lose.
     if (level + 1 == ws.stack.levelCount() && usedColumns > 0 && usedColumns < n) {
       if (mayBeTall && 3 * (n - usedColumns + 1) <= rows) {
