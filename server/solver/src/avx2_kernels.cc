@@ -101,18 +101,6 @@ void squaredRowNormsOfRows(const double* first, std::ptrdiff_t stride, std::ptrd
   for (int p = 0; p < Packets; ++p) _mm256_storeu_pd(norms + 4 * p, sum[p]);
 }
 
-template <int Packets> void combineColumnsOfRows(const double* matrix, std::ptrdiff_t stride, const int* columns,
-                                                 const double* entries, int count, double* column) {
-  __m256d sum[Packets];
-  for (int p = 0; p < Packets; ++p) sum[p] = _mm256_setzero_pd();
-  for (int k = 0; k < count; ++k) {
-    const __m256d entry = _mm256_broadcast_sd(entries + k);
-    const double* source = matrix + columns[k] * stride;
-    for (int p = 0; p < Packets; ++p) sum[p] = _mm256_fmadd_pd(entry, _mm256_loadu_pd(source + 4 * p), sum[p]);
-  }
-  for (int p = 0; p < Packets; ++p) _mm256_storeu_pd(column + 4 * p, sum[p]);
-}
-
 }  // namespace
 
 void squaredRowNormsAvx2(const double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
@@ -125,20 +113,6 @@ void squaredRowNormsAvx2(const double* data, std::ptrdiff_t stride, std::ptrdiff
     for (std::ptrdiff_t c = 0; c < cols; ++c)
       sum = __builtin_fma(data[first + c * stride], data[first + c * stride], sum);
     norms[first] = sum;
-  }
-}
-
-void combineColumnsAvx2(const double* matrix, std::ptrdiff_t stride, int height, const int* columns,
-                        const double* entries, int count, double* column) {
-  int first = 0;
-  for (; first + 8 <= height; first += 8)
-    combineColumnsOfRows<2>(matrix + first, stride, columns, entries, count, column + first);
-  if (first + 4 <= height)
-    combineColumnsOfRows<1>(matrix + first, stride, columns, entries, count, column + first), first += 4;
-  for (; first < height; ++first) {
-    double sum = 0;
-    for (int k = 0; k < count; ++k) sum = __builtin_fma(entries[k], matrix[first + columns[k] * stride], sum);
-    column[first] = sum;
   }
 }
 

@@ -1,9 +1,8 @@
 // The solver's hottest kernels for CPUs with AVX2 and FMA (private to the solver): the reflector
-// of reflector_kernels.hh, the profile solve of upper_profile.hh, the row norms of row_norms.hh
-// and the last level's products of hierarchical_solver.cc, four rows to a register instead of
-// two. avx2_kernels.cc is compiled with -mavx2 -mfma, so this header and that file include no
-// Eigen and no header with functions (<cstddef> has types only): an inline function they shared
-// with the portable code could leave an AVX instruction in the portable path.
+// of reflector_kernels.hh, the profile solve of upper_profile.hh and the row norms of
+// row_norms.hh, four rows to a register instead of two. avx2_kernels.cc is compiled with -mavx2 -mfma, so this header
+// and that file include no Eigen and no header with functions (<cstddef> has types only): an inline function they
+// shared with the portable code could leave an AVX instruction in the portable path.
 #pragma once
 
 #include <cstddef>
@@ -30,10 +29,5 @@ void solveProfileRowsAvx2(int packets, double* rows, std::ptrdiff_t stride, int 
 /// row_norms.hh's squaredRowNorms: norms[0, rows) ← the squared norms of the rows of the block.
 void squaredRowNormsAvx2(const double* data, std::ptrdiff_t stride, std::ptrdiff_t rows, std::ptrdiff_t cols,
                          double* norms);
-
-/// The hierarchical solver's combineColumns: column (height entries) ← Σ_k entries[k] · the
-/// column columns[k] of the column-major matrix at `matrix`, columns `stride` apart.
-void combineColumnsAvx2(const double* matrix, std::ptrdiff_t stride, int height, const int* columns,
-                        const double* entries, int count, double* column);
 
 }  // namespace sot::solver::kernels

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <utility>
 
-#include "avx2_kernels.hh"
 #include "damped_least_squares.hh"
 #include "damped_triangle.hh"
 #include "full_column_rank_least_squares.hh"
@@ -34,10 +33,6 @@ template <int Height> void combineColumnsOfRows(const double* matrix, Eigen::Ind
 // column (height entries) ← Σ_k entries[k] · matrix.col(columns[k]).
 void combineColumns(const double* matrix, Eigen::Index outerStride, int height, const int* columns,
                     const double* entries, int count, double* column) {
-  if (kernels::kUseAvx2Fma) {
-    kernels::combineColumnsAvx2(matrix, outerStride, height, columns, entries, count, column);
-    return;
-  }
   int first = 0;
   for (; first + 8 <= height; first += 8)
     combineColumnsOfRows<8>(matrix, outerStride, first, columns, entries, count, column);
