@@ -33,7 +33,7 @@ int UpperProfile::offDiagonalCount() const {
 
 void UpperProfile::solveTransposedOnTheRight(const Eigen::MatrixXd& upper, Eigen::Ref<Eigen::MatrixXd> rows) const {
   Eigen::Index first = 0;
-  if (kernels::kUseAvx2Fma) {
+  if (kernels::kUseAvx2Fma && rows.cols() > 0) {
     const auto solveBlock = [&](int packets) {
       kernels::solveProfileRowsAvx2(packets, &rows.coeffRef(first, 0), rows.outerStride(),
                                     static_cast<int>(rows.cols()), upper.data(), upper.outerStride(),
