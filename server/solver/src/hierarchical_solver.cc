@@ -56,10 +56,8 @@ struct HierarchicalSolver::Workspace {
   Eigen::VectorXd reflectorCoefficients;
   Eigen::VectorXi reflectorLengths;  // the c-th reflector acts on entries [c, c + length)
   Eigen::VectorXd coordinates;       // u in the basis of the reflectors
-  // The last level's rows are not reflected as the levels above are solved (see
-  // solveLastLevelTall): these serve that level's tall solve.
-  // Rows j < f: (Q e_{used + j})ᵀ, Q the product of the reflectors, f the free columns; row f:
-  // (Q [u; 0])ᵀ.
+  // For the last level's tall solve (solveLastLevelTall). Rows j < f: (Q e_{used + j})ᵀ, Q the
+  // product of the reflectors, f the free columns; row f: (Q [u; 0])ᵀ.
   Eigen::MatrixXd freeBasis;
   Eigen::MatrixXd lastLevelProducts;  // freeBasis's rows times the last level's, J̃_last: (f + 1) × m
   Eigen::MatrixXd lastLevelFree;      // J̃_last Q's free columns
@@ -80,7 +78,7 @@ struct HierarchicalSolver::Workspace {
   void ensureCapacity(std::span<const TaskLevel> levels);
   int reduceLevel(int level, int firstFreeColumn);
   void applyToRowsBelow(int level, int firstFreeColumn, int rank);
-  void applyToLevel(int level, int reflectorCount);
+  void applyReflectors(int firstRow, int rowCount, int firstColumn, int endColumn);
   void applyBasis(Eigen::VectorXd& vector, int reflectorCount);
   bool solveLastLevelTall(int level, int reflectorCount, double damping);
   bool mayHaveFullColumnRank(int level, int firstFreeColumn);
@@ -194,23 +192,19 @@ void HierarchicalSolver::Workspace::computeRowNorms(int level, int firstFreeColu
   kernels::squaredRowNorms(block, rowNorms.data());
 }
 
-// The reflectors of the columns [firstFreeColumn, firstFreeColumn + rank) applied to the rows of
-// the levels below, but the last level's (applyToLevel, when it needs them).
-void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
-  const int below = stack.rowOffset(level) + stack.rowCount(level);
-  const int belowCount = stack.rowOffset(stack.levelCount() - 1) - below;
-  for (int column = firstFreeColumn; column < firstFreeColumn + rank && belowCount > 0; ++column)
-    kernels::reflectColumns(stack.jacobians().block(below, column, belowCount, reflectorLengths[column]),
+// The reflectors of the columns [firstColumn, endColumn) applied in order to the stack's rows
+// [firstRow, firstRow + rowCount).
+void HierarchicalSolver::Workspace::applyReflectors(int firstRow, int rowCount, int firstColumn, int endColumn) {
+  for (int column = firstColumn; column < endColumn && rowCount > 0; ++column)
+    kernels::reflectColumns(stack.jacobians().block(firstRow, column, rowCount, reflectorLengths[column]),
                             reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
 }
 
-// The reflectors of the columns [0, reflectorCount) applied to the level's rows, in order.
-void HierarchicalSolver::Workspace::applyToLevel(int level, int reflectorCount) {
-  const int first = stack.rowOffset(level);
-  const int rows = stack.rowCount(level);
-  for (int column = 0; column < reflectorCount && rows > 0; ++column)
-    kernels::reflectColumns(stack.jacobians().block(first, column, rows, reflectorLengths[column]),
-                            reflectors.col(column).data() + column + 1, reflectorCoefficients[column]);
+// The level's new reflectors applied to the rows of the levels below, but the last level's: those
+// take every reflector at once, when they need them.
+void HierarchicalSolver::Workspace::applyToRowsBelow(int level, int firstFreeColumn, int rank) {
+  const int below = stack.rowOffset(level) + stack.rowCount(level);
+  applyReflectors(below, stack.rowOffset(stack.levelCount() - 1) - below, firstFreeColumn, firstFreeColumn + rank);
 }
 
 // vector ← Q vector, Q the product of the reflectors of the columns [0, reflectorCount).
@@ -337,7 +331,7 @@ const Eigen::VectorXd& HierarchicalSolver::solveLoaded(std::span<const TaskLevel
         }
         mayBeTall = false;  // rank-deficient, or too few nonzero rows
       }
-      ws.applyToLevel(level, usedColumns);
+      ws.applyReflectors(first, rows, 0, usedColumns);
     }
     ws.computeRowNorms(level, usedColumns);
     if (mayBeTall && ws.mayHaveFullColumnRank(level, usedColumns)) {
