@@ -232,8 +232,7 @@ bool HierarchicalSolver::Workspace::solveLastLevelTall(int level, int reflectorC
   const int rows = stack.rowCount(level);
   const int free = n - reflectorCount;
   // A row that is zero in J̃ is zero in J̃ Q: with too few nonzero rows the level is not tall.
-  kernels::squaredRowNorms(jacobians.block(first, 0, rows, n), rowNorms.data());
-  if ((rowNorms.head(rows).array() > 0).count() < free) return false;
+  if (stack.nonzeroRowCount(level) < free) return false;
 
   auto basis = freeBasis.topRows(free + 1);
   basis.setZero();

@@ -34,6 +34,7 @@ void WeightedStack::reserve(int dofCount, int maxRowsPerLevel, int maxLevels) {
   }
   if (thresholds_.size() < static_cast<std::size_t>(maxLevels)) {
     thresholds_.resize(maxLevels);
+    nonzeroRows_.resize(maxLevels);
     offsets_.resize(maxLevels + 1, 0);
   }
   if (weightFactor_.rows() != dofCount) {
@@ -129,6 +130,7 @@ void WeightedStack::load(std::span<const TaskLevel> levels, double damping, cons
     if (!std::isfinite(squaredNorm) && !levels[i].jacobian.allFinite())
       throw SolverInputError(Reason::NotFinite, i, "Jacobian has a NaN or infinite entry");
     thresholds_[i] = kRelativeRankThreshold * std::sqrt(squaredNorm);
+    nonzeroRows_[i] = static_cast<int>((rowNorms_.head(rows.rows()).array() > 0).count());
   }
 }
 

@@ -32,6 +32,8 @@ class WeightedStack {
   int totalRows() const { return offsets_[levelCount_]; }
   /// τ_i of rank_threshold.hh.
   double rankThreshold(int level) const { return thresholds_[level]; }
+  /// The rows of J̃_i that are not zero.
+  int nonzeroRowCount(int level) const { return nonzeroRows_[level]; }
 
   /// Rows [rowOffset(i), rowOffset(i) + rowCount(i)) hold J̃_i; the solvers may work in place.
   Eigen::MatrixXd& jacobians() { return jacobians_; }
@@ -59,6 +61,7 @@ class WeightedStack {
   Eigen::VectorXd rowNorms_;  // load's scratch: a level's squared row norms, for its threshold
   std::vector<int> offsets_{0};
   std::vector<double> thresholds_;
+  std::vector<int> nonzeroRows_;
 };
 
 }  // namespace sot::solver
