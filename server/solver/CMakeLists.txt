@@ -6,6 +6,7 @@ sot_library(sot_solver
     src/solver_input_error.cc
     src/weighted_stack.cc
     src/upper_cholesky.cc
+    src/tree_cholesky.cc
     src/upper_profile.cc
     src/damped_least_squares.cc
     src/damped_triangle.cc

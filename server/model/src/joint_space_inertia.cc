@@ -43,4 +43,15 @@ const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data
   return A;
 }
 
+std::vector<int> inertiaTree(const Model& model) {
+  std::vector<int> parents(static_cast<std::size_t>(model.nv), -1);
+  for (int k = 1; k < 6; ++k) parents[static_cast<std::size_t>(k)] = k - 1;
+  for (std::size_t i = 1; i < model.bodies.size(); ++i) {
+    const Body& body = model.bodies[i];
+    const auto parent = static_cast<std::size_t>(body.parent);
+    parents[static_cast<std::size_t>(body.velocityIndex)] = parent == 0 ? 5 : model.bodies[parent].velocityIndex;
+  }
+  return parents;
+}
+
 }  // namespace sot::model

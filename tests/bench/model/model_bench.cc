@@ -5,12 +5,15 @@
 // (kdl_tree_from_model.hh, checked against sot's by tests/unit/model/kdl_comparison_test.cc).
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
+
 #include <cstdio>
 #include <kdl/jacobian.hpp>
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 #include <kdl/treejnttojacsolver.hpp>
 #include <map>
+#include <utility>
 #include <memory>
 
 #include "hrp2_fixture.hh"
@@ -20,6 +23,8 @@
 #include <sot/model/frame_jacobian.hh>
 #include <sot/model/inverse_dynamics.hh>
 #include <sot/model/joint_space_inertia.hh>
+#include <sot/solver/tree_cholesky.hh>
+#include <sot/solver/upper_cholesky.hh>
 
 namespace {
 
@@ -171,6 +176,44 @@ void InverseDynamics_kdl(benchmark::State& state) {
   }
 }
 
+// A's factor, A = U Uᵀ (dyn.inertiaCholesky): by the tree, by the envelope, and densely.
+void InertiaFactor_tree(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
+  sot::solver::TreeCholesky cholesky;
+  cholesky.setTree(inertiaTree(f.model));
+  Eigen::MatrixXd upper(A.rows(), A.cols());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cholesky.compute(A, upper));
+    benchmark::ClobberMemory();
+  }
+}
+
+void InertiaFactor_envelope(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
+  sot::solver::UpperCholesky cholesky;
+  Eigen::MatrixXd upper(A.rows(), A.cols());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(cholesky.compute(A, upper));
+    benchmark::ClobberMemory();
+  }
+}
+
+void InertiaFactor_dense(benchmark::State& state) {
+  Fixture& f = fixture();
+  const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
+  Eigen::LLT<Eigen::MatrixXd> cholesky(A.rows());
+  for (auto _ : state) {
+    cholesky.compute(A);
+    benchmark::DoNotOptimize(cholesky.matrixLLT().data());
+    benchmark::ClobberMemory();
+  }
+}
+
+BENCHMARK(InertiaFactor_tree);
+BENCHMARK(InertiaFactor_envelope);
+BENCHMARK(InertiaFactor_dense);
 BENCHMARK(ForwardKinematics_sot);
 BENCHMARK(ForwardKinematics_kdl);
 BENCHMARK(LimbJacobians_sot);
@@ -228,6 +271,20 @@ int main(int argc, char** argv) {
     } else {
       std::printf("%-40s %10.3f %10.3f %9.1fx\n", row.label, sot->second / 1e3, kdl->second / 1e3,
                   kdl->second / sot->second);
+    }
+  }
+  const auto factor = [&](const char* name) {
+    const auto found = reporter.nanoseconds.find(name);
+    return found == reporter.nanoseconds.end() ? 0.0 : found->second / 1e3;
+  };
+  const double tree = factor("InertiaFactor_tree");
+  if (tree > 0) {
+    std::printf("the factor of the inertia matrix, A = U U' (36 x 36), measured in this run:\n");
+    std::printf("%-40s %10.3f\n", "  by the tree (dyn.inertiaCholesky)", tree);
+    for (const auto& [label, name] : {std::pair{"  by the envelope (UpperCholesky)", "InertiaFactor_envelope"},
+                                      std::pair{"  dense (Eigen's LLT)", "InertiaFactor_dense"}}) {
+      const double other = factor(name);
+      if (other > 0) std::printf("%-40s %10.3f %9.1fx the tree's\n", label, other, other / tree);
     }
   }
   std::printf(

@@ -2,6 +2,10 @@
 // Lagrangian written with finite differences of the kinetic and potential energies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -50,6 +54,54 @@ TEST(JointSpaceInertia, IsSymmetricPositiveDefinite) {
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().minCoeff(), 0.0);
     EXPECT_NEAR(A(0, 0), model.totalMass, 1e-12);
     EXPECT_NEAR(A(2, 2), model.totalMass, 1e-12);
+  }
+}
+
+// The tree follows the URDF's: a leg hangs from the waist, a hand from the chest, and two limbs
+// share only their ancestors. A is zero between coordinates on different branches: moving one
+// joint moves no body of the other's subtree.
+TEST(JointSpaceInertia, IsZeroOffItsTree) {
+  const Model& model = hrp2();
+  const std::vector<int> tree = inertiaTree(model);
+  ASSERT_EQ(tree.size(), 36u);
+  const auto coordinate = [&](const std::string& joint) {
+    const auto found = std::find(model.jointNames.begin(), model.jointNames.end(), joint);
+    EXPECT_NE(found, model.jointNames.end()) << joint;
+    return 6 + static_cast<int>(found - model.jointNames.begin());
+  };
+  const auto chain = [&](int k) {
+    std::vector<int> ancestors;
+    for (int j = tree[static_cast<std::size_t>(k)]; j >= 0; j = tree[static_cast<std::size_t>(j)]) {
+      EXPECT_LT(j, k);
+      ancestors.push_back(j);
+    }
+    return ancestors;
+  };
+  const auto hangsFrom = [&](int k, int ancestor) {
+    const std::vector<int> ancestors = chain(k);
+    return std::find(ancestors.begin(), ancestors.end(), ancestor) != ancestors.end();
+  };
+  EXPECT_EQ(tree[0], -1);
+  EXPECT_EQ(chain(5), (std::vector<int>{4, 3, 2, 1, 0}));
+  EXPECT_EQ(tree[static_cast<std::size_t>(coordinate("RLEG_JOINT0"))], 5);
+  EXPECT_TRUE(hangsFrom(coordinate("RLEG_JOINT5"), coordinate("RLEG_JOINT0")));
+  EXPECT_FALSE(hangsFrom(coordinate("RLEG_JOINT5"), coordinate("LLEG_JOINT0")));
+  EXPECT_TRUE(hangsFrom(coordinate("RARM_JOINT6"), coordinate("CHEST_JOINT1")));
+  EXPECT_FALSE(hangsFrom(coordinate("RARM_JOINT6"), coordinate("LARM_JOINT0")));
+  EXPECT_FALSE(hangsFrom(coordinate("HEAD_JOINT1"), coordinate("RARM_JOINT0")));
+
+  Data data(model);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Eigen::MatrixXd A = jointSpaceInertia(model, data, randomConfiguration(seed));
+    int offTree = 0;
+    for (int i = 0; i < 36; ++i) {
+      for (int j = 0; j < i; ++j) {
+        if (hangsFrom(i, j)) continue;
+        ++offTree;
+        EXPECT_EQ(A(i, j), 0) << model.jointNames[static_cast<std::size_t>(i - 6)] << ", " << j;
+      }
+    }
+    EXPECT_GT(offTree, 200);
   }
 }
 

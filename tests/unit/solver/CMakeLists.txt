@@ -9,6 +9,7 @@ sot_test(solver_reference_test SOURCES reference_solver_test.cc
   LIBS sot_solver_samples)
 sot_test(solver_upper_profile_test SOURCES upper_profile_test.cc LIBS sot_solver_samples)
 sot_test(solver_upper_cholesky_test SOURCES upper_cholesky_test.cc LIBS sot_solver_samples)
+sot_test(solver_tree_cholesky_test SOURCES tree_cholesky_test.cc LIBS sot_solver_samples)
 sot_test(solver_copy_rows_test SOURCES copy_rows_test.cc LIBS Sot::sot_solver)
 sot_test(solver_damping_test SOURCES damping_test.cc LIBS Sot::sot_solver)
 sot_test(solver_input_error_test SOURCES solver_input_error_test.cc LIBS Sot::sot_solver)

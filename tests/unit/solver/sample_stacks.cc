@@ -1,6 +1,8 @@
 #include "sample_stacks.hh"
 
+#include <Eigen/Cholesky>
 #include <cmath>
+#include <stdexcept>
 
 namespace sot::solver::test {
 
@@ -73,15 +75,16 @@ int hrp2Parent(int dof) {
   }
 }
 
+}  // namespace
+
 bool isAncestor(const std::vector<int>& parent, int ancestor, int dof) {
   for (int joint = parent[dof]; joint >= 0; joint = parent[joint])
     if (joint == ancestor) return true;
   return false;
 }
 
-// U Uᵀ with U upper triangular and U(i, j) != 0 only for i an ancestor of j in the tree
-// `parent` (parent[j] < j, -1 for a root): then A(i, j) != 0 only for i and j on one branch, and
-// U is A's upper factor.
+// U(i, j) != 0 only for i an ancestor of j: then A(i, j) != 0 only for i and j on one branch,
+// and U is A's upper factor.
 Eigen::MatrixXd treeInertia(const std::vector<int>& parent, std::mt19937& rng) {
   const auto size = static_cast<int>(parent.size());
   std::uniform_real_distribution<double> diagonal(1.0, 2.0);
@@ -95,18 +98,28 @@ Eigen::MatrixXd treeInertia(const std::vector<int>& parent, std::mt19937& rng) {
   return factor * factor.transpose();
 }
 
-}  // namespace
-
-Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) {
+std::vector<int> randomTree(int size, std::mt19937& rng) {
   std::vector<int> parent(size, -1);
   for (int j = 1; j < size; ++j) parent[j] = std::uniform_int_distribution<int>(-1, j - 1)(rng);
-  return treeInertia(parent, rng);
+  return parent;
 }
 
-Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) {
+Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng) { return treeInertia(randomTree(size, rng), rng); }
+
+std::vector<int> hrp2Tree() {
   std::vector<int> parent(kHrp2Dofs);
   for (int j = 0; j < kHrp2Dofs; ++j) parent[j] = hrp2Parent(j);
-  return treeInertia(parent, rng);
+  return parent;
+}
+
+Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) { return treeInertia(hrp2Tree(), rng); }
+
+Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(A.reverse());
+  if (llt.info() != Eigen::Success) throw std::invalid_argument("denseUpperFactor: A is not positive definite");
+  Eigen::MatrixXd upper = llt.matrixL();
+  upper.reverseInPlace();
+  return upper;
 }
 
 Eigen::MatrixXd hrp2FootJacobian(bool right, std::mt19937& rng) {

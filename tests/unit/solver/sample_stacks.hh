@@ -46,6 +46,19 @@ Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng);
 /// contiguous, so its envelope holds zeros of the tree).
 Eigen::MatrixXd randomTreeInertia(int size, std::mt19937& rng);
 
+/// The trees of those two: parent[j] < j, -1 for a root. HRP-2's: the free flyer's six in a
+/// chain, the legs and the chest on the waist, the head and the arms on the chest.
+std::vector<int> hrp2Tree();
+std::vector<int> randomTree(int size, std::mt19937& rng);
+/// A U Uᵀ whose U is zero wherever i is not an ancestor of j in the tree `parent`.
+Eigen::MatrixXd treeInertia(const std::vector<int>& parent, std::mt19937& rng);
+/// Whether `ancestor` is one of the joints `dof` hangs from in the tree `parent`.
+bool isAncestor(const std::vector<int>& parent, int ancestor, int dof);
+
+/// U with U Uᵀ = A, U upper triangular with a positive diagonal, by a second algorithm: Eigen's
+/// dense LLT of A in the reversed order of its rows and columns.
+Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A);
+
 /// Case study: both feet (6 rows each), CoM (3), right wrist (6), posture (36).
 SampleStack hrp2InteractionStack(std::mt19937& rng);
 /// Walking: both feet, CoM, joint posture (36).

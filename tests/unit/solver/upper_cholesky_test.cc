@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
@@ -17,15 +16,7 @@
 namespace sot::solver {
 namespace {
 
-// U = P L P with P A P = L Lᵀ, P reversing the order: the factor by a second algorithm.
-Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A) {
-  const Eigen::MatrixXd reversed = A.reverse();
-  const Eigen::LLT<Eigen::MatrixXd> llt(reversed);
-  EXPECT_EQ(llt.info(), Eigen::Success);
-  Eigen::MatrixXd upper = llt.matrixL();
-  upper.reverseInPlace();
-  return upper;
-}
+using test::denseUpperFactor;
 
 // The same U as the dense factor, U Uᵀ = A, zeros below the diagonal; A's lower triangle unread.
 void expectFactorOf(const Eigen::MatrixXd& A) {

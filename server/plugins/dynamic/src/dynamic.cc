@@ -13,6 +13,7 @@
 #include <sot/model/model_error.hh>
 #include <sot/model/model_path.hh>
 #include <sot/model/zmp.hh>
+#include <sot/solver/tree_cholesky.hh>
 
 #include <algorithm>
 #include <cmath>
@@ -22,12 +23,16 @@ namespace sot::dynamic {
 
 // The model and its two workspaces: one for the shared forward kinematics and what reads it
 // (the op points, the CoM, the inertia), one for the algorithms that run their own kinematic
-// pass (the ZMP and gravity, by the Newton-Euler passes).
+// pass (the ZMP and gravity, by the Newton-Euler passes); and the factorisation of its inertia,
+// which follows the model's tree.
 struct Dynamic::Robot {
-  explicit Robot(model::Model loaded) : model(std::move(loaded)), kinematics(model), dynamics(model) {}
+  explicit Robot(model::Model loaded) : model(std::move(loaded)), kinematics(model), dynamics(model) {
+    inertiaFactor.setTree(model::inertiaTree(model));
+  }
   model::Model model;
   model::Data kinematics;
   model::Data dynamics;
+  solver::TreeCholesky inertiaFactor;
 };
 
 namespace {
@@ -92,7 +97,8 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
       .dependsOn(kinematics);
   inertiaCholesky
       .computeWith([this](graph::Matrix& U, graph::Time t) {
-        if (!inertiaFactor_.compute(inertia(t), U)) {
+        const graph::Matrix& A = inertia(t);
+        if (!robot().inertiaFactor.compute(A, U)) {
           throw graph::GraphError(inertiaCholesky.path() + ": A is not positive definite");
         }
       })

@@ -5,6 +5,8 @@
 
 #include <sot/model/data.hh>
 
+#include <vector>
+
 namespace sot::model {
 
 // Fills and returns data.inertia (nv × nv, both triangles). Throws ModelError on a wrong size.
@@ -15,5 +17,11 @@ const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const C
 // kinematic pass of its own: for a caller that has just run it at that q (Dynamic's kinematics,
 // shared by the op points, the CoM and the inertia). The frames it leaves as they were.
 const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data& data);
+
+// The tree of A's zeros: for each velocity coordinate, the one it hangs from (-1 for the first).
+// The free flyer's six form a chain, and each joint hangs from its parent body's joint, or from
+// the free flyer's last coordinate. A(i, j) is zero unless one of i and j hangs from the other
+// through these: the shape solver::TreeCholesky factors.
+std::vector<int> inertiaTree(const Model& model);
 
 }  // namespace sot::model

@@ -15,8 +15,6 @@
 
 #include <sot/graph/entity.hh>
 
-#include <sot/solver/upper_cholesky.hh>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -78,7 +76,6 @@ class Dynamic final : public graph::Entity {
                                        "gravity torques g(q) (nv): generalised forces that hold the robot still"};
 
   std::unique_ptr<Robot> robot_;
-  solver::UpperCholesky inertiaFactor_;
   std::vector<std::unique_ptr<OperationalPoint>> opPoints_;
   Computations computations_;
 };
