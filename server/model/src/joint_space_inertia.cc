@@ -10,6 +10,11 @@ const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const C
 }
 
 const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data& data) {
+  jointSpaceInertiaAfterKinematics(model, data, data.inertia);
+  return data.inertia;
+}
+
+void jointSpaceInertiaAfterKinematics(const Model& model, Data& data, Eigen::MatrixXd& A) {
   detail::updateBodyInertiasAndMotions(model, data);
   const std::size_t bodyCount = model.bodies.size();
   // World-frame composite inertias add up without any change of frame.
@@ -18,8 +23,7 @@ const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data
     data.compositeInertias[static_cast<std::size_t>(model.bodies[i].parent)] += data.compositeInertias[i];
   }
 
-  Eigen::MatrixXd& A = data.inertia;
-  A.setZero();
+  A.setZero(model.nv, model.nv);
   for (std::size_t i = 1; i < bodyCount; ++i) {
     const int column = model.bodies[i].velocityIndex;
     const Vector6d force = data.compositeInertias[i] * data.jointMotions[i];
@@ -40,7 +44,6 @@ const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data
   S.bottomRightCorner<3, 3>() = E;
   const Matrix6d composite = data.compositeInertias[0].matrix();
   A.topLeftCorner<6, 6>().noalias() = S.transpose() * composite * S;
-  return A;
 }
 
 std::vector<int> inertiaTree(const Model& model) {

@@ -20,7 +20,7 @@
 #include <sot/model/load_urdf.hh>
 #include <sot/model/model_path.hh>
 #include <sot/solver/hierarchical_solver.hh>
-#include <sot/solver/upper_cholesky.hh>
+#include <sot/solver/tree_cholesky.hh>
 #include <sot/solver/upper_profile.hh>
 
 #include <algorithm>
@@ -58,7 +58,8 @@ class Arithmetic {
     frames_ = {frameOfJoint(6), frameOfJoint(12), model_.frameIndex("RARM_FORCE_SENSOR"),
                model_.frameIndex("LARM_FORCE_SENSOR")};
     jacobian_.setZero(6, model_.nv);
-    solver_.setReportsRates(false);  // as the SOT entity's
+    cholesky_.setTree(model::inertiaTree(model_));  // as dyn's
+    solver_.setReportsRates(false);                 // as the SOT entity's
   }
 
   // The period's arithmetic, in microseconds of wall time.
@@ -71,7 +72,8 @@ class Arithmetic {
     model::centerOfMass(model_, kinematics_);
     model::centerOfMassJacobian(model_, kinematics_);
     if (weighted_) {
-      cholesky_.compute(model::jointSpaceInertiaAfterKinematics(model_, kinematics_), upper_);
+      model::jointSpaceInertiaAfterKinematics(model_, kinematics_, inertia_);
+      cholesky_.compute(inertia_, upper_);
       for (const graph::Matrix* J : forceJacobians_) {
         profile_.find(upper_);
         overFactor_ = *J;
@@ -118,9 +120,9 @@ class Arithmetic {
   std::vector<solver::TaskLevel> levels_;
   std::vector<const graph::Matrix*> forceJacobians_;
   solver::HierarchicalSolver solver_;
-  solver::UpperCholesky cholesky_;
+  solver::TreeCholesky cholesky_;
   solver::UpperProfile profile_;
-  Eigen::MatrixXd upper_, overFactor_;
+  Eigen::MatrixXd inertia_, upper_, overFactor_;
   Eigen::Matrix<double, 6, 6> inverseLambda_;
   double ratios_ = 0;  // read by nothing: what the checks compute
 };

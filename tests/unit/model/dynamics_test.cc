@@ -116,8 +116,8 @@ TEST(JointSpaceInertia, GivesTheKineticEnergy) {
 }
 
 // After forwardKinematics at q, the inertia needs no pass of its own: the same matrix to the
-// last bit, and the frames forwardKinematics placed are left as they were (Dynamic's op points
-// read them after the inertia).
+// last bit (in data.inertia or in a matrix of the caller's), and the frames forwardKinematics placed are left as they
+// were (Dynamic's op points read them after the inertia).
 TEST(JointSpaceInertia, AfterKinematicsIsTheSameAtTheSamePlacements) {
   const Model& model = hrp2();
   Data own(model), shared(model);
@@ -127,6 +127,9 @@ TEST(JointSpaceInertia, AfterKinematicsIsTheSameAtTheSamePlacements) {
     forwardKinematics(model, shared, q);
     const std::vector<Eigen::Isometry3d> frames = shared.framePlacements;
     EXPECT_EQ(jointSpaceInertiaAfterKinematics(model, shared), expected);
+    Eigen::MatrixXd into = Eigen::MatrixXd::Constant(36, 36, 7.0);  // every entry overwritten
+    jointSpaceInertiaAfterKinematics(model, shared, into);
+    EXPECT_EQ(into, expected);
     for (std::size_t f = 0; f < frames.size(); ++f) EXPECT_EQ(shared.framePlacements[f].matrix(), frames[f].matrix());
   }
 }

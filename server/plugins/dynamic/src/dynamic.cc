@@ -91,7 +91,7 @@ Dynamic::Dynamic(const std::string& name) : graph::Entity(name) {
   inertia
       .computeWith([this](graph::Matrix& A, graph::Time t) {
         kinematics(t);  // the placements at this tick's position, shared with the op points
-        A = model::jointSpaceInertiaAfterKinematics(robot_->model, robot_->kinematics);
+        model::jointSpaceInertiaAfterKinematics(robot_->model, robot_->kinematics, A);
         ++computations_.inertia;
       })
       .dependsOn(kinematics);

@@ -17,6 +17,9 @@ const Eigen::MatrixXd& jointSpaceInertia(const Model& model, Data& data, const C
 // kinematic pass of its own: for a caller that has just run it at that q (Dynamic's kinematics,
 // shared by the op points, the CoM and the inertia). The frames it leaves as they were.
 const Eigen::MatrixXd& jointSpaceInertiaAfterKinematics(const Model& model, Data& data);
+// The same into `A` (resized to nv × nv) instead of data.inertia: for a caller that keeps A in
+// its own buffer (Dynamic's inertia signal), which then needs no copy.
+void jointSpaceInertiaAfterKinematics(const Model& model, Data& data, Eigen::MatrixXd& A);
 
 // The tree of A's zeros: for each velocity coordinate, the one it hangs from (-1 for the first).
 // The free flyer's six form a chain, and each joint hangs from its parent body's joint, or from
