@@ -3,9 +3,9 @@
 // process), input + control + output per 5 ms period, by phase: the walk (2-5 s: single and
 // double support) and the interaction (from the switch + 0.3 s), hot (periods back to back,
 // only the physics in between) and cold (each period lasting 5 ms of wall time, as on the robot,
-// the rest slept). Beside them, the reference: the tick's main arithmetic called directly, with
-// no graph, on the values the graph holds after each period (two more runs, hot and cold). Then
-// the five costliest entities of a profiled hot run (engine.profile).
+// the rest slept), then cold again with the loop pinned to each CPU in turn. Beside them, the reference: the tick's
+// main arithmetic called directly, with no graph, on the values the graph holds after each period (two more runs, hot
+// and cold). Then the five costliest entities of a profiled hot run (engine.profile).
 //   bench_case_study_tick [SECONDS]     (robot time, up to 600; default 12: the walk and 4 s of
 //                                        interaction)
 #include <sot/core/task/stack_of_tasks.hh>
@@ -22,6 +22,8 @@
 #include <sot/solver/hierarchical_solver.hh>
 #include <sot/solver/tree_cholesky.hh>
 #include <sot/solver/upper_profile.hh>
+
+#include <sched.h>
 
 #include <algorithm>
 #include <array>
@@ -181,6 +183,36 @@ ArithmeticRun runWithArithmetic(sot::testing::CaseStudyOptions options) {
   return result;
 }
 
+// The CPUs this process may run on, the first kMaxPinnedCpus of them: each gets a cold run of its
+// own, the loop's thread pinned there. Which CPU an unpinned run lands on, and the state the host
+// keeps that CPU in, can decide its cold figures (docs/benchmarks.md).
+constexpr int kMaxPinnedCpus = 4;
+
+std::vector<int> allowedCpus() {
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof mask, &mask) != 0) return cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE && static_cast<int>(cpus.size()) < kMaxPinnedCpus; ++cpu) {
+    if (CPU_ISSET(cpu, &mask)) cpus.push_back(cpu);
+  }
+  return cpus;
+}
+
+// The run with the calling thread (the loop's) pinned to `cpu`, its affinity restored after.
+std::optional<CaseStudyRun> runPinned(const sot::testing::CaseStudyOptions& options, int cpu) {
+  cpu_set_t before;
+  CPU_ZERO(&before);
+  if (sched_getaffinity(0, sizeof before, &before) != 0) return std::nullopt;
+  cpu_set_t only;
+  CPU_ZERO(&only);
+  CPU_SET(cpu, &only);
+  if (sched_setaffinity(0, sizeof only, &only) != 0) return std::nullopt;
+  CaseStudyRun run = sot::testing::runCaseStudy(options);
+  sched_setaffinity(0, sizeof before, &before);
+  return run;
+}
+
 constexpr const char* kUsage = "usage: bench_case_study_tick [SECONDS]  (robot time, 0 < SECONDS <= 600; default 12)\n";
 
 // SECONDS as given, or a refusal: anything but one number in range.
@@ -220,6 +252,12 @@ int main(int argc, char** argv) {
   const CaseStudyRun profiledRun = sot::testing::runCaseStudy(profiled);
   const ArithmeticRun hotArithmetic = runWithArithmetic(hot);
   const ArithmeticRun coldArithmetic = runWithArithmetic(cold);
+  std::vector<std::pair<int, CaseStudyRun>> pinnedRuns;
+  if (const std::vector<int> cpus = allowedCpus(); cpus.size() > 1) {
+    for (const int cpu : cpus) {
+      if (std::optional<CaseStudyRun> run = runPinned(cold, cpu)) pinnedRuns.emplace_back(cpu, std::move(*run));
+    }
+  }
   std::printf("the case study's control period, input + control + output, us (%.0f s of robot time)\n", seconds);
   std::printf("%-34s %9s %9s %9s %9s %8s %8s\n", "", "p50", "p90", "p99", "max", "periods", ">50us");
   const auto row = [](const char* what, const Percentiles& p) {
@@ -236,6 +274,13 @@ int main(int argc, char** argv) {
   row("interaction, hot", interactionTickHot);
   row("interaction, cold (5 ms periods)", phase(coldRun, interactionOf(coldRun), seconds));
   row("profiled run, whole (hot)", phase(profiledRun, 0, seconds));
+  if (!pinnedRuns.empty()) std::printf("the cold run again, the loop pinned to each CPU in turn (one run each)\n");
+  for (const auto& [cpu, run] : pinnedRuns) {
+    const std::string walk = "walk 2-5 s, cold, CPU " + std::to_string(cpu);
+    const std::string interaction = "interaction, cold, CPU " + std::to_string(cpu);
+    row(walk.c_str(), phase(run, 2, 5));
+    row(interaction.c_str(), phase(run, interactionOf(run), seconds));
+  }
   std::printf("reference: the same periods' main arithmetic called directly, no graph (two more runs)\n");
   row("walk 2-5 s, arithmetic, hot", hotArithmetic.phase(2, 5));
   row("walk 2-5 s, arithmetic, cold", coldArithmetic.phase(2, 5));
