@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sot::solver {
 
@@ -30,6 +31,10 @@ void TreeCholesky::setTree(std::span<const int> parents) {
 
 bool TreeCholesky::compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper) const {
   const int n = size();
+  if (A.rows() != n || A.cols() != n) {
+    throw std::invalid_argument("TreeCholesky: A is " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
+                                ", the tree has " + std::to_string(n) + " coordinates");
+  }
   upper.setZero(n, n);
   // Column k of U holds k's chain: U(i, k) for i an ancestor of k, and U(k, k).
   for (int k = 0; k < n; ++k) {

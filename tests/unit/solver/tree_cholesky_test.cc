@@ -112,6 +112,8 @@ TEST(TreeCholesky, RefusesWhatIsNotPositiveDefinite) {
     }
   }
   EXPECT_TRUE(cholesky.compute(A, upper)) << "a refusal leaves nothing behind";
+  EXPECT_THROW(cholesky.compute(Eigen::MatrixXd::Identity(35, 35), upper), std::invalid_argument);
+  EXPECT_THROW(cholesky.compute(Eigen::MatrixXd::Identity(36, 37), upper), std::invalid_argument);
 }
 
 TEST(TreeCholesky, RefusesATreeWhoseParentDoesNotComeFirst) {

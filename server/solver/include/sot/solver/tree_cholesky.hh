@@ -22,8 +22,8 @@ class TreeCholesky {
 
   /// Writes U into `upper` (zeros below the diagonal and off the tree), reading only A's entries
   /// (i, j) of the upper triangle with i = j or i an ancestor of j: every other entry is taken as
-  /// zero. False if that matrix is not positive definite (or holds a NaN or an infinity). A is
-  /// size() × size(); `upper` is resized to it.
+  /// zero. False if that matrix is not positive definite (or holds a NaN or an infinity). Throws
+  /// std::invalid_argument if A is not size() × size(); `upper` is resized to it.
   bool compute(const Eigen::MatrixXd& A, Eigen::MatrixXd& upper) const;
 
  private:
