@@ -176,39 +176,35 @@ void InverseDynamics_kdl(benchmark::State& state) {
   }
 }
 
-// A's factor, A = U Uᵀ (dyn.inertiaCholesky): by the tree, by the envelope, and densely.
-void InertiaFactor_tree(benchmark::State& state) {
+// A's factor, A = U Uᵀ (dyn.inertiaCholesky): by the tree, by the envelope, and densely. `factor`
+// maps (A, U) to what keeps its result from being optimised away.
+template <typename Factor> void timeInertiaFactor(benchmark::State& state, Factor&& factor) {
   Fixture& f = fixture();
   const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
-  sot::solver::TreeCholesky cholesky;
-  cholesky.setTree(inertiaTree(f.model));
   Eigen::MatrixXd upper(A.rows(), A.cols());
   for (auto _ : state) {
-    benchmark::DoNotOptimize(cholesky.compute(A, upper));
+    benchmark::DoNotOptimize(factor(A, upper));
     benchmark::ClobberMemory();
   }
+}
+
+void InertiaFactor_tree(benchmark::State& state) {
+  sot::solver::TreeCholesky cholesky;
+  cholesky.setTree(inertiaTree(fixture().model));
+  timeInertiaFactor(state, [&](const Eigen::MatrixXd& A, Eigen::MatrixXd& U) { return cholesky.compute(A, U); });
 }
 
 void InertiaFactor_envelope(benchmark::State& state) {
-  Fixture& f = fixture();
-  const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
   sot::solver::UpperCholesky cholesky;
-  Eigen::MatrixXd upper(A.rows(), A.cols());
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(cholesky.compute(A, upper));
-    benchmark::ClobberMemory();
-  }
+  timeInertiaFactor(state, [&](const Eigen::MatrixXd& A, Eigen::MatrixXd& U) { return cholesky.compute(A, U); });
 }
 
 void InertiaFactor_dense(benchmark::State& state) {
-  Fixture& f = fixture();
-  const Eigen::MatrixXd A = jointSpaceInertia(f.model, f.data, f.q);
-  Eigen::LLT<Eigen::MatrixXd> cholesky(A.rows());
-  for (auto _ : state) {
+  Eigen::LLT<Eigen::MatrixXd> cholesky(fixture().model.nv);
+  timeInertiaFactor(state, [&](const Eigen::MatrixXd& A, Eigen::MatrixXd&) {
     cholesky.compute(A);
-    benchmark::DoNotOptimize(cholesky.matrixLLT().data());
-    benchmark::ClobberMemory();
-  }
+    return cholesky.matrixLLT().data();
+  });
 }
 
 BENCHMARK(InertiaFactor_tree);
