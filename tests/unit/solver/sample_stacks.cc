@@ -2,7 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <stdexcept>
+#include <optional>
 
 namespace sot::solver::test {
 
@@ -114,9 +114,9 @@ std::vector<int> hrp2Tree() {
 
 Eigen::MatrixXd hrp2ShapedInertia(std::mt19937& rng) { return treeInertia(hrp2Tree(), rng); }
 
-Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A) {
+std::optional<Eigen::MatrixXd> denseUpperFactor(const Eigen::MatrixXd& A) {
   const Eigen::LLT<Eigen::MatrixXd> llt(A.reverse());
-  if (llt.info() != Eigen::Success) throw std::invalid_argument("denseUpperFactor: A is not positive definite");
+  if (llt.info() != Eigen::Success) return std::nullopt;
   Eigen::MatrixXd upper = llt.matrixL();
   upper.reverseInPlace();
   return upper;

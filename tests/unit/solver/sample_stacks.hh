@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -56,8 +57,8 @@ Eigen::MatrixXd treeInertia(const std::vector<int>& parent, std::mt19937& rng);
 bool isAncestor(const std::vector<int>& parent, int ancestor, int dof);
 
 /// U with U Uᵀ = A, U upper triangular with a positive diagonal, by a second algorithm: Eigen's
-/// dense LLT of A in the reversed order of its rows and columns.
-Eigen::MatrixXd denseUpperFactor(const Eigen::MatrixXd& A);
+/// dense LLT of A in the reversed order of its rows and columns. None if A is not positive definite.
+std::optional<Eigen::MatrixXd> denseUpperFactor(const Eigen::MatrixXd& A);
 
 /// Case study: both feet (6 rows each), CoM (3), right wrist (6), posture (36).
 SampleStack hrp2InteractionStack(std::mt19937& rng);

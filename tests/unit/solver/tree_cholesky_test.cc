@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -41,7 +42,9 @@ void expectFactorOf(const std::vector<int>& tree, const Eigen::MatrixXd& A) {
   Eigen::MatrixXd upper;
   ASSERT_TRUE(cholesky.compute(onlyTree, upper));
   const double scale = A.cwiseAbs().maxCoeff();
-  EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(scale));
+  const std::optional<Eigen::MatrixXd> dense = denseUpperFactor(A);
+  ASSERT_TRUE(dense) << "the dense factor of a positive definite A";
+  EXPECT_LE((upper - *dense).cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(scale));
   EXPECT_LE((upper * upper.transpose() - A).cwiseAbs().maxCoeff(), 1e-12 * scale);
   UpperCholesky envelope;
   Eigen::MatrixXd envelopeFactor;
@@ -89,7 +92,9 @@ TEST(TreeCholesky, TakesTreesOfAnySizeInTurn) {
     cholesky.setTree(tree);
     ASSERT_TRUE(cholesky.compute(A, upper));
     ASSERT_EQ(upper.rows(), size);
-    EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-9);
+    const std::optional<Eigen::MatrixXd> dense = denseUpperFactor(A);
+    ASSERT_TRUE(dense) << "the dense factor of a positive definite A";
+    EXPECT_LE((upper - *dense).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 

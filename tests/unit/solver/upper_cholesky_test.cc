@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -26,7 +27,9 @@ void expectFactorOf(const Eigen::MatrixXd& A) {
   Eigen::MatrixXd upper;
   ASSERT_TRUE(cholesky.compute(onlyUpper, upper));
   const double scale = A.cwiseAbs().maxCoeff();
-  EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(scale));
+  const std::optional<Eigen::MatrixXd> dense = denseUpperFactor(A);
+  ASSERT_TRUE(dense) << "the dense factor of a positive definite A";
+  EXPECT_LE((upper - *dense).cwiseAbs().maxCoeff(), 1e-10 * std::sqrt(scale));
   EXPECT_LE((upper * upper.transpose() - A).cwiseAbs().maxCoeff(), 1e-12 * scale);
   EXPECT_TRUE(upper.triangularView<Eigen::StrictlyLower>().toDenseMatrix().isZero(0));
 }
@@ -56,7 +59,9 @@ TEST(UpperCholesky, TakesMatricesOfAnySizeInTurn) {
   for (const int size : {36, 5, 36, 40}) {
     const Eigen::MatrixXd A = test::randomTreeInertia(size, rng);
     ASSERT_TRUE(cholesky.compute(A, upper));
-    EXPECT_LE((upper - denseUpperFactor(A)).cwiseAbs().maxCoeff(), 1e-9);
+    const std::optional<Eigen::MatrixXd> dense = denseUpperFactor(A);
+    ASSERT_TRUE(dense) << "the dense factor of a positive definite A";
+    EXPECT_LE((upper - *dense).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 
